@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.20)
+project(kedyn VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(KEDYN_BUILD_TESTS "Build the test suite" ON)
+option(KEDYN_SANITIZE "Build kernels, reader and reference tests with ASan/UBSan" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_subdirectory(generator)
+
+# Every bundled robot is regenerated into the build tree; the tests link these
+# copies and a test diffs them against the checked-in generated/.
+file(GLOB KEDYN_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/robots/*.yaml)
+set(KEDYN_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+include(cmake/KedynKernels.cmake)
+foreach(robot_file ${KEDYN_ROBOT_FILES})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  kedyn_add_kernel(${robot} ${robot_file})
+endforeach()
+
+if(KEDYN_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,23 @@
+# kedyn_add_kernel(NAME ROBOT_FILE): regenerate the kernel of one robot file into
+# ${KEDYN_GENERATED_DIR}/NAME with the freshly built generator, and wrap it in a
+# static library target kedyn_NAME (kernels are C++17 and warning-free).
+function(kedyn_add_kernel name robot_file)
+  set(out ${KEDYN_GENERATED_DIR}/${name})
+  set(outputs ${out}/${name}_idm.hpp ${out}/${name}_idm.cpp
+              ${out}/${name}.report.json ${out}/${name}.report.md)
+  add_custom_command(
+    OUTPUT ${outputs}
+    COMMAND kedyn generate ${robot_file} -o ${out}
+    DEPENDS kedyn ${robot_file}
+    COMMENT "kedyn: generating ${name}"
+    VERBATIM)
+  add_library(kedyn_${name} STATIC ${out}/${name}_idm.cpp)
+  target_include_directories(kedyn_${name} PUBLIC ${out})
+  set_target_properties(kedyn_${name} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF
+                        POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(kedyn_${name} PRIVATE -Wall -Wextra -Werror)
+  if(KEDYN_SANITIZE)
+    target_compile_options(kedyn_${name} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
+    target_link_options(kedyn_${name} PUBLIC -fsanitize=address,undefined)
+  endif()
+endfunction()

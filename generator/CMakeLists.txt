@@ -1,0 +1,33 @@
+set(KEDYN_TEMPLATE_DIR ${CMAKE_SOURCE_DIR}/templates)
+set(KEDYN_TEMPLATE_HEADER ${CMAKE_CURRENT_BINARY_DIR}/emit/templates.inc)
+include(${CMAKE_CURRENT_SOURCE_DIR}/emit/templates.cmake)
+
+add_library(kedyn_generator STATIC
+  model/exact.cpp
+  model/expression.cpp
+  model/read_robot.cpp
+  derive/functions.cpp
+  derive/layout.cpp
+  derive/stage_program.cpp
+  derive/kinematics.cpp
+  derive/constraints.cpp
+  derive/forces.cpp
+  derive/dynamic_coordinates.cpp
+  derive/solve.cpp
+  derive/derivation.cpp
+  slp/slp.cpp
+  slp/lower.cpp
+  opt/dead_code.cpp
+  report/op_count.cpp
+  report/report.cpp
+  emit/emit_cpp.cpp
+  pipeline.cpp)
+target_include_directories(kedyn_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(kedyn_generator PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp)
+target_compile_definitions(kedyn_generator PRIVATE KEDYN_VERSION="${PROJECT_VERSION}")
+target_compile_options(kedyn_generator PRIVATE -Wall -Wextra)
+
+add_executable(kedyn cli/main.cpp)
+target_link_libraries(kedyn PRIVATE kedyn_generator)
+target_compile_options(kedyn PRIVATE -Wall -Wextra)
+install(TARGETS kedyn RUNTIME DESTINATION bin)

@@ -1,0 +1,119 @@
+// kedyn CLI (SPEC section 7):
+//   kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]
+//   kedyn report   ROBOT.yaml [--bake]
+//   kedyn check    ROBOT.yaml
+// Exit 0 on success, 1 on a bad robot file, 2 on bad usage.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "model/error.hpp"
+#include "model/read_robot.hpp"
+#include "pipeline.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* usage =
+    "usage: kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]\n"
+    "       kedyn report   ROBOT.yaml [--bake] [--no-cse]\n"
+    "       kedyn check    ROBOT.yaml\n";
+
+int bad_usage(const std::string& why) {
+  std::cerr << "kedyn: " << why << "\n" << usage;
+  return 2;
+}
+
+// All outputs are written beside their final names first, then renamed: an
+// error leaves no partial output.
+bool write_all(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  std::vector<fs::path> temps;
+  for (const auto& [name, text] : files) {
+    const fs::path tmp = dir / ("." + name + ".tmp");
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) {
+      for (const auto& t : temps) fs::remove(t, ec);
+      fs::remove(tmp, ec);
+      std::cerr << "kedyn: cannot write " << (dir / name).string() << "\n";
+      return false;
+    }
+    temps.push_back(tmp);
+  }
+  for (size_t i = 0; i < files.size(); ++i) fs::rename(temps[i], dir / files[i].first);
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) return bad_usage("missing command");
+  const std::string command = args[0];
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << usage;
+    return 0;
+  }
+  if (command != "generate" && command != "report" && command != "check")
+    return bad_usage("unknown command '" + command + "'");
+  std::string robot_file, out_dir;
+  kedyn::GenerateOptions options;
+  for (size_t i = 1; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "-o" || a == "--name") {
+      if (i + 1 >= args.size()) return bad_usage(a + " needs a value");
+      (a == "-o" ? out_dir : options.name) = args[++i];
+    } else if (a == "--bake") {
+      options.bake = true;
+    } else if (a == "--no-cse") {
+      options.cse = false;
+    } else if (!a.empty() && a[0] == '-') {
+      return bad_usage("unknown option '" + a + "'");
+    } else if (robot_file.empty()) {
+      robot_file = a;
+    } else {
+      return bad_usage("unexpected argument '" + a + "'");
+    }
+  }
+  if (robot_file.empty()) return bad_usage("missing ROBOT.yaml");
+  if (command == "generate" && out_dir.empty()) return bad_usage("generate needs -o DIR");
+  if (command != "generate" && !out_dir.empty()) return bad_usage("-o is only for generate");
+  if (!options.name.empty() && !std::regex_match(options.name, std::regex("[A-Za-z_][A-Za-z0-9_]*")))
+    return bad_usage("--name must be a C++ identifier");
+
+  try {
+    std::vector<std::string> warnings;
+    const kedyn::Model model = kedyn::read_robot_file(robot_file, &warnings);
+    for (const auto& w : warnings) std::cerr << w << "\n";
+    const std::string source = fs::path(robot_file).filename().string();
+    const kedyn::Generated g = kedyn::generate(model, options, source);
+    if (command == "report") {
+      std::cout << g.report_md;
+      return 0;
+    }
+    if (command == "check") {
+      std::cout << robot_file << ": ok: " << model.legs.size() << " legs, " << g.derivation->layout.actuators().size()
+                << " actuators, " << g.derivation->rows.size() << " motion directions, "
+                << g.ops.total.arithmetic() << " arithmetic operations\n";
+      return 0;
+    }
+    const std::string n = g.emit.name;
+    if (!write_all(out_dir, {{n + "_idm.hpp", g.kernel.header},
+                             {n + "_idm.cpp", g.kernel.source},
+                             {n + ".report.json", g.report_json},
+                             {n + ".report.md", g.report_md}}))
+      return 1;
+    return 0;
+  } catch (const kedyn::RobotFileError& e) {
+    std::cerr << e.formatted() << "\n";
+    return 1;
+  }
+}

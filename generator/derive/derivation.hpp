@@ -1,0 +1,98 @@
+// The symbolic derivation of SPEC section 3 / METHOD.md, one stage per file:
+//   kinematics.cpp          element kinematics (eq. 11-15, 27-33)
+//   constraints.cpp         motion constraints by projection (eq. 37-46)
+//   forces.cpp              forces and torques (Table 2, eq. 16-21)
+//   dynamic_coordinates.cpp dynamic coordinates and constraints (eq. 52-57)
+//   solve.cpp               A Gamma + b = 0 and its solution (eq. 58-59)
+// Each stage reads the Model and the previous stages' results and interns
+// its own results in the StageProgram.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "derive/layout.hpp"
+#include "derive/stage_program.hpp"
+#include "model/model.hpp"
+
+namespace kedyn {
+
+struct PartState {
+  const Part* part = nullptr;
+  ex lever = 0;      // dS/dx_dot = lever I3: c (input part) or d - c (output part)
+  Vec3 ecc{0, 0, 0}; // eccentricity e (world)
+  Vec3 acc;          // S_ddot of the part's axis point plus eccentric terms
+  Vec3 force;        // resultant f = m (g - S_ddot)
+  Vec3 torque;       // resultant about the part's axis point (incl. e x f)
+};
+
+// Torque about the element's own joint axis z, and about the next element's
+// joint axis (its reaction), kept as scalars: then the dynamic coordinate of
+// the joint rate is z . tau exactly (x unit and x perpendicular to z).
+struct ElementState {
+  const Element* element = nullptr;
+  int leg = 0, index = 0;
+  bool fixed = false;      // x constant
+  bool varying_d = false;  // telescopic
+  Vec3 x, xd, xdd;
+  ex d, dd, ddd;
+  Vec3 z;                  // joint axis (revolute; n in a plane)
+  Vec3 y;                  // z x x (revolute)
+  Vec3 omega, omegad;
+  Vec3 acc_input;          // A_ddot
+  std::vector<PartState> parts;
+  Vec3 joint_torque{0, 0, 0};  // joint, actuator and friction torques on the element
+  ex d_force = 0;          // actuator and friction forces along d (generalised force of d_dot)
+  Vec3 F_x{0, 0, 0};       // dynamic coordinate of x_dot
+  ex F_d = 0;              // dynamic coordinate of d_dot
+};
+
+enum class LegRate { revolute, slider, strut };
+
+struct LegState {
+  int first = 0;        // index of the leg's first element in Derivation::elements
+  int last = 0;         // index of its last element (n)
+  LegRate rate = LegRate::revolute;
+  int rate_element = 0; // element carrying the scalar rate u
+  Vec3 g;               // direction of u in the closure
+  ex kappa;             // x_n . g
+  Vec3 r{0, 0, 0};      // spatial platform: R b (tip offset, world)
+  Vec3 w;               // generalised force on the tip velocity
+};
+
+struct PlatformState {
+  Vec3 p, v, a;              // translating/spatial; point: E from leg 1
+  Vec3 omega{0, 0, 0}, alpha{0, 0, 0};
+  Mat3 R;
+  Vec3 force{0, 0, 0}, torque{0, 0, 0};  // W_platform
+};
+
+struct Derivation {
+  explicit Derivation(const Model& m) : model(m), layout(m) {}
+  const Model& model;
+  Layout layout;
+  StageProgram program;
+  std::vector<ElementState> elements;  // file order
+  std::vector<LegState> legs;
+  PlatformState platform;
+  std::vector<int> rows;               // retained components of the twist: 0-2 v, 3-5 omega
+  std::vector<std::vector<ex>> A;      // rows x actuators
+  std::vector<ex> b;
+  std::vector<ex> gamma;               // the solution, in actuator order
+  Vec3 n{0, 0, 0};                     // plane normal (planar robots)
+};
+
+// Thresholds of the status checks (dimensionless, SPEC section 5).
+inline constexpr double leg_singular_threshold = 1e-9;
+inline constexpr double platform_singular_threshold = 1e-9;
+
+void derive_kinematics(Derivation& d);
+void derive_constraints(Derivation& d);
+void derive_forces(Derivation& d);
+void derive_dynamic_coordinates(Derivation& d);
+void derive_solve(Derivation& d);
+
+// All stages in order. Throws RobotFileError for robots that do not fit.
+std::unique_ptr<Derivation> derive(const Model& m);
+
+}  // namespace kedyn

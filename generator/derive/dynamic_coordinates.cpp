@@ -1,0 +1,104 @@
+// Stage 4, dynamic coordinates and constraints (paper eq. 52-57, METHOD
+// sections 4-5). Partial velocities of the redundant basis {x_dot_l, d_dot_l}
+// project the resultants: F_x_l = d_l (forces beyond l) + sum lever f +
+// tau x x_l, F_d_l = x_l . (forces beyond l + output part). Substituting the
+// leg's motion constraint gives the generalised force on the tip velocity,
+//   w = x_n (F_u - g . F_x_n / d_n) / kappa + F_x_n / d_n,
+// and the robot's constraint sum_legs C_i^T w_i + W_platform = 0 is the
+// linear implicit model A Gamma + b = 0 (eq. 58).
+#include "derive/derivation.hpp"
+#include "derive/vec3.hpp"
+
+namespace kedyn {
+
+void derive_dynamic_coordinates(Derivation& d) {
+  const Model& m = d.model;
+  StageProgram& P = d.program;
+  P.set_stage(Stage::dynamic_coordinates);
+
+  std::vector<Vec3> leg_force(d.legs.size());  // C_i^T w_i, force part
+  std::vector<Vec3> leg_torque(d.legs.size());
+  for (size_t l = 0; l < d.legs.size(); ++l) {
+    LegState& leg = d.legs[l];
+    const std::string& leg_name = m.legs[l].name;
+
+    // Forces transmitted beyond each element: beyond[j] = sum of part forces of elements > j.
+    std::vector<Vec3> beyond(leg.last - leg.first + 1, zero3());
+    Vec3 acc = zero3();
+    for (int j = leg.last; j >= leg.first; --j) {
+      beyond[j - leg.first] = acc;
+      if (j == leg.first) break;
+      for (const auto& ps : d.elements[j].parts) acc += ps.force;
+      acc = P.intern("f_beyond_" + d.elements[j - 1].element->name, acc);
+    }
+    auto translational = [&](int j) {  // d_j beyond + sum lever f
+      const ElementState& es = d.elements[j];
+      Vec3 t = es.d * beyond[j - leg.first];
+      for (const auto& ps : es.parts) t += ps.lever * ps.force;
+      return t;
+    };
+    auto torque_total = [&](int j) {
+      const ElementState& es = d.elements[j];
+      Vec3 t = es.joint_torque;
+      for (const auto& ps : es.parts) t += ps.torque;
+      return t;
+    };
+    auto F_d = [&](int j) {
+      const ElementState& es = d.elements[j];
+      Vec3 f = beyond[j - leg.first];
+      for (const auto& ps : es.parts)
+        if (ps.part->at_output) f += ps.force;
+      return P.intern("F_d_" + es.element->name, dot(es.x, f) + es.d_force);
+    };
+
+    // Generalised force of the scalar rate u.
+    const ElementState& k = d.elements[leg.rate_element];
+    ex F_u;
+    if (leg.rate == LegRate::revolute) {
+      // F_u = y_k . F_x_k, and y_k . (tau x x_k) = z_k . tau for unit x_k perpendicular to z_k.
+      F_u = P.intern("F_q_" + k.element->name,
+                     dot(k.y, translational(leg.rate_element)) + dot(k.z, torque_total(leg.rate_element)));
+    } else {
+      F_u = F_d(leg.rate_element);
+    }
+
+    // Dynamic coordinate of the last element's direction, F_x_n.
+    const ElementState& last = d.elements[leg.last];
+    const Vec3 trans = P.intern("F_xf_" + last.element->name, translational(leg.last));
+    const Vec3 tau = P.intern("tau_total_" + last.element->name, torque_total(leg.last));
+    const Vec3 F_xn = P.intern("F_x_" + last.element->name, trans + cross(tau, last.x));
+    // g . F_x_n; for a strut g = x_n and x_n . (tau x x_n) = 0.
+    const ex gF = leg.rate == LegRate::strut ? dot(last.x, trans) : dot(leg.g, F_xn);
+    const ex inv_d = P.intern("inv_d_" + last.element->name, 1 / last.d);
+    const ex mu = P.intern("mu_" + leg_name, (F_u - gF * inv_d) / leg.kappa);
+    leg.w = P.intern("w_" + leg_name, mu * last.x + inv_d * F_xn);
+    leg_force[l] = leg.w;
+    if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);
+  }
+
+  // Retained rows of the Cartesian motion basis.
+  const bool spatial = m.platform.kind == PlatformKind::spatial;
+  for (int r = 0; r < 3; ++r)
+    if (!m.planar() || r != m.plane_axis) d.rows.push_back(r);
+  if (spatial)
+    for (int r = 0; r < 3; ++r)
+      if (!m.planar() || r == m.plane_axis) d.rows.push_back(3 + r);
+
+  const auto& gamma = P.efforts();
+  d.A.assign(d.rows.size(), std::vector<ex>(gamma.size()));
+  d.b.assign(d.rows.size(), 0);
+  static const char* axis[] = {"x", "y", "z"};
+  for (size_t i = 0; i < d.rows.size(); ++i) {
+    const int r = d.rows[i];
+    ex eq = r < 3 ? d.platform.force[r] : d.platform.torque[r - 3];
+    for (size_t l = 0; l < d.legs.size(); ++l) eq += r < 3 ? leg_force[l][r] : leg_torque[l][r - 3];
+    const std::string row = std::string(r < 3 ? "f" : "t") + axis[r % 3];
+    GiNaC::exmap zero;
+    for (const auto& g : gamma) zero[g] = 0;
+    d.b[i] = P.intern("b_" + row, eq.subs(zero));
+    for (size_t k = 0; k < gamma.size(); ++k)
+      d.A[i][k] = P.intern("A_" + row + "_" + d.layout.actuators()[k].ident, eq.diff(gamma[k]));
+  }
+}
+
+}  // namespace kedyn

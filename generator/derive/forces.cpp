@@ -1,0 +1,166 @@
+// Stage 3, forces and torques (paper Table 2, eq. 16-21, METHOD section 4):
+// gravity and Newton-Euler inertia of every part, actuator efforts Gamma
+// (kept symbolic: they enter linearly), rotor inertia, and viscous/Coulomb
+// friction on the relative rate of the two bodies a joint joins.
+#include "derive/derivation.hpp"
+#include "derive/functions.hpp"
+#include "derive/vec3.hpp"
+
+namespace kedyn {
+namespace {
+
+// Inertia torque of a part, -(I_w omega_dot + omega x I_w omega).
+Vec3 inertia_torque(const ElementState& es, const Part& part) {
+  if (!part.full_inertia) {
+    // Axisymmetric: omega and omega_dot are perpendicular to x for elements
+    // without theta, so I_w omega = I_perp omega exactly and the gyroscopic
+    // term omega x (I_perp omega) vanishes.
+    return -part.perp * es.omegad;
+  }
+  // Element frame F = [x, z x x, z]: tau = -F (I_b w_dot_b + w_b x I_b w_b).
+  const Mat3 F_rows{es.x, es.y, es.z};  // rows of F^T
+  const Vec3 wb = mul(F_rows, es.omega);
+  const Vec3 wdb = mul(F_rows, es.omegad);
+  const Vec3 tb = -(mul(part.tensor, wdb) + cross(wb, mul(part.tensor, wb)));
+  return tb[0] * es.x + tb[1] * es.y + tb[2] * es.z;
+}
+
+// Friction torque of a rate q about a fixed axis: -(f_v q + f_c sign q).
+ex friction_about_axis(const Friction& f, const ex& rate) {
+  return -(f.viscous * rate + f.coulomb * kd_sign(rate));
+}
+
+// Friction torque of a ball or universal joint on the relative angular velocity.
+Vec3 friction_vector(const Friction& f, const Vec3& w_rel) {
+  Vec3 t = -f.viscous * w_rel;
+  if (!f.coulomb.is_zero()) {
+    const ex norm = GiNaC::sqrt(dot(w_rel, w_rel));
+    for (int k = 0; k < 3; ++k) t[k] -= f.coulomb * kd_safe_div(w_rel[k], norm);
+  }
+  return t;
+}
+
+Friction sum(const Friction& a, const Friction& b) { return {a.viscous + b.viscous, a.coulomb + b.coulomb}; }
+
+}  // namespace
+
+void derive_forces(Derivation& d) {
+  const Model& m = d.model;
+  StageProgram& P = d.program;
+  P.set_stage(Stage::forces);
+
+  // Efforts: one symbol per actuator, in file order.
+  std::vector<GiNaC::symbol> gamma;
+  std::vector<std::string> names;
+  for (const auto& a : d.layout.actuators()) {
+    gamma.emplace_back("Gamma_" + a.ident);
+    names.push_back(a.ident);
+  }
+  P.set_efforts(gamma, names);
+
+  // Body forces of the parts: f = m (g - S_ddot), tau = inertia torque + e x f.
+  for (auto& es : d.elements) {
+    for (auto& ps : es.parts) {
+      const Part& part = *ps.part;
+      const std::string suffix = es.element->name + (part.at_output ? "_out" : "");
+      ps.force = P.intern("f_" + suffix, part.mass * (m.gravity - ps.acc));
+      Vec3 tau = inertia_torque(es, part);
+      tau += cross(ps.ecc, ps.force);
+      ps.torque = P.intern("tau_" + suffix, tau);
+    }
+  }
+
+  // Joints: actuator effort, rotor inertia and friction on relative rates.
+  size_t actuator = 0;
+  for (size_t i = 0; i < d.elements.size(); ++i) {
+    ElementState& es = d.elements[i];
+    const Element& e = *es.element;
+    const bool has_parent = es.index > 0;
+    ElementState* parent = has_parent ? &d.elements[i - 1] : nullptr;
+    const Vec3 w_rel = has_parent ? es.omega - parent->omega : es.omega;
+    const Vec3 wd_rel = has_parent ? es.omegad - parent->omegad : es.omegad;
+    Friction f = e.joint.friction;
+    const bool joint_actuated = e.actuator && e.actuator->mobility == Mobility::joint;
+    const bool d_actuated = e.actuator && e.actuator->mobility == Mobility::d;
+    if (joint_actuated) f = sum(f, e.actuator->friction);
+
+    if (es.fixed) {
+      // no joint rate
+    } else if (e.joint.kind == JointKind::revolute || m.planar()) {
+      const ex rate = P.intern("qd_" + e.name, dot(es.z, w_rel));
+      ex torque = friction_about_axis(f, rate);
+      if (joint_actuated) {
+        const ex accel = e.actuator->rotor_inertia.is_zero() ? ex(0) : P.intern("qdd_" + e.name, dot(es.z, wd_rel));
+        torque += gamma[actuator] - e.actuator->rotor_inertia * accel;
+      }
+      if (!torque.is_zero()) {
+        const ex T = P.intern("T_" + e.name, torque);
+        es.joint_torque += T * es.z;
+        if (parent) parent->joint_torque -= T * es.z;
+      }
+    } else if (!f.viscous.is_zero() || !f.coulomb.is_zero()) {
+      const Vec3 T = P.intern("T_" + e.name, friction_vector(f, w_rel));
+      es.joint_torque += T;
+      if (parent) parent->joint_torque -= T;
+    }
+
+    if (d_actuated) {
+      const Actuator& a = *e.actuator;
+      ex force = gamma[actuator] - a.rotor_inertia * es.ddd + friction_about_axis(a.friction, es.dd);
+      es.d_force = P.intern("F_act_" + e.name, force);
+    }
+    if (e.actuator) ++actuator;
+  }
+
+  // The point platform's joint: a revolute about n joining leg 1's last
+  // element to every other leg's last element.
+  PlatformState& pf = d.platform;
+  if (m.platform.kind == PlatformKind::point) {
+    ElementState& first = d.elements[d.legs[0].last];
+    const Friction& f = m.platform.joint;
+    if (!f.viscous.is_zero() || !f.coulomb.is_zero()) {
+      for (size_t l = 1; l < d.legs.size(); ++l) {
+        ElementState& other = d.elements[d.legs[l].last];
+        const std::string tag = other.element->name;
+        const ex rate = P.intern("qd_E_" + tag, dot(d.n, other.omega - first.omega));
+        const ex T = P.intern("T_E_" + tag, friction_about_axis(f, rate));
+        other.joint_torque += T * d.n;
+        first.joint_torque -= T * d.n;
+      }
+    }
+    pf.force = P.intern("f_E", m.platform.mass * (m.gravity - pf.a));
+  } else {
+    // Tip joints between each leg's last element and the platform.
+    for (size_t l = 0; l < d.legs.size(); ++l) {
+      const Tip& tip = m.legs[l].tip;
+      if (tip.friction.viscous.is_zero() && tip.friction.coulomb.is_zero()) continue;
+      ElementState& last = d.elements[d.legs[l].last];
+      const Vec3 w_rel = pf.omega - last.omega;
+      const std::string tag = m.legs[l].name;
+      Vec3 T;
+      if (tip.kind == JointKind::revolute) {
+        const ex rate = P.intern("qd_tip_" + tag, dot(tip.axis, w_rel));
+        T = P.intern("T_tip_" + tag, friction_about_axis(tip.friction, rate)) * tip.axis;
+      } else {
+        T = P.intern("T_tip_" + tag, friction_vector(tip.friction, w_rel));
+      }
+      pf.torque += T;
+      last.joint_torque -= T;
+    }
+    pf.force = P.intern("f_platform", m.platform.mass * (m.gravity - pf.a));
+    if (m.platform.kind == PlatformKind::spatial) {
+      // Euler in the platform frame: omega_b = R^T omega, tau = R tau_b.
+      const Mat3& I = m.platform.inertia;
+      const Vec3 wb = P.intern("omega_b", mul_transposed(pf.R, pf.omega));
+      const Vec3 ab = P.intern("alpha_b", mul_transposed(pf.R, pf.alpha));
+      const Vec3 tb = P.intern("tau_b", -(mul(I, ab) + cross(wb, mul(I, wb))));
+      pf.torque += mul(pf.R, tb);
+    }
+    pf.torque = P.intern("tau_platform", pf.torque);
+  }
+
+  for (auto& es : d.elements)
+    if (!es.fixed) es.joint_torque = P.intern("tau_joint_" + es.element->name, es.joint_torque);
+}
+
+}  // namespace kedyn

@@ -1,0 +1,145 @@
+// Stage 1, element kinematics (paper eq. 11-15 and 27-33, METHOD section 1):
+// omega = x cross x_dot, omega_dot = x cross x_ddot, the acceleration of
+// every element's input point from the leg sum, and of every part's centre
+// of mass. Structural zeros of a plane are substituted here.
+#include "derive/derivation.hpp"
+#include "derive/vec3.hpp"
+
+namespace kedyn {
+namespace {
+
+Vec3 input_vec(const Derivation& d, const std::string& entry, bool rate, int order) {
+  const int o = rate ? d.layout.rate_offset(entry) : d.layout.state_offset(entry);
+  Vec3 v;
+  for (int k = 0; k < 3; ++k) {
+    if (d.model.planar() && k == d.model.plane_axis) {
+      v[k] = 0;
+      continue;
+    }
+    v[k] = order == 0 ? ex(d.layout.s(o + k)) : order == 1 ? ex(d.layout.sd(o + k)) : ex(d.layout.sdd(o + k));
+  }
+  return v;
+}
+
+ex input_scalar(const Derivation& d, const std::string& entry, int order) {
+  const int o = order == 0 ? d.layout.state_offset(entry) : d.layout.rate_offset(entry);
+  return order == 0 ? ex(d.layout.s(o)) : order == 1 ? ex(d.layout.sd(o)) : ex(d.layout.sdd(o));
+}
+
+void element_inputs(Derivation& d, ElementState& es) {
+  const Element& e = *es.element;
+  es.fixed = e.joint.kind == JointKind::fixed;
+  es.varying_d = e.type == ElementType::telescopic;
+  if (es.fixed) {
+    es.x = e.joint.direction;
+    es.xd = es.xdd = zero3();
+  } else {
+    es.x = input_vec(d, e.name + ".x", false, 0);
+    es.xd = input_vec(d, e.name + ".x_dot", true, 1);
+    es.xdd = input_vec(d, e.name + ".x_dot", true, 2);
+  }
+  if (es.varying_d) {
+    es.d = input_scalar(d, e.name + ".d", 0);
+    es.dd = input_scalar(d, e.name + ".d_dot", 1);
+    es.ddd = input_scalar(d, e.name + ".d_dot", 2);
+  } else {
+    es.d = e.length;
+    es.dd = es.ddd = 0;
+  }
+  es.z = e.joint.axis;
+}
+
+}  // namespace
+
+void derive_kinematics(Derivation& d) {
+  const Model& m = d.model;
+  StageProgram& P = d.program;
+  P.set_stage(Stage::kinematics);
+  if (m.planar()) d.n[m.plane_axis] = 1;
+
+  for (const auto& ref : elements_in_order(m)) {
+    ElementState es;
+    es.element = ref.element;
+    es.leg = ref.leg;
+    es.index = ref.index;
+    element_inputs(d, es);
+    d.elements.push_back(std::move(es));
+  }
+  int first = 0;
+  for (const auto& leg : m.legs) {
+    LegState ls;
+    ls.first = first;
+    ls.last = first + static_cast<int>(leg.elements.size()) - 1;
+    first = ls.last + 1;
+    d.legs.push_back(ls);
+  }
+
+  for (auto& es : d.elements) {
+    const std::string& name = es.element->name;
+    const bool turns_about_axis = es.element->joint.kind == JointKind::revolute || (m.planar() && !es.fixed);
+    if (turns_about_axis) es.y = P.intern("y_" + name, cross(es.z, es.x));
+    es.omega = es.fixed ? zero3() : P.intern("omega_" + name, cross(es.x, es.xd));
+    es.omegad = es.fixed ? zero3() : P.intern("omegad_" + name, cross(es.x, es.xdd));
+  }
+
+  // Input-point accelerations along each leg (eq. 33): A_ddot_{j+1} = A_ddot_j + d_ddot x + 2 d_dot x_dot + d x_ddot.
+  for (size_t l = 0; l < d.legs.size(); ++l) {
+    Vec3 acc = zero3();
+    for (int j = d.legs[l].first; j <= d.legs[l].last; ++j) {
+      ElementState& es = d.elements[j];
+      es.acc_input = acc;
+      const Vec3 step = es.ddd * es.x + 2 * es.dd * es.xd + es.d * es.xdd;
+      const std::string next = j < d.legs[l].last ? d.elements[j + 1].element->name : m.legs[l].name + "_tip";
+      acc = P.intern("acc_A_" + next, acc + step);
+    }
+    if (l == 0 && m.platform.kind == PlatformKind::point) d.platform.a = acc;
+  }
+
+  // Centres of mass of the parts (eq. 27, 33; eccentric terms of eq. 15).
+  for (auto& es : d.elements) {
+    const std::string& name = es.element->name;
+    for (const Part& part : es.element->parts) {
+      PartState ps;
+      ps.part = &part;
+      Vec3 acc;
+      if (part.at_output) {
+        ps.lever = es.d - part.com;
+        acc = es.acc_input + es.ddd * es.x + 2 * es.dd * es.xd + ps.lever * es.xdd;
+      } else {
+        ps.lever = part.com;
+        acc = es.acc_input + part.com * es.xdd;
+      }
+      if (!part.ecc1.is_zero() || !part.ecc2.is_zero()) {
+        ps.ecc = P.intern("e_" + name, part.ecc1 * es.y + part.ecc2 * es.z);
+        acc += cross(es.omegad, ps.ecc) + cross(es.omega, cross(es.omega, ps.ecc));
+      }
+      ps.acc = P.intern(std::string("acc_S_") + name + (part.at_output ? "_out" : ""), acc);
+      es.parts.push_back(ps);
+    }
+  }
+
+  // Platform motion.
+  PlatformState& pf = d.platform;
+  if (m.platform.kind != PlatformKind::point) {
+    pf.v = input_vec(d, "platform.v", true, 1);
+    pf.a = input_vec(d, "platform.v", true, 2);
+  }
+  if (m.platform.kind == PlatformKind::spatial) {
+    const int o = d.layout.state_offset("platform.R");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        if (m.planar() && (i == m.plane_axis || j == m.plane_axis)) pf.R[i][j] = i == j ? 1 : 0;
+        else pf.R[i][j] = d.layout.s(o + 3 * i + j);
+      }
+    const int ow = d.layout.rate_offset("platform.omega");
+    for (int k = 0; k < 3; ++k) {
+      const bool kept = !m.planar() || k == m.plane_axis;
+      pf.omega[k] = kept ? ex(d.layout.sd(ow + k)) : ex(0);
+      pf.alpha[k] = kept ? ex(d.layout.sdd(ow + k)) : ex(0);
+    }
+    for (size_t l = 0; l < d.legs.size(); ++l)
+      d.legs[l].r = P.intern("r_" + m.legs[l].name, mul(pf.R, m.legs[l].attach));
+  }
+}
+
+}  // namespace kedyn

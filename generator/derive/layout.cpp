@@ -1,0 +1,93 @@
+#include "derive/layout.hpp"
+
+#include <stdexcept>
+
+namespace kedyn {
+
+void Layout::add(std::vector<LayoutEntry>& table, int& n, const std::string& name, int size) {
+  table.push_back({name, n, size});
+  n += size;
+}
+
+Layout::Layout(const Model& m) {
+  for (const auto& ref : elements_in_order(m)) {
+    const Element& e = *ref.element;
+    if (e.joint.kind != JointKind::fixed) {
+      add(state_, n_state_, e.name + ".x", 3);
+      add(rates_, n_rate_, e.name + ".x_dot", 3);
+    }
+    if (e.type == ElementType::telescopic) {
+      add(state_, n_state_, e.name + ".d", 1);
+      add(rates_, n_rate_, e.name + ".d_dot", 1);
+    }
+    if (e.actuator) {
+      const bool force = e.actuator->mobility == Mobility::d;
+      actuators_.push_back({e.name + (force ? ".force" : ".tau"), e.name, force ? "d" : "joint",
+                            e.name + (force ? "_force" : "_tau")});
+    }
+  }
+  if (m.platform.kind != PlatformKind::point) {
+    add(state_, n_state_, "platform.p", 3);
+    add(rates_, n_rate_, "platform.v", 3);
+  }
+  if (m.platform.kind == PlatformKind::spatial) {
+    add(state_, n_state_, "platform.R", 9);
+    add(rates_, n_rate_, "platform.omega", 3);
+  }
+  // Local names of the inputs: x_p1_x, xd_p1_x, xdd_p1_x, d_s1, R_01, ...
+  auto locals = [](const LayoutEntry& e, const char* prefix_s, int k) {
+    static const char* axes[] = {"x", "y", "z"};
+    const std::string owner = e.name.substr(0, e.name.find('.'));
+    const std::string what = e.name.substr(e.name.find('.') + 1);
+    if (owner == "platform") {
+      std::string base = what == "R" ? "R" : what;
+      if (what == "R") return std::string(prefix_s) + "R_" + std::to_string(k / 3) + std::to_string(k % 3);
+      return std::string(prefix_s) + base + "_" + axes[k];
+    }
+    if (e.size == 3) return std::string(prefix_s) + "x_" + owner + "_" + axes[k];
+    return std::string(prefix_s) + "d_" + owner;
+  };
+  for (const auto& e : state_)
+    for (int k = 0; k < e.size; ++k) {
+      s_.emplace_back("s[" + std::to_string(e.offset + k) + "]");
+      inputs_.push_back({s_.back(), InputArray::s, e.offset + k, locals(e, "", k)});
+    }
+  // rates use the state's names with a derivative prefix (platform: v, omega, a, alpha)
+  for (const auto& e : rates_)
+    for (int k = 0; k < e.size; ++k) {
+      const std::string owner = e.name.substr(0, e.name.find('.'));
+      static const char* axes[] = {"x", "y", "z"};
+      std::string rate_local, acc_local;
+      if (owner == "platform") {
+        const bool lin = e.name == "platform.v";
+        rate_local = std::string(lin ? "v_" : "omega_") + axes[k];
+        acc_local = std::string(lin ? "a_" : "alpha_") + axes[k];
+      } else if (e.size == 3) {
+        rate_local = "xd_" + owner + "_" + axes[k];
+        acc_local = "xdd_" + owner + "_" + axes[k];
+      } else {
+        rate_local = "dd_" + owner;
+        acc_local = "ddd_" + owner;
+      }
+      sd_.emplace_back("sd[" + std::to_string(e.offset + k) + "]");
+      inputs_.push_back({sd_.back(), InputArray::sd, e.offset + k, rate_local});
+      sdd_.emplace_back("sdd[" + std::to_string(e.offset + k) + "]");
+      inputs_.push_back({sdd_.back(), InputArray::sdd, e.offset + k, acc_local});
+    }
+  for (size_t i = 0; i < m.parameters.size(); ++i)
+    inputs_.push_back({m.parameters[i].symbol, InputArray::param, static_cast<int>(i), m.parameters[i].name});
+}
+
+int Layout::state_offset(const std::string& name) const {
+  for (const auto& e : state_)
+    if (e.name == name) return e.offset;
+  throw std::logic_error("no state entry " + name);
+}
+
+int Layout::rate_offset(const std::string& name) const {
+  for (const auto& e : rates_)
+    if (e.name == name) return e.offset;
+  throw std::logic_error("no rate entry " + name);
+}
+
+}  // namespace kedyn

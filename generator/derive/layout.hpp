@@ -1,0 +1,63 @@
+// State, rate and parameter layout of the kernel (SPEC section 5) and the
+// GiNaC symbols that stand for its inputs.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+#include "model/model.hpp"
+
+namespace kedyn {
+
+struct LayoutEntry {
+  std::string name;  // "p1.x", "platform.R", ...
+  int offset = 0;
+  int size = 0;
+};
+
+enum class InputArray { s, sd, sdd, param };
+
+struct Input {
+  GiNaC::symbol symbol;
+  InputArray array;
+  int index;          // offset in the array, or parameter index
+  std::string local;  // C++ name of the local that holds it (x_p1_x, ...)
+};
+
+struct ActuatorInfo {
+  std::string name;      // p1.tau, s1.force
+  std::string element;
+  std::string mobility;  // joint, d
+  std::string ident;     // p1_tau: a C++ identifier
+};
+
+class Layout {
+ public:
+  explicit Layout(const Model& m);
+
+  const std::vector<LayoutEntry>& state() const { return state_; }
+  const std::vector<LayoutEntry>& rates() const { return rates_; }
+  const std::vector<ActuatorInfo>& actuators() const { return actuators_; }
+  int n_state() const { return n_state_; }
+  int n_rate() const { return n_rate_; }
+  const std::vector<Input>& inputs() const { return inputs_; }
+
+  // Symbols of s[offset + k], sd[...], sdd[...] for a layout entry; created once.
+  GiNaC::symbol s(int index) const { return s_[index]; }
+  GiNaC::symbol sd(int index) const { return sd_[index]; }
+  GiNaC::symbol sdd(int index) const { return sdd_[index]; }
+  int state_offset(const std::string& name) const;
+  int rate_offset(const std::string& name) const;
+
+ private:
+  void add(std::vector<LayoutEntry>& table, int& n, const std::string& name, int size);
+  std::vector<LayoutEntry> state_, rates_;
+  std::vector<ActuatorInfo> actuators_;
+  int n_state_ = 0, n_rate_ = 0;
+  std::vector<GiNaC::symbol> s_, sd_, sdd_;
+  std::vector<Input> inputs_;
+};
+
+}  // namespace kedyn

@@ -1,0 +1,106 @@
+// Stage 5, the linear solution (paper eq. 58-59, METHOD section 6):
+// Gamma = -A^-1 b in closed form for a square A (Cramer, k <= 3), and the
+// minimum-norm Gamma = -A^T (A A^T)^-1 b for redundant actuation (k > r).
+// Before any division by det, a guard returns platform_singular when the
+// column-normalised A (A A^T if redundant) has |det| below the threshold.
+#include <fmt/format.h>
+
+#include "derive/derivation.hpp"
+#include "derive/vec3.hpp"
+#include "model/error.hpp"
+
+namespace kedyn {
+namespace {
+
+using Matrix = std::vector<std::vector<ex>>;
+
+ex determinant(const Matrix& a) {
+  const size_t n = a.size();
+  if (n == 1) return a[0][0];
+  if (n == 2) return a[0][0] * a[1][1] - a[0][1] * a[1][0];
+  // n == 3: cofactor expansion along the first row
+  return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+         a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+}
+
+// x = M^-1 rhs by Cramer's rule, M square (n <= 3), with one division by
+// det, preceded by the platform guard det^2 < thr^2 scale2 unless scale2 = 0
+// (the caller guards otherwise).
+std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& rhs, const ex& scale2,
+                       const std::string& name) {
+  const size_t n = M.size();
+  const ex det = P.intern("det_" + name, determinant(M));
+  const double thr2 = platform_singular_threshold * platform_singular_threshold;
+  if (!scale2.is_zero()) P.add_guard(2, det * det, thr2 * scale2, "|det " + name + "| (unit columns) < 1e-9");
+  const ex inv = P.intern("inv_det_" + name, 1 / det);
+  std::vector<ex> x(n);
+  for (size_t k = 0; k < n; ++k) {
+    Matrix Mk = M;
+    for (size_t i = 0; i < n; ++i) Mk[i][k] = rhs[i];
+    x[k] = determinant(Mk) * inv;
+  }
+  return x;
+}
+
+}  // namespace
+
+void derive_solve(Derivation& d) {
+  StageProgram& P = d.program;
+  P.set_stage(Stage::solve);
+  const size_t r = d.rows.size();
+  const size_t k = d.layout.actuators().size();
+  const auto& acts = d.layout.actuators();
+  if (r > k)
+    throw RobotFileError(d.model.file, d.model.robot_pos,
+                         fmt::format("the robot has {} actuators for {} motion directions: it is under-actuated "
+                                     "(a planar robot needs plane:)", k, r));
+  if (r > 3)
+    throw RobotFileError(d.model.file, d.model.robot_pos,
+                         fmt::format("{} motion directions: the unrolled LU solve for r > 3 is not supported yet", r));
+  std::vector<ex> minus_b(r);
+  for (size_t i = 0; i < r; ++i) minus_b[i] = -d.b[i];
+  d.gamma.assign(k, 0);
+  if (r == k) {
+    // Scale of the column-normalised determinant: prod_k |a_k|^2.
+    ex scale2 = 1;
+    for (size_t c = 0; c < k; ++c) {
+      ex n2 = 0;
+      for (size_t i = 0; i < r; ++i) n2 += d.A[i][c] * d.A[i][c];
+      scale2 *= P.intern("norm2_A_" + acts[c].ident, n2);
+    }
+    const std::vector<ex> x = cramer(P, d.A, minus_b, scale2, "A");
+    for (size_t c = 0; c < k; ++c) d.gamma[c] = P.intern("Gamma_" + acts[c].ident, x[c]);
+    return;
+  }
+  // Redundant: Gamma = A^T y with (A A^T) y = -b. Guard on A D^-1 (unit columns).
+  std::vector<ex> inv_norm2(k);
+  for (size_t c = 0; c < k; ++c) {
+    ex n2 = 0;
+    for (size_t i = 0; i < r; ++i) n2 += d.A[i][c] * d.A[i][c];
+    inv_norm2[c] = P.intern("inv_norm2_A_" + acts[c].ident, 1 / n2);
+  }
+  Matrix M(r, std::vector<ex>(r)), N(r, std::vector<ex>(r));
+  for (size_t i = 0; i < r; ++i)
+    for (size_t j = 0; j < r; ++j) {
+      ex mij = 0, nij = 0;
+      for (size_t c = 0; c < k; ++c) {
+        mij += d.A[i][c] * d.A[j][c];
+        nij += d.A[i][c] * d.A[j][c] * inv_norm2[c];
+      }
+      M[i][j] = j < i ? M[j][i] : P.intern(fmt::format("AAt_{}{}", i, j), mij);
+      N[i][j] = j < i ? N[j][i] : P.intern(fmt::format("AAt_unit_{}{}", i, j), nij);
+    }
+  const ex detN = P.intern("det_AAt_unit", determinant(N));
+  const double thr2 = platform_singular_threshold * platform_singular_threshold;
+  P.add_guard(2, detN * detN, thr2, "|det A A^T| (unit columns of A) < 1e-9");
+  const std::vector<ex> y0 = cramer(P, M, minus_b, 0, "AAt");
+  std::vector<ex> y(r);
+  for (size_t i = 0; i < r; ++i) y[i] = P.intern(fmt::format("y_{}", i), y0[i]);
+  for (size_t c = 0; c < k; ++c) {
+    ex g = 0;
+    for (size_t i = 0; i < r; ++i) g += d.A[i][c] * y[i];
+    d.gamma[c] = P.intern("Gamma_" + acts[c].ident, g);
+  }
+}
+
+}  // namespace kedyn

@@ -1,0 +1,228 @@
+#include "emit/emit_cpp.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+
+#include "emit/templates.inc"
+
+#ifndef KEDYN_VERSION
+#define KEDYN_VERSION "0.0.0"
+#endif
+
+namespace kedyn {
+namespace {
+
+std::string identifier_of(const std::string& layout_name) {
+  std::string s = layout_name;
+  std::replace(s.begin(), s.end(), '.', '_');
+  return s;
+}
+
+class Printer {
+ public:
+  Printer(const Derivation& d, const Slp& p, bool bake) : d_(d), p_(p), bake_(bake) {
+    uses_.assign(p.nodes.size(), 0);
+    for (const Node& n : p.nodes) {
+      if (n.a >= 0) ++uses_[n.a];
+      if (n.b >= 0) ++uses_[n.b];
+    }
+    for (int o : p.outputs) ++uses_[o];
+    for (const auto& g : p.guards) ++uses_[g.lhs], ++uses_[g.rhs];
+    name_.assign(p.nodes.size(), "");
+    for (const auto& nv : p.names)
+      if (name_[nv.node].empty() && p.nodes[nv.node].op != Op::input && p.nodes[nv.node].op != Op::constant)
+        name_[nv.node] = nv.name;
+    int t = 0;
+    for (size_t i = 0; i < p.nodes.size(); ++i) {
+      const Node& n = p.nodes[i];
+      if (n.op == Op::input) {
+        const Input& in = d.layout.inputs()[n.input];
+        name_[i] = in.array == InputArray::param ? "p." + in.local : in.local;
+      } else if (n.op != Op::constant && name_[i].empty() && uses_[i] > 1) {
+        name_[i] = fmt::format("t{}", t++);
+      }
+    }
+  }
+
+  std::string body() {
+    std::string out;
+    bool used_s = false, used_sd = false, used_sdd = false, used_p = false;
+    // Inputs as named locals, in layout order.
+    for (size_t i = 0; i < p_.nodes.size(); ++i) {
+      const Node& n = p_.nodes[i];
+      if (n.op != Op::input) continue;
+      const Input& in = d_.layout.inputs()[n.input];
+      if (in.array == InputArray::param) { used_p = true; continue; }
+      const char* arr = in.array == InputArray::s ? "s" : in.array == InputArray::sd ? "sd" : "sdd";
+      (in.array == InputArray::s ? used_s : in.array == InputArray::sd ? used_sd : used_sdd) = true;
+      inputs_.emplace_back(static_cast<int>(in.array) * 100000 + in.index,
+                           fmt::format("  const double {} = {}[{}];\n", in.local, arr, in.index));
+    }
+    std::sort(inputs_.begin(), inputs_.end());
+    std::string unused;
+    if (!used_s) unused += "  (void)s;\n";
+    if (!used_sd) unused += "  (void)sd;\n";
+    if (!used_sdd) unused += "  (void)sdd;\n";
+    if (!used_p) unused += "  (void)p;\n";
+    out += unused;
+    if (!inputs_.empty()) out += "  // --- inputs: state, rates, accelerations ---\n";
+    for (const auto& [k, line] : inputs_) out += line;
+
+    int stage = -1;
+    size_t g = 0;
+    for (size_t i = 0; i <= p_.nodes.size(); ++i) {
+      for (; g < p_.guards.size() && p_.guards[g].before_node == static_cast<int>(i); ++g) {
+        const GuardStmt& gs = p_.guards[g];
+        out += fmt::format("  if ({} < {}) return kd_fail(gamma, Status::{});  // {}\n", expr(gs.lhs, 2),
+                           expr(gs.rhs, 2), gs.status == 1 ? "leg_singular" : "platform_singular",
+                           gs.description);
+      }
+      if (i == p_.nodes.size()) break;
+      const Node& n = p_.nodes[i];
+      if (n.op == Op::input || n.op == Op::constant || name_[i].empty()) continue;
+      if (static_cast<int>(n.stage) != stage) {
+        stage = static_cast<int>(n.stage);
+        out += fmt::format("  // --- {} ---\n", banner(n.stage));
+      }
+      out += fmt::format("  const double {} = {};\n", name_[i], definition(static_cast<int>(i)));
+    }
+    out += "  // --- actuator efforts ---\n";
+    for (size_t k = 0; k < p_.outputs.size(); ++k)
+      out += fmt::format("  gamma[{}] = {};  // {}\n", k, expr(p_.outputs[k], 0), d_.layout.actuators()[k].name);
+    return out;
+  }
+
+  bool uses(Op op) const {
+    return std::any_of(p_.nodes.begin(), p_.nodes.end(), [op](const Node& n) { return n.op == op; });
+  }
+
+ private:
+  static const char* banner(Stage s) {
+    switch (s) {
+      case Stage::kinematics: return "kinematics: element velocities and accelerations (eq. 11-15, 27-33)";
+      case Stage::constraints: return "motion constraints by projection on x_n (eq. 37-46)";
+      case Stage::forces: return "forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21)";
+      case Stage::dynamic_coordinates: return "dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58)";
+      case Stage::solve: return "solve Gamma = -A^+ b (eq. 59)";
+    }
+    return "";
+  }
+
+  // Precedence: 1 sum, 2 product, 3 unary minus, 4 atom.
+  std::string expr(int i, int min_prec) const {
+    int prec = 4;
+    std::string s = name_[i].empty() ? inline_expr(i, prec) : name_[i];
+    return prec < min_prec ? "(" + s + ")" : s;
+  }
+
+  std::string definition(int i) const {
+    int prec = 4;
+    return inline_expr(i, prec);
+  }
+
+  std::string inline_expr(int i, int& prec) const {
+    const Node& n = p_.nodes[i];
+    switch (n.op) {
+      case Op::input: prec = 4; return name_[i];
+      case Op::constant: prec = n.value < 0 ? 3 : 4; return cpp_double(n.value);
+      case Op::add: prec = 1; return expr(n.a, 1) + " + " + expr(n.b, 2);
+      case Op::sub: prec = 1; return expr(n.a, 1) + " - " + expr(n.b, 2);
+      case Op::mul: prec = 2; return expr(n.a, 2) + " * " + expr(n.b, 3);
+      case Op::div: prec = 2; return expr(n.a, 2) + " / " + expr(n.b, 3);
+      case Op::neg: prec = 3; return "-" + expr(n.a, 4);
+      case Op::sqrt: prec = 4; return "std::sqrt(" + expr(n.a, 0) + ")";
+      case Op::sign: prec = 4; return "kd_sign(" + expr(n.a, 0) + ")";
+      case Op::safe_div: prec = 4; return "kd_safe_div(" + expr(n.a, 0) + ", " + expr(n.b, 0) + ")";
+    }
+    return "";
+  }
+
+  const Derivation& d_;
+  const Slp& p_;
+  bool bake_;
+  std::vector<int> uses_;
+  std::vector<std::string> name_;
+  std::vector<std::pair<int, std::string>> inputs_;
+};
+
+}  // namespace
+
+std::string cpp_double(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string generator_version() { return std::string("kedyn ") + KEDYN_VERSION; }
+
+std::string generate_command_options(const EmitOptions& o) {
+  std::string s;
+  if (o.bake) s += " --bake";
+  if (!o.cse) s += " --no-cse";
+  s += " --name " + o.name;
+  return s;
+}
+
+EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const EmitOptions& o) {
+  const Model& m = d.model;
+  Printer printer(d, p, o.bake);
+  const std::string body = printer.body();
+
+  std::string layout;
+  for (const auto& e : d.layout.state())
+    layout += fmt::format("inline constexpr int {} = {};  // size {}\n", identifier_of(e.name), e.offset, e.size);
+  for (const auto& e : d.layout.rates())
+    layout += fmt::format("inline constexpr int {} = {};  // size {}\n", identifier_of(e.name), e.offset, e.size);
+
+  std::string params, params_from_array;
+  const int n_params = o.bake ? 0 : static_cast<int>(m.parameters.size());
+  if (n_params > 0) {
+    params_from_array += "  if (params != nullptr) {\n";
+    for (size_t i = 0; i < m.parameters.size(); ++i) {
+      params += fmt::format("  double {} = {};\n", m.parameters[i].name, cpp_double(m.parameters[i].value));
+      params_from_array += fmt::format("    p.{} = params[{}];\n", m.parameters[i].name, i);
+    }
+    params_from_array += "  }\n";
+  } else {
+    params_from_array = "  (void)params;\n";
+  }
+
+  std::string actuator_list;
+  for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
+
+  std::string helpers;
+  if (printer.uses(Op::sign))
+    helpers += "// sign(v) with sign(0) = 0, for Coulomb friction.\n"
+               "inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }\n";
+  if (printer.uses(Op::safe_div))
+    helpers += "// a / b, or 0 when b = 0 (direction of a vector Coulomb torque at rest).\n"
+               "inline double kd_safe_div(double a, double b) noexcept { return b != 0.0 ? a / b : 0.0; }\n";
+  if (!p.guards.empty())
+    helpers += "// A non-ok status writes zeros, never NaN or Inf.\n"
+               "inline Status kd_fail(double* gamma, Status status) noexcept {\n"
+               "  for (int k = 0; k < n_actuators; ++k) gamma[k] = 0.0;\n"
+               "  return status;\n"
+               "}\n";
+  const std::string includes = printer.uses(Op::sqrt) ? "\n#include <cmath>\n" : "";
+  const std::string c_indent(std::string("extern \"C\" int kedyn_" + o.name + "_idm(").size(), ' ');
+
+  EmittedKernel k;
+  k.header = fmt::format(
+      fmt::runtime(templates::kernel_hpp_in), fmt::arg("generator", generator_version()),
+      fmt::arg("source", o.source), fmt::arg("options", generate_command_options(o)), fmt::arg("robot", m.robot),
+      fmt::arg("description", m.description.empty() ? m.robot : m.description), fmt::arg("name", o.name),
+      fmt::arg("n_state", d.layout.n_state()), fmt::arg("n_rate", d.layout.n_rate()),
+      fmt::arg("n_actuators", d.layout.actuators().size()), fmt::arg("n_params", n_params),
+      fmt::arg("layout", layout), fmt::arg("actuator_list", actuator_list), fmt::arg("params", params),
+      fmt::arg("leg_threshold", cpp_double(leg_singular_threshold)),
+      fmt::arg("platform_threshold", cpp_double(platform_singular_threshold)), fmt::arg("c_indent", c_indent));
+  k.source = fmt::format(fmt::runtime(templates::kernel_cpp_in), fmt::arg("generator", generator_version()),
+                         fmt::arg("source", o.source), fmt::arg("name", o.name), fmt::arg("includes", includes),
+                         fmt::arg("helpers", helpers), fmt::arg("body", body),
+                         fmt::arg("params_from_array", params_from_array), fmt::arg("c_indent", c_indent));
+  return k;
+}
+
+}  // namespace kedyn

@@ -1,0 +1,156 @@
+#include "model/expression.hpp"
+
+#include <cctype>
+#include <cstdlib>
+#include <set>
+#include <vector>
+
+#include "model/error.hpp"
+#include "model/exact.hpp"
+
+namespace kedyn {
+namespace {
+
+using namespace GiNaC;
+
+// A decimal literal (with '.' or an exponent) is replaced by a placeholder
+// symbol before GiNaC parses the text, then by its exact double value.
+struct Literals {
+  std::string text;                 // rewritten text
+  std::vector<numeric> values;      // value of placeholder i
+  std::vector<size_t> original_col; // map rewritten column -> original column
+};
+
+bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+
+Literals replace_decimal_literals(const std::string& in) {
+  Literals out;
+  size_t i = 0;
+  auto emit = [&](const std::string& s, size_t col) {
+    for (char c : s) {
+      out.text += c;
+      out.original_col.push_back(col);
+    }
+  };
+  while (i < in.size()) {
+    const char c = in[i];
+    const bool starts_number =
+        (std::isdigit(static_cast<unsigned char>(c)) ||
+         (c == '.' && i + 1 < in.size() && std::isdigit(static_cast<unsigned char>(in[i + 1])))) &&
+        (i == 0 || !is_ident_char(in[i - 1]));
+    if (!starts_number) {
+      emit(std::string(1, c), i);
+      ++i;
+      continue;
+    }
+    const char* begin = in.c_str() + i;
+    char* end = nullptr;
+    const double v = std::strtod(begin, &end);
+    size_t len = static_cast<size_t>(end - begin);
+    const std::string literal = in.substr(i, len);
+    if (literal.find_first_of(".eE") == std::string::npos) {
+      emit(literal, i);  // integers are exact in GiNaC already
+    } else {
+      emit("kedyn_literal_" + std::to_string(out.values.size()) + "_", i);
+      out.values.push_back(exact_from_double(v));
+    }
+    i += len;
+  }
+  out.original_col.push_back(in.size());
+  return out;
+}
+
+// Functions of parameters that may reach the kernel: only sqrt (a power).
+void check_functions(const ex& e, const std::string& file, SourcePos pos, const std::string& text) {
+  for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+    if (is_a<function>(*it) && !it->info(info_flags::numeric)) {
+      bool has_symbol = false;
+      for (const_preorder_iterator j = it->preorder_begin(); j != it->preorder_end(); ++j)
+        if (is_a<symbol>(*j)) has_symbol = true;
+      if (has_symbol)
+        throw RobotFileError(file, pos,
+                             "in '" + text + "': function " + ex_to<function>(*it).get_name() +
+                                 " of a parameter cannot reach the kernel (only sqrt can); "
+                                 "use a literal or --bake");
+    }
+  }
+}
+
+}  // namespace
+
+bool is_reserved_name(const std::string& name) {
+  static const std::set<std::string> reserved = {
+      // GiNaC constants and common functions of its parser
+      "I", "Pi", "Euler", "Catalan", "sqrt", "pow", "sin", "cos", "tan", "asin", "acos", "atan",
+      "atan2", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "exp", "log", "abs", "step",
+      "csgn", "zeta", "tgamma", "lgamma", "beta", "psi", "factorial", "binomial", "Order", "Li",
+      "Li2", "Li3", "H", "G", "S", "eta", "conjugate", "real_part", "imag_part", "sqrtfree",
+      "lst", "D", "Ei", "EllipticK", "EllipticE", "zetaderiv", "Digits",
+      // C++ keywords
+      "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break",
+      "case", "catch", "char", "char8_t", "char16_t", "char32_t", "class", "compl", "concept",
+      "const", "consteval", "constexpr", "constinit", "const_cast", "continue", "co_await",
+      "co_return", "co_yield", "decltype", "default", "delete", "do", "double", "dynamic_cast",
+      "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto",
+      "if", "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq",
+      "nullptr", "operator", "or", "or_eq", "private", "protected", "public", "register",
+      "reinterpret_cast", "requires", "return", "short", "signed", "sizeof", "static",
+      "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local",
+      "throw", "true", "try", "typedef", "typeid", "typename", "union", "unsigned", "using",
+      "virtual", "void", "volatile", "wchar_t", "while", "xor", "xor_eq"};
+  return reserved.count(name) > 0 || name.rfind("kedyn_", 0) == 0;
+}
+
+ex parse_expression(const std::string& text, SourcePos pos, const ExpressionContext& ctx) {
+  auto at = [&](size_t col) { return SourcePos{pos.line, pos.col + static_cast<int>(col)}; };
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw RobotFileError(ctx.file, pos, "expected a number or an expression");
+  // Identifiers must be declared parameters (or the constant Pi, or a function call).
+  for (size_t i = 0; i < text.size();) {
+    if (std::isalpha(static_cast<unsigned char>(text[i])) || text[i] == '_') {
+      if (i > 0 && (std::isdigit(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '.')) {
+        ++i;  // exponent marker of a literal such as 1e-4
+        continue;
+      }
+      size_t j = i;
+      while (j < text.size() && is_ident_char(text[j])) ++j;
+      const std::string id = text.substr(i, j - i);
+      size_t k = j;
+      while (k < text.size() && text[k] == ' ') ++k;
+      const bool is_call = k < text.size() && text[k] == '(';
+      if (!is_call && id != "Pi" && !ctx.parameters.count(id))
+        throw RobotFileError(ctx.file, at(i), "unknown parameter '" + id + "' (declare it under parameters:)");
+      i = j;
+    } else {
+      ++i;
+    }
+  }
+  Literals lit = replace_decimal_literals(text);
+  symtab table(ctx.parameters.begin(), ctx.parameters.end());
+  std::vector<symbol> placeholders;
+  for (size_t i = 0; i < lit.values.size(); ++i) {
+    placeholders.emplace_back("kedyn_literal_" + std::to_string(i) + "_");
+    table[placeholders.back().get_name()] = placeholders.back();
+  }
+  ex e;
+  try {
+    parser reader(table, true);
+    e = reader(lit.text);
+  } catch (const parse_error& err) {
+    size_t col = err.column > 0 ? err.column - 1 : 0;
+    if (col >= lit.original_col.size()) col = lit.original_col.size() - 1;
+    throw RobotFileError(ctx.file, at(lit.original_col[col]),
+                         "cannot parse expression '" + text + "': " + err.what());
+  } catch (const std::exception& err) {
+    throw RobotFileError(ctx.file, pos, "cannot parse expression '" + text + "': " + err.what());
+  }
+  exmap literal_values;
+  for (size_t i = 0; i < placeholders.size(); ++i) literal_values[placeholders[i]] = lit.values[i];
+  e = e.subs(literal_values);
+  if (e.info(info_flags::numeric) && !ex_to<numeric>(e).is_real())
+    throw RobotFileError(ctx.file, pos, "expression '" + text + "' is not real");
+  check_functions(e, ctx.file, pos, text);
+  return e;
+}
+
+}  // namespace kedyn

@@ -1,0 +1,129 @@
+// The robot as read from its file: a constant description, kept apart from
+// the derivation's scratch (the Model/Data split of Pinocchio). Every number
+// is a GiNaC expression in the parameter symbols; geometry that the kinematics
+// relies on (axes, directions, plane) is numeric and normalised by the reader.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <ginac/ginac.h>
+
+namespace kedyn {
+
+using GiNaC::ex;
+using Vec3 = std::array<ex, 3>;
+using Mat3 = std::array<Vec3, 3>;
+
+struct SourcePos {
+  int line = 0;  // 1-based; 0 = unknown
+  int col = 0;   // 1-based
+};
+
+enum class ElementType { bar, telescopic };
+enum class JointKind { revolute, universal, spherical, fixed };
+enum class PlatformKind { point, translating, spatial };
+enum class Mobility { joint, d };
+
+struct Friction {
+  ex viscous = 0;
+  ex coulomb = 0;
+};
+
+struct Joint {
+  JointKind kind = JointKind::revolute;
+  Vec3 axis{0, 0, 1};       // revolute: unit world axis z
+  Vec3 direction{1, 0, 0};  // fixed: unit world direction x
+  Friction friction;
+  SourcePos pos;
+};
+
+struct Actuator {
+  Mobility mobility = Mobility::joint;
+  ex rotor_inertia = 0;  // kg m^2 (joint) or kg (d)
+  Friction friction;
+  SourcePos pos;
+};
+
+struct Part {
+  bool at_output = false;
+  ex mass = 0;
+  ex com = 0;            // c along x, from A (input) or back from B (output)
+  ex ecc1 = 0, ecc2 = 0; // e = ecc1 (z x x) + ecc2 z (revolute elements only)
+  bool full_inertia = false;
+  ex perp = 0, axial = 0;                      // axisymmetric central inertia
+  Mat3 tensor{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}};  // element frame (x, z x x, z)
+  SourcePos pos;
+};
+
+struct Element {
+  std::string name;
+  ElementType type = ElementType::bar;
+  ex length = 0;  // bar only: constant length d
+  Joint joint;
+  std::optional<Actuator> actuator;
+  std::vector<Part> parts;
+  SourcePos pos;
+};
+
+struct Tip {
+  JointKind kind = JointKind::spherical;
+  Vec3 axis{0, 0, 1};
+  Friction friction;
+};
+
+struct Leg {
+  std::string name;
+  Vec3 base{0, 0, 0};
+  Vec3 attach{0, 0, 0};  // platform frame (spatial) or world offset (translating)
+  Tip tip;
+  std::vector<Element> elements;
+  SourcePos pos;
+};
+
+struct Platform {
+  PlatformKind kind = PlatformKind::point;
+  ex mass = 0;
+  Mat3 inertia{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}};  // central, platform frame
+  Friction joint;  // point platform: revolute about n between the legs' last elements
+  SourcePos pos;
+};
+
+struct Parameter {
+  std::string name;
+  double value = 0;
+  GiNaC::symbol symbol;
+};
+
+struct Home {
+  std::array<double, 3> p{0, 0, 0};
+  std::array<std::array<double, 3>, 3> R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  bool given = false;
+};
+
+struct Model {
+  std::string file;  // as given on the command line, for messages
+  std::string robot;
+  std::string description;
+  Vec3 gravity{0, 0, ex(-981) / 100};
+  int plane_axis = -1;  // -1: spatial motion; else k with n = +-e_k
+  std::vector<Parameter> parameters;
+  Platform platform;
+  std::vector<Leg> legs;
+  Home home;
+  SourcePos robot_pos;
+
+  bool planar() const { return plane_axis >= 0; }
+};
+
+// Elements of all legs in file order, with their leg index.
+struct ElementRef {
+  int leg;
+  int index;  // within the leg
+  const Element* element;
+};
+std::vector<ElementRef> elements_in_order(const Model& m);
+
+}  // namespace kedyn

@@ -1,0 +1,511 @@
+#include "model/read_robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "model/error.hpp"
+#include "model/exact.hpp"
+#include "model/expression.hpp"
+
+namespace kedyn {
+namespace {
+
+using GiNaC::numeric;
+
+SourcePos pos_of(const YAML::Node& n) {
+  const YAML::Mark m = n.Mark();
+  if (m.line < 0) return {};
+  return {m.line + 1, m.column + 1};
+}
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diag = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+class Reader {
+ public:
+  Reader(std::string file, std::vector<std::string>* warnings)
+      : file_(std::move(file)), warnings_(warnings) {}
+
+  [[noreturn]] void fail(SourcePos pos, const std::string& msg) const {
+    throw RobotFileError(file_, pos, msg);
+  }
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& msg) const { fail(pos_of(n), msg); }
+  void warn(const YAML::Node& n, const std::string& msg) const {
+    if (!warnings_) return;
+    const SourcePos p = pos_of(n);
+    warnings_->push_back(file_ + ":" + std::to_string(p.line) + ":" + std::to_string(p.col) +
+                         ": warning: " + msg);
+  }
+
+  // A YAML mapping whose keys are checked against the allowed set: unknown
+  // keys (with a did-you-mean) and duplicates are errors.
+  class Map {
+   public:
+    Map(const Reader& r, const YAML::Node& node, const std::string& what,
+        std::initializer_list<const char*> allowed)
+        : r_(r), node_(node), what_(what) {
+      if (!node.IsMap()) r.fail(node, what + " must be a mapping");
+      std::set<std::string> seen;
+      for (const auto& kv : node) {
+        const std::string key = kv.first.as<std::string>();
+        if (!seen.insert(key).second) r.fail(kv.first, "duplicate key '" + key + "' in " + what);
+        bool ok = false;
+        for (const char* a : allowed) ok = ok || key == a;
+        if (!ok) {
+          std::string best;
+          size_t best_d = 3;
+          for (const char* a : allowed) {
+            const size_t d = edit_distance(key, a);
+            if (d < best_d) best_d = d, best = a;
+          }
+          std::string msg = "unknown key '" + key + "' in " + what;
+          if (!best.empty()) msg += " (did you mean '" + best + "'?)";
+          r.fail(kv.first, msg);
+        }
+        entries_.emplace_back(key, kv.second);
+        keys_.emplace_back(key, kv.first);
+      }
+    }
+    bool has(const std::string& key) const { return find(key) != nullptr; }
+    YAML::Node get(const std::string& key) const {
+      const YAML::Node* n = find(key);
+      return n ? *n : YAML::Node();
+    }
+    YAML::Node required(const std::string& key) const {
+      const YAML::Node* n = find(key);
+      if (!n) r_.fail(node_, what_ + ": missing required key '" + key + "'");
+      return *n;
+    }
+    const std::vector<std::pair<std::string, YAML::Node>>& entries() const { return entries_; }
+    YAML::Node key_node(const std::string& key) const {
+      for (const auto& kv : keys_)
+        if (kv.first == key) return kv.second;
+      return node_;
+    }
+    const YAML::Node& node() const { return node_; }
+
+   private:
+    const YAML::Node* find(const std::string& key) const {
+      for (const auto& kv : entries_)
+        if (kv.first == key) return &kv.second;
+      return nullptr;
+    }
+    const Reader& r_;
+    YAML::Node node_;
+    std::string what_;
+    std::vector<std::pair<std::string, YAML::Node>> entries_;
+    std::vector<std::pair<std::string, YAML::Node>> keys_;
+  };
+
+  std::string scalar(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + " must be a scalar");
+    return n.Scalar();
+  }
+
+  std::string identifier(const YAML::Node& n, const std::string& what) const {
+    const std::string s = scalar(n, what);
+    static const std::regex ident("[A-Za-z_][A-Za-z0-9_]*");
+    if (!std::regex_match(s, ident)) fail(n, what + " '" + s + "' is not an identifier ([A-Za-z_][A-Za-z0-9_]*)");
+    return s;
+  }
+
+  ex expr(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(n, what + " must be a number or an expression");
+    return parse_expression(n.Scalar(), pos_of(n), ctx_);
+  }
+
+  // The value of an expression at the parameters' defaults.
+  double at_defaults(const ex& e) const {
+    GiNaC::exmap values;
+    for (const auto& p : model_->parameters) values[p.symbol] = exact_from_double(p.value);
+    return to_double(e.subs(values));
+  }
+
+  ex positive_expr(const YAML::Node& n, const std::string& what, bool allow_zero) const {
+    ex e = expr(n, what);
+    const double v = at_defaults(e);
+    if (!(allow_zero ? v >= 0 : v > 0))
+      fail(n, what + " must be " + (allow_zero ? "non-negative" : "positive") + " (it is " +
+                  std::to_string(v) + ")");
+    return e;
+  }
+
+  Vec3 vec3(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence() || n.size() != 3) fail(n, what + " must be a list of 3 numbers");
+    return {expr(n[0], what), expr(n[1], what), expr(n[2], what)};
+  }
+
+  // A direction: constant, non-zero, normalised (with a warning if needed).
+  Vec3 unit_vec3(const YAML::Node& n, const std::string& what) const {
+    Vec3 v = vec3(n, what);
+    double norm2 = 0;
+    for (auto& c : v) {
+      if (!GiNaC::is_a<numeric>(c.evalf()) || has_symbols(c)) fail(n, what + " must be a constant vector (no parameters)");
+      const double d = to_double(c);
+      norm2 += d * d;
+    }
+    if (norm2 == 0) fail(n, what + " must not be zero");
+    if (std::fabs(norm2 - 1) > 1e-12) {
+      warn(n, what + " is not a unit vector; it is normalised");
+      const ex norm = GiNaC::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      for (auto& c : v) c = c / norm;
+    }
+    return v;
+  }
+
+  Mat3 mat3(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsSequence() || n.size() != 3) fail(n, what + " must be a 3x3 list of lists");
+    Mat3 m;
+    for (int i = 0; i < 3; ++i) m[i] = vec3(n[i], what + " row");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < i; ++j)
+        if (!(m[i][j] - m[j][i]).expand().is_zero()) fail(n, what + " must be symmetric");
+    return m;
+  }
+
+  Friction friction(const Map& m, const std::string& what) const {
+    Friction f;
+    if (m.has("viscous")) f.viscous = positive_expr(m.get("viscous"), what + " viscous", true);
+    if (m.has("coulomb")) f.coulomb = positive_expr(m.get("coulomb"), what + " coulomb", true);
+    return f;
+  }
+
+  void read_parameters(const YAML::Node& n) {
+    if (!n || n.IsNull()) return;
+    Map map(*this, n, "parameters", {});  // keys are free: validated below
+    (void)map;
+  }
+
+  Model read(const YAML::Node& root) {
+    Model m;
+    model_ = &m;
+    m.file = file_;
+    ctx_.file = file_;
+    if (!root.IsMap()) fail(root, "a robot file must be a YAML mapping");
+    // parameters first: every expression may use them
+    std::set<std::string> top_seen;
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      if (!top_seen.insert(key).second) fail(kv.first, "duplicate key '" + key + "'");
+    }
+    if (root["parameters"] && !root["parameters"].IsNull()) {
+      const YAML::Node params = root["parameters"];
+      if (!params.IsMap()) fail(params, "parameters must be a mapping of names to numbers");
+      std::set<std::string> seen;
+      for (const auto& kv : params) {
+        const std::string name = identifier(kv.first, "parameter name");
+        if (is_reserved_name(name)) fail(kv.first, "parameter name '" + name + "' is reserved");
+        if (!seen.insert(name).second) fail(kv.first, "duplicate parameter '" + name + "'");
+        const std::string text = scalar(kv.second, "parameter '" + name + "'");
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !std::isfinite(v))
+          fail(kv.second, "parameter '" + name + "' must be a numeric literal");
+        m.parameters.push_back({name, v, GiNaC::symbol(name)});
+        ctx_.parameters[name] = m.parameters.back().symbol;
+      }
+    }
+    const Map top(*this, root, "robot file",
+                  {"robot", "description", "gravity", "plane", "parameters", "platform", "legs", "home"});
+    m.robot = identifier(top.required("robot"), "robot");
+    if (is_reserved_name(m.robot)) fail(top.get("robot"), "robot name '" + m.robot + "' is reserved");
+    m.robot_pos = pos_of(top.get("robot"));
+    if (top.has("description")) m.description = scalar(top.get("description"), "description");
+    if (top.has("gravity")) m.gravity = vec3(top.get("gravity"), "gravity");
+    if (top.has("plane")) read_plane(m, top.get("plane"));
+    read_platform(m, top.required("platform"));
+    read_legs(m, top.required("legs"));
+    if (top.has("home")) read_home(m, top.get("home"));
+    check_model(m, top);
+    return m;
+  }
+
+  void read_plane(Model& m, const YAML::Node& n) {
+    if (!n.IsSequence() || n.size() != 3) fail(n, "plane must be a list of 3 numbers");
+    int axis = -1;
+    for (int k = 0; k < 3; ++k) {
+      const std::string t = scalar(n[k], "plane");
+      char* end = nullptr;
+      const double v = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end != '\0') fail(n[k], "plane components must be literals");
+      if (v != 0) {
+        if (std::fabs(v) != 1 || axis >= 0) fail(n, "plane normal must be a coordinate axis (+-e_x, +-e_y or +-e_z)");
+        axis = k;
+      }
+    }
+    if (axis < 0) fail(n, "plane normal must not be zero");
+    m.plane_axis = axis;
+  }
+
+  void read_platform(Model& m, const YAML::Node& n) {
+    const Map map(*this, n, "platform", {"kind", "mass", "inertia", "joint"});
+    Platform& p = m.platform;
+    p.pos = pos_of(n);
+    const std::string kind = scalar(map.required("kind"), "platform kind");
+    if (kind == "point") p.kind = PlatformKind::point;
+    else if (kind == "translating") p.kind = PlatformKind::translating;
+    else if (kind == "spatial") p.kind = PlatformKind::spatial;
+    else fail(map.get("kind"), "unknown platform kind '" + kind + "' (point, translating or spatial)");
+    if (map.has("mass")) p.mass = positive_expr(map.get("mass"), "platform mass", true);
+    if (map.has("inertia")) {
+      if (p.kind == PlatformKind::point) fail(map.get("inertia"), "a point platform has no inertia");
+      p.inertia = mat3(map.get("inertia"), "platform inertia");
+    }
+    if (map.has("joint")) {
+      if (p.kind != PlatformKind::point) fail(map.get("joint"), "platform joint: is for a point platform; use each leg's tip:");
+      const Map j(*this, map.get("joint"), "platform joint", {"viscous", "coulomb"});
+      p.joint = friction(j, "platform joint");
+    }
+  }
+
+  void read_legs(Model& m, const YAML::Node& n) {
+    if (!n.IsSequence() || n.size() == 0) fail(n, "legs must be a non-empty list");
+    std::set<std::string> leg_names, element_names;
+    for (const auto& ln : n) {
+      const Map map(*this, ln, "leg", {"name", "base", "attach", "tip", "elements"});
+      Leg leg;
+      leg.pos = pos_of(ln);
+      leg.name = identifier(map.required("name"), "leg name");
+      if (!leg_names.insert(leg.name).second) fail(map.get("name"), "duplicate leg name '" + leg.name + "'");
+      leg.base = vec3(map.required("base"), "leg " + leg.name + " base");
+      if (map.has("attach")) {
+        if (m.platform.kind == PlatformKind::point) fail(map.get("attach"), "attach: needs a translating or spatial platform");
+        leg.attach = vec3(map.get("attach"), "leg " + leg.name + " attach");
+      }
+      if (map.has("tip")) {
+        if (m.platform.kind == PlatformKind::point) fail(map.get("tip"), "tip: needs a translating or spatial platform");
+        const Map t(*this, map.get("tip"), "tip", {"kind", "axis", "viscous", "coulomb"});
+        const std::string kind = scalar(t.required("kind"), "tip kind");
+        if (kind == "revolute") leg.tip.kind = JointKind::revolute;
+        else if (kind == "universal") leg.tip.kind = JointKind::universal;
+        else if (kind == "spherical") leg.tip.kind = JointKind::spherical;
+        else fail(t.get("kind"), "unknown tip kind '" + kind + "' (revolute, universal or spherical)");
+        if (t.has("axis")) leg.tip.axis = unit_vec3(t.get("axis"), "tip axis");
+        else if (leg.tip.kind == JointKind::revolute && !m.planar()) fail(t.node(), "a revolute tip needs an axis");
+        leg.tip.friction = friction(t, "tip");
+      } else if (m.planar()) {
+        leg.tip.kind = JointKind::revolute;
+      }
+      if (m.planar() && (leg.tip.kind != JointKind::revolute || !map.has("tip"))) {
+        leg.tip.kind = JointKind::revolute;
+        leg.tip.axis = Vec3{0, 0, 0};
+        leg.tip.axis[m.plane_axis] = 1;
+      }
+      const YAML::Node elements = map.required("elements");
+      if (!elements.IsSequence() || elements.size() == 0) fail(elements, "leg " + leg.name + ": elements must be a non-empty list");
+      for (const auto& en : elements) {
+        leg.elements.push_back(read_element(m, en));
+        if (!element_names.insert(leg.elements.back().name).second)
+          fail(en["name"], "duplicate element name '" + leg.elements.back().name + "' (element names are unique robot-wide)");
+      }
+      m.legs.push_back(std::move(leg));
+    }
+  }
+
+  Element read_element(const Model& m, const YAML::Node& n) {
+    const Map map(*this, n, "element", {"name", "type", "length", "joint", "actuator", "parts"});
+    Element e;
+    e.pos = pos_of(n);
+    e.name = identifier(map.required("name"), "element name");
+    const std::string type = scalar(map.required("type"), "element type");
+    if (type == "bar") e.type = ElementType::bar;
+    else if (type == "telescopic") e.type = ElementType::telescopic;
+    else if (type == "spindle" || type == "screw")
+      fail(map.get("type"), "element type '" + type + "' (self-rotation theta) is not supported yet; use bar or telescopic");
+    else fail(map.get("type"), "unknown element type '" + type + "' (bar, telescopic)");
+    if (e.type == ElementType::bar) e.length = positive_expr(map.required("length"), "element " + e.name + " length", false);
+    else if (map.has("length")) fail(map.key_node("length"), "a telescopic element has a varying length: remove length:");
+
+    const YAML::Node jn = map.required("joint");
+    const Map j(*this, jn, "joint", {"kind", "axis", "direction", "viscous", "coulomb"});
+    e.joint.pos = pos_of(jn);
+    const std::string kind = scalar(j.required("kind"), "joint kind");
+    if (kind == "revolute") e.joint.kind = JointKind::revolute;
+    else if (kind == "universal") e.joint.kind = JointKind::universal;
+    else if (kind == "spherical") e.joint.kind = JointKind::spherical;
+    else if (kind == "fixed") e.joint.kind = JointKind::fixed;
+    else fail(j.get("kind"), "unknown joint kind '" + kind + "' (revolute, universal, spherical or fixed)");
+    if (e.joint.kind == JointKind::revolute) {
+      if (j.has("axis")) e.joint.axis = unit_vec3(j.get("axis"), "joint axis");
+      else if (m.planar()) { e.joint.axis = Vec3{0, 0, 0}; e.joint.axis[m.plane_axis] = 1; }
+      else fail(jn, "a revolute joint needs an axis");
+    } else if (j.has("axis") && e.joint.kind == JointKind::fixed) {
+      fail(j.key_node("axis"), "a fixed joint takes direction:, not axis:");
+    }
+    if (e.joint.kind == JointKind::fixed) e.joint.direction = unit_vec3(j.required("direction"), "joint direction");
+    else if (j.has("direction")) fail(j.key_node("direction"), "direction: is only for a fixed joint");
+    e.joint.friction = friction(j, "joint");
+    if (m.planar() && e.joint.kind != JointKind::fixed) {
+      // In a plane every moving joint turns about n.
+      Vec3 n{0, 0, 0};
+      n[m.plane_axis] = 1;
+      if (e.joint.kind == JointKind::revolute) {
+        const ex dot = (e.joint.axis[0] * n[0] + e.joint.axis[1] * n[1] + e.joint.axis[2] * n[2]).expand();
+        if (std::fabs(std::fabs(to_double(dot)) - 1) > 1e-12)
+          fail(j.has("axis") ? j.get("axis") : jn, "under plane:, a revolute axis must be the plane normal");
+      } else {
+        e.joint.axis = n;
+      }
+    }
+
+    if (map.has("actuator")) {
+      const YAML::Node an = map.get("actuator");
+      const Map a(*this, an, "actuator", {"mobility", "rotor_inertia", "viscous", "coulomb"});
+      Actuator act;
+      act.pos = pos_of(an);
+      const std::string mob = scalar(a.required("mobility"), "actuator mobility");
+      if (mob == "joint") act.mobility = Mobility::joint;
+      else if (mob == "d") act.mobility = Mobility::d;
+      else if (mob == "theta") fail(a.get("mobility"), "mobility theta needs a spindle or screw element, not supported yet");
+      else fail(a.get("mobility"), "unknown actuator mobility '" + mob + "' (joint or d)");
+      if (act.mobility == Mobility::d && e.type != ElementType::telescopic)
+        fail(a.get("mobility"), "element " + e.name + " has a constant length: mobility d needs a telescopic element");
+      if (act.mobility == Mobility::joint && e.joint.kind == JointKind::fixed)
+        fail(a.get("mobility"), "element " + e.name + " has a fixed joint: nothing to actuate (use mobility d)");
+      if (act.mobility == Mobility::joint && e.joint.kind != JointKind::revolute)
+        fail(a.get("mobility"), "only a revolute joint can be actuated (element " + e.name + ")");
+      if (a.has("rotor_inertia")) act.rotor_inertia = positive_expr(a.get("rotor_inertia"), "rotor_inertia", true);
+      act.friction = friction(a, "actuator");
+      e.actuator = act;
+    }
+
+    if (map.has("parts")) {
+      const YAML::Node pn = map.get("parts");
+      if (!pn.IsSequence()) fail(pn, "parts must be a list");
+      for (const auto& part : pn) e.parts.push_back(read_part(e, part));
+    }
+    return e;
+  }
+
+  Part read_part(const Element& e, const YAML::Node& n) {
+    const Map map(*this, n, "part", {"at", "mass", "com", "inertia"});
+    Part p;
+    p.pos = pos_of(n);
+    if (map.has("at")) {
+      const std::string at = scalar(map.get("at"), "at");
+      if (at == "input") p.at_output = false;
+      else if (at == "output") p.at_output = true;
+      else fail(map.get("at"), "at must be input or output");
+      if (p.at_output && e.type != ElementType::telescopic)
+        fail(map.get("at"), "an output part needs a telescopic element (a bar is one rigid part: use at: input)");
+    }
+    p.mass = positive_expr(map.required("mass"), "part mass", false);
+    const YAML::Node com = map.required("com");
+    if (com.IsSequence()) {
+      if (com.size() != 3) fail(com, "com must be a number or [c, e1, e2]");
+      if (e.joint.kind != JointKind::revolute) fail(com, "an eccentric com [c, e1, e2] needs a revolute element");
+      p.com = expr(com[0], "com");
+      p.ecc1 = expr(com[1], "com");
+      p.ecc2 = expr(com[2], "com");
+    } else {
+      p.com = expr(com, "com");
+    }
+    if (map.has("inertia")) {
+      const YAML::Node in = map.get("inertia");
+      if (in.IsMap()) {
+        const Map i(*this, in, "inertia", {"perp", "axial"});
+        p.perp = positive_expr(i.required("perp"), "inertia perp", true);
+        if (i.has("axial")) p.axial = positive_expr(i.get("axial"), "inertia axial", true);
+      } else {
+        if (e.joint.kind != JointKind::revolute) fail(in, "a full inertia tensor needs a revolute element (its frame is x, z x x, z)");
+        p.full_inertia = true;
+        p.tensor = mat3(in, "inertia");
+      }
+    }
+    return p;
+  }
+
+  void read_home(Model& m, const YAML::Node& n) {
+    const Map map(*this, n, "home", {"p", "R"});
+    auto number = [&](const YAML::Node& c) { return at_defaults(expr(c, "home")); };
+    const YAML::Node p = map.required("p");
+    if (!p.IsSequence() || p.size() != 3) fail(p, "home p must be a list of 3 numbers");
+    for (int k = 0; k < 3; ++k) m.home.p[k] = number(p[k]);
+    if (map.has("R")) {
+      if (m.platform.kind != PlatformKind::spatial) fail(map.get("R"), "home R needs a spatial platform");
+      const YAML::Node r = map.get("R");
+      if (!r.IsSequence() || r.size() != 3) fail(r, "home R must be a 3x3 list of lists");
+      for (int i = 0; i < 3; ++i) {
+        if (!r[i].IsSequence() || r[i].size() != 3) fail(r[i], "home R rows must have 3 numbers");
+        for (int k = 0; k < 3; ++k) m.home.R[i][k] = number(r[i][k]);
+      }
+    }
+    m.home.given = true;
+  }
+
+  void check_model(const Model& m, const Map& top) const {
+    if (m.platform.kind == PlatformKind::point && m.legs.size() < 2)
+      fail(top.get("legs"), "a point platform needs at least two legs");
+    if (m.platform.kind == PlatformKind::point && m.planar() == false && m.platform.joint.viscous != 0)
+      fail(top.get("platform"), "a point platform's joint: is a revolute about n and needs plane:");
+    bool any_actuator = false;
+    for (const auto& leg : m.legs)
+      for (const auto& e : leg.elements) any_actuator = any_actuator || e.actuator.has_value();
+    if (!any_actuator) fail(top.get("legs"), "the robot has no actuator");
+  }
+
+ private:
+  std::string file_;
+  std::vector<std::string>* warnings_;
+  ExpressionContext ctx_;
+  const Model* model_ = nullptr;
+};
+
+}  // namespace
+
+std::string RobotFileError::formatted() const {
+  return file_ + ":" + std::to_string(pos_.line) + ":" + std::to_string(pos_.col) + ": " + what();
+}
+
+std::vector<ElementRef> elements_in_order(const Model& m) {
+  std::vector<ElementRef> out;
+  for (size_t l = 0; l < m.legs.size(); ++l)
+    for (size_t j = 0; j < m.legs[l].elements.size(); ++j)
+      out.push_back({static_cast<int>(l), static_cast<int>(j), &m.legs[l].elements[j]});
+  return out;
+}
+
+Model read_robot_text(const std::string& text, const std::string& file_name, std::vector<std::string>* warnings) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw RobotFileError(file_name, {e.mark.line + 1, e.mark.column + 1}, "invalid YAML: " + e.msg);
+  }
+  Reader reader(file_name, warnings);
+  try {
+    return reader.read(root);
+  } catch (const YAML::Exception& e) {
+    throw RobotFileError(file_name, {e.mark.line + 1, e.mark.column + 1}, e.msg);
+  }
+}
+
+Model read_robot_file(const std::string& path, std::vector<std::string>* warnings) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw RobotFileError(path, {1, 1}, "cannot open file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return read_robot_text(ss.str(), path, warnings);
+}
+
+}  // namespace kedyn

@@ -1,0 +1,34 @@
+#include "report/op_count.hpp"
+
+namespace kedyn {
+
+OpCount& OpCount::operator+=(const OpCount& o) {
+  add += o.add;
+  mul += o.mul;
+  div += o.div;
+  sqrt += o.sqrt;
+  fn += o.fn;
+  cmp += o.cmp;
+  return *this;
+}
+
+OpReport count_ops(const Slp& p) {
+  OpReport r;
+  for (const Node& n : p.nodes) {
+    OpCount& c = r.stages[static_cast<int>(n.stage)];
+    switch (n.op) {
+      case Op::add: case Op::sub: ++c.add; break;
+      case Op::mul: ++c.mul; break;
+      case Op::div: ++c.div; break;
+      case Op::sqrt: ++c.sqrt; break;
+      case Op::sign: ++c.fn; break;
+      case Op::safe_div: ++c.div; ++c.cmp; break;
+      case Op::input: case Op::constant: case Op::neg: break;
+    }
+  }
+  for (const auto& g : p.guards) ++r.stages[static_cast<int>(p.nodes[g.lhs].stage)].cmp;
+  for (const auto& s : r.stages) r.total += s;
+  return r;
+}
+
+}  // namespace kedyn

@@ -1,0 +1,107 @@
+#include "report/report.hpp"
+
+#include <fmt/format.h>
+
+#include "emit/templates.inc"
+
+namespace kedyn {
+namespace {
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += fmt::format("\\u{:04x}", c);
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string json_counts(const OpCount& c) {
+  return fmt::format(R"({{"add": {}, "mul": {}, "div": {}, "sqrt": {}, "fn": {}, "cmp": {}}})", c.add, c.mul,
+                     c.div, c.sqrt, c.fn, c.cmp);
+}
+
+std::string json_layout(const std::vector<LayoutEntry>& entries) {
+  std::string s = "[";
+  for (size_t i = 0; i < entries.size(); ++i)
+    s += fmt::format("{}\n    {{\"name\": {}, \"offset\": {}, \"size\": {}}}", i ? "," : "",
+                     json_string(entries[i].name), entries[i].offset, entries[i].size);
+  return s + (entries.empty() ? "]" : "\n  ]");
+}
+
+// The paper's Table 3 (vision-based column) for the five-bar.
+constexpr int paper_add = 404, paper_mul = 656;
+
+}  // namespace
+
+std::string report_json(const Derivation& d, const OpReport& ops, const EmitOptions& o) {
+  const Model& m = d.model;
+  std::string s = "{\n";
+  s += fmt::format("  \"robot\": {},\n  \"generator\": {},\n", json_string(o.name), json_string(generator_version()));
+  s += fmt::format("  \"source\": {},\n  \"baked\": {},\n", json_string(o.source), o.bake ? "true" : "false");
+  s += "  \"state\": " + json_layout(d.layout.state()) + ",\n";
+  s += "  \"rates\": " + json_layout(d.layout.rates()) + ",\n";
+  s += "  \"params\": [";
+  if (!o.bake)
+    for (size_t i = 0; i < m.parameters.size(); ++i)
+      s += fmt::format("{}\n    {{\"name\": {}, \"default\": {}}}", i ? "," : "", json_string(m.parameters[i].name),
+                       fmt::format("{}", m.parameters[i].value));
+  s += (o.bake || m.parameters.empty()) ? "],\n" : "\n  ],\n";
+  s += "  \"actuators\": [";
+  const auto& acts = d.layout.actuators();
+  for (size_t i = 0; i < acts.size(); ++i)
+    s += fmt::format("{}\n    {{\"name\": {}, \"element\": {}, \"mobility\": {}}}", i ? "," : "",
+                     json_string(acts[i].name), json_string(acts[i].element), json_string(acts[i].mobility));
+  s += "\n  ],\n";
+  s += fmt::format("  \"thresholds\": {{\"leg_singular\": {}, \"platform_singular\": {}}},\n",
+                   leg_singular_threshold, platform_singular_threshold);
+  s += "  \"ops\": {\n";
+  s += "    \"total\": " + json_counts(ops.total) + ",\n";
+  s += fmt::format("    \"arithmetic\": {},\n", ops.total.arithmetic());
+  s += "    \"stages\": {";
+  for (int i = 0; i < n_stages; ++i)
+    s += fmt::format("{}\n      {}: {}", i ? "," : "", json_string(stage_name(static_cast<Stage>(i))),
+                     json_counts(ops.stages[i]));
+  s += "\n    }\n  }\n}\n";
+  return s;
+}
+
+std::string report_markdown(const Derivation& d, const OpReport& ops, const EmitOptions& o) {
+  const Model& m = d.model;
+  std::string rows;
+  auto row = [](const std::string& name, const OpCount& c) {
+    return fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", name, c.add, c.mul, c.div, c.sqrt, c.fn, c.cmp);
+  };
+  for (int i = 0; i < n_stages; ++i) rows += row(stage_name(static_cast<Stage>(i)), ops.stages[i]);
+  rows += row("**total**", ops.total);
+  std::string actuator_list;
+  for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
+  std::string paper;
+  if (m.robot == "five_bar") {
+    const OpCount& t = ops.total;
+    paper = fmt::format(
+        "\n## Against the paper (Table 3, five-bar)\n\n"
+        "| operation | paper, encoders | paper, vision | kedyn |\n|---|---:|---:|---:|\n"
+        "| addition | 484 | {} | {} |\n| multiplication | 778 | {} | {} |\n| division | - | - | {} |\n"
+        "| square root | - | - | {} |\n| sine + cosine | 4 | 0 | 0 |\n| **arithmetic** | 1262 | {} | {} |\n\n"
+        "kedyn needs {:.1f}x fewer arithmetic operations than the paper's vision-based count.\n",
+        paper_add, t.add, paper_mul, t.mul, t.div, t.sqrt, paper_add + paper_mul, t.arithmetic(),
+        static_cast<double>(paper_add + paper_mul) / std::max(1, t.arithmetic()));
+  }
+  std::string options_note = o.bake ? " with every parameter baked in (--bake)" : " with run-time parameters";
+  return fmt::format(fmt::runtime(templates::report_md_in), fmt::arg("robot", o.name),
+                     fmt::arg("generator", generator_version()), fmt::arg("source", o.source),
+                     fmt::arg("options_note", options_note),
+                     fmt::arg("description", m.description.empty() ? m.robot : m.description),
+                     fmt::arg("n_state", d.layout.n_state()), fmt::arg("n_rate", d.layout.n_rate()),
+                     fmt::arg("n_actuators", d.layout.actuators().size()),
+                     fmt::arg("actuator_list", actuator_list),
+                     fmt::arg("n_params", o.bake ? 0 : m.parameters.size()), fmt::arg("stage_rows", rows),
+                     fmt::arg("arithmetic", ops.total.arithmetic()), fmt::arg("paper", paper));
+}
+
+}  // namespace kedyn

@@ -1,0 +1,158 @@
+#include "slp/slp.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+namespace kedyn {
+namespace {
+
+bool commutative(Op op) { return op == Op::add || op == Op::mul; }
+
+std::string key_of(const Node& n) {
+  std::string k(1, static_cast<char>(n.op));
+  auto put = [&k](const void* p, size_t len) { k.append(static_cast<const char*>(p), len); };
+  if (n.op == Op::constant) put(&n.value, sizeof n.value);  // exact bits
+  else if (n.op == Op::input) put(&n.input, sizeof n.input);
+  else {
+    put(&n.a, sizeof n.a);
+    put(&n.b, sizeof n.b);
+  }
+  return k;
+}
+
+}  // namespace
+
+int SlpBuilder::make(Node n) {
+  if (commutative(n.op) && n.b < n.a) std::swap(n.a, n.b);
+  n.stage = stage_;
+  if (cse_ || n.op == Op::input || n.op == Op::constant) {
+    const std::string k = key_of(n);
+    auto it = table_.find(k);
+    if (it != table_.end()) return it->second;
+    slp.nodes.push_back(n);
+    table_.emplace(k, static_cast<int>(slp.nodes.size()) - 1);
+    return static_cast<int>(slp.nodes.size()) - 1;
+  }
+  slp.nodes.push_back(n);
+  return static_cast<int>(slp.nodes.size()) - 1;
+}
+
+int SlpBuilder::input(int index) {
+  Node n;
+  n.op = Op::input;
+  n.input = index;
+  return make(n);
+}
+
+int SlpBuilder::constant(double v) {
+  if (v == 0) v = 0;  // one zero: -0.0 and 0.0 are the same constant
+  Node n;
+  n.op = Op::constant;
+  n.value = v;
+  return make(n);
+}
+
+int SlpBuilder::neg(int a) {
+  const Node& na = slp.nodes[a];
+  if (na.op == Op::constant) return constant(-na.value);
+  if (na.op == Op::neg) return na.a;
+  if (na.op == Op::sub) return sub(na.b, na.a);
+  Node n;
+  n.op = Op::neg;
+  n.a = a;
+  return make(n);
+}
+
+int SlpBuilder::add(int a, int b) {
+  const Node na = slp.nodes[a], nb = slp.nodes[b];
+  if (na.op == Op::constant && nb.op == Op::constant) return constant(na.value + nb.value);
+  if (is_constant(a, 0)) return b;
+  if (is_constant(b, 0)) return a;
+  if (nb.op == Op::neg) return sub(a, nb.a);
+  if (na.op == Op::neg) return sub(b, na.a);
+  Node n;
+  n.op = Op::add;
+  n.a = a;
+  n.b = b;
+  return make(n);
+}
+
+int SlpBuilder::sub(int a, int b) {
+  const Node na = slp.nodes[a], nb = slp.nodes[b];
+  if (na.op == Op::constant && nb.op == Op::constant) return constant(na.value - nb.value);
+  if (is_constant(b, 0)) return a;
+  if (is_constant(a, 0)) return neg(b);
+  if (a == b) return constant(0);
+  if (nb.op == Op::neg) return add(a, nb.a);
+  if (na.op == Op::neg) return neg(add(na.a, b));
+  Node n;
+  n.op = Op::sub;
+  n.a = a;
+  n.b = b;
+  return make(n);
+}
+
+int SlpBuilder::mul(int a, int b) {
+  const Node na = slp.nodes[a], nb = slp.nodes[b];
+  if (na.op == Op::constant && nb.op == Op::constant) return constant(na.value * nb.value);
+  if (is_constant(a, 0) || is_constant(b, 0)) return constant(0);
+  if (is_constant(a, 1)) return b;
+  if (is_constant(b, 1)) return a;
+  if (is_constant(a, -1)) return neg(b);
+  if (is_constant(b, -1)) return neg(a);
+  // Negations move outward, where they are free (and CSE sees through them).
+  if (na.op == Op::neg) return neg(mul(na.a, b));
+  if (nb.op == Op::neg) return neg(mul(a, nb.a));
+  if (na.op == Op::constant && na.value < 0) return neg(mul(constant(-na.value), b));
+  if (nb.op == Op::constant && nb.value < 0) return neg(mul(a, constant(-nb.value)));
+  Node n;
+  n.op = Op::mul;
+  n.a = a;
+  n.b = b;
+  return make(n);
+}
+
+int SlpBuilder::div(int a, int b) {
+  const Node na = slp.nodes[a], nb = slp.nodes[b];
+  if (is_constant(a, 0)) return constant(0);
+  if (is_constant(b, 1)) return a;
+  if (na.op == Op::constant && nb.op == Op::constant) return constant(na.value / nb.value);
+  if (na.op == Op::neg) return neg(div(na.a, b));
+  if (nb.op == Op::neg) return neg(div(a, nb.a));
+  Node n;
+  n.op = Op::div;
+  n.a = a;
+  n.b = b;
+  return make(n);
+}
+
+int SlpBuilder::sqrt(int a) {
+  const Node& na = slp.nodes[a];
+  if (na.op == Op::constant) return constant(std::sqrt(na.value));
+  Node n;
+  n.op = Op::sqrt;
+  n.a = a;
+  return make(n);
+}
+
+int SlpBuilder::sign(int a) {
+  const Node& na = slp.nodes[a];
+  if (na.op == Op::constant) return constant(na.value > 0 ? 1.0 : na.value < 0 ? -1.0 : 0.0);
+  if (na.op == Op::neg) return neg(sign(na.a));
+  Node n;
+  n.op = Op::sign;
+  n.a = a;
+  return make(n);
+}
+
+int SlpBuilder::safe_div(int a, int b) {
+  if (is_constant(a, 0)) return constant(0);
+  Node n;
+  n.op = Op::safe_div;
+  n.a = a;
+  n.b = b;
+  return make(n);
+}
+
+}  // namespace kedyn

@@ -1,0 +1,79 @@
+// kedyn's straight-line program (SLP): the one representation every pass
+// after the derivation works on (CasADi's ScalarAtomic list). Nodes are in
+// topological order; building a node folds constants, zeros, ones and
+// negations, and hash-conses it (global common-subexpression elimination:
+// an identical node is built once).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "derive/stage_program.hpp"
+
+namespace kedyn {
+
+enum class Op : std::uint8_t {
+  input,     // an entry of s, sd, sdd or a parameter
+  constant,
+  add, sub, mul, div,
+  neg,       // free
+  sqrt,
+  sign,      // sign(a), sign(0) = 0
+  safe_div,  // a / b, or 0 when b == 0
+};
+
+struct Node {
+  Op op = Op::constant;
+  int a = -1, b = -1;
+  double value = 0;  // constant
+  int input = -1;    // index into Layout::inputs()
+  Stage stage = Stage::kinematics;
+};
+
+struct NamedValue {
+  std::string name;
+  int node;
+};
+
+struct GuardStmt {
+  int status;
+  int lhs, rhs;  // fails when lhs < rhs
+  std::string description;
+  int before_node;  // emitted before the first node with index >= before_node
+};
+
+struct Slp {
+  std::vector<Node> nodes;
+  std::vector<NamedValue> names;  // definitions, in order
+  std::vector<GuardStmt> guards;
+  std::vector<int> outputs;       // gamma, in actuator order
+};
+
+class SlpBuilder {
+ public:
+  explicit SlpBuilder(bool cse = true) : cse_(cse) {}
+  void set_stage(Stage s) { stage_ = s; }
+  int input(int index);
+  int constant(double v);
+  int add(int a, int b);
+  int sub(int a, int b);
+  int mul(int a, int b);
+  int div(int a, int b);
+  int neg(int a);
+  int sqrt(int a);
+  int sign(int a);
+  int safe_div(int a, int b);
+
+  bool is_constant(int n, double v) const { return slp.nodes[n].op == Op::constant && slp.nodes[n].value == v; }
+  Slp slp;
+
+ private:
+  int make(Node n);
+  bool cse_;
+  Stage stage_ = Stage::kinematics;
+  std::unordered_map<std::string, int> table_;
+};
+
+}  // namespace kedyn

@@ -1,0 +1,47 @@
+# Independent physics checks of the generated five-bar kernel (SPEC §8).
+# The oracle (five_bar_model.hpp) shares no code with the generator.
+#
+# Used from the parent project after it defines the library target
+# kedyn_five_bar (include path to five_bar_idm.hpp):
+#     add_subdirectory(tests/physics)
+# Configured on its own, only the oracle's self test is built.
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.16)
+  project(kedyn_physics_tests LANGUAGES CXX)
+  enable_testing()
+endif()
+
+if(NOT TARGET Eigen3::Eigen)
+  find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+endif()
+if(NOT TARGET Catch2::Catch2)
+  find_package(Catch2 2 REQUIRED)
+endif()
+
+# One Catch2 main, compiled once and linked into every test executable.
+add_library(kedyn_physics_catch_main OBJECT catch_main.cpp)
+target_link_libraries(kedyn_physics_catch_main PUBLIC Catch2::Catch2)
+target_compile_features(kedyn_physics_catch_main PUBLIC cxx_std_17)
+
+function(kedyn_physics_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE kedyn_physics_catch_main Catch2::Catch2 Eigen3::Eigen ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_features(${name} PRIVATE cxx_std_17)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  add_test(NAME physics.${name} COMMAND ${name})
+  set_tests_properties(physics.${name} PROPERTIES TIMEOUT 60 LABELS physics)
+endfunction()
+
+# The oracle alone.
+kedyn_physics_test(test_five_bar_reference_self)
+
+# The generated kernel against the oracle.
+if(TARGET kedyn_five_bar)
+  kedyn_physics_test(test_five_bar_kernel_reference kedyn_five_bar)
+  kedyn_physics_test(test_five_bar_power_balance kedyn_five_bar)
+  kedyn_physics_test(test_five_bar_static kedyn_five_bar)
+  kedyn_physics_test(test_five_bar_no_alloc kedyn_five_bar)
+else()
+  message(STATUS "tests/physics: target kedyn_five_bar not defined; only the oracle self test is built")
+endif()

@@ -11,6 +11,11 @@ endif()
 option(KEDYN_BUILD_TESTS "Build the test suite" ON)
 option(KEDYN_SANITIZE "Build kernels, reader and reference tests with ASan/UBSan" OFF)
 
+if(KEDYN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -16,8 +16,4 @@ function(kedyn_add_kernel name robot_file)
   set_target_properties(kedyn_${name} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF
                         POSITION_INDEPENDENT_CODE ON)
   target_compile_options(kedyn_${name} PRIVATE -Wall -Wextra -Werror)
-  if(KEDYN_SANITIZE)
-    target_compile_options(kedyn_${name} PUBLIC -fsanitize=address,undefined -fno-omit-frame-pointer)
-    target_link_options(kedyn_${name} PUBLIC -fsanitize=address,undefined)
-  endif()
 endfunction()

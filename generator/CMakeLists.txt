@@ -15,6 +15,8 @@ add_library(kedyn_generator STATIC
   derive/dynamic_coordinates.cpp
   derive/solve.cpp
   derive/derivation.cpp
+  derive/evaluate.cpp
+  slp/interpret.cpp
   slp/slp.cpp
   slp/lower.cpp
   opt/dead_code.cpp

@@ -68,12 +68,12 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double acc_S_a2_x = acc_A_a2_x + xdd_a2_x * p.la * 0.5;
   const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * p.la * 0.5;
   // --- motion constraints by projection on x_n (eq. 37-46) ---
-  const double cos_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
-  const double kappa_leg1 = p.lp * cos_leg1;
-  if (cos_leg1 * cos_leg1 < 1e-18) return kd_fail(gamma, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
-  const double cos_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
-  const double kappa_leg2 = p.lp * cos_leg2;
-  if (cos_leg2 * cos_leg2 < 1e-18) return kd_fail(gamma, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = p.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t2 = p.lp * p.lp;
   const double t3 = acc_S_a1_x * p.ma;
@@ -87,41 +87,38 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t9 = p.fp * qd_a2;
   const double qd_E_a2 = omega_a2_z - omega_a1_z;
   const double t10 = p.fp * qd_E_a2;
-  const double tau_joint_p1_z = t8 - (omegad_p1_z * p.Irot + p.fc * kd_sign(omega_p1_z) + omega_p1_z * p.fv);
+  const double tau_joint_p1_z = t8 - (omegad_p1_z * p.Irot + kd_sign(omega_p1_z) * p.fc + omega_p1_z * p.fv);
   const double tau_joint_a1_z = t10 - t8;
-  const double tau_joint_p2_z = t9 - (p.fc * kd_sign(omega_p2_z) + omega_p2_z * p.fv + omegad_p2_z * p.Irot);
+  const double tau_joint_p2_z = t9 - (p.fc * kd_sign(omega_p2_z) + omegad_p2_z * p.Irot + omega_p2_z * p.fv);
   // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
-  const double F_q_p1 = tau_joint_p1_z + (0.5 * (x_p1_y * (2.0 * (p.lp * t3) + p.lp * (acc_S_p1_x * p.mp))) - 0.5 * (x_p1_x * (p.lp * t4 * 2.0 + p.lp * (p.mp * (acc_S_p1_y + p.g0))))) - omegad_p1_z * p.mp * t2 * 0.08333333333333333;
   const double tau_total_a1_z = tau_joint_a1_z - 0.08333333333333333 * (omegad_a1_z * p.ma * t5);
   const double t11 = 0.5 * (p.la * t3) + x_a1_y * tau_total_a1_z;
   const double F_x_a1_y = x_a1_x * tau_total_a1_z - 0.5 * (p.la * t4);
   const double inv_d_a1 = 1.0 / p.la;
-  const double mu_leg1 = (F_q_p1 - inv_d_a1 * (x_p1_y * (p.lp * t11) + x_p1_x * (p.lp * F_x_a1_y))) / kappa_leg1;
+  const double t12 = (omegad_p1_z * p.mp * t2 * 0.08333333333333333 + (0.5 * (x_p1_x * (2.0 * (p.lp * t4) + p.lp * (p.mp * (acc_S_p1_y + p.g0)))) - 0.5 * (x_p1_y * (p.lp * t3 * 2.0 + p.lp * (acc_S_p1_x * p.mp))) - tau_joint_p1_z) + inv_d_a1 * (x_p1_x * (p.lp * F_x_a1_y) + x_p1_y * (p.lp * t11))) / kappa_leg1;
   const double mu_leg1_by_p1_tau = 1.0 / kappa_leg1;
-  const double w_leg1_x = x_a1_x * mu_leg1 - t11 * inv_d_a1;
   const double w_leg1_x_by_p1_tau = x_a1_x * mu_leg1_by_p1_tau;
-  const double w_leg1_y = F_x_a1_y * inv_d_a1 + x_a1_y * mu_leg1;
+  const double w_leg1_y = F_x_a1_y * inv_d_a1 - x_a1_y * t12;
   const double w_leg1_y_by_p1_tau = x_a1_y * mu_leg1_by_p1_tau;
-  const double F_q_p2 = tau_joint_p2_z + (0.5 * (x_p2_y * (p.lp * (acc_S_p2_x * p.mp) + 2.0 * (p.lp * t6))) - 0.5 * (x_p2_x * (2.0 * (p.lp * t7) + p.lp * (p.mp * (acc_S_p2_y + p.g0))))) - 0.08333333333333333 * (t2 * (omegad_p2_z * p.mp));
-  const double t12 = 0.08333333333333333 * (t5 * (omegad_a2_z * p.ma)) + (t9 + t10);
-  const double F_x_a2_x = x_a2_y * t12 - 0.5 * (p.la * t6);
-  const double t13 = 0.5 * (p.la * t7) + x_a2_x * t12;
-  const double mu_leg2 = (F_q_p2 + inv_d_a1 * (x_p2_y * (p.lp * F_x_a2_x) + x_p2_x * (p.lp * t13))) / kappa_leg2;
+  const double t13 = 0.08333333333333333 * (t5 * (omegad_a2_z * p.ma)) + (t9 + t10);
+  const double F_x_a2_x = x_a2_y * t13 - 0.5 * (p.la * t6);
+  const double t14 = 0.5 * (p.la * t7) + x_a2_x * t13;
+  const double mu_leg2 = (inv_d_a1 * (x_p2_y * (p.lp * F_x_a2_x) + x_p2_x * (p.lp * t14)) - (0.08333333333333333 * (t2 * (omegad_p2_z * p.mp)) + (0.5 * (x_p2_x * (2.0 * (p.lp * t7) + p.lp * (p.mp * (acc_S_p2_y + p.g0)))) - (tau_joint_p2_z + 0.5 * (x_p2_y * (p.lp * (acc_S_p2_x * p.mp) + 2.0 * (p.lp * t6))))))) / kappa_leg2;
   const double mu_leg2_by_p2_tau = 1.0 / kappa_leg2;
   const double w_leg2_x = inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
   const double w_leg2_x_by_p2_tau = x_a2_x * mu_leg2_by_p2_tau;
-  const double w_leg2_y = x_a2_y * mu_leg2 - inv_d_a1 * t13;
+  const double w_leg2_y = x_a2_y * mu_leg2 - inv_d_a1 * t14;
   const double w_leg2_y_by_p2_tau = x_a2_y * mu_leg2_by_p2_tau;
-  const double b_fx = w_leg1_x + (w_leg2_x - acc_A_leg1_tip_x * p.mE);
+  const double b_fx = w_leg2_x - acc_A_leg1_tip_x * p.mE - (t11 * inv_d_a1 + x_a1_x * t12);
   const double b_fy = w_leg1_y + (w_leg2_y - p.mE * (acc_A_leg1_tip_y + p.g0));
   // --- solve Gamma = -A^+ b (eq. 59) ---
   const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau;
   const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
   const double det_A = w_leg1_x_by_p1_tau * w_leg2_y_by_p2_tau - w_leg1_y_by_p1_tau * w_leg2_x_by_p2_tau;
-  if (det_A * det_A < 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau)) return kd_fail(gamma, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, Status::platform_singular);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
-  const double Gamma_p2_tau = inv_det_A * (w_leg1_y_by_p1_tau * b_fx - w_leg1_x_by_p1_tau * b_fy);
+  const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
   // --- actuator efforts ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau

@@ -74,8 +74,8 @@ void derive_constraints(Derivation& d) {
     const ElementState& k = d.elements[leg.rate_element];
     switch (leg.rate) {
       case LegRate::revolute: {
-        // kappa = d_k (x_n . y_k); its cosine x_n . y_k measures the singularity.
-        const ex cosine = P.intern("cos_" + leg_name, dot(last.x, k.y));
+        // kappa = d_k (x_n . y_k); kappa / |g| = x_n . y_k measures the singularity.
+        const ex cosine = P.intern("kappa_hat_" + leg_name, dot(last.x, k.y));
         leg.g = k.d * k.y;
         leg.kappa = P.intern("kappa_" + leg_name, k.d * cosine);
         P.add_guard(1, cosine * cosine, thr2, "leg " + leg_name + ": |x_" + le.name + " . y_" + k.element->name + "| < 1e-9");

@@ -11,6 +11,7 @@ ex kd_sign_eval(const ex& x) {
 }
 ex kd_safe_div_eval(const ex& a, const ex& n) {
   if (a.is_zero()) return 0;
+  if (is_exactly_a<numeric>(a) && is_exactly_a<numeric>(n)) return n.is_zero() ? ex(0) : a / n;
   return kd_safe_div(a, n).hold();
 }
 }  // namespace

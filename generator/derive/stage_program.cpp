@@ -31,13 +31,23 @@ std::string StageProgram::unique(const std::string& name) {
 
 namespace {
 
-// Operation count of a tree (no sharing): used to choose between a value and
-// its expanded form.
+// Operation count of a tree (no sharing), used to choose between a value and
+// its expanded form. Invariant under the sign GiNaC happens to give a sum
+// inside a product (-a (x - y) versus a (y - x)), so the choice is
+// deterministic: numeric factors +-1 are free.
 size_t tree_ops(const ex& e) {
   if (is_a<symbol>(e) || is_a<numeric>(e)) return 0;
-  size_t n = 0;
-  for (size_t i = 0; i < e.nops(); ++i) n += tree_ops(e.op(i));
-  if (is_a<add>(e) || is_a<mul>(e)) n += e.nops() - 1;
+  size_t n = 0, factors = 0;
+  for (size_t i = 0; i < e.nops(); ++i) {
+    const ex& o = e.op(i);
+    n += tree_ops(o);
+    if (is_a<mul>(e) && is_a<numeric>(o)) {
+      if (abs(ex_to<numeric>(o)) != 1) ++factors;
+    } else {
+      ++factors;
+    }
+  }
+  if (is_a<add>(e) || is_a<mul>(e)) n += factors - 1;
   else if (is_a<power>(e)) n += 1;
   return n;
 }

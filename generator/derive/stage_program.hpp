@@ -32,7 +32,7 @@ struct Definition {
 // A status check placed in the program after the definitions it reads.
 struct Guard {
   int status;              // Status code returned when the check fails
-  ex lhs, rhs;             // fails when lhs < rhs
+  ex lhs, rhs;             // fails unless lhs >= rhs (a NaN input fails too)
   std::string description;
   size_t after_definition; // number of definitions that precede the guard
 };

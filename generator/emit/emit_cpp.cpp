@@ -75,7 +75,8 @@ class Printer {
     for (size_t i = 0; i <= p_.nodes.size(); ++i) {
       for (; g < p_.guards.size() && p_.guards[g].before_node == static_cast<int>(i); ++g) {
         const GuardStmt& gs = p_.guards[g];
-        out += fmt::format("  if ({} < {}) return kd_fail(gamma, Status::{});  // {}\n", expr(gs.lhs, 2),
+        // !(a >= b) rather than a < b: a NaN input fails the check too
+        out += fmt::format("  if (!({} >= {})) return kd_fail(gamma, Status::{});  // {}\n", expr(gs.lhs, 2),
                            expr(gs.rhs, 2), gs.status == 1 ? "leg_singular" : "platform_singular",
                            gs.description);
       }

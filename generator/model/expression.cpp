@@ -18,7 +18,6 @@ using namespace GiNaC;
 struct Literals {
   std::string text;                 // rewritten text
   std::vector<numeric> values;      // value of placeholder i
-  std::vector<size_t> original_col; // map rewritten column -> original column
 };
 
 bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -26,12 +25,6 @@ bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) 
 Literals replace_decimal_literals(const std::string& in) {
   Literals out;
   size_t i = 0;
-  auto emit = [&](const std::string& s, size_t col) {
-    for (char c : s) {
-      out.text += c;
-      out.original_col.push_back(col);
-    }
-  };
   while (i < in.size()) {
     const char c = in[i];
     const bool starts_number =
@@ -39,7 +32,7 @@ Literals replace_decimal_literals(const std::string& in) {
          (c == '.' && i + 1 < in.size() && std::isdigit(static_cast<unsigned char>(in[i + 1])))) &&
         (i == 0 || !is_ident_char(in[i - 1]));
     if (!starts_number) {
-      emit(std::string(1, c), i);
+      out.text += c;
       ++i;
       continue;
     }
@@ -49,14 +42,13 @@ Literals replace_decimal_literals(const std::string& in) {
     size_t len = static_cast<size_t>(end - begin);
     const std::string literal = in.substr(i, len);
     if (literal.find_first_of(".eE") == std::string::npos) {
-      emit(literal, i);  // integers are exact in GiNaC already
+      out.text += literal;  // integers are exact in GiNaC already
     } else {
-      emit("kedyn_literal_" + std::to_string(out.values.size()) + "_", i);
+      out.text += "kedyn_literal_" + std::to_string(out.values.size()) + "_";
       out.values.push_back(exact_from_double(v));
     }
     i += len;
   }
-  out.original_col.push_back(in.size());
   return out;
 }
 
@@ -137,10 +129,11 @@ ex parse_expression(const std::string& text, SourcePos pos, const ExpressionCont
     parser reader(table, true);
     e = reader(lit.text);
   } catch (const parse_error& err) {
-    size_t col = err.column > 0 ? err.column - 1 : 0;
-    if (col >= lit.original_col.size()) col = lit.original_col.size() - 1;
-    throw RobotFileError(ctx.file, at(lit.original_col[col]),
-                         "cannot parse expression '" + text + "': " + err.what());
+    // GiNaC's message: "GiNaC: parse error at line L, column C: <why>\n[<where in GiNaC>]"
+    std::string why = err.what();
+    why = why.substr(0, why.find('\n'));
+    if (const auto colon = why.find(": ", why.find("column")); colon != std::string::npos) why = why.substr(colon + 2);
+    throw RobotFileError(ctx.file, pos, "cannot parse expression '" + text + "': " + why);
   } catch (const std::exception& err) {
     throw RobotFileError(ctx.file, pos, "cannot parse expression '" + text + "': " + err.what());
   }

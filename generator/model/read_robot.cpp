@@ -190,12 +190,6 @@ class Reader {
     return f;
   }
 
-  void read_parameters(const YAML::Node& n) {
-    if (!n || n.IsNull()) return;
-    Map map(*this, n, "parameters", {});  // keys are free: validated below
-    (void)map;
-  }
-
   Model read(const YAML::Node& root) {
     Model m;
     model_ = &m;

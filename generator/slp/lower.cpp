@@ -1,6 +1,8 @@
 #include "slp/lower.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <map>
 #include <stdexcept>
 
@@ -19,6 +21,13 @@ std::uint64_t fnv(std::uint64_t h, std::uint64_t v) {
   }
   return h;
 }
+std::string fmt_double(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
 std::uint64_t fnv(std::uint64_t h, const std::string& s) {
   for (unsigned char c : s) {
     h ^= c;
@@ -31,12 +40,7 @@ class Lowering {
  public:
   Lowering(const Derivation& d, const LowerOptions& o) : d_(d), b_(o.cse), bake_(o.bake) {
     const auto& inputs = d.layout.inputs();
-    for (size_t i = 0; i < inputs.size(); ++i) {
-      if (inputs[i].array == InputArray::param && bake_)
-        bake_values_[inputs[i].symbol] = exact_from_double(d.model.parameters[inputs[i].index].value);
-      else
-        input_of_[inputs[i].symbol] = static_cast<int>(i);
-    }
+    for (size_t i = 0; i < inputs.size(); ++i) input_of_[inputs[i].symbol] = static_cast<int>(i);
   }
 
   Slp run() {
@@ -47,22 +51,28 @@ class Lowering {
       for (; g < guards.size() && guards[g].after_definition == i; ++g) lower_guard(guards[g]);
       if (i == defs.size()) break;
       b_.set_stage(defs[i].stage);
-      const int node = lower(value_of(defs[i].value));
+      const int node = lower(defs[i].value);
       node_of_[defs[i].symbol] = node;
       b_.slp.names.push_back({defs[i].name, node});
     }
     b_.set_stage(Stage::solve);
-    for (const auto& gamma : d_.gamma) b_.slp.outputs.push_back(lower(value_of(gamma)));
+    for (const auto& gamma : d_.gamma) b_.slp.outputs.push_back(lower(gamma));
     return std::move(b_.slp);
   }
 
  private:
-  ex value_of(const ex& e) const { return bake_ ? e.subs(bake_values_) : e; }
+  // --bake folds a parameter into the program as a constant; the builder
+  // then folds every operation whose operands are all constants.
+  int input(int index) {
+    const Input& in = d_.layout.inputs()[index];
+    if (bake_ && in.array == InputArray::param) return b_.constant(d_.model.parameters[in.index].value);
+    return b_.input(index);
+  }
 
   void lower_guard(const Guard& g) {
     b_.set_stage(d_.program.definitions().empty() ? Stage::kinematics : current_stage(g));
-    const int lhs = lower(value_of(g.lhs));
-    const int rhs = lower(value_of(g.rhs));
+    const int lhs = lower(g.lhs);
+    const int rhs = lower(g.rhs);
     b_.slp.guards.push_back({g.status, lhs, rhs, g.description, static_cast<int>(b_.slp.nodes.size())});
   }
   Stage current_stage(const Guard& g) const {
@@ -70,43 +80,90 @@ class Lowering {
     return g.after_definition == 0 ? defs.front().stage : defs[g.after_definition - 1].stage;
   }
 
-  // Deterministic structural key: independent of GiNaC's serial numbers.
-  std::uint64_t key(const ex& e) {
-    auto it = keys_.find(e);
-    if (it != keys_.end()) return it->second;
-    std::uint64_t h = 1469598103934665603ull;
-    if (is_a<symbol>(e)) {
-      h = fnv(fnv(h, 's'), ex_to<symbol>(e).get_name());
+  // Canonical form of an expression, independent of GiNaC's serial numbers
+  // (which decide both its operand order and which sign a sum inside a
+  // product carries: -a (x - y) or a (y - x)): e = sign * C(e), where C(e)
+  // has a structural key built from names and values only. A sum is
+  // normalised so that its first term (by key) is positive.
+  struct Canon {
+    std::uint64_t key;
+    int sign;  // +1 or -1
+  };
+
+  Canon canon(const ex& e) {
+    auto it = canon_.find(e);
+    if (it != canon_.end()) return it->second;
+    Canon c{1469598103934665603ull, 1};
+    if (!has_symbols(e) && !has_opaque(e)) {
+      const double v = to_double(e);  // a constant: its value decides the sign
+      c.key = fnv(fnv(c.key, 'n'), fmt_double(std::fabs(v)));
+      c.sign = v < 0 ? -1 : 1;
+    } else if (is_a<symbol>(e)) {
+      c.key = fnv(fnv(c.key, 's'), ex_to<symbol>(e).get_name());
     } else if (is_a<numeric>(e)) {
+      const numeric v = ex_to<numeric>(e);
       std::ostringstream os;
-      os << e;
-      h = fnv(fnv(h, 'n'), os.str());
-    } else {
-      std::vector<std::uint64_t> children;
-      for (size_t i = 0; i < e.nops(); ++i) children.push_back(key(e.op(i)));
-      char tag = 'f';
-      if (is_a<add>(e)) tag = '+';
-      else if (is_a<mul>(e)) tag = '*';
-      else if (is_a<power>(e)) tag = '^';
-      if (tag == '+' || tag == '*') std::sort(children.begin(), children.end());
-      h = fnv(h, static_cast<std::uint64_t>(tag));
-      if (is_a<function>(e)) h = fnv(h, ex_to<function>(e).get_name());
-      for (auto c : children) h = fnv(h, c);
+      os << abs(v);
+      c.key = fnv(fnv(c.key, 'n'), os.str());
+      c.sign = v.is_negative() ? -1 : 1;
+    } else if (is_a<add>(e)) {
+      std::vector<Canon> terms;
+      for (size_t i = 0; i < e.nops(); ++i) terms.push_back(canon(e.op(i)));
+      std::sort(terms.begin(), terms.end(), [](const Canon& a, const Canon& b) {
+        return a.key != b.key ? a.key < b.key : a.sign < b.sign;
+      });
+      c.sign = terms.front().sign;
+      c.key = fnv(c.key, '+');
+      for (const auto& t : terms) c.key = fnv(fnv(c.key, t.key), static_cast<std::uint64_t>(t.sign * c.sign + 1));
+    } else if (is_a<mul>(e)) {
+      std::vector<std::uint64_t> keys;
+      for (size_t i = 0; i < e.nops(); ++i) {
+        const Canon f = canon(e.op(i));
+        c.sign *= f.sign;
+        // a factor -1 only carries the sign: -x y and x y share their key
+        if (!(is_a<numeric>(e.op(i)) && abs(ex_to<numeric>(e.op(i))) == 1)) keys.push_back(f.key);
+      }
+      std::sort(keys.begin(), keys.end());
+      c.key = fnv(c.key, '*');
+      for (auto k : keys) c.key = fnv(c.key, k);
+    } else if (is_a<power>(e)) {
+      const Canon base = canon(e.op(0));
+      const ex expo = e.op(1);
+      c.key = fnv(fnv(fnv(c.key, '^'), base.key), canon(expo).key);
+      const bool odd = is_a<numeric>(expo) && ex_to<numeric>(expo).is_odd();
+      c.sign = odd ? base.sign : 1;
+      if (!is_a<numeric>(expo) || !ex_to<numeric>(expo).is_integer()) {
+        c.key = fnv(c.key, static_cast<std::uint64_t>(base.sign + 1));  // sqrt(-x) is not sqrt(x)
+        c.sign = 1;
+      }
+    } else if (is_a<function>(e)) {
+      c.key = fnv(fnv(c.key, 'f'), ex_to<function>(e).get_name());
+      for (size_t i = 0; i < e.nops(); ++i) {
+        const Canon a = canon(e.op(i));
+        c.key = fnv(fnv(c.key, a.key), static_cast<std::uint64_t>(a.sign + 1));
+      }
     }
-    keys_[e] = h;
-    return h;
+    canon_[e] = c;
+    return c;
   }
 
   std::vector<ex> sorted_operands(const ex& e) {
     std::vector<ex> ops;
     for (size_t i = 0; i < e.nops(); ++i) ops.push_back(e.op(i));
-    std::stable_sort(ops.begin(), ops.end(), [this](const ex& a, const ex& b) { return key(a) < key(b); });
+    std::stable_sort(ops.begin(), ops.end(), [this](const ex& a, const ex& b) {
+      const Canon ca = canon(a), cb = canon(b);
+      return ca.key != cb.key ? ca.key < cb.key : ca.sign < cb.sign;
+    });
     return ops;
   }
 
-  int constant(const ex& e) { return b_.constant(to_double(e)); }
-
   int lower(const ex& e) {
+    const int n = lower_canonical(e);
+    return canon(e).sign < 0 ? b_.neg(n) : n;
+  }
+
+  // The node of C(e) = sign(e) * e.
+  int lower_canonical(const ex& e) {
     auto it = memo_.find(e);
     if (it != memo_.end()) return it->second;
     const int n = lower_uncached(e);
@@ -115,10 +172,10 @@ class Lowering {
   }
 
   int lower_uncached(const ex& e) {
-    if (!has_symbols(e) && !has_opaque(e)) return constant(e);
+    if (!has_symbols(e) && !has_opaque(e)) return b_.constant(std::abs(to_double(e)));
     if (is_a<symbol>(e)) {
       if (auto it = node_of_.find(e); it != node_of_.end()) return it->second;
-      if (auto it = input_of_.find(e); it != input_of_.end()) return b_.input(it->second);
+      if (auto it = input_of_.find(e); it != input_of_.end()) return input(it->second);
       throw std::logic_error("lower: unknown symbol " + ex_to<symbol>(e).get_name());
     }
     if (is_a<add>(e)) return lower_add(e);
@@ -141,33 +198,16 @@ class Lowering {
     return false;
   }
 
-  // A term of a sum as (magnitude, negative?).
-  std::pair<ex, bool> split_sign(const ex& t) {
-    if (is_a<numeric>(t) && ex_to<numeric>(t).is_negative()) return {-t, true};
-    if (is_a<mul>(t)) {
-      const ex c = t.op(t.nops() - 1);
-      if (is_a<numeric>(c) && ex_to<numeric>(c).is_negative()) return {-t, true};
-    }
-    return {t, false};
-  }
-
+  // C(sum): terms in key order, the first one positive.
   int lower_add(const ex& e) {
+    const int overall = canon(e).sign;
     int acc = -1;
-    bool acc_negative = false;
     for (const ex& t : sorted_operands(e)) {
-      auto [mag, negative] = split_sign(t);
-      const int n = lower(mag);
-      if (acc < 0) {
-        acc = n;
-        acc_negative = negative;
-      } else if (acc_negative) {
-        acc = negative ? b_.add(acc, n) : b_.sub(n, acc);
-        acc_negative = negative;
-      } else {
-        acc = negative ? b_.sub(acc, n) : b_.add(acc, n);
-      }
+      const int n = lower_canonical(t);
+      const bool negative = canon(t).sign * overall < 0;
+      acc = acc < 0 ? (negative ? b_.neg(n) : n) : negative ? b_.sub(acc, n) : b_.add(acc, n);
     }
-    return acc_negative ? b_.neg(acc) : acc;
+    return acc;
   }
 
   int power_node(int base, long n) {  // base^n, n >= 1, by squaring
@@ -177,6 +217,7 @@ class Lowering {
     return n % 2 ? b_.mul(sq, base) : sq;
   }
 
+  // C(product) = |c| * prod C(factor), factors in key order; negative powers divide.
   int lower_product(const ex& e) {
     std::vector<ex> factors = is_a<mul>(e) ? sorted_operands(e) : std::vector<ex>{e};
     numeric coeff = 1;
@@ -184,23 +225,24 @@ class Lowering {
     auto times = [this](int acc, int n) { return acc < 0 ? n : b_.mul(acc, n); };
     for (const ex& f : factors) {
       if (is_a<numeric>(f)) {
-        coeff *= ex_to<numeric>(f);
+        coeff *= abs(ex_to<numeric>(f));
         continue;
       }
       if (is_a<power>(f) && is_a<numeric>(f.op(1))) {
         const numeric p = ex_to<numeric>(f.op(1));
-        const int base = lower(f.op(0));
         if (p.is_integer()) {
+          const int base = lower_canonical(f.op(0));
           const long n = p.to_long();
           if (n > 0) num = times(num, power_node(base, n));
           else den = times(den, power_node(base, -n));
           continue;
         }
+        const int base = lower(f.op(0));
         if (p == numeric(1, 2)) { num = times(num, b_.sqrt(base)); continue; }
         if (p == numeric(-1, 2)) { den = times(den, b_.sqrt(base)); continue; }
         throw std::logic_error("lower: unsupported exponent");
       }
-      num = times(num, lower(f));
+      num = times(num, lower_canonical(f));
     }
     const double c = to_double(coeff);
     if (num < 0) num = b_.constant(c);
@@ -211,9 +253,8 @@ class Lowering {
   const Derivation& d_;
   SlpBuilder b_;
   bool bake_;
-  exmap bake_values_;
   std::map<ex, int, ex_is_less> input_of_, node_of_, memo_;
-  std::map<ex, std::uint64_t, ex_is_less> keys_;
+  std::map<ex, Canon, ex_is_less> canon_;
 };
 
 }  // namespace

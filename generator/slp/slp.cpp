@@ -156,3 +156,31 @@ int SlpBuilder::safe_div(int a, int b) {
 }
 
 }  // namespace kedyn
+
+namespace kedyn {
+
+std::string dump(const Slp& p) {
+  static const char* names[] = {"input", "const", "add", "sub", "mul", "div", "neg", "sqrt", "sign", "safe_div"};
+  std::vector<std::string> label(p.nodes.size());
+  for (const auto& nv : p.names)
+    if (label[nv.node].empty()) label[nv.node] = nv.name;
+  std::string out;
+  size_t g = 0;
+  for (size_t i = 0; i <= p.nodes.size(); ++i) {
+    for (; g < p.guards.size() && p.guards[g].before_node == static_cast<int>(i); ++g)
+      out += "guard n" + std::to_string(p.guards[g].lhs) + " < n" + std::to_string(p.guards[g].rhs) + " -> " +
+             std::to_string(p.guards[g].status) + "\n";
+    if (i == p.nodes.size()) break;
+    const Node& n = p.nodes[i];
+    out += "n" + std::to_string(i) + " = " + names[static_cast<int>(n.op)];
+    if (n.op == Op::constant) out += " " + std::to_string(n.value);
+    if (n.op == Op::input) out += " #" + std::to_string(n.input);
+    if (n.a >= 0) out += " n" + std::to_string(n.a);
+    if (n.b >= 0) out += " n" + std::to_string(n.b);
+    out += std::string("  [") + stage_name(n.stage) + "] " + label[i] + "\n";
+  }
+  for (size_t k = 0; k < p.outputs.size(); ++k) out += "gamma" + std::to_string(k) + " = n" + std::to_string(p.outputs[k]) + "\n";
+  return out;
+}
+
+}  // namespace kedyn

@@ -39,7 +39,7 @@ struct NamedValue {
 
 struct GuardStmt {
   int status;
-  int lhs, rhs;  // fails when lhs < rhs
+  int lhs, rhs;  // fails unless lhs >= rhs (so NaN fails)
   std::string description;
   int before_node;  // emitted before the first node with index >= before_node
 };
@@ -76,4 +76,9 @@ class SlpBuilder {
   std::unordered_map<std::string, int> table_;
 };
 
+}  // namespace kedyn
+
+namespace kedyn {
+// One line per node ("n12 = mul n3 n7  [forces] F_q_p1"), for --dump and tests.
+std::string dump(const Slp& p);
 }  // namespace kedyn

@@ -477,13 +477,23 @@ inline bool random_state(std::mt19937& rng, const FiveBarParams& p, FiveBarState
   return false;
 }
 
+// 8th-order central first derivative from samples f(t ± k h), k = 1..4.
+inline double diff8(const double f_plus[4], const double f_minus[4], double h) {
+  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
+  double d = 0.0;
+  for (int k = 0; k < 4; ++k) d += c[k] * (f_plus[k] - f_minus[k]);
+  return d / h;
+}
+
 // 8th-order central first derivative of f at t.
 template <class F>
 double central_diff8(const F& f, double t, double h) {
-  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
-  double d = 0.0;
-  for (int k = 1; k <= 4; ++k) d += c[k - 1] * (f(t + k * h) - f(t - k * h));
-  return d / h;
+  double fp[4], fm[4];
+  for (int k = 1; k <= 4; ++k) {
+    fp[k - 1] = f(t + k * h);
+    fm[k - 1] = f(t - k * h);
+  }
+  return diff8(fp, fm, h);
 }
 
 }  // namespace five_bar

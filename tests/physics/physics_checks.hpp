@@ -11,6 +11,10 @@
 namespace kedyn_physics {
 namespace five_bar {
 
+// Samples per trajectory period (keeps each test well under 5 s even in
+// Debug builds with sanitizers).
+inline constexpr int power_samples = 250;
+
 struct PowerStats {
   int samples = 0;
   int failed_states = 0;    // IK failures or non-ok status (must stay 0)
@@ -24,29 +28,32 @@ struct PowerStats {
 // Energies are differentiated along t by an 8th-order central difference.
 template <class Idm>
 PowerStats power_balance(const Idm& idm, const Lissajous& traj, const FiveBarParams& p,
-                         int samples = 400, double h = 1e-3) {
+                         int samples = power_samples, double h = 1e-3) {
   PowerStats st;
   const double period = 2.0 * 3.14159265358979323846 / std::min(traj.wx, traj.wy);
-  auto energy = [&](double t) {
-    FiveBarState x;
-    if (!traj.state(t, p, x)) return std::nan("");
-    return kinetic_energy(x, p) + potential_energy(x, p);
-  };
-  auto kinetic = [&](double t) {
-    FiveBarState x;
-    if (!traj.state(t, p, x)) return std::nan("");
-    return kinetic_energy(x, p);
-  };
   for (int k = 0; k < samples; ++k) {
     const double t = period * (k + 0.5) / samples;
     FiveBarState x;
     if (!traj.state(t, p, x)) { ++st.failed_states; continue; }
     double gamma[2] = {0.0, 0.0};
     if (idm(x, p, gamma) != 0) { ++st.failed_states; continue; }
+    // T and V on the difference stencil t ± j h, j = 1..4.
+    double Tp[4], Tm[4], Vp[4], Vm[4];
+    bool ok = true;
+    for (int j = 1; j <= 4; ++j) {
+      FiveBarState y;
+      ok = ok && traj.state(t + j * h, p, y);
+      Tp[j - 1] = kinetic_energy(y, p);
+      Vp[j - 1] = potential_energy(y, p);
+      ok = ok && traj.state(t - j * h, p, y);
+      Tm[j - 1] = kinetic_energy(y, p);
+      Vm[j - 1] = potential_energy(y, p);
+    }
+    if (!ok) { ++st.failed_states; continue; }
     const double Pin = input_power(gamma, x);
-    const double dE = central_diff8(energy, t, h);
-    const double dT = central_diff8(kinetic, t, h);
-    const double dV = dE - dT;
+    const double dT = diff8(Tp, Tm, h);
+    const double dV = diff8(Vp, Vm, h);
+    const double dE = dT + dV;
     const double Pd = dissipated_power(x, p);
     const double res = Pin - dE - Pd;
     const double term = std::max({std::abs(Pin), std::abs(dT), std::abs(dV), Pd});

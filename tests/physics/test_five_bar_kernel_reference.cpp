@@ -33,7 +33,7 @@ static_assert(std::is_same<decltype(kedyn_five_bar_idm(nullptr, nullptr, nullptr
 namespace {
 
 struct Deviation {
-  double cpp = 0.0, c_array = 0.0, c_null = 0.0, c_vs_cpp = 0.0;
+  double cpp = 0.0, c_array = 0.0, c_null = -1.0, c_vs_cpp = 0.0;  // c_null < 0: not measured
   int states = 0;
 };
 
@@ -57,15 +57,17 @@ void compare_on_random_states(std::mt19937& rng, const FiveBarParams& p, int n, 
     if (defaults) {
       double g_null[2];
       REQUIRE(kedyn_five_bar_idm(st.s.data(), st.sd.data(), st.sdd.data(), nullptr, g_null) == 0);
-      dev.c_null = std::max(dev.c_null, rel_dev2(g_null, ref));
+      dev.c_null = std::max(std::max(dev.c_null, 0.0), rel_dev2(g_null, ref));
     }
     ++dev.states;
   }
 }
 
 void report(const char* label, const Deviation& d) {
-  std::printf("[kernel-vs-ref] %-34s states=%d max rel dev: idm %.3e, C(params) %.3e, C(NULL) %.3e, C vs C++ %.3e\n",
-              label, d.states, d.cpp, d.c_array, d.c_null, d.c_vs_cpp);
+  char cnull[32] = "n/a";
+  if (d.c_null >= 0.0) std::snprintf(cnull, sizeof cnull, "%.3e", d.c_null);
+  std::printf("[kernel-vs-ref] %-34s states=%d max rel dev vs reference: idm %.3e, C(params) %.3e, C(NULL) %s; C vs idm %.3e\n",
+              label, d.states, d.cpp, d.c_array, cnull, d.c_vs_cpp);
 }
 
 }  // namespace
@@ -134,18 +136,25 @@ TEST_CASE("kernel vs reference: large rates and accelerations", "[physics][five_
   std::mt19937 rng(31337u);
   Deviation d;
   const FiveBarParams p{};
-  const kk::Params kp = kernel_params(p);
   for (int k = 0; k < 200; ++k) {
     FiveBarState st;
     REQUIRE(random_state(rng, p, st, 5.0, 200.0));
-    double ref[2], g[2];
+    double ref[2], g[2], gc[2], gn[2];
     REQUIRE(reference_idm_state(st, p, ref) == 0);
-    REQUIRE(kk::idm(st.s.data(), st.sd.data(), st.sdd.data(), kp, g) == kk::Status::ok);
+    REQUIRE(kernel_idm(st, p, g) == 0);
+    REQUIRE(kernel_idm_c(st, p, gc) == 0);
+    REQUIRE(kedyn_five_bar_idm(st.s.data(), st.sd.data(), st.sdd.data(), nullptr, gn) == 0);
     d.cpp = std::max(d.cpp, rel_dev2(g, ref));
+    d.c_array = std::max(d.c_array, rel_dev2(gc, ref));
+    d.c_null = std::max(std::max(d.c_null, 0.0), rel_dev2(gn, ref));
+    d.c_vs_cpp = std::max(d.c_vs_cpp, rel_dev2(gc, g));
     ++d.states;
   }
   report("|Ed|<=5 m/s, |Edd|<=200 m/s^2", d);
   CHECK(d.cpp < 1e-10);
+  CHECK(d.c_array < 1e-10);
+  CHECK(d.c_null < 1e-10);
+  CHECK(d.c_vs_cpp < 1e-12);
 }
 
 TEST_CASE("kernel does not read the out-of-plane components (plane: z)", "[physics][five_bar][api]") {

@@ -31,7 +31,7 @@ void run_cases(const char* api, int (*idm)(const FiveBarState&, const FiveBarPar
       print_power_stats(label, s);
       INFO(label);
       CHECK(s.failed_states == 0);
-      CHECK(s.samples == 400);
+      CHECK(s.samples == power_samples);
       CHECK(s.max_rel < 1e-6);
     }
   }

@@ -58,13 +58,21 @@ TEST_CASE("inverse kinematics: closure, unit directions, rates by finite differe
         }
         // Rates of the state arrays against 8th-order differences of the IK.
         const double h = 1e-3;
+        FiveBarState yp[4], ym[4];
+        for (int j = 1; j <= 4; ++j) {
+          REQUIRE(traj.state(t + j * h, p, yp[j - 1]));
+          REQUIRE(traj.state(t - j * h, p, ym[j - 1]));
+        }
         for (int j = 0; j < 12; ++j) {
-          auto sj = [&](double tt) { FiveBarState y; traj.state(tt, p, y); return y.s[j]; };
-          auto sdj = [&](double tt) { FiveBarState y; traj.state(tt, p, y); return y.sd[j]; };
+          double sp[4], sm[4], dp[4], dm[4];
+          for (int m = 0; m < 4; ++m) {
+            sp[m] = yp[m].s[j]; sm[m] = ym[m].s[j];
+            dp[m] = yp[m].sd[j]; dm[m] = ym[m].sd[j];
+          }
           const double scale_sd = std::max(vmax3(st.sd, 3 * (j / 3)), 1e-3);
           const double scale_sdd = std::max(vmax3(st.sdd, 3 * (j / 3)), 1e-3);
-          max_fd_sd = std::max(max_fd_sd, std::abs(central_diff8(sj, t, h) - st.sd[j]) / scale_sd);
-          max_fd_sdd = std::max(max_fd_sdd, std::abs(central_diff8(sdj, t, h) - st.sdd[j]) / scale_sdd);
+          max_fd_sd = std::max(max_fd_sd, std::abs(diff8(sp, sm, h) - st.sd[j]) / scale_sd);
+          max_fd_sdd = std::max(max_fd_sdd, std::abs(diff8(dp, dm, h) - st.sdd[j]) / scale_sdd);
         }
         // Jacobian: Ė = J_E q̇, and J_E against differences of the forward kinematics.
         const FiveBarJacobians J = five_bar_jacobians(st, p);
@@ -115,7 +123,7 @@ TEST_CASE("reference: power balance along a trajectory", "[physics][five_bar][po
       print_power_stats(label, s);
       INFO(label);
       CHECK(s.failed_states == 0);
-      CHECK(s.samples == 400);
+      CHECK(s.samples == power_samples);
       CHECK(s.max_rel < 1e-6);
     }
   }

@@ -1,0 +1,51 @@
+#include "slp/interpret.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace kedyn {
+
+Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in) {
+  Interpretation r;
+  r.values.assign(p.nodes.size(), 0.0);
+  size_t g = 0;
+  for (size_t i = 0; i <= p.nodes.size(); ++i) {
+    for (; g < p.guards.size() && p.guards[g].before_node == static_cast<int>(i); ++g)
+      if (r.status == 0 && !(r.values[p.guards[g].lhs] >= r.values[p.guards[g].rhs])) r.status = p.guards[g].status;
+    if (i == p.nodes.size()) break;
+    const Node& n = p.nodes[i];
+    const double a = n.a >= 0 ? r.values[n.a] : 0, b = n.b >= 0 ? r.values[n.b] : 0;
+    double v = 0;
+    switch (n.op) {
+      case Op::input: {
+        const Input& input = layout.inputs()[n.input];
+        const auto& arr = input.array == InputArray::s    ? in.s
+                          : input.array == InputArray::sd ? in.sd
+                          : input.array == InputArray::sdd ? in.sdd
+                                                           : in.params;
+        v = arr.at(input.index);
+        break;
+      }
+      case Op::constant: v = n.value; break;
+      case Op::add: v = a + b; break;
+      case Op::sub: v = a - b; break;
+      case Op::mul: v = a * b; break;
+      case Op::div: v = a / b; break;
+      case Op::neg: v = -a; break;
+      case Op::sqrt: v = std::sqrt(a); break;
+      case Op::sign: v = (a > 0) - (a < 0); break;
+      case Op::safe_div: v = b != 0 ? a / b : 0; break;
+    }
+    r.values[i] = v;
+  }
+  for (int o : p.outputs) r.gamma.push_back(r.status == 0 ? r.values[o] : 0.0);
+  return r;
+}
+
+double named_value(const Slp& p, const Interpretation& r, const std::string& name) {
+  for (const auto& nv : p.names)
+    if (nv.name == name) return r.values[nv.node];
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace kedyn

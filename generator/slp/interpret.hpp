@@ -1,0 +1,28 @@
+// A reference interpreter of the SLP: the value of every node for numeric
+// inputs, with the kernel's status semantics. Serves `kedyn check` and the
+// tests that passes preserve values (it is not used by emitted kernels).
+#pragma once
+
+#include <vector>
+
+#include "derive/layout.hpp"
+#include "slp/slp.hpp"
+
+namespace kedyn {
+
+struct NumericInputs {
+  std::vector<double> s, sd, sdd, params;  // params in file order
+};
+
+struct Interpretation {
+  int status = 0;              // 0 ok, 1 leg_singular, 2 platform_singular
+  std::vector<double> values;  // per node (NaN after a failed guard is possible, never reported)
+  std::vector<double> gamma;
+};
+
+Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in);
+
+// Value of a named intermediate, or NaN if the program has no such name.
+double named_value(const Slp& p, const Interpretation& r, const std::string& name);
+
+}  // namespace kedyn

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Second command of the README (and of CI): install what is missing, build,
+# run the whole test suite, then again the suite built with ASan and UBSan
+# (kernels, reader, reference and physics tests).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/deps.sh
+jobs=$(nproc)
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$jobs"
+(cd build && ctest -j"$jobs" --output-on-failure)
+
+# CLN keeps its caches for the whole process: leaks at exit are not ours.
+export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DKEDYN_SANITIZE=ON >/dev/null
+cmake --build build-sanitize -j"$jobs"
+(cd build-sanitize && ctest -j"$jobs" --output-on-failure -R "physics|test_reader|test_slp|kernel compiles|cli")
+echo "kedyn: all tests passed"

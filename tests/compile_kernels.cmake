@@ -1,0 +1,27 @@
+# Every generated kernel compiles as C++17 with -Wall -Wextra -Werror under
+# g++ and clang++, with and without exceptions (real-time builds disable them).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+file(GLOB sources ${GEN}/*/*_idm.cpp)
+if(NOT sources)
+  message(FATAL_ERROR "no generated kernels under ${GEN}")
+endif()
+foreach(cxx g++ clang++)
+  find_program(compiler ${cxx})
+  if(NOT compiler)
+    message(FATAL_ERROR "${cxx} not found")
+  endif()
+  foreach(src ${sources})
+    get_filename_component(dir ${src} DIRECTORY)
+    get_filename_component(stem ${src} NAME_WE)
+    foreach(flags "-fexceptions" "-fno-exceptions")
+      execute_process(COMMAND ${compiler} -std=c++17 -O2 -Wall -Wextra -Werror -pedantic ${flags} -I${dir}
+                              -c ${src} -o ${WORK}/${stem}.o
+                      RESULT_VARIABLE rc ERROR_VARIABLE err)
+      if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "${cxx} ${flags} failed on ${src}:\n${err}")
+      endif()
+    endforeach()
+  endforeach()
+  unset(compiler CACHE)
+endforeach()

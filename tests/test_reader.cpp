@@ -1,0 +1,114 @@
+// Robot-file reader: a valid file gives the expected Model; every class of
+// mistake gives FILE:LINE:COL: message (the expected text, exactly located).
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include "model/error.hpp"
+#include "model/exact.hpp"
+#include "model/read_robot.hpp"
+#include "test_support.hpp"
+
+using namespace kedyn;
+
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    read_robot_text(text, "robot.yaml");
+  } catch (const RobotFileError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
+
+const std::string minimal = R"(robot: r
+plane: [0, 0, 1]
+parameters: {l: 0.5}
+platform: {kind: point}
+legs:
+  - name: leg1
+    base: [0, 0, 0]
+    elements:
+      - {name: p1, type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}, actuator: {mobility: joint}}
+      - {name: a1, type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}}
+  - name: leg2
+    base: [0.2, 0, 0]
+    elements:
+      - {name: p2, type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}, actuator: {mobility: joint}}
+      - {name: a2, type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}}
+)";
+
+}  // namespace
+
+TEST_CASE("the five-bar file is read into the expected model") {
+  const Model m = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
+  CHECK(m.robot == "five_bar");
+  CHECK(m.plane_axis == 2);
+  REQUIRE(m.parameters.size() == 10);
+  CHECK(m.parameters[0].name == "g0");
+  CHECK(m.parameters[1].name == "lp");
+  CHECK(m.parameters[1].value == 0.15);
+  REQUIRE(m.legs.size() == 2);
+  CHECK(m.legs[1].elements[0].name == "p2");
+  CHECK(m.legs[0].elements[0].actuator.has_value());
+  CHECK_FALSE(m.legs[0].elements[1].actuator.has_value());
+  CHECK(m.platform.kind == PlatformKind::point);
+  CHECK(to_double(m.legs[1].base[0]) == 0.10);
+  CHECK(m.home.given);
+}
+
+TEST_CASE("decimal literals are exact doubles, not CLN floats") {
+  const Model m = read_robot_text(replaced(minimal, "length: l,", "length: 0.1*l + 0.15,"), "robot.yaml");
+  const ex len = m.legs[0].elements[0].length;
+  GiNaC::exmap v{{m.parameters[0].symbol, exact_from_double(0.5)}};
+  CHECK(to_double(len.subs(v)) == 0.1 * 0.5 + 0.15);
+  CHECK(GiNaC::is_a<GiNaC::numeric>(exact_from_double(0.15)));
+  CHECK(ex_to<GiNaC::numeric>(exact_from_double(0.15)).is_rational());
+}
+
+TEST_CASE("malformed files are located and explained") {
+  CHECK(error_of(minimal) == "no error");
+  CHECK(error_of("robot: [unclosed\n") == "robot.yaml:2:1: invalid YAML: end of sequence flow not found");
+  CHECK(error_of(replaced(minimal, "length: l, joint", "lenght: l, joint")) ==
+        "robot.yaml:9:31: unknown key 'lenght' in element (did you mean 'length'?)");
+  CHECK(error_of(replaced(minimal, "robot: r\n", "")) == "robot.yaml:1:1: robot file: missing required key 'robot'");
+  CHECK(error_of(replaced(minimal, "length: l, joint", "length: l2, joint")) ==
+        "robot.yaml:9:39: unknown parameter 'l2' (declare it under parameters:)");
+  CHECK(error_of(replaced(minimal, "length: l, joint", "length: l*, joint")) ==
+        "robot.yaml:9:39: cannot parse expression 'l*': unexpected token, got: EOF");
+  CHECK(error_of(replaced(minimal, "length: l, joint", "length: -l, joint")) ==
+        "robot.yaml:9:39: element p1 length must be positive (it is -0.500000)");
+  CHECK(error_of(replaced(minimal, "base: [0, 0, 0]", "base: [0, 0]")) ==
+        "robot.yaml:7:11: leg leg1 base must be a list of 3 numbers");
+  CHECK(error_of(replaced(minimal, "axis: [0, 0, 1]}, actuator", "axis: [0, 0, 0]}, actuator")) ==
+        "robot.yaml:9:72: joint axis must not be zero");
+  CHECK(error_of(replaced(minimal, "name: a2", "name: a1")) ==
+        "robot.yaml:15:16: duplicate element name 'a1' (element names are unique robot-wide)");
+  CHECK(error_of(replaced(minimal, "name: leg2", "name: leg1")) == "robot.yaml:11:11: duplicate leg name 'leg1'");
+  CHECK(error_of(replaced(minimal, "{mobility: joint}}\n      - {name: a1", "{mobility: d}}\n      - {name: a1")) ==
+        "robot.yaml:9:105: element p1 has a constant length: mobility d needs a telescopic element");
+  CHECK(error_of(replaced(minimal, "kind: point", "kind: pointy")) ==
+        "robot.yaml:4:18: unknown platform kind 'pointy' (point, translating or spatial)");
+  CHECK(error_of(replaced(minimal, "{l: 0.5}", "{Pi: 0.5}")) == "robot.yaml:3:14: parameter name 'Pi' is reserved");
+  CHECK(error_of(replaced(minimal, "{l: 0.5}", "{l: 0.5, l: 1}")) == "robot.yaml:3:22: duplicate parameter 'l'");
+  CHECK(error_of(replaced(minimal, "{l: 0.5}", "{l: abc}")) == "robot.yaml:3:17: parameter 'l' must be a numeric literal");
+  CHECK(error_of(replaced(minimal, "length: l, joint", "length: sin(l), joint")) ==
+        "robot.yaml:9:39: in 'sin(l)': function sin of a parameter cannot reach the kernel (only sqrt can); use a "
+        "literal or --bake");
+  CHECK(error_of(replaced(minimal, "type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}, actuator",
+                          "type: spindle, length: l, joint: {kind: revolute, axis: [0, 0, 1]}, actuator")) ==
+        "robot.yaml:9:26: element type 'spindle' (self-rotation theta) is not supported yet; use bar or telescopic");
+  CHECK(error_of(replaced(minimal, "plane: [0, 0, 1]", "plane: [0, 1, 1]")) ==
+        "robot.yaml:2:8: plane normal must be a coordinate axis (+-e_x, +-e_y or +-e_z)");
+  CHECK(error_of(replaced(replaced(minimal, ", actuator: {mobility: joint}}", "}"), ", actuator: {mobility: joint}}", "}")) ==
+        "robot.yaml:6:3: the robot has no actuator");
+}
+
+TEST_CASE("a non-unit axis is normalised with a warning") {
+  std::vector<std::string> warnings;
+  const Model m = read_robot_text(replaced(minimal, "axis: [0, 0, 1]}, actuator", "axis: [0, 0, 2]}, actuator"),
+                                  "robot.yaml", &warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "robot.yaml:9:72: warning: joint axis is not a unit vector; it is normalised");
+  CHECK(to_double(m.legs[0].elements[0].joint.axis[2]) == 1.0);
+}

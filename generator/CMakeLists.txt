@@ -19,6 +19,7 @@ add_library(kedyn_generator STATIC
   slp/interpret.cpp
   slp/slp.cpp
   slp/lower.cpp
+  slp/lu_solve.cpp
   opt/dead_code.cpp
   report/op_count.cpp
   report/report.cpp

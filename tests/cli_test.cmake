@@ -48,3 +48,17 @@ file(READ ${WORK}/good/five_bar_baked_idm.hpp hdr)
 if(NOT hdr MATCHES "n_params = 0;")
   message(FATAL_ERROR "--bake kernel must have n_params = 0")
 endif()
+
+# Separate processes (each with its own address-space layout, which GiNaC's
+# internal order depends on) emit byte-identical files.
+file(GLOB robots ${SRC}/robots/*.yaml)
+foreach(robot_file ${robots})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  foreach(run 1 2 3 4)
+    expect_exit(0 ${KEDYN} generate ${robot_file} -o ${WORK}/runs${run})
+    file(SHA256 ${WORK}/runs${run}/${robot}_idm.cpp hash${run})
+  endforeach()
+  if(NOT (hash1 STREQUAL hash2 AND hash1 STREQUAL hash3 AND hash1 STREQUAL hash4))
+    message(FATAL_ERROR "${robot}: regeneration differs between processes")
+  endif()
+endforeach()

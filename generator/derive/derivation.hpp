@@ -78,7 +78,8 @@ struct Derivation {
   std::vector<int> rows;               // retained components of the twist: 0-2 v, 3-5 omega
   std::vector<std::vector<ex>> A;      // rows x actuators
   std::vector<ex> b;
-  std::vector<ex> gamma;               // the solution, in actuator order
+  std::vector<ex> gamma;               // the solution, in actuator order (closed form)
+  bool lu_solve = false;               // r = k > 3: Gamma = -A^-1 b by the kernel's LU (A, b above)
   Vec3 n{0, 0, 0};                     // plane normal (planar robots)
 };
 

@@ -1,5 +1,6 @@
 // Stage 5, the linear solution (paper eq. 58-59, METHOD section 6):
-// Gamma = -A^-1 b in closed form for a square A (Cramer, k <= 3), and the
+// Gamma = -A^-1 b in closed form for a square A (Cramer, k <= 3), by an
+// unrolled LU with partial pivoting in the kernel for k > 3, and the
 // minimum-norm Gamma = -A^T (A A^T)^-1 b for redundant actuation (k > r).
 // Before any division by det, a guard returns platform_singular when the
 // column-normalised A (A A^T if redundant) has |det| below the threshold.
@@ -54,9 +55,15 @@ void derive_solve(Derivation& d) {
     throw RobotFileError(d.model.file, d.model.robot_pos,
                          fmt::format("the robot has {} actuators for {} motion directions: it is under-actuated "
                                      "(a planar robot needs plane:)", k, r));
-  if (r > 3)
+  if (r > 3 && k > r)
     throw RobotFileError(d.model.file, d.model.robot_pos,
-                         fmt::format("{} motion directions: the unrolled LU solve for r > 3 is not supported yet", r));
+                         fmt::format("redundant actuation ({} actuators) with {} > 3 motion directions is not "
+                                     "supported yet", k, r));
+  if (r > 3) {
+    // A fixed-size LU with partial pivoting in the kernel (emit/): no closed form.
+    d.lu_solve = true;
+    return;
+  }
   std::vector<ex> minus_b(r);
   for (size_t i = 0; i < r; ++i) minus_b[i] = -d.b[i];
   d.gamma.assign(k, 0);

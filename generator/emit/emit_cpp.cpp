@@ -6,6 +6,7 @@
 #include <map>
 
 #include "emit/templates.inc"
+#include "slp/lu_solve.hpp"
 
 #ifndef KEDYN_VERSION
 #define KEDYN_VERSION "0.0.0"
@@ -29,6 +30,8 @@ class Printer {
       if (n.b >= 0) ++uses_[n.b];
     }
     for (int o : p.outputs) ++uses_[o];
+    for (int o : p.lu.A) ++uses_[o];
+    for (int o : p.lu.b) ++uses_[o];
     for (const auto& g : p.guards) ++uses_[g.lhs], ++uses_[g.rhs];
     name_.assign(p.nodes.size(), "");
     for (const auto& nv : p.names)
@@ -89,7 +92,22 @@ class Printer {
       }
       out += fmt::format("  const double {} = {};\n", name_[i], definition(static_cast<int>(i)));
     }
-    out += "  // --- actuator efforts ---\n";
+    if (p_.lu.n > 0) {
+      const int n = p_.lu.n;
+      out += "  // --- solve Gamma = -A^-1 b: LU with partial pivoting (eq. 59) ---\n";
+      out += fmt::format("  double A[{}][{}] = {{\n", n, n);
+      for (int r = 0; r < n; ++r) {
+        std::string row;
+        for (int c = 0; c < n; ++c) row += (c ? ", " : "") + expr(p_.lu.A[r * n + c], 0);
+        out += "      {" + row + "},\n";
+      }
+      out += "  };\n";
+      std::string rhs;
+      for (int r = 0; r < n; ++r) rhs += (r ? ", " : "") + expr(p_.lu.b[r], 0);
+      out += fmt::format("  double b[{}] = {{{}}};\n", n, rhs);
+      out += "  if (!kd_lu_solve(A, b, gamma)) return kd_fail(gamma, Status::platform_singular);\n";
+    }
+    if (!p_.outputs.empty()) out += "  // --- actuator efforts ---\n";
     for (size_t k = 0; k < p_.outputs.size(); ++k)
       out += fmt::format("  gamma[{}] = {};  // {}\n", k, expr(p_.outputs[k], 0), d_.layout.actuators()[k].name);
     return out;
@@ -200,13 +218,14 @@ EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const EmitOptions& o) 
   if (printer.uses(Op::safe_div))
     helpers += "// a / b, or 0 when b = 0 (direction of a vector Coulomb torque at rest).\n"
                "inline double kd_safe_div(double a, double b) noexcept { return b != 0.0 ? a / b : 0.0; }\n";
-  if (!p.guards.empty())
+  if (p.lu.n > 0) helpers += lu_solve_source(platform_singular_threshold);
+  if (!p.guards.empty() || p.lu.n > 0)
     helpers += "// A non-ok status writes zeros, never NaN or Inf.\n"
                "inline Status kd_fail(double* gamma, Status status) noexcept {\n"
                "  for (int k = 0; k < n_actuators; ++k) gamma[k] = 0.0;\n"
                "  return status;\n"
                "}\n";
-  const std::string includes = printer.uses(Op::sqrt) ? "\n#include <cmath>\n" : "";
+  const std::string includes = printer.uses(Op::sqrt) || p.lu.n > 0 ? "\n#include <cmath>\n" : "";
   const std::string c_indent(std::string("extern \"C\" int kedyn_" + o.name + "_idm(").size(), ' ');
 
   EmittedKernel k;

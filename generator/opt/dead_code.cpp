@@ -5,6 +5,8 @@ namespace kedyn {
 std::vector<bool> live_nodes(const Slp& p) {
   std::vector<bool> live(p.nodes.size(), false);
   for (int o : p.outputs) live[o] = true;
+  for (int o : p.lu.A) live[o] = true;
+  for (int o : p.lu.b) live[o] = true;
   for (const auto& g : p.guards) live[g.lhs] = live[g.rhs] = true;
   for (size_t i = p.nodes.size(); i-- > 0;) {
     if (!live[i]) continue;
@@ -40,6 +42,9 @@ Slp eliminate_dead_code(const Slp& p) {
     out.guards.push_back(g);
   }
   for (int o : p.outputs) out.outputs.push_back(index[o]);
+  out.lu.n = p.lu.n;
+  for (int o : p.lu.A) out.lu.A.push_back(index[o]);
+  for (int o : p.lu.b) out.lu.b.push_back(index[o]);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "report/op_count.hpp"
 
+#include "slp/lu_solve.hpp"
+
 namespace kedyn {
 
 OpCount& OpCount::operator+=(const OpCount& o) {
@@ -27,6 +29,7 @@ OpReport count_ops(const Slp& p) {
     }
   }
   for (const auto& g : p.guards) ++r.stages[static_cast<int>(p.nodes[g.lhs].stage)].cmp;
+  if (p.lu.n > 0) r.stages[static_cast<int>(Stage::solve)] += lu_solve_ops(p.lu.n);
   for (const auto& s : r.stages) r.total += s;
   return r;
 }

@@ -1,5 +1,8 @@
 #include "slp/interpret.hpp"
 
+#include "derive/derivation.hpp"
+#include "slp/lu_solve.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -39,6 +42,16 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
     r.values[i] = v;
   }
   for (int o : p.outputs) r.gamma.push_back(r.status == 0 ? r.values[o] : 0.0);
+  if (p.lu.n > 0) {
+    std::vector<double> A, b;
+    for (int o : p.lu.A) A.push_back(r.values[o]);
+    for (int o : p.lu.b) b.push_back(r.values[o]);
+    r.gamma.assign(p.lu.n, 0.0);
+    if (r.status == 0 && !lu_solve(p.lu.n, A, b, platform_singular_threshold, r.gamma)) {
+      r.status = 2;
+      r.gamma.assign(p.lu.n, 0.0);
+    }
+  }
   return r;
 }
 

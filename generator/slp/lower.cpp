@@ -56,6 +56,13 @@ class Lowering {
       b_.slp.names.push_back({defs[i].name, node});
     }
     b_.set_stage(Stage::solve);
+    if (d_.lu_solve) {
+      LuSolve& lu = b_.slp.lu;
+      lu.n = static_cast<int>(d_.b.size());
+      for (const auto& row : d_.A)
+        for (const auto& a : row) lu.A.push_back(lower(a));
+      for (const auto& v : d_.b) lu.b.push_back(lower(v));
+    }
     for (const auto& gamma : d_.gamma) b_.slp.outputs.push_back(lower(gamma));
     return std::move(b_.slp);
   }
@@ -124,8 +131,12 @@ class Lowering {
         if (!(is_a<numeric>(e.op(i)) && abs(ex_to<numeric>(e.op(i))) == 1)) keys.push_back(f.key);
       }
       std::sort(keys.begin(), keys.end());
-      c.key = fnv(c.key, '*');
-      for (auto k : keys) c.key = fnv(c.key, k);
+      if (keys.size() == 1) {
+        c.key = keys[0];  // -x is x with a sign
+      } else {
+        c.key = fnv(c.key, '*');
+        for (auto k : keys) c.key = fnv(c.key, k);
+      }
     } else if (is_a<power>(e)) {
       const Canon base = canon(e.op(0));
       const ex expo = e.op(1);

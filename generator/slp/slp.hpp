@@ -44,7 +44,15 @@ struct GuardStmt {
   int before_node;  // emitted before the first node with index >= before_node
 };
 
+// Gamma = -A^-1 b by the kernel's fixed-size LU with partial pivoting (r = k > 3).
+struct LuSolve {
+  int n = 0;
+  std::vector<int> A;  // n x n, row-major
+  std::vector<int> b;
+};
+
 struct Slp {
+  LuSolve lu;  // n = 0: gamma comes from outputs
   std::vector<Node> nodes;
   std::vector<NamedValue> names;  // definitions, in order
   std::vector<GuardStmt> guards;

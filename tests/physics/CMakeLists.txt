@@ -45,3 +45,9 @@ if(TARGET kedyn_five_bar)
 else()
   message(STATUS "tests/physics: target kedyn_five_bar not defined; only the oracle self test is built")
 endif()
+
+# Oracles of the other robots: one fragment per robot (<robot>.cmake).
+file(GLOB kedyn_physics_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
+foreach(fragment ${kedyn_physics_fragments})
+  include(${fragment})
+endforeach()

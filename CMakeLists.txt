@@ -32,7 +32,13 @@ include(cmake/KedynKernels.cmake)
 foreach(robot_file ${KEDYN_ROBOT_FILES})
   get_filename_component(robot ${robot_file} NAME_WE)
   kedyn_add_kernel(${robot} ${robot_file})
+  kedyn_add_kernel(${robot} ${robot_file} BAKE)
 endforeach()
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()
 
 if(KEDYN_BUILD_TESTS)
   enable_testing()

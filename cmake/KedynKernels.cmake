@@ -1,13 +1,20 @@
-# kedyn_add_kernel(NAME ROBOT_FILE): regenerate the kernel of one robot file into
-# ${KEDYN_GENERATED_DIR}/NAME with the freshly built generator, and wrap it in a
-# static library target kedyn_NAME (kernels are C++17 and warning-free).
+# kedyn_add_kernel(NAME ROBOT_FILE [BAKE]): regenerate the kernel of one robot
+# file into ${KEDYN_GENERATED_DIR}/NAME with the freshly built generator, and
+# wrap it in a static library target kedyn_NAME (kernels are C++17 and
+# warning-free). BAKE folds the parameters in (target kedyn_NAME_baked).
 function(kedyn_add_kernel name robot_file)
+  cmake_parse_arguments(ARG "BAKE" "" "" ${ARGN})
+  set(flags)
+  if(ARG_BAKE)
+    set(flags --bake --name ${name}_baked)
+    set(name ${name}_baked)
+  endif()
   set(out ${KEDYN_GENERATED_DIR}/${name})
   set(outputs ${out}/${name}_idm.hpp ${out}/${name}_idm.cpp
               ${out}/${name}.report.json ${out}/${name}.report.md)
   add_custom_command(
     OUTPUT ${outputs}
-    COMMAND kedyn generate ${robot_file} -o ${out}
+    COMMAND kedyn generate ${robot_file} -o ${out} ${flags}
     DEPENDS kedyn ${robot_file}
     COMMENT "kedyn: generating ${name}"
     VERBATIM)

@@ -39,3 +39,5 @@ add_test(NAME "kernel compiles: g++ and clang++, -Werror, -fno-exceptions"
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
   add_subdirectory(physics)
 endif()
+
+add_test(NAME "op budget" COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/op_budget.cmake)

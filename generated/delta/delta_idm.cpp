@@ -199,7 +199,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double w_leg1_z = F_x_a1_z * inv_d_a1 + x_a1_z * mu_leg1;
   const double w_leg1_z_by_p1_tau = x_a1_z * mu_leg1_by_p1_tau;
   const double t21 = y_p2_z * p.lp;
-  const double F_q_p2 = x_p2_z * (p.lp * (acc_S_p2_x * p.mp)) * 0.2 - (0.866025403784439 * (x_p2_z * (p.lp * t5)) + t6 * t21) - 0.866025403784439 * tau_joint_p2_x - x_p2_z * (p.lp * (acc_S_p2_y * p.mp)) * 0.3464101615137756 + 0.5 * (0.08333333333333333 * (t0 * (omegad_p2_y * p.mp))) - 0.4 * (p.mp * (acc_S_p2_z + p.g0) * t21) + 0.5 * (x_p2_z * (p.lp * t4)) + 0.866025403784439 * (0.08333333333333333 * (t0 * (omegad_p2_x * p.mp))) - 0.5 * tau_joint_p2_y;
+  const double F_q_p2 = x_p2_z * (p.lp * (acc_S_p2_x * p.mp)) * 0.2 - (0.866025403784439 * (x_p2_z * (p.lp * t5)) + t6 * t21) - 0.866025403784439 * tau_joint_p2_x - x_p2_z * (p.lp * (acc_S_p2_y * p.mp)) * 0.3464101615137756 + t0 * (omegad_p2_y * p.mp) * 0.041666666666666664 - 0.4 * (p.mp * (acc_S_p2_z + p.g0) * t21) + 0.5 * (x_p2_z * (p.lp * t4)) + t0 * (omegad_p2_x * p.mp) * 0.07216878364870324 - 0.5 * tau_joint_p2_y;
   const double t22 = 0.08333333333333333 * (t3 * (omegad_a2_x * p.ma)) + (t12 + T_tip_leg2_x);
   const double t23 = 0.08333333333333333 * (t3 * (omegad_a2_y * p.ma)) + (t13 + T_tip_leg2_y);
   const double t24 = 0.08333333333333333 * (t3 * (omegad_a2_z * p.ma)) + (p.fs * (omega_a2_z - omega_p2_z) + T_tip_leg2_z);
@@ -222,7 +222,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double F_x_a3_x = x_a3_y * t30 - (0.5 * (p.la * t7) + x_a3_z * t29);
   const double t31 = 0.5 * (p.la * t8) - x_a3_z * t28 + x_a3_x * t30;
   const double F_x_a3_z = x_a3_x * t29 - (0.5 * (p.la * t9) + x_a3_y * t28);
-  const double mu_leg3 = 2.220446049250313e-16 * (inv_d_a1 * (2251799813685248.0 * (x_p3_z * (p.lp * F_x_a3_x)) - 3900231685776983.0 * (x_p3_z * (p.lp * t31)) - 4503599627370496.0 * (t27 * F_x_a3_z)) - 4503599627370496.0 * (0.4 * (p.mp * (acc_S_p3_z + p.g0) * t27) - (0.3464101615137756 * (x_p3_z * (p.lp * (acc_S_p3_y * p.mp))) + 0.2 * (x_p3_z * (p.lp * (acc_S_p3_x * p.mp))) + 0.866025403784439 * tau_joint_p3_x + 0.5 * (t7 * t26)) - 0.866025403784439 * (t8 * t26) + 0.866025403784439 * (0.08333333333333333 * (t0 * (omegad_p3_x * p.mp))) - 0.5 * (0.08333333333333333 * (t0 * (omegad_p3_y * p.mp))) + t9 * t27 + 0.5 * tau_joint_p3_y)) / kappa_leg3;
+  const double mu_leg3 = 2.220446049250313e-16 * (inv_d_a1 * (2251799813685248.0 * (x_p3_z * (p.lp * F_x_a3_x)) - 3900231685776983.0 * (x_p3_z * (p.lp * t31)) - 4503599627370496.0 * (t27 * F_x_a3_z)) - 4503599627370496.0 * (0.4 * (p.mp * (acc_S_p3_z + p.g0) * t27) - (0.3464101615137756 * (x_p3_z * (p.lp * (acc_S_p3_y * p.mp))) + 0.2 * (x_p3_z * (p.lp * (acc_S_p3_x * p.mp))) + 0.866025403784439 * tau_joint_p3_x + 0.5 * (t7 * t26)) - 0.866025403784439 * (t8 * t26) + t0 * (omegad_p3_x * p.mp) * 0.07216878364870324 - t0 * (omegad_p3_y * p.mp) * 0.041666666666666664 + t9 * t27 + 0.5 * tau_joint_p3_y)) / kappa_leg3;
   const double mu_leg3_by_p3_tau = 1.0000000000000007 / kappa_leg3;
   const double w_leg3_x = x_a3_x * mu_leg3 + inv_d_a1 * F_x_a3_x;
   const double w_leg3_x_by_p3_tau = x_a3_x * mu_leg3_by_p3_tau;

@@ -106,6 +106,17 @@ int SlpBuilder::mul(int a, int b) {
   if (nb.op == Op::neg) return neg(mul(a, nb.a));
   if (na.op == Op::constant && na.value < 0) return neg(mul(constant(-na.value), b));
   if (nb.op == Op::constant && nb.value < 0) return neg(mul(a, constant(-nb.value)));
+  // c1 (c2 x) = (c1 c2) x: constants gather into one factor (--bake, literal halves).
+  if (na.op == Op::constant || nb.op == Op::constant) {
+    const Node& c = na.op == Op::constant ? na : nb;
+    const Node& other = na.op == Op::constant ? nb : na;
+    if (other.op == Op::mul) {
+      const Node& oa = slp.nodes[other.a];
+      const Node& ob = slp.nodes[other.b];
+      if (oa.op == Op::constant) return mul(constant(c.value * oa.value), other.b);
+      if (ob.op == Op::constant) return mul(constant(c.value * ob.value), other.a);
+    }
+  }
   Node n;
   n.op = Op::mul;
   n.a = a;

@@ -14,6 +14,7 @@ add_library(kedyn_generator STATIC
   derive/forces.cpp
   derive/dynamic_coordinates.cpp
   derive/solve.cpp
+  derive/state_residuals.cpp
   derive/derivation.cpp
   derive/evaluate.cpp
   slp/interpret.cpp

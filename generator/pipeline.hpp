@@ -21,7 +21,8 @@ struct GenerateOptions {
 
 struct Generated {
   std::unique_ptr<Derivation> derivation;
-  Slp program;  // after all passes
+  Slp program;            // idm, after all passes
+  Slp residual_program;   // check_state
   OpReport ops;
   EmitOptions emit;
   EmittedKernel kernel;

@@ -41,3 +41,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
 endif()
 
 add_test(NAME "op budget" COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/op_budget.cmake)
+
+# check_state and noise: a kernel test (links the regenerated five-bar kernel).
+add_executable(test_check_state test_check_state.cpp)
+target_link_libraries(test_check_state PRIVATE kedyn_five_bar Catch2::Catch2 Eigen3::Eigen)
+target_include_directories(test_check_state PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
+target_compile_options(test_check_state PRIVATE -Wall -Wextra)
+catch_discover_tests(test_check_state TEST_PREFIX "test_check_state: ")

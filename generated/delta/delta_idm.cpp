@@ -249,11 +249,129 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t37 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
   const double Gamma_p2_tau = -(inv_det_A * (b_fx * t34 - w_leg3_x_by_p3_tau * t37 - w_leg1_x_by_p1_tau * t36));
   const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t37 + w_leg1_x_by_p1_tau * t35 + b_fx * t33));
-  // --- actuator efforts ---
+  // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
   gamma[2] = Gamma_p3_tau;  // p3.tau
   return Status::ok;
+}
+
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept {
+  // --- inputs: state, rates, accelerations ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_p1_z = s[2];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_a1_z = s[5];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_p2_z = s[8];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_a2_z = s[11];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_p3_z = s[14];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double x_a3_z = s[17];
+  const double p_x = s[18];
+  const double p_y = s[19];
+  const double p_z = s[20];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_p1_z = sd[2];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_a1_z = sd[5];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_p2_z = sd[8];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_a2_z = sd[11];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_p3_z = sd[14];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double xd_a3_z = sd[17];
+  const double v_x = sd[18];
+  const double v_y = sd[19];
+  const double v_z = sd[20];
+  // --- residuals of the measured state ---
+  const double res_p1_unit = x_p1_y * x_p1_y + x_p1_x * x_p1_x + x_p1_z * x_p1_z - 1.0;
+  const double res_p1_x_dot = x_p1_z * xd_p1_z + x_p1_y * xd_p1_y + x_p1_x * xd_p1_x;
+  const double res_a1_unit = x_a1_x * x_a1_x + x_a1_z * x_a1_z - 1.0 + x_a1_y * x_a1_y;
+  const double res_a1_x_dot = x_a1_x * xd_a1_x + x_a1_y * xd_a1_y + x_a1_z * xd_a1_z;
+  const double res_p2_unit = x_p2_z * x_p2_z + x_p2_y * x_p2_y + x_p2_x * x_p2_x - 1.0;
+  const double res_p2_x_dot = x_p2_x * xd_p2_x + x_p2_z * xd_p2_z + x_p2_y * xd_p2_y;
+  const double res_p2_axis = -(x_p2_y * 0.5 + x_p2_x * 0.866025403784439);
+  const double res_p2_axis_dot = -(xd_p2_x * 0.866025403784439 + xd_p2_y * 0.5);
+  const double res_a2_unit = x_a2_x * x_a2_x + x_a2_z * x_a2_z + x_a2_y * x_a2_y - 1.0;
+  const double res_a2_x_dot = x_a2_z * xd_a2_z + x_a2_x * xd_a2_x + x_a2_y * xd_a2_y;
+  const double res_p3_unit = x_p3_x * x_p3_x + x_p3_z * x_p3_z + x_p3_y * x_p3_y - 1.0;
+  const double res_p3_x_dot = x_p3_x * xd_p3_x + x_p3_y * xd_p3_y + x_p3_z * xd_p3_z;
+  const double res_p3_axis = 0.866025403784439 * x_p3_x - 0.5 * x_p3_y;
+  const double res_p3_axis_dot = 0.866025403784439 * xd_p3_x - 0.5 * xd_p3_y;
+  const double res_a3_unit = x_a3_x * x_a3_x + x_a3_z * x_a3_z + x_a3_y * x_a3_y - 1.0;
+  const double res_a3_x_dot = x_a3_x * xd_a3_x + x_a3_y * xd_a3_y + x_a3_z * xd_a3_z;
+  const double res_leg1_closure_x = -(x_a1_x * p.la + x_p1_x * p.lp - p_x + 0.15000000000000002);
+  const double res_leg1_closure_y = -(x_p1_y * p.lp - p_y + x_a1_y * p.la);
+  const double res_leg1_closure_z = -(x_p1_z * p.lp - p_z + x_a1_z * p.la);
+  const double res_leg1_closure_dot_x = -(xd_a1_x * p.la - v_x + xd_p1_x * p.lp);
+  const double res_leg1_closure_dot_y = v_y - (xd_p1_y * p.lp + xd_a1_y * p.la);
+  const double res_leg1_closure_dot_z = -(xd_p1_z * p.lp - v_z + xd_a1_z * p.la);
+  const double res_leg2_closure_x = p_x - x_p2_x * p.lp + 0.07500000000000001 - x_a2_x * p.la;
+  const double res_leg2_closure_y = p_y - 0.12990381056766612 - x_p2_y * p.lp - x_a2_y * p.la;
+  const double res_leg2_closure_z = p_z - x_p2_z * p.lp - x_a2_z * p.la;
+  const double res_leg2_closure_dot_x = -(xd_p2_x * p.lp - v_x + xd_a2_x * p.la);
+  const double res_leg2_closure_dot_y = -(xd_a2_y * p.la - v_y + xd_p2_y * p.lp);
+  const double res_leg2_closure_dot_z = v_z - (xd_a2_z * p.la + xd_p2_z * p.lp);
+  const double res_leg3_closure_x = 0.07500000000000001 - (x_p3_x * p.lp - p_x + x_a3_x * p.la);
+  const double res_leg3_closure_y = -(x_a3_y * p.la - p_y - 0.12990381056766612 + x_p3_y * p.lp);
+  const double res_leg3_closure_z = p_z - x_a3_z * p.la - x_p3_z * p.lp;
+  const double res_leg3_closure_dot_x = -(xd_a3_x * p.la - v_x + xd_p3_x * p.lp);
+  const double res_leg3_closure_dot_y = v_y - (xd_a3_y * p.la + xd_p3_y * p.lp);
+  const double res_leg3_closure_dot_z = -(xd_p3_z * p.lp - v_z + xd_a3_z * p.la);
+  // --- outputs ---
+  residual[0] = res_p1_unit;  // p1.unit
+  residual[1] = res_p1_x_dot;  // p1.x_dot
+  residual[2] = x_p1_y;  // p1.axis
+  residual[3] = xd_p1_y;  // p1.axis_dot
+  residual[4] = res_a1_unit;  // a1.unit
+  residual[5] = res_a1_x_dot;  // a1.x_dot
+  residual[6] = res_p2_unit;  // p2.unit
+  residual[7] = res_p2_x_dot;  // p2.x_dot
+  residual[8] = res_p2_axis;  // p2.axis
+  residual[9] = res_p2_axis_dot;  // p2.axis_dot
+  residual[10] = res_a2_unit;  // a2.unit
+  residual[11] = res_a2_x_dot;  // a2.x_dot
+  residual[12] = res_p3_unit;  // p3.unit
+  residual[13] = res_p3_x_dot;  // p3.x_dot
+  residual[14] = res_p3_axis;  // p3.axis
+  residual[15] = res_p3_axis_dot;  // p3.axis_dot
+  residual[16] = res_a3_unit;  // a3.unit
+  residual[17] = res_a3_x_dot;  // a3.x_dot
+  residual[18] = res_leg1_closure_x;  // leg1.closure_x
+  residual[19] = res_leg1_closure_y;  // leg1.closure_y
+  residual[20] = res_leg1_closure_z;  // leg1.closure_z
+  residual[21] = res_leg1_closure_dot_x;  // leg1.closure_dot_x
+  residual[22] = res_leg1_closure_dot_y;  // leg1.closure_dot_y
+  residual[23] = res_leg1_closure_dot_z;  // leg1.closure_dot_z
+  residual[24] = res_leg2_closure_x;  // leg2.closure_x
+  residual[25] = res_leg2_closure_y;  // leg2.closure_y
+  residual[26] = res_leg2_closure_z;  // leg2.closure_z
+  residual[27] = res_leg2_closure_dot_x;  // leg2.closure_dot_x
+  residual[28] = res_leg2_closure_dot_y;  // leg2.closure_dot_y
+  residual[29] = res_leg2_closure_dot_z;  // leg2.closure_dot_z
+  residual[30] = res_leg3_closure_x;  // leg3.closure_x
+  residual[31] = res_leg3_closure_y;  // leg3.closure_y
+  residual[32] = res_leg3_closure_z;  // leg3.closure_z
+  residual[33] = res_leg3_closure_dot_x;  // leg3.closure_dot_x
+  residual[34] = res_leg3_closure_dot_y;  // leg3.closure_dot_y
+  residual[35] = res_leg3_closure_dot_z;  // leg3.closure_dot_z
 }
 
 }  // namespace kedyn::delta
@@ -274,4 +392,22 @@ extern "C" int kedyn_delta_idm(const double* s, const double* sd, const double* 
     p.fs = params[9];
   }
   return static_cast<int>(kedyn::delta::idm(s, sd, sdd, p, gamma));
+}
+
+extern "C" void kedyn_delta_check_state(const double* s, const double* sd, const double* params,
+                                       double* residual) noexcept {
+  kedyn::delta::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fs = params[9];
+  }
+  kedyn::delta::check_state(s, sd, p, residual);
 }

@@ -59,8 +59,51 @@ inline constexpr double platform_singular_threshold = 1e-09;
 // s[n_state], sd[n_rate], sdd[n_rate] in, gamma[n_actuators] out.
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
 
+// How far a measured (s, sd) is from a consistent state: residual[n_residuals],
+// all zero for a consistent state (SI units):
+//   [0] p1.unit
+//   [1] p1.x_dot
+//   [2] p1.axis
+//   [3] p1.axis_dot
+//   [4] a1.unit
+//   [5] a1.x_dot
+//   [6] p2.unit
+//   [7] p2.x_dot
+//   [8] p2.axis
+//   [9] p2.axis_dot
+//   [10] a2.unit
+//   [11] a2.x_dot
+//   [12] p3.unit
+//   [13] p3.x_dot
+//   [14] p3.axis
+//   [15] p3.axis_dot
+//   [16] a3.unit
+//   [17] a3.x_dot
+//   [18] leg1.closure_x
+//   [19] leg1.closure_y
+//   [20] leg1.closure_z
+//   [21] leg1.closure_dot_x
+//   [22] leg1.closure_dot_y
+//   [23] leg1.closure_dot_z
+//   [24] leg2.closure_x
+//   [25] leg2.closure_y
+//   [26] leg2.closure_z
+//   [27] leg2.closure_dot_x
+//   [28] leg2.closure_dot_y
+//   [29] leg2.closure_dot_z
+//   [30] leg3.closure_x
+//   [31] leg3.closure_y
+//   [32] leg3.closure_z
+//   [33] leg3.closure_dot_x
+//   [34] leg3.closure_dot_y
+//   [35] leg3.closure_dot_z
+inline constexpr int n_residuals = 36;
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
+
 }  // namespace kedyn::delta
 
 // C ABI: params holds n_params values in file order, or is NULL for the defaults.
 extern "C" int kedyn_delta_idm(const double* s, const double* sd, const double* sdd, const double* params,
                                double* gamma) noexcept;
+extern "C" void kedyn_delta_check_state(const double* s, const double* sd, const double* params,
+                                       double* residual) noexcept;

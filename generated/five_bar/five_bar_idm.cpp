@@ -119,10 +119,56 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double inv_det_A = 1.0 / det_A;
   const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
   const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
-  // --- actuator efforts ---
+  // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
   return Status::ok;
+}
+
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept {
+  // --- inputs: state, rates, accelerations ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  // --- residuals of the measured state ---
+  const double res_p1_unit = x_p1_y * x_p1_y + x_p1_x * x_p1_x - 1.0;
+  const double res_p1_x_dot = x_p1_y * xd_p1_y + x_p1_x * xd_p1_x;
+  const double res_a1_unit = x_a1_x * x_a1_x - 1.0 + x_a1_y * x_a1_y;
+  const double res_a1_x_dot = x_a1_x * xd_a1_x + x_a1_y * xd_a1_y;
+  const double res_p2_unit = x_p2_y * x_p2_y + x_p2_x * x_p2_x - 1.0;
+  const double res_p2_x_dot = x_p2_x * xd_p2_x + x_p2_y * xd_p2_y;
+  const double res_a2_unit = x_a2_x * x_a2_x + x_a2_y * x_a2_y - 1.0;
+  const double res_a2_x_dot = x_a2_x * xd_a2_x + x_a2_y * xd_a2_y;
+  const double res_leg2_closure_x = x_a2_x * p.la - (x_a1_x * p.la + x_p1_x * p.lp - 0.2 - x_p2_x * p.lp);
+  const double res_leg2_closure_y = x_a2_y * p.la - (x_p1_y * p.lp - x_p2_y * p.lp + x_a1_y * p.la);
+  const double res_leg2_closure_dot_x = xd_p2_x * p.lp - xd_a1_x * p.la + xd_a2_x * p.la - xd_p1_x * p.lp;
+  const double res_leg2_closure_dot_y = xd_p2_y * p.lp - (xd_p1_y * p.lp + xd_a1_y * p.la - xd_a2_y * p.la);
+  // --- outputs ---
+  residual[0] = res_p1_unit;  // p1.unit
+  residual[1] = res_p1_x_dot;  // p1.x_dot
+  residual[2] = res_a1_unit;  // a1.unit
+  residual[3] = res_a1_x_dot;  // a1.x_dot
+  residual[4] = res_p2_unit;  // p2.unit
+  residual[5] = res_p2_x_dot;  // p2.x_dot
+  residual[6] = res_a2_unit;  // a2.unit
+  residual[7] = res_a2_x_dot;  // a2.x_dot
+  residual[8] = res_leg2_closure_x;  // leg2.closure_x
+  residual[9] = res_leg2_closure_y;  // leg2.closure_y
+  residual[10] = res_leg2_closure_dot_x;  // leg2.closure_dot_x
+  residual[11] = res_leg2_closure_dot_y;  // leg2.closure_dot_y
 }
 
 }  // namespace kedyn::five_bar
@@ -143,4 +189,22 @@ extern "C" int kedyn_five_bar_idm(const double* s, const double* sd, const doubl
     p.fp = params[9];
   }
   return static_cast<int>(kedyn::five_bar::idm(s, sd, sdd, p, gamma));
+}
+
+extern "C" void kedyn_five_bar_check_state(const double* s, const double* sd, const double* params,
+                                          double* residual) noexcept {
+  kedyn::five_bar::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mE = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fp = params[9];
+  }
+  kedyn::five_bar::check_state(s, sd, p, residual);
 }

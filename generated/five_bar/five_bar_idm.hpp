@@ -53,8 +53,27 @@ inline constexpr double platform_singular_threshold = 1e-09;
 // s[n_state], sd[n_rate], sdd[n_rate] in, gamma[n_actuators] out.
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
 
+// How far a measured (s, sd) is from a consistent state: residual[n_residuals],
+// all zero for a consistent state (SI units):
+//   [0] p1.unit
+//   [1] p1.x_dot
+//   [2] a1.unit
+//   [3] a1.x_dot
+//   [4] p2.unit
+//   [5] p2.x_dot
+//   [6] a2.unit
+//   [7] a2.x_dot
+//   [8] leg2.closure_x
+//   [9] leg2.closure_y
+//   [10] leg2.closure_dot_x
+//   [11] leg2.closure_dot_y
+inline constexpr int n_residuals = 12;
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
+
 }  // namespace kedyn::five_bar
 
 // C ABI: params holds n_params values in file order, or is NULL for the defaults.
 extern "C" int kedyn_five_bar_idm(const double* s, const double* sd, const double* sdd, const double* params,
                                   double* gamma) noexcept;
+extern "C" void kedyn_five_bar_check_state(const double* s, const double* sd, const double* params,
+                                          double* residual) noexcept;

@@ -82,8 +82,69 @@ inline constexpr double platform_singular_threshold = 1e-09;
 // s[n_state], sd[n_rate], sdd[n_rate] in, gamma[n_actuators] out.
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
 
+// How far a measured (s, sd) is from a consistent state: residual[n_residuals],
+// all zero for a consistent state (SI units):
+//   [0] s1.unit
+//   [1] s1.x_dot
+//   [2] s2.unit
+//   [3] s2.x_dot
+//   [4] s3.unit
+//   [5] s3.x_dot
+//   [6] s4.unit
+//   [7] s4.x_dot
+//   [8] s5.unit
+//   [9] s5.x_dot
+//   [10] s6.unit
+//   [11] s6.x_dot
+//   [12] leg1.closure_x
+//   [13] leg1.closure_y
+//   [14] leg1.closure_z
+//   [15] leg1.closure_dot_x
+//   [16] leg1.closure_dot_y
+//   [17] leg1.closure_dot_z
+//   [18] leg2.closure_x
+//   [19] leg2.closure_y
+//   [20] leg2.closure_z
+//   [21] leg2.closure_dot_x
+//   [22] leg2.closure_dot_y
+//   [23] leg2.closure_dot_z
+//   [24] leg3.closure_x
+//   [25] leg3.closure_y
+//   [26] leg3.closure_z
+//   [27] leg3.closure_dot_x
+//   [28] leg3.closure_dot_y
+//   [29] leg3.closure_dot_z
+//   [30] leg4.closure_x
+//   [31] leg4.closure_y
+//   [32] leg4.closure_z
+//   [33] leg4.closure_dot_x
+//   [34] leg4.closure_dot_y
+//   [35] leg4.closure_dot_z
+//   [36] leg5.closure_x
+//   [37] leg5.closure_y
+//   [38] leg5.closure_z
+//   [39] leg5.closure_dot_x
+//   [40] leg5.closure_dot_y
+//   [41] leg5.closure_dot_z
+//   [42] leg6.closure_x
+//   [43] leg6.closure_y
+//   [44] leg6.closure_z
+//   [45] leg6.closure_dot_x
+//   [46] leg6.closure_dot_y
+//   [47] leg6.closure_dot_z
+//   [48] platform.R_00
+//   [49] platform.R_01
+//   [50] platform.R_02
+//   [51] platform.R_11
+//   [52] platform.R_12
+//   [53] platform.R_22
+inline constexpr int n_residuals = 54;
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
+
 }  // namespace kedyn::gough_stewart
 
 // C ABI: params holds n_params values in file order, or is NULL for the defaults.
 extern "C" int kedyn_gough_stewart_idm(const double* s, const double* sd, const double* sdd, const double* params,
                                        double* gamma) noexcept;
+extern "C" void kedyn_gough_stewart_check_state(const double* s, const double* sd, const double* params,
+                                               double* residual) noexcept;

@@ -160,11 +160,95 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t28 = w_leg1_y_by_s1_force * b_fz - w_leg1_z_by_s1_force * b_fy;
   const double Gamma_s2_force = -(inv_det_A * (w_leg1_x_by_s1_force * t27 + b_fx * t25 - t20 * t28));
   const double Gamma_s3_force = inv_det_A * (w_leg2_x_by_s2_force * t28 - b_fx * t23 - w_leg1_x_by_s1_force * t26);
-  // --- actuator efforts ---
+  // --- outputs ---
   gamma[0] = Gamma_s1_force;  // s1.force
   gamma[1] = Gamma_s2_force;  // s2.force
   gamma[2] = Gamma_s3_force;  // s3.force
   return Status::ok;
+}
+
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept {
+  // --- inputs: state, rates, accelerations ---
+  const double d_s1 = s[0];
+  const double x_b1_x = s[1];
+  const double x_b1_y = s[2];
+  const double x_b1_z = s[3];
+  const double d_s2 = s[4];
+  const double x_b2_x = s[5];
+  const double x_b2_y = s[6];
+  const double x_b2_z = s[7];
+  const double d_s3 = s[8];
+  const double x_b3_x = s[9];
+  const double x_b3_y = s[10];
+  const double x_b3_z = s[11];
+  const double p_x = s[12];
+  const double p_y = s[13];
+  const double p_z = s[14];
+  const double dd_s1 = sd[0];
+  const double xd_b1_x = sd[1];
+  const double xd_b1_y = sd[2];
+  const double xd_b1_z = sd[3];
+  const double dd_s2 = sd[4];
+  const double xd_b2_x = sd[5];
+  const double xd_b2_y = sd[6];
+  const double xd_b2_z = sd[7];
+  const double dd_s3 = sd[8];
+  const double xd_b3_x = sd[9];
+  const double xd_b3_y = sd[10];
+  const double xd_b3_z = sd[11];
+  const double v_x = sd[12];
+  const double v_y = sd[13];
+  const double v_z = sd[14];
+  // --- residuals of the measured state ---
+  const double res_b1_unit = x_b1_x * x_b1_x + x_b1_y * x_b1_y + x_b1_z * x_b1_z - 1.0;
+  const double res_b1_x_dot = x_b1_y * xd_b1_y + x_b1_x * xd_b1_x + x_b1_z * xd_b1_z;
+  const double res_b2_unit = x_b2_x * x_b2_x + x_b2_z * x_b2_z + x_b2_y * x_b2_y - 1.0;
+  const double res_b2_x_dot = x_b2_y * xd_b2_y + x_b2_z * xd_b2_z + x_b2_x * xd_b2_x;
+  const double res_b3_unit = x_b3_x * x_b3_x + x_b3_z * x_b3_z + x_b3_y * x_b3_y - 1.0;
+  const double res_b3_x_dot = x_b3_z * xd_b3_z + x_b3_x * xd_b3_x + x_b3_y * xd_b3_y;
+  const double res_leg1_closure_x = 0.77 - (x_b1_x * p.L - p_x + d_s1);
+  const double res_leg1_closure_y = p_y - x_b1_y * p.L;
+  const double res_leg1_closure_z = p_z - x_b1_z * p.L;
+  const double res_leg1_closure_dot_x = v_x - (dd_s1 + xd_b1_x * p.L);
+  const double res_leg1_closure_dot_y = v_y - xd_b1_y * p.L;
+  const double res_leg1_closure_dot_z = v_z - xd_b1_z * p.L;
+  const double res_leg2_closure_x = p_x - x_b2_x * p.L;
+  const double res_leg2_closure_y = 0.77 + (p_y - d_s2 - x_b2_y * p.L);
+  const double res_leg2_closure_z = p_z - x_b2_z * p.L;
+  const double res_leg2_closure_dot_x = v_x - xd_b2_x * p.L;
+  const double res_leg2_closure_dot_y = -(dd_s2 - v_y + xd_b2_y * p.L);
+  const double res_leg2_closure_dot_z = v_z - xd_b2_z * p.L;
+  const double res_leg3_closure_x = p_x - x_b3_x * p.L;
+  const double res_leg3_closure_y = p_y - x_b3_y * p.L;
+  const double res_leg3_closure_z = p_z + d_s3 - x_b3_z * p.L - 0.77;
+  const double res_leg3_closure_dot_x = v_x - xd_b3_x * p.L;
+  const double res_leg3_closure_dot_y = v_y - xd_b3_y * p.L;
+  const double res_leg3_closure_dot_z = v_z + (dd_s3 - xd_b3_z * p.L);
+  // --- outputs ---
+  residual[0] = res_b1_unit;  // b1.unit
+  residual[1] = res_b1_x_dot;  // b1.x_dot
+  residual[2] = res_b2_unit;  // b2.unit
+  residual[3] = res_b2_x_dot;  // b2.x_dot
+  residual[4] = res_b3_unit;  // b3.unit
+  residual[5] = res_b3_x_dot;  // b3.x_dot
+  residual[6] = res_leg1_closure_x;  // leg1.closure_x
+  residual[7] = res_leg1_closure_y;  // leg1.closure_y
+  residual[8] = res_leg1_closure_z;  // leg1.closure_z
+  residual[9] = res_leg1_closure_dot_x;  // leg1.closure_dot_x
+  residual[10] = res_leg1_closure_dot_y;  // leg1.closure_dot_y
+  residual[11] = res_leg1_closure_dot_z;  // leg1.closure_dot_z
+  residual[12] = res_leg2_closure_x;  // leg2.closure_x
+  residual[13] = res_leg2_closure_y;  // leg2.closure_y
+  residual[14] = res_leg2_closure_z;  // leg2.closure_z
+  residual[15] = res_leg2_closure_dot_x;  // leg2.closure_dot_x
+  residual[16] = res_leg2_closure_dot_y;  // leg2.closure_dot_y
+  residual[17] = res_leg2_closure_dot_z;  // leg2.closure_dot_z
+  residual[18] = res_leg3_closure_x;  // leg3.closure_x
+  residual[19] = res_leg3_closure_y;  // leg3.closure_y
+  residual[20] = res_leg3_closure_z;  // leg3.closure_z
+  residual[21] = res_leg3_closure_dot_x;  // leg3.closure_dot_x
+  residual[22] = res_leg3_closure_dot_y;  // leg3.closure_dot_y
+  residual[23] = res_leg3_closure_dot_z;  // leg3.closure_dot_z
 }
 
 }  // namespace kedyn::orthoglide
@@ -184,4 +268,21 @@ extern "C" int kedyn_orthoglide_idm(const double* s, const double* sd, const dou
     p.fu = params[8];
   }
   return static_cast<int>(kedyn::orthoglide::idm(s, sd, sdd, p, gamma));
+}
+
+extern "C" void kedyn_orthoglide_check_state(const double* s, const double* sd, const double* params,
+                                            double* residual) noexcept {
+  kedyn::orthoglide::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.L = params[1];
+    p.mc = params[2];
+    p.mb = params[3];
+    p.mP = params[4];
+    p.mrot = params[5];
+    p.fv = params[6];
+    p.fc = params[7];
+    p.fu = params[8];
+  }
+  kedyn::orthoglide::check_state(s, sd, p, residual);
 }

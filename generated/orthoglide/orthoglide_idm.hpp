@@ -58,8 +58,39 @@ inline constexpr double platform_singular_threshold = 1e-09;
 // s[n_state], sd[n_rate], sdd[n_rate] in, gamma[n_actuators] out.
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
 
+// How far a measured (s, sd) is from a consistent state: residual[n_residuals],
+// all zero for a consistent state (SI units):
+//   [0] b1.unit
+//   [1] b1.x_dot
+//   [2] b2.unit
+//   [3] b2.x_dot
+//   [4] b3.unit
+//   [5] b3.x_dot
+//   [6] leg1.closure_x
+//   [7] leg1.closure_y
+//   [8] leg1.closure_z
+//   [9] leg1.closure_dot_x
+//   [10] leg1.closure_dot_y
+//   [11] leg1.closure_dot_z
+//   [12] leg2.closure_x
+//   [13] leg2.closure_y
+//   [14] leg2.closure_z
+//   [15] leg2.closure_dot_x
+//   [16] leg2.closure_dot_y
+//   [17] leg2.closure_dot_z
+//   [18] leg3.closure_x
+//   [19] leg3.closure_y
+//   [20] leg3.closure_z
+//   [21] leg3.closure_dot_x
+//   [22] leg3.closure_dot_y
+//   [23] leg3.closure_dot_z
+inline constexpr int n_residuals = 24;
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
+
 }  // namespace kedyn::orthoglide
 
 // C ABI: params holds n_params values in file order, or is NULL for the defaults.
 extern "C" int kedyn_orthoglide_idm(const double* s, const double* sd, const double* sdd, const double* params,
                                     double* gamma) noexcept;
+extern "C" void kedyn_orthoglide_check_state(const double* s, const double* sd, const double* params,
+                                            double* residual) noexcept;

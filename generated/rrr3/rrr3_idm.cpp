@@ -189,11 +189,112 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t37 = b_fy * A_tz_p1_tau - w_leg1_y_by_p1_tau * b_tz;
   const double Gamma_p2_tau = -(t34 * (w_leg1_x_by_p1_tau * t36 + w_leg3_x_by_p3_tau * t37 + t29 * t31));
   const double Gamma_p3_tau = t34 * (w_leg1_x_by_p1_tau * t35 + w_leg2_x_by_p2_tau * t37 + t29 * t32);
-  // --- actuator efforts ---
+  // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
   gamma[2] = Gamma_p3_tau;  // p3.tau
   return Status::ok;
+}
+
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept {
+  // --- inputs: state, rates, accelerations ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double p_x = s[18];
+  const double p_y = s[19];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double v_x = sd[18];
+  const double v_y = sd[19];
+  const double omega_z = sd[23];
+  // --- residuals of the measured state ---
+  const double res_p1_unit = x_p1_y * x_p1_y + x_p1_x * x_p1_x - 1.0;
+  const double res_p1_x_dot = x_p1_y * xd_p1_y + x_p1_x * xd_p1_x;
+  const double res_a1_unit = x_a1_x * x_a1_x - 1.0 + x_a1_y * x_a1_y;
+  const double res_a1_x_dot = x_a1_x * xd_a1_x + x_a1_y * xd_a1_y;
+  const double res_p2_unit = x_p2_y * x_p2_y + x_p2_x * x_p2_x - 1.0;
+  const double res_p2_x_dot = x_p2_x * xd_p2_x + x_p2_y * xd_p2_y;
+  const double res_a2_unit = x_a2_x * x_a2_x + x_a2_y * x_a2_y - 1.0;
+  const double res_a2_x_dot = x_a2_x * xd_a2_x + x_a2_y * xd_a2_y;
+  const double res_p3_unit = x_p3_x * x_p3_x + x_p3_y * x_p3_y - 1.0;
+  const double res_p3_x_dot = x_p3_x * xd_p3_x + x_p3_y * xd_p3_y;
+  const double res_a3_unit = x_a3_x * x_a3_x + x_a3_y * x_a3_y - 1.0;
+  const double res_a3_x_dot = x_a3_x * xd_a3_x + x_a3_y * xd_a3_y;
+  const double res_leg1_closure_x = p_x - (x_a1_x * p.la + x_p1_x * p.lp - R_01 * 0.05);
+  const double res_leg1_closure_y = -(x_p1_y * p.lp - 0.05 * R_11 + 0.3 - p_y + x_a1_y * p.la);
+  const double res_leg1_closure_dot_x = -(xd_a1_x * p.la - v_x + 0.05 * (R_11 * omega_z) + xd_p1_x * p.lp);
+  const double res_leg1_closure_dot_y = v_y - (xd_p1_y * p.lp + xd_a1_y * p.la - 0.05 * (R_01 * omega_z));
+  const double t0 = R_00 * 0.0433012701892219;
+  const double t1 = R_01 * 0.025;
+  const double res_leg2_closure_x = p_x - x_p2_x * p.lp + 0.259807621135332 - t0 - t1 - x_a2_x * p.la;
+  const double t2 = 0.0433012701892219 * R_10;
+  const double t3 = R_11 * 0.025;
+  const double res_leg2_closure_y = -(t2 - p_y - 0.15 + t3 + x_p2_y * p.lp + x_a2_y * p.la);
+  const double t4 = R_11 * 3602879701896397.0;
+  const double t5 = R_10 * 6240370697243165.0;
+  const double res_leg2_closure_dot_x = -(xd_p2_x * p.lp - omega_z * (t4 + t5) * 6.938893903907228e-18 - v_x + xd_a2_x * p.la);
+  const double t6 = R_01 * 3602879701896397.0;
+  const double t7 = R_00 * 6240370697243165.0;
+  const double res_leg2_closure_dot_y = -(6.938893903907228e-18 * (omega_z * (t6 + t7)) + xd_a2_y * p.la - v_y + xd_p2_y * p.lp);
+  const double res_leg3_closure_x = -(t1 + (0.259807621135332 + (x_p3_x * p.lp - p_x + x_a3_x * p.la) - t0));
+  const double res_leg3_closure_y = -(t3 + (x_a3_y * p.la - t2 - p_y - 0.15) + x_p3_y * p.lp);
+  const double res_leg3_closure_dot_x = v_x + (6.938893903907228e-18 * (omega_z * (t4 - t5)) - xd_a3_x * p.la) - xd_p3_x * p.lp;
+  const double res_leg3_closure_dot_y = -(xd_a3_y * p.la + xd_p3_y * p.lp - v_y + 6.938893903907228e-18 * (omega_z * (t6 - t7)));
+  const double res_platform_R_00 = R_00 * R_00 + R_10 * R_10 - 1.0;
+  const double res_platform_R_01 = R_11 * R_10 + R_01 * R_00;
+  const double res_platform_R_11 = R_11 * R_11 + R_01 * R_01 - 1.0;
+  // --- outputs ---
+  residual[0] = res_p1_unit;  // p1.unit
+  residual[1] = res_p1_x_dot;  // p1.x_dot
+  residual[2] = res_a1_unit;  // a1.unit
+  residual[3] = res_a1_x_dot;  // a1.x_dot
+  residual[4] = res_p2_unit;  // p2.unit
+  residual[5] = res_p2_x_dot;  // p2.x_dot
+  residual[6] = res_a2_unit;  // a2.unit
+  residual[7] = res_a2_x_dot;  // a2.x_dot
+  residual[8] = res_p3_unit;  // p3.unit
+  residual[9] = res_p3_x_dot;  // p3.x_dot
+  residual[10] = res_a3_unit;  // a3.unit
+  residual[11] = res_a3_x_dot;  // a3.x_dot
+  residual[12] = res_leg1_closure_x;  // leg1.closure_x
+  residual[13] = res_leg1_closure_y;  // leg1.closure_y
+  residual[14] = res_leg1_closure_dot_x;  // leg1.closure_dot_x
+  residual[15] = res_leg1_closure_dot_y;  // leg1.closure_dot_y
+  residual[16] = res_leg2_closure_x;  // leg2.closure_x
+  residual[17] = res_leg2_closure_y;  // leg2.closure_y
+  residual[18] = res_leg2_closure_dot_x;  // leg2.closure_dot_x
+  residual[19] = res_leg2_closure_dot_y;  // leg2.closure_dot_y
+  residual[20] = res_leg3_closure_x;  // leg3.closure_x
+  residual[21] = res_leg3_closure_y;  // leg3.closure_y
+  residual[22] = res_leg3_closure_dot_x;  // leg3.closure_dot_x
+  residual[23] = res_leg3_closure_dot_y;  // leg3.closure_dot_y
+  residual[24] = res_platform_R_00;  // platform.R_00
+  residual[25] = res_platform_R_01;  // platform.R_01
+  residual[26] = res_platform_R_11;  // platform.R_11
 }
 
 }  // namespace kedyn::rrr3
@@ -216,4 +317,24 @@ extern "C" int kedyn_rrr3_idm(const double* s, const double* sd, const double* s
     p.ft = params[11];
   }
   return static_cast<int>(kedyn::rrr3::idm(s, sd, sdd, p, gamma));
+}
+
+extern "C" void kedyn_rrr3_check_state(const double* s, const double* sd, const double* params,
+                                      double* residual) noexcept {
+  kedyn::rrr3::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.IP = params[6];
+    p.Irot = params[7];
+    p.fv = params[8];
+    p.fc = params[9];
+    p.fe = params[10];
+    p.ft = params[11];
+  }
+  kedyn::rrr3::check_state(s, sd, p, residual);
 }

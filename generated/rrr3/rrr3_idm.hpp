@@ -63,8 +63,42 @@ inline constexpr double platform_singular_threshold = 1e-09;
 // s[n_state], sd[n_rate], sdd[n_rate] in, gamma[n_actuators] out.
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
 
+// How far a measured (s, sd) is from a consistent state: residual[n_residuals],
+// all zero for a consistent state (SI units):
+//   [0] p1.unit
+//   [1] p1.x_dot
+//   [2] a1.unit
+//   [3] a1.x_dot
+//   [4] p2.unit
+//   [5] p2.x_dot
+//   [6] a2.unit
+//   [7] a2.x_dot
+//   [8] p3.unit
+//   [9] p3.x_dot
+//   [10] a3.unit
+//   [11] a3.x_dot
+//   [12] leg1.closure_x
+//   [13] leg1.closure_y
+//   [14] leg1.closure_dot_x
+//   [15] leg1.closure_dot_y
+//   [16] leg2.closure_x
+//   [17] leg2.closure_y
+//   [18] leg2.closure_dot_x
+//   [19] leg2.closure_dot_y
+//   [20] leg3.closure_x
+//   [21] leg3.closure_y
+//   [22] leg3.closure_dot_x
+//   [23] leg3.closure_dot_y
+//   [24] platform.R_00
+//   [25] platform.R_01
+//   [26] platform.R_11
+inline constexpr int n_residuals = 27;
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
+
 }  // namespace kedyn::rrr3
 
 // C ABI: params holds n_params values in file order, or is NULL for the defaults.
 extern "C" int kedyn_rrr3_idm(const double* s, const double* sd, const double* sdd, const double* params,
                               double* gamma) noexcept;
+extern "C" void kedyn_rrr3_check_state(const double* s, const double* sd, const double* params,
+                                      double* residual) noexcept;

@@ -9,6 +9,7 @@ std::unique_ptr<Derivation> derive(const Model& m) {
   derive_forces(*d);
   derive_dynamic_coordinates(*d);
   derive_solve(*d);
+  derive_state_residuals(*d);
   return d;
 }
 

@@ -81,6 +81,12 @@ struct Derivation {
   std::vector<ex> gamma;               // the solution, in actuator order (closed form)
   bool lu_solve = false;               // r = k > 3: Gamma = -A^-1 b by the kernel's LU (A, b above)
   Vec3 n{0, 0, 0};                     // plane normal (planar robots)
+
+  // check_state: residuals of a measured state (unit norms, x . x_dot = 0,
+  // leg closures in position and velocity, R orthonormal), over s and sd.
+  StageProgram residual_program;
+  std::vector<ex> residuals;
+  std::vector<std::string> residual_names;
 };
 
 // Thresholds of the status checks (dimensionless, SPEC section 5).
@@ -92,6 +98,7 @@ void derive_constraints(Derivation& d);
 void derive_forces(Derivation& d);
 void derive_dynamic_coordinates(Derivation& d);
 void derive_solve(Derivation& d);
+void derive_state_residuals(Derivation& d);  // needs derive_kinematics
 
 // All stages in order. Throws RobotFileError for robots that do not fit.
 std::unique_ptr<Derivation> derive(const Model& m);

@@ -23,7 +23,9 @@ std::string identifier_of(const std::string& layout_name) {
 
 class Printer {
  public:
-  Printer(const Derivation& d, const Slp& p, bool bake) : d_(d), p_(p), bake_(bake) {
+  // `banner`: one heading for the whole program instead of the stages'.
+  Printer(const Derivation& d, const Slp& p, bool bake, const char* banner = nullptr)
+      : d_(d), p_(p), bake_(bake), banner_(banner) {
     uses_.assign(p.nodes.size(), 0);
     for (const Node& n : p.nodes) {
       if (n.a >= 0) ++uses_[n.a];
@@ -49,7 +51,9 @@ class Printer {
     }
   }
 
-  std::string body() {
+  // The function body; `out_array` receives the outputs (gamma, residual),
+  // `has_sdd`: the function takes sdd.
+  std::string body(const std::string& out_array, const std::vector<std::string>& labels, bool has_sdd) {
     std::string out;
     bool used_s = false, used_sd = false, used_sdd = false, used_p = false;
     // Inputs as named locals, in layout order.
@@ -67,7 +71,7 @@ class Printer {
     std::string unused;
     if (!used_s) unused += "  (void)s;\n";
     if (!used_sd) unused += "  (void)sd;\n";
-    if (!used_sdd) unused += "  (void)sdd;\n";
+    if (!used_sdd && has_sdd) unused += "  (void)sdd;\n";
     if (!used_p) unused += "  (void)p;\n";
     out += unused;
     if (!inputs_.empty()) out += "  // --- inputs: state, rates, accelerations ---\n";
@@ -86,9 +90,11 @@ class Printer {
       if (i == p_.nodes.size()) break;
       const Node& n = p_.nodes[i];
       if (n.op == Op::input || n.op == Op::constant || name_[i].empty()) continue;
-      if (static_cast<int>(n.stage) != stage) {
-        stage = static_cast<int>(n.stage);
-        out += fmt::format("  // --- {} ---\n", banner(n.stage));
+      // One banner per stage, or the program's own banner once.
+      const int heading = banner_ ? 0 : static_cast<int>(n.stage) + 1;
+      if (heading != stage) {
+        stage = heading;
+        out += fmt::format("  // --- {} ---\n", banner_ ? banner_ : banner(n.stage));
       }
       out += fmt::format("  const double {} = {};\n", name_[i], definition(static_cast<int>(i)));
     }
@@ -107,9 +113,9 @@ class Printer {
       out += fmt::format("  double b[{}] = {{{}}};\n", n, rhs);
       out += "  if (!kd_lu_solve(A, b, gamma)) return kd_fail(gamma, Status::platform_singular);\n";
     }
-    if (!p_.outputs.empty()) out += "  // --- actuator efforts ---\n";
+    if (!p_.outputs.empty()) out += "  // --- outputs ---\n";
     for (size_t k = 0; k < p_.outputs.size(); ++k)
-      out += fmt::format("  gamma[{}] = {};  // {}\n", k, expr(p_.outputs[k], 0), d_.layout.actuators()[k].name);
+      out += fmt::format("  {}[{}] = {};  // {}\n", out_array, k, expr(p_.outputs[k], 0), labels[k]);
     return out;
   }
 
@@ -161,6 +167,7 @@ class Printer {
   const Derivation& d_;
   const Slp& p_;
   bool bake_;
+  const char* banner_;
   std::vector<int> uses_;
   std::vector<std::string> name_;
   std::vector<std::pair<int, std::string>> inputs_;
@@ -184,10 +191,19 @@ std::string generate_command_options(const EmitOptions& o) {
   return s;
 }
 
-EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const EmitOptions& o) {
+EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const Slp& residuals, const EmitOptions& o) {
   const Model& m = d.model;
   Printer printer(d, p, o.bake);
-  const std::string body = printer.body();
+  std::vector<std::string> actuator_names;
+  for (const auto& a : d.layout.actuators()) actuator_names.push_back(a.name);
+  const std::string body = printer.body("gamma", actuator_names, true);
+  Printer residual_printer(d, residuals, o.bake, "residuals of the measured state");
+  const std::string residual_body =
+      residuals.outputs.empty() ? "  (void)s;\n  (void)sd;\n  (void)p;\n  (void)residual;\n"
+                                : residual_printer.body("residual", d.residual_names, false);
+  std::string residual_list;
+  for (size_t i = 0; i < d.residual_names.size(); ++i)
+    residual_list += fmt::format("//   [{}] {}\n", i, d.residual_names[i]);
 
   std::string layout;
   for (const auto& e : d.layout.state())
@@ -212,7 +228,7 @@ EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const EmitOptions& o) 
   for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
 
   std::string helpers;
-  if (printer.uses(Op::sign))
+  if (printer.uses(Op::sign) || residual_printer.uses(Op::sign))
     helpers += "// sign(v) with sign(0) = 0, for Coulomb friction.\n"
                "inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }\n";
   if (printer.uses(Op::safe_div))
@@ -225,7 +241,8 @@ EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const EmitOptions& o) 
                "  for (int k = 0; k < n_actuators; ++k) gamma[k] = 0.0;\n"
                "  return status;\n"
                "}\n";
-  const std::string includes = printer.uses(Op::sqrt) || p.lu.n > 0 ? "\n#include <cmath>\n" : "";
+  const bool cmath = printer.uses(Op::sqrt) || residual_printer.uses(Op::sqrt) || p.lu.n > 0;
+  const std::string includes = cmath ? "\n#include <cmath>\n" : "";
   const std::string c_indent(std::string("extern \"C\" int kedyn_" + o.name + "_idm(").size(), ' ');
 
   EmittedKernel k;
@@ -237,10 +254,12 @@ EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const EmitOptions& o) 
       fmt::arg("n_actuators", d.layout.actuators().size()), fmt::arg("n_params", n_params),
       fmt::arg("layout", layout), fmt::arg("actuator_list", actuator_list), fmt::arg("params", params),
       fmt::arg("leg_threshold", cpp_double(leg_singular_threshold)),
-      fmt::arg("platform_threshold", cpp_double(platform_singular_threshold)), fmt::arg("c_indent", c_indent));
+      fmt::arg("platform_threshold", cpp_double(platform_singular_threshold)), fmt::arg("c_indent", c_indent),
+      fmt::arg("n_residuals", d.residuals.size()), fmt::arg("residual_list", residual_list));
   k.source = fmt::format(fmt::runtime(templates::kernel_cpp_in), fmt::arg("generator", generator_version()),
                          fmt::arg("source", o.source), fmt::arg("name", o.name), fmt::arg("includes", includes),
                          fmt::arg("helpers", helpers), fmt::arg("body", body),
+                         fmt::arg("residual_body", residual_body),
                          fmt::arg("params_from_array", params_from_array), fmt::arg("c_indent", c_indent));
   return k;
 }

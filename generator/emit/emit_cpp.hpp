@@ -22,7 +22,8 @@ struct EmittedKernel {
   std::string source;  // NAME_idm.cpp
 };
 
-EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const EmitOptions& o);
+// `p` computes gamma (idm), `residuals` the residuals of check_state.
+EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const Slp& residuals, const EmitOptions& o);
 
 // "2.0", "0.15", "1e-18": shortest round-trip form, always a double literal.
 std::string cpp_double(double v);

@@ -57,6 +57,10 @@ std::string report_json(const Derivation& d, const OpReport& ops, const EmitOpti
     s += fmt::format("{}\n    {{\"name\": {}, \"element\": {}, \"mobility\": {}}}", i ? "," : "",
                      json_string(acts[i].name), json_string(acts[i].element), json_string(acts[i].mobility));
   s += "\n  ],\n";
+  s += "  \"residuals\": [";
+  for (size_t i = 0; i < d.residual_names.size(); ++i)
+    s += fmt::format("{}{}", i ? ", " : "", json_string(d.residual_names[i]));
+  s += "],\n";
   s += fmt::format("  \"thresholds\": {{\"leg_singular\": {}, \"platform_singular\": {}}},\n",
                    leg_singular_threshold, platform_singular_threshold);
   s += "  \"ops\": {\n";

@@ -43,9 +43,18 @@ class Lowering {
     for (size_t i = 0; i < inputs.size(); ++i) input_of_[inputs[i].symbol] = static_cast<int>(i);
   }
 
+  // The IDM: definitions, guards, A and b (LU) or gamma.
   Slp run() {
-    const auto& defs = d_.program.definitions();
-    const auto& guards = d_.program.guards();
+    return run_program(d_.program, d_.gamma, d_.lu_solve);
+  }
+
+  // check_state: the residuals over s and sd.
+  Slp run_residuals() { return run_program(d_.residual_program, d_.residuals, false); }
+
+ private:
+  Slp run_program(const StageProgram& program, const std::vector<ex>& outputs, bool lu_solve) {
+    const auto& defs = program.definitions();
+    const auto& guards = program.guards();
     size_t g = 0;
     for (size_t i = 0; i <= defs.size(); ++i) {
       for (; g < guards.size() && guards[g].after_definition == i; ++g) lower_guard(guards[g]);
@@ -56,18 +65,17 @@ class Lowering {
       b_.slp.names.push_back({defs[i].name, node});
     }
     b_.set_stage(Stage::solve);
-    if (d_.lu_solve) {
+    if (lu_solve) {
       LuSolve& lu = b_.slp.lu;
       lu.n = static_cast<int>(d_.b.size());
       for (const auto& row : d_.A)
         for (const auto& a : row) lu.A.push_back(lower(a));
       for (const auto& v : d_.b) lu.b.push_back(lower(v));
     }
-    for (const auto& gamma : d_.gamma) b_.slp.outputs.push_back(lower(gamma));
+    for (const auto& out : outputs) b_.slp.outputs.push_back(lower(out));
     return std::move(b_.slp);
   }
 
- private:
   // --bake folds a parameter into the program as a constant; the builder
   // then folds every operation whose operands are all constants.
   int input(int index) {
@@ -271,5 +279,9 @@ class Lowering {
 }  // namespace
 
 Slp lower(const Derivation& d, const LowerOptions& options) { return Lowering(d, options).run(); }
+
+Slp lower_state_residuals(const Derivation& d, const LowerOptions& options) {
+  return Lowering(d, options).run_residuals();
+}
 
 }  // namespace kedyn

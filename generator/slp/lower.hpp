@@ -14,5 +14,6 @@ struct LowerOptions {
 };
 
 Slp lower(const Derivation& d, const LowerOptions& options);
+Slp lower_state_residuals(const Derivation& d, const LowerOptions& options);
 
 }  // namespace kedyn

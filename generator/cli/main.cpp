@@ -13,6 +13,7 @@
 
 #include "model/error.hpp"
 #include "model/read_robot.hpp"
+#include "check/home_check.hpp"
 #include "pipeline.hpp"
 
 namespace fs = std::filesystem;
@@ -95,6 +96,7 @@ int main(int argc, char** argv) {
     for (const auto& w : warnings) std::cerr << w << "\n";
     const std::string source = fs::path(robot_file).filename().string();
     const kedyn::Generated g = kedyn::generate(model, options, source);
+    const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.program);
     if (command == "report") {
       std::cout << g.report_md;
       return 0;
@@ -103,6 +105,11 @@ int main(int argc, char** argv) {
       std::cout << robot_file << ": ok: " << model.legs.size() << " legs, " << g.derivation->layout.actuators().size()
                 << " actuators, " << g.derivation->rows.size() << " motion directions, "
                 << g.ops.total.arithmetic() << " arithmetic operations\n";
+      if (home.poses == 0) {
+        std::cout << "  no home: given, so the numerical checks (legs close, A full rank) were skipped\n";
+      } else {
+        std::cout << "  legs close and A has full rank at home and " << home.poses - 1 << " poses near it\n";
+      }
       return 0;
     }
     const std::string n = g.emit.name;

@@ -1,0 +1,163 @@
+#include "check/home_check.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "model/error.hpp"
+#include "model/exact.hpp"
+
+namespace kedyn {
+namespace {
+
+using V = std::array<double, 3>;
+V sub(V a, V b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+V add(V a, V b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+V scale(double s, V a) { return {s * a[0], s * a[1], s * a[2]}; }
+double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V cross(V a, V b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+
+struct Numeric {
+  GiNaC::exmap defaults;
+  double operator()(const ex& e) const { return to_double(e.subs(defaults)); }
+  V operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
+};
+
+}  // namespace
+
+bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R, NumericInputs& in,
+                     std::string& why, int& failed_leg) {
+  const Model& m = d.model;
+  Numeric num;
+  for (const auto& prm : m.parameters) num.defaults[prm.symbol] = exact_from_double(prm.value);
+  in.s.assign(d.layout.n_state(), 0.0);
+  in.sd.assign(d.layout.n_rate(), 0.0);
+  in.sdd.assign(d.layout.n_rate(), 0.0);
+  in.params.clear();
+  for (const auto& prm : m.parameters) in.params.push_back(prm.value);
+  auto put_x = [&](const ElementState& es, const V& x) {
+    if (es.fixed) return;
+    const int o = d.layout.state_offset(es.element->name + ".x");
+    for (int k = 0; k < 3; ++k) in.s[o + k] = x[k];
+  };
+  auto put_d = [&](const ElementState& es, double v) {
+    if (es.varying_d) in.s[d.layout.state_offset(es.element->name + ".d")] = v;
+  };
+  if (m.platform.kind != PlatformKind::point) {
+    const int o = d.layout.state_offset("platform.p");
+    for (int k = 0; k < 3; ++k) in.s[o + k] = p[k];
+  }
+  if (m.platform.kind == PlatformKind::spatial) {
+    const int o = d.layout.state_offset("platform.R");
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) in.s[o + 3 * i + j] = R[i][j];
+  }
+  for (size_t l = 0; l < d.legs.size(); ++l) {
+    failed_leg = static_cast<int>(l);
+    const LegState& leg = d.legs[l];
+    const Leg& ml = m.legs[l];
+    V b = num(ml.attach);
+    if (m.platform.kind == PlatformKind::spatial)
+      b = {dot(R[0], b), dot(R[1], b), dot(R[2], b)};
+    const V tip = m.platform.kind == PlatformKind::point ? p : add(p, b);
+    // Point before the moving part of the leg, and the constant offsets after u.
+    V A = num(ml.base), offset{0, 0, 0};
+    const ElementState& last = d.elements[leg.last];
+    const ElementState& k = d.elements[leg.rate_element];
+    for (int j = leg.first; j < leg.last; ++j) {
+      const ElementState& es = d.elements[j];
+      if (j == leg.rate_element) continue;
+      const V step = scale(num(es.d), num(es.x));
+      (j < leg.rate_element ? A : offset) = add(j < leg.rate_element ? A : offset, step);
+    }
+    const double dn = last.varying_d ? 0 : num(last.d);
+    V w = sub(sub(tip, A), offset);
+    switch (leg.rate) {
+      case LegRate::strut: {
+        const double len = std::sqrt(dot(w, w));
+        if (len <= 0) { why = "its tip coincides with its base"; return false; }
+        put_x(last, scale(1 / len, w));
+        put_d(last, len);
+        break;
+      }
+      case LegRate::slider: {
+        const V xk = num(k.x);
+        const double bq = dot(w, xk), disc = bq * bq - dot(w, w) + dn * dn;
+        if (disc < 0) { why = "its last element is too short to reach the tip"; return false; }
+        double dk = bq - std::sqrt(disc);
+        if (dk <= 0) dk = bq + std::sqrt(disc);
+        if (dk <= 0) { why = "its slider would need a negative length"; return false; }
+        put_d(k, dk);
+        put_x(last, scale(1 / dn, sub(w, scale(dk, xk))));
+        break;
+      }
+      case LegRate::revolute: {
+        const V z = num(k.z);
+        w = sub(tip, add(A, offset));
+        const double dk = num(k.d);
+        const V w_perp = sub(w, scale(dot(w, z), z));
+        const double wp = std::sqrt(dot(w_perp, w_perp));
+        const double c = (dot(w, w) + dk * dk - dn * dn) / (2 * dk);
+        if (wp <= 0 || std::fabs(c) > wp) { why = "it cannot reach its tip (the tip is out of its workspace)"; return false; }
+        const V u = scale(1 / wp, w_perp), v = cross(z, u);
+        const double cq = c / wp, sq = std::sqrt(std::max(0.0, 1 - cq * cq));
+        const V xk = add(scale(cq, u), scale(sq, v));
+        put_x(k, xk);
+        put_x(last, scale(1 / dn, sub(w, scale(dk, xk))));
+        break;
+      }
+    }
+  }
+  return true;
+}
+
+HomeCheck check_home(const Derivation& d, const Slp& idm) {
+  HomeCheck result;
+  const Model& m = d.model;
+  if (!m.home.given) return result;
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int pose = 0; pose < 8; ++pose) {
+    V p = m.home.p;
+    std::array<V, 3> R = m.home.R;
+    if (pose > 0) {
+      // a seeded pose near home: 1 cm, and a small rotation about n (plane) or a random axis
+      for (int k = 0; k < 3; ++k)
+        if (!m.planar() || k != m.plane_axis) p[k] += 0.01 * u(rng);
+      if (m.platform.kind == PlatformKind::spatial) {
+        V axis{u(rng), u(rng), u(rng)};
+        if (m.planar()) axis = {0, 0, 0}, axis[m.plane_axis] = 1;
+        const double n = std::sqrt(dot(axis, axis)), angle = 0.05 * u(rng);
+        axis = scale(1 / n, axis);
+        // Rodrigues' rotation (generator side, trigonometry allowed) applied to R.
+        std::array<V, 3> Q;
+        const double c = std::cos(angle), s = std::sin(angle);
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            Q[i][j] = (i == j ? c : 0) + (1 - c) * axis[i] * axis[j] +
+                      s * (i == j ? 0 : ((j == (i + 1) % 3) ? -axis[3 - i - j] : axis[3 - i - j]));
+        std::array<V, 3> QR;
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j) QR[i][j] = Q[i][0] * R[0][j] + Q[i][1] * R[1][j] + Q[i][2] * R[2][j];
+        R = QR;
+      }
+    }
+    NumericInputs in;
+    std::string why;
+    int failed_leg = 0;
+    const std::string where = pose == 0 ? "at the home pose" : "at a pose near home";
+    if (!static_state_at(d, p, R, in, why, failed_leg)) {
+      throw RobotFileError(m.file, m.legs[failed_leg].pos,
+                           "leg " + m.legs[failed_leg].name + " does not close " + where + ": " + why);
+    }
+    const Interpretation r = interpret(idm, d.layout, in);
+    if (r.status == 1)
+      throw RobotFileError(m.file, m.robot_pos, "a leg is singular " + where + " (|x_n . g| / |g| < 1e-9)");
+    if (r.status == 2)
+      throw RobotFileError(m.file, m.robot_pos,
+                           "the actuators cannot determine the motion " + where + ": A is rank-deficient");
+    ++result.poses;
+  }
+  return result;
+}
+
+}  // namespace kedyn

@@ -1,0 +1,32 @@
+// Numerical self-check of a derived robot at its home pose and at seeded
+// random poses near it (SPEC section 4, "Home"): every leg must close
+// (inverse kinematics of the supported leg structures), and the kernel's
+// program must return ok there: no leg singularity, and A of full rank,
+// i.e. the actuators determine the motion. Failures are RobotFileErrors
+// located at the home entry.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "derive/derivation.hpp"
+#include "slp/interpret.hpp"
+#include "slp/slp.hpp"
+
+namespace kedyn {
+
+struct HomeCheck {
+  int poses = 0;  // poses checked (home first)
+};
+
+// A consistent static state (zero rates) for a platform pose (E for a point
+// platform), default parameters; false with `why` and the leg's index when a
+// leg cannot reach its tip.
+bool static_state_at(const Derivation& d, const std::array<double, 3>& p,
+                     const std::array<std::array<double, 3>, 3>& R, NumericInputs& in, std::string& why,
+                     int& failed_leg);
+
+// Throws RobotFileError when a check fails. Does nothing without home:.
+HomeCheck check_home(const Derivation& d, const Slp& idm);
+
+}  // namespace kedyn

@@ -1,0 +1,56 @@
+// The numerical self-check at home: legs that do not close and actuators
+// that cannot determine the motion are robot-file errors; every bundled
+// robot passes, and the static states it builds are consistent.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include "check/home_check.hpp"
+#include "model/error.hpp"
+#include "model/read_robot.hpp"
+#include "pipeline.hpp"
+#include "test_support.hpp"
+
+using namespace kedyn;
+
+namespace {
+
+std::string home_error(const std::string& text) {
+  try {
+    const Model m = read_robot_text(text, "robot.yaml");
+    const Generated g = generate(m, {}, "robot.yaml");
+    check_home(*g.derivation, g.program);
+  } catch (const RobotFileError& e) {
+    return e.formatted();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("every bundled robot closes and has full rank at home and near it") {
+  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart"}) {
+    INFO(robot);
+    const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
+    const Generated g = generate(m, {}, "x");
+    CHECK(check_home(*g.derivation, g.program).poses == 8);
+    // the static state it builds satisfies check_state's residuals
+    NumericInputs in;
+    std::string why;
+    int leg = -1;
+    REQUIRE(static_state_at(*g.derivation, m.home.p, m.home.R, in, why, leg));
+    const Interpretation r = interpret(g.residual_program, g.derivation->layout, in);
+    for (double v : r.gamma) CHECK(std::abs(v) < 1e-12);
+  }
+}
+
+TEST_CASE("a leg that cannot reach its tip at home is an error naming the leg") {
+  CHECK(home_error(replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]}", "home: {p: [0, 0.9, 0]}")) ==
+        "robot.yaml:14:5: leg leg1 does not close at the home pose: it cannot reach its tip (the tip is out of "
+        "its workspace)");
+}
+
+TEST_CASE("actuators that cannot determine the motion are an error") {
+  // Both legs on one base point: their distal bars coincide, A has two parallel columns.
+  CHECK(home_error(replaced(robot_text("five_bar"), "base: [0.10, 0, 0]", "base: [-0.10, 0, 0]")) ==
+        "robot.yaml:5:8: the actuators cannot determine the motion at the home pose: A is rank-deficient");
+}

@@ -24,6 +24,17 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(generator)
 
+# The CMake package: find_package(kedyn) and kedyn_generate() downstream.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(KEDYN_INSTALL_BINDIR ${CMAKE_INSTALL_BINDIR})
+set(KEDYN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kedyn)
+configure_package_config_file(cmake/kedynConfig.cmake.in ${CMAKE_BINARY_DIR}/kedynConfig.cmake
+                              INSTALL_DESTINATION ${KEDYN_CMAKE_DIR} PATH_VARS KEDYN_INSTALL_BINDIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/kedynConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/kedynConfig.cmake ${CMAKE_BINARY_DIR}/kedynConfigVersion.cmake
+        DESTINATION ${KEDYN_CMAKE_DIR})
+
 # Every bundled robot is regenerated into the build tree; the tests link these
 # copies and a test diffs them against the checked-in generated/.
 file(GLOB KEDYN_ROBOT_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/robots/*.yaml)

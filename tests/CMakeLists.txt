@@ -49,3 +49,8 @@ target_link_libraries(test_check_state PRIVATE kedyn_five_bar Catch2::Catch2 Eig
 target_include_directories(test_check_state PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
 target_compile_options(test_check_state PRIVATE -Wall -Wextra)
 catch_discover_tests(test_check_state TEST_PREFIX "test_check_state: ")
+
+# find_package(kedyn) + kedyn_generate() in a downstream project.
+add_test(NAME "downstream find_package(kedyn)"
+         COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream_work -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)

@@ -54,3 +54,27 @@ TEST_CASE("actuators that cannot determine the motion are an error") {
   CHECK(home_error(replaced(robot_text("five_bar"), "base: [0.10, 0, 0]", "base: [-0.10, 0, 0]")) ==
         "robot.yaml:5:8: the actuators cannot determine the motion at the home pose: A is rank-deficient");
 }
+
+TEST_CASE("legs that do not fit the supported structures are errors naming the leg") {
+  // a spatial robot whose distal bar turns about a fixed revolute axis cannot follow its tip
+  CHECK(home_error(replaced(robot_text("delta"), "joint: {kind: spherical, viscous: fs},\n         parts: [{mass: ma",
+                            "joint: {kind: revolute, axis: [0, 1, 0]},\n         parts: [{mass: ma")) ==
+        "robot.yaml:14:5: leg leg1 does not fit the supported leg structures: its last element a1 turns about a "
+        "revolute axis, so its direction cannot follow a spatial tip (use universal or spherical) (supported: "
+        "fixed elements, then one revolute or slider rate, then a last element whose direction is free)");
+  // a ball joint cannot carry an actuator
+  CHECK(home_error(replaced(robot_text("delta"), "joint: {kind: revolute, axis: [0, 1, 0]},\n         actuator",
+                            "joint: {kind: spherical},\n         actuator")) ==
+        "robot.yaml:20:31: only a revolute joint can be actuated (element p1)");
+}
+
+TEST_CASE("an under-actuated robot is an error") {
+  // the Delta with its third motor removed: 2 actuators for 3 motion directions
+  const std::string text =
+      replaced(robot_text("delta"), "axis: [0.866025403784439, -0.5, 0]},\n         actuator: {mobility: joint, "
+                                    "rotor_inertia: Irot, viscous: fv, coulomb: fc},",
+               "axis: [0.866025403784439, -0.5, 0]},");
+  CHECK(home_error(text) ==
+        "robot.yaml:6:8: the robot has 2 actuators for 3 motion directions: it is under-actuated (a planar robot "
+        "needs plane:)");
+}

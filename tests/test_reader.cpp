@@ -104,6 +104,17 @@ TEST_CASE("malformed files are located and explained") {
         "robot.yaml:6:3: the robot has no actuator");
 }
 
+TEST_CASE("masses, types and empty robots") {
+  const std::string with_part = replaced(minimal, "actuator: {mobility: joint}}\n      - {name: a1",
+                                         "actuator: {mobility: joint}, parts: [{mass: M, com: 0.1}]}\n      - {name: a1");
+  CHECK(error_of(replaced(with_part, "{l: 0.5}", "{l: 0.5, M: 0}")) == "robot.yaml:9:128: part mass must be positive (it is 0.000000)");
+  CHECK(error_of(replaced(with_part, "mass: M", "mass: [1, 2]")) == "robot.yaml:9:128: part mass must be a number or an expression");
+  CHECK(error_of(replaced(replaced(with_part, "{l: 0.5}", "{l: 0.5, M: 1}"), "com: 0.1", "com: [0.1, 0]")) ==
+        "robot.yaml:9:136: com must be a number or [c, e1, e2]");
+  const std::string no_legs = minimal.substr(0, minimal.find("legs:")) + "legs: []\n";
+  CHECK(error_of(no_legs) == "robot.yaml:5:7: legs must be a non-empty list");
+}
+
 TEST_CASE("a non-unit axis is normalised with a warning") {
   std::vector<std::string> warnings;
   const Model m = read_robot_text(replaced(minimal, "axis: [0, 0, 1]}, actuator", "axis: [0, 0, 2]}, actuator"),

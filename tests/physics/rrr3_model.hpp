@@ -37,7 +37,7 @@
 // ψ_i = absolute angle of a_i; elbow rate ψ̇_i − q̇_i, tip rate φ̇ − ψ̇_i.
 #pragma once
 
-#include "oracle_common.hpp"
+#include "rrr3_orthoglide_util.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
@@ -78,6 +78,8 @@ inline constexpr double base_pt[3][2] = {
     {0.0, 0.30}, {-0.259807621135332, -0.15}, {0.259807621135332, -0.15}};
 inline constexpr double attach_pt[3][2] = {
     {0.0, 0.05}, {-0.0433012701892219, -0.025}, {0.0433012701892219, -0.025}};
+
+inline constexpr double platform_radius = 0.05;  // |b_i|
 
 inline Vec2 base(int i) { return Vec2(base_pt[i][0], base_pt[i][1]); }
 inline Vec2 attach(int i) { return Vec2(attach_pt[i][0], attach_pt[i][1]); }
@@ -161,8 +163,9 @@ struct RRR3State {
   // |sin(ψ_i − q_i)|: distance from the leg (serial) singularity.
   double leg_cond[3] = {0, 0, 0};
   // |det| of the 3×3 matrix whose unit-norm columns are the wrenches
-  // (x_a_i, (r_i × x_a_i)_z) of the distal bars: distance from the parallel
-  // singularity (the three distal lines concurrent or parallel).
+  // (x_a_i, (r_i × x_a_i)_z / ρ) of the distal bars, ρ = 0.05 m the platform
+  // radius: distance from the parallel singularity (the three distal lines
+  // concurrent or parallel).
   double platform_cond = 0;
 };
 
@@ -239,7 +242,7 @@ inline bool inverse_kinematics(const Vec2& p, const Vec2& v, const Vec2& a, doub
 
   Mat3 Wr;
   for (int i = 0; i < 3; ++i) {
-    Wr.col(i) = Vec3(xa_all[i].x(), xa_all[i].y(), cross2(r_all[i], xa_all[i])).normalized();
+    Wr.col(i) = Vec3(xa_all[i].x(), xa_all[i].y(), cross2(r_all[i], xa_all[i]) / platform_radius).normalized();
   }
   st.platform_cond = std::abs(Wr.determinant());
   return true;
@@ -536,7 +539,7 @@ inline RRR3Params perturbed_params(std::mt19937& rng, double r = 0.3,
 // away from both singularities, random v, ω (|ω| <= 5 vmax rad/s), a, α.
 inline bool random_state(std::mt19937& rng, const RRR3Params& prm, RRR3State& st,
                          double vmax = 1.0, double amax = 10.0, double min_leg = 0.15,
-                         double min_platform = 0.1) {
+                         double min_platform = 0.3) {
   for (int attempt = 0; attempt < 100000; ++attempt) {
     const Vec2 p(uniform(rng, -0.05, 0.05), uniform(rng, -0.05, 0.05));
     const double phi = uniform(rng, -0.3, 0.3);

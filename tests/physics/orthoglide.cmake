@@ -1,0 +1,16 @@
+# Independent physics checks of the generated Orthoglide kernel (SPEC §8),
+# included by tests/physics/CMakeLists.txt (which defines kedyn_physics_test).
+# The oracle (orthoglide_model.hpp) shares no code with the generator.
+
+# The oracle alone.
+kedyn_physics_test(test_orthoglide_reference_self)
+
+# The generated kernel against the oracle.
+if(TARGET kedyn_orthoglide)
+  kedyn_physics_test(test_orthoglide_kernel_reference kedyn_orthoglide)
+  kedyn_physics_test(test_orthoglide_power_balance kedyn_orthoglide)
+  kedyn_physics_test(test_orthoglide_static kedyn_orthoglide)
+  kedyn_physics_test(test_orthoglide_no_alloc kedyn_orthoglide)
+else()
+  message(STATUS "tests/physics: target kedyn_orthoglide not defined; only the orthoglide oracle self test is built")
+endif()

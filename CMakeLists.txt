@@ -24,6 +24,11 @@ find_package(yaml-cpp REQUIRED)
 
 add_subdirectory(generator)
 
+option(KEDYN_FUZZ "Build the libFuzzer target of the robot-file reader (clang)" OFF)
+if(KEDYN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 # The CMake package: find_package(kedyn) and kedyn_generate() downstream.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

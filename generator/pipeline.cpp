@@ -1,5 +1,8 @@
 #include "pipeline.hpp"
 
+#include <cmath>
+
+#include "model/error.hpp"
 #include "opt/dead_code.hpp"
 #include "report/report.hpp"
 #include "slp/lower.hpp"
@@ -8,9 +11,19 @@ namespace kedyn {
 
 Generated generate(const Model& model, const GenerateOptions& options, const std::string& source) {
   Generated g;
-  g.derivation = derive(model);
+  try {
+    g.derivation = derive(model);
+  } catch (const GiNaC::pole_error& e) {
+    // e.g. a slider along the plane normal: kappa is zero at every configuration
+    throw RobotFileError(model.file, model.robot_pos,
+                         std::string("the model divides by zero at every configuration (") + e.what() +
+                             "): a leg is singular by construction");
+  }
   Slp p = lower(*g.derivation, {options.cse, options.bake});
   p = eliminate_dead_code(p);
+  for (const Node& n : p.nodes)
+    if (n.op == Op::constant && !std::isfinite(n.value))
+      throw RobotFileError(model.file, model.robot_pos, "a constant of the model overflows a double");
   g.program = std::move(p);
   g.residual_program = eliminate_dead_code(lower_state_residuals(*g.derivation, {options.cse, options.bake}));
   g.ops = count_ops(g.program);

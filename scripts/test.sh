@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Second command of the README (and of CI): install what is missing, build,
 # run the whole test suite, then again the suite built with ASan and UBSan
-# (kernels, reader, reference and physics tests).
+# (kernels, reader, reference and physics tests), then fuzz the reader for a minute.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/deps.sh
@@ -16,4 +16,6 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DKEDYN_SANITIZE=ON >/dev/null
 cmake --build build-sanitize -j"$jobs"
 (cd build-sanitize && ctest -j"$jobs" --output-on-failure -R "physics|test_reader|test_slp|kernel compiles|cli")
+# A bounded fuzzing run of the robot-file reader and the derivation (libFuzzer).
+scripts/fuzz.sh 60
 echo "kedyn: all tests passed"

@@ -15,6 +15,7 @@ kedyn_generator_test(test_determinism)
 kedyn_generator_test(test_constraints_fd)
 kedyn_generator_test(test_lowering_values)
 kedyn_generator_test(test_home_check)
+kedyn_generator_test(test_expression_limits)
 
 # The checked-in generated/ must equal what the generator emits now.
 foreach(robot_file ${KEDYN_ROBOT_FILES})

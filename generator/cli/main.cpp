@@ -122,5 +122,8 @@ int main(int argc, char** argv) {
   } catch (const kedyn::RobotFileError& e) {
     std::cerr << e.formatted() << "\n";
     return 1;
+  } catch (const std::exception& e) {
+    std::cerr << robot_file << ": internal error of kedyn (please report): " << e.what() << "\n";
+    return 3;
   }
 }

@@ -1,6 +1,7 @@
 #include "model/expression.hpp"
 
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 #include <vector>
@@ -18,6 +19,7 @@ using namespace GiNaC;
 struct Literals {
   std::string text;                 // rewritten text
   std::vector<numeric> values;      // value of placeholder i
+  std::string bad_literal;          // a literal that overflows a double
 };
 
 bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
@@ -41,12 +43,15 @@ Literals replace_decimal_literals(const std::string& in) {
     const double v = std::strtod(begin, &end);
     size_t len = static_cast<size_t>(end - begin);
     const std::string literal = in.substr(i, len);
-    if (literal.find_first_of(".eE") == std::string::npos) {
-      out.text += literal;  // integers are exact in GiNaC already
-    } else {
-      out.text += "kedyn_literal_" + std::to_string(out.values.size()) + "_";
-      out.values.push_back(exact_from_double(v));
+    if (!std::isfinite(v)) {
+      out.bad_literal = literal;
+      return out;
     }
+    // Every literal becomes a placeholder: GiNaC evaluates while it parses,
+    // and 9^(9^9) must be refused before anything computes it.
+    out.text += "kedyn_literal_" + std::to_string(out.values.size()) + "_";
+    const bool integer = literal.find_first_of(".eE") == std::string::npos && literal.size() < 16;
+    out.values.push_back(integer ? numeric(std::stoll(literal)) : exact_from_double(v));
     i += len;
   }
   return out;
@@ -66,6 +71,21 @@ void check_functions(const ex& e, const std::string& file, SourcePos pos, const 
                                  "use a literal or --bake");
     }
   }
+}
+
+// Powers that can reach a kernel: integer exponents up to 64 in magnitude,
+// and +-1/2 (sqrt). Checked bottom-up before any base is evaluated.
+void check_powers(const ex& e, const exmap& literals, const std::string& file, SourcePos pos, const std::string& text) {
+  for (size_t i = 0; i < e.nops(); ++i) check_powers(e.op(i), literals, file, pos, text);
+  if (!is_a<power>(e)) return;
+  const ex expo = e.op(1).subs(literals);
+  bool ok = is_a<numeric>(expo);
+  if (ok) {
+    const numeric n = ex_to<numeric>(expo);
+    ok = (n.is_integer() && abs(n) <= 64) || n == numeric(1, 2) || n == numeric(-1, 2);
+  }
+  if (!ok)
+    throw RobotFileError(file, pos, "in '" + text + "': only integer powers up to 64 and sqrt are supported");
 }
 
 }  // namespace
@@ -118,6 +138,8 @@ ex parse_expression(const std::string& text, SourcePos pos, const ExpressionCont
     }
   }
   Literals lit = replace_decimal_literals(text);
+  if (!lit.bad_literal.empty())
+    throw RobotFileError(ctx.file, pos, "in '" + text + "': " + lit.bad_literal + " is out of the range of a double");
   symtab table(ctx.parameters.begin(), ctx.parameters.end());
   std::vector<symbol> placeholders;
   for (size_t i = 0; i < lit.values.size(); ++i) {
@@ -139,10 +161,23 @@ ex parse_expression(const std::string& text, SourcePos pos, const ExpressionCont
   }
   exmap literal_values;
   for (size_t i = 0; i < placeholders.size(); ++i) literal_values[placeholders[i]] = lit.values[i];
-  e = e.subs(literal_values);
-  if (e.info(info_flags::numeric) && !ex_to<numeric>(e).is_real())
-    throw RobotFileError(ctx.file, pos, "expression '" + text + "' is not real");
-  check_functions(e, ctx.file, pos, text);
+  try {
+    check_powers(e, literal_values, ctx.file, pos, text);
+    e = e.subs(literal_values);
+    check_functions(e, ctx.file, pos, text);
+    // Its value at the parameters' defaults must be a finite real number.
+    exmap defaults;
+    for (const auto& [name, value] : ctx.defaults) defaults[ctx.parameters.at(name)] = value;
+    const ex v = e.subs(defaults).evalf();
+    if (!is_a<numeric>(v) || !ex_to<numeric>(v).is_real())
+      throw RobotFileError(ctx.file, pos, "expression '" + text + "' is not a real number at the parameters' defaults");
+    if (!std::isfinite(ex_to<numeric>(v).to_double()))
+      throw RobotFileError(ctx.file, pos, "expression '" + text + "' overflows a double at the parameters' defaults");
+  } catch (const RobotFileError&) {
+    throw;
+  } catch (const std::exception& err) {  // GiNaC's pole_error (division by zero) and the like
+    throw RobotFileError(ctx.file, pos, "cannot evaluate expression '" + text + "': " + err.what());
+  }
   return e;
 }
 

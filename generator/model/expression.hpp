@@ -14,6 +14,7 @@ namespace kedyn {
 struct ExpressionContext {
   std::string file;
   std::map<std::string, GiNaC::ex> parameters;  // name -> symbol
+  std::map<std::string, GiNaC::ex> defaults;    // name -> exact default value
 };
 
 // Parses `text` found at `pos` (the position of its first character).

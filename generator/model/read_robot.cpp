@@ -217,6 +217,7 @@ class Reader {
           fail(kv.second, "parameter '" + name + "' must be a numeric literal");
         m.parameters.push_back({name, v, GiNaC::symbol(name)});
         ctx_.parameters[name] = m.parameters.back().symbol;
+        ctx_.defaults[name] = exact_from_double(v);
       }
     }
     const Map top(*this, root, "robot file",
@@ -224,7 +225,15 @@ class Reader {
     m.robot = identifier(top.required("robot"), "robot");
     if (is_reserved_name(m.robot)) fail(top.get("robot"), "robot name '" + m.robot + "' is reserved");
     m.robot_pos = pos_of(top.get("robot"));
-    if (top.has("description")) m.description = scalar(top.get("description"), "description");
+    if (top.has("description")) {
+      // printed in comments of the kernel: one line, no control characters
+      for (char c : scalar(top.get("description"), "description")) {
+        if (c == '\n' || c == '\t' || c == '\r') c = ' ';
+        if (static_cast<unsigned char>(c) < 0x20) fail(top.get("description"), "description has a control character");
+        m.description += c;
+      }
+      while (!m.description.empty() && m.description.back() == ' ') m.description.pop_back();
+    }
     if (top.has("gravity")) m.gravity = vec3(top.get("gravity"), "gravity");
     if (top.has("plane")) read_plane(m, top.get("plane"));
     read_platform(m, top.required("platform"));

@@ -1,0 +1,2 @@
+robot: r
+platform: {kind: point, mass: 9^(9^9)}

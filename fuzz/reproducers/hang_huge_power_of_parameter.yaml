@@ -1,0 +1,3 @@
+robot: r
+parameters: {m: 0.5}
+platform: {kind: point, mass: m^1000000000}

@@ -1,0 +1,3 @@
+robot: r
+parameters: {m: 0.1}
+platform: {kind: point, mass: sqrt(m - 1)}

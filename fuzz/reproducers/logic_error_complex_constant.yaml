@@ -1,0 +1,2 @@
+robot: r
+platform: {kind: point, mass: log(-1)}

@@ -1,0 +1,2 @@
+robot: r
+gravity: [1/0.0, 0, 0]

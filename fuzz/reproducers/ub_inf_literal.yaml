@@ -1,0 +1,2 @@
+robot: r
+gravity: [1e999, 0, 0]

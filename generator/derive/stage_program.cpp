@@ -105,11 +105,4 @@ void StageProgram::add_guard(int status, const ex& lhs, const ex& rhs, const std
   guards_.push_back({status, lhs, rhs, description, defs_.size()});
 }
 
-const Definition* StageProgram::definition_of(const ex& sym) const {
-  if (!is_a<symbol>(sym)) return nullptr;
-  for (const auto& d : defs_)
-    if (GiNaC::ex(d.symbol).is_equal(sym)) return &d;
-  return nullptr;
-}
-
 }  // namespace kedyn

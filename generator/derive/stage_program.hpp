@@ -55,8 +55,6 @@ class StageProgram {
 
   const std::vector<Definition>& definitions() const { return defs_; }
   const std::vector<Guard>& guards() const { return guards_; }
-  // The defining value of an interned symbol, or nullptr for other symbols.
-  const Definition* definition_of(const ex& symbol) const;
 
  private:
   ex intern_gamma_free(const std::string& name, const ex& e);

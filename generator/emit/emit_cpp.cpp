@@ -24,8 +24,7 @@ std::string identifier_of(const std::string& layout_name) {
 class Printer {
  public:
   // `banner`: one heading for the whole program instead of the stages'.
-  Printer(const Derivation& d, const Slp& p, bool bake, const char* banner = nullptr)
-      : d_(d), p_(p), bake_(bake), banner_(banner) {
+  Printer(const Derivation& d, const Slp& p, const char* banner = nullptr) : d_(d), p_(p), banner_(banner) {
     uses_.assign(p.nodes.size(), 0);
     for (const Node& n : p.nodes) {
       if (n.a >= 0) ++uses_[n.a];
@@ -166,7 +165,6 @@ class Printer {
 
   const Derivation& d_;
   const Slp& p_;
-  bool bake_;
   const char* banner_;
   std::vector<int> uses_;
   std::vector<std::string> name_;
@@ -193,11 +191,11 @@ std::string generate_command_options(const EmitOptions& o) {
 
 EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const Slp& residuals, const EmitOptions& o) {
   const Model& m = d.model;
-  Printer printer(d, p, o.bake);
+  Printer printer(d, p);
   std::vector<std::string> actuator_names;
   for (const auto& a : d.layout.actuators()) actuator_names.push_back(a.name);
   const std::string body = printer.body("gamma", actuator_names, true);
-  Printer residual_printer(d, residuals, o.bake, "residuals of the measured state");
+  Printer residual_printer(d, residuals, "residuals of the measured state");
   const std::string residual_body =
       residuals.outputs.empty() ? "  (void)s;\n  (void)sd;\n  (void)p;\n  (void)residual;\n"
                                 : residual_printer.body("residual", d.residual_names, false);

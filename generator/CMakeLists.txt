@@ -15,6 +15,7 @@ add_library(kedyn_generator STATIC
   derive/dynamic_coordinates.cpp
   derive/solve.cpp
   derive/state_residuals.cpp
+  derive/accelerations.cpp
   derive/derivation.cpp
   derive/evaluate.cpp
   slp/interpret.cpp

@@ -20,10 +20,15 @@ struct GenerateOptions {
 };
 
 struct Generated {
-  std::unique_ptr<Derivation> derivation;
+  std::unique_ptr<Derivation> derivation;     // inverse
+  std::unique_ptr<Derivation> forward;        // fdm
+  std::unique_ptr<Derivation> accelerations;  // accelerations()
   Slp program;            // idm, after all passes
   Slp residual_program;   // check_state
-  OpReport ops;
+  Slp fdm_program;
+  Slp accelerations_program;
+  OpReport ops;           // idm, by stage
+  std::vector<FunctionOps> function_ops;  // the kernel's other functions
   EmitOptions emit;
   EmittedKernel kernel;
   std::string report_json;

@@ -32,8 +32,8 @@ TEST_CASE("SLP values equal the unoptimised derivation") {
         const Interpretation r = interpret(g.program, d.layout, in);
         const GiNaC::exmap values = evaluate_definitions(d, in);
         REQUIRE(r.status == 0);
-        for (size_t k = 0; k < d.gamma.size(); ++k) {
-          const double expected = evaluate(d.gamma[k], values);
+        for (size_t k = 0; k < d.solution.size(); ++k) {
+          const double expected = evaluate(d.solution[k], values);
           CHECK(r.gamma[k] == Approx(expected).epsilon(1e-11));
         }
       }

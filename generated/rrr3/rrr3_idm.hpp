@@ -2,7 +2,8 @@
 //   kedyn generate rrr3.yaml -o <dir> --name rrr3
 // Inverse dynamic model Gamma = IDM(s, sd, sdd) of the robot "rrr3"
 // (planar 3-RRR parallel robot with a rigid platform, lying flat), by the linear method of Ozgur, Andreff and Martinet
-// (kinematic elements as state). C++17, standard library only, real-time
+// (kinematic elements as state), with its forward dynamic model and
+// second-order kinematics. C++17, standard library only, real-time
 // safe: no heap, no exceptions, no I/O, no trigonometry.
 #pragma once
 
@@ -95,6 +96,25 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
 inline constexpr int n_residuals = 27;
 void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
 
+// Platform acceleration xdd (world frame): a_x, a_y, a_z, alpha_x, alpha_y, alpha_z.
+inline constexpr int n_xdd = 6;
+
+// Forward dynamic model: the platform acceleration xdd[n_xdd] that the
+// efforts gamma[n_actuators] produce in the state (s, sd). The idm's
+// equations are affine in the accelerations, M xdd + b(gamma) = 0, M the
+// robot's inertia seen by the platform. leg_singular as in idm;
+// platform_singular when M with unit-norm columns has |det| below
+// platform_singular_threshold (no inertia in some direction). On a non-ok
+// status every xdd entry is 0. Components outside a plane are written 0.
+Status fdm(const double* s, const double* sd, const double* gamma, const Params& p, double* xdd) noexcept;
+
+// Second-order kinematics: the accelerations sdd[n_rate] of every element
+// (rates layout; the platform's entries copy xdd) that the platform
+// acceleration xdd[n_xdd] imposes in the state (s, sd). After fdm it is what
+// a simulator integrates; from a task-space reference it gives the idm's
+// sdd. leg_singular as in idm, then every sdd entry is 0.
+Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p, double* sdd) noexcept;
+
 }  // namespace kedyn::rrr3
 
 // C ABI: params holds n_params values in file order, or is NULL for the defaults.
@@ -102,3 +122,7 @@ extern "C" int kedyn_rrr3_idm(const double* s, const double* sd, const double* s
                               double* gamma) noexcept;
 extern "C" void kedyn_rrr3_check_state(const double* s, const double* sd, const double* params,
                                       double* residual) noexcept;
+extern "C" int kedyn_rrr3_fdm(const double* s, const double* sd, const double* gamma, const double* params,
+                              double* xdd) noexcept;
+extern "C" int kedyn_rrr3_accelerations(const double* s, const double* sd, const double* xdd,
+                                        const double* params, double* sdd) noexcept;

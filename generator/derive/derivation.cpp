@@ -2,14 +2,44 @@
 
 namespace kedyn {
 
-std::unique_ptr<Derivation> derive(const Model& m) {
-  auto d = std::make_unique<Derivation>(m);
+std::vector<int> retained_rows(const Model& m) {
+  std::vector<int> rows;
+  for (int r = 0; r < 3; ++r)
+    if (!m.planar() || r != m.plane_axis) rows.push_back(r);
+  if (m.platform.kind == PlatformKind::spatial)
+    for (int r = 0; r < 3; ++r)
+      if (!m.planar() || r == m.plane_axis) rows.push_back(3 + r);
+  return rows;
+}
+
+std::unique_ptr<Derivation> derive(const Model& m, Direction direction) {
+  auto d = std::make_unique<Derivation>(m, direction);
+  d->rows = retained_rows(m);
+  if (direction == Direction::forward) {
+    // The platform acceleration is the unknown: every result is split into
+    // its xdd-free part and its xdd coefficients, like Gamma in the idm.
+    std::vector<GiNaC::symbol> xdd;
+    std::vector<std::string> names;
+    for (int r : d->rows) {
+      xdd.push_back(d->layout.xdd(r));
+      names.push_back(d->layout.xdd_name(r));
+    }
+    d->program.set_efforts(xdd, names);
+  }
   derive_kinematics(*d);
   derive_constraints(*d);
+  if (direction == Direction::accelerations) {
+    derive_element_accelerations(*d);
+    return d;
+  }
+  if (direction == Direction::forward) {
+    derive_element_accelerations(*d);
+    derive_acceleration_kinematics(*d);
+  }
   derive_forces(*d);
   derive_dynamic_coordinates(*d);
   derive_solve(*d);
-  derive_state_residuals(*d);
+  if (direction == Direction::inverse) derive_state_residuals(*d);
   return d;
 }
 

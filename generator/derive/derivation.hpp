@@ -67,19 +67,30 @@ struct PlatformState {
   Vec3 force{0, 0, 0}, torque{0, 0, 0};  // W_platform
 };
 
+// What a derivation computes from (s, sd) and the parameters:
+//   inverse        Gamma from sdd (idm)
+//   forward        the platform acceleration xdd from Gamma (fdm): the
+//                  equations are affine in xdd, M xdd + b(Gamma) = 0
+//   accelerations  sdd from xdd (second-order kinematics)
+enum class Direction { inverse, forward, accelerations };
+
 struct Derivation {
-  explicit Derivation(const Model& m) : model(m), layout(m) {}
+  Derivation(const Model& m, Direction dir) : model(m), layout(m), direction(dir) {}
   const Model& model;
   Layout layout;
+  Direction direction;
   StageProgram program;
   std::vector<ElementState> elements;  // file order
   std::vector<LegState> legs;
   PlatformState platform;
   std::vector<int> rows;               // retained components of the twist: 0-2 v, 3-5 omega
-  std::vector<std::vector<ex>> A;      // rows x actuators
+  std::vector<GiNaC::symbol> gamma;    // actuator efforts, in actuator order
+  std::vector<std::vector<ex>> A;      // rows x unknowns: A (inverse) or M (forward)
   std::vector<ex> b;
-  std::vector<ex> gamma;               // the solution, in actuator order (closed form)
-  bool lu_solve = false;               // r = k > 3: Gamma = -A^-1 b by the kernel's LU (A, b above)
+  // The program's outputs: Gamma in actuator order (inverse), xdd (forward,
+  // n_xdd entries), sdd (accelerations); closed form unless lu_solve.
+  std::vector<ex> solution;
+  bool lu_solve = false;               // r = k > 3: -A^-1 b by the kernel's LU (A, b above)
   Vec3 n{0, 0, 0};                     // plane normal (planar robots)
 
   // check_state: residuals of a measured state (unit norms, x . x_dot = 0,
@@ -93,14 +104,19 @@ struct Derivation {
 inline constexpr double leg_singular_threshold = 1e-9;
 inline constexpr double platform_singular_threshold = 1e-9;
 
-void derive_kinematics(Derivation& d);
+// Retained components of the platform twist (0-2 v, 3-5 omega) after the plane restriction.
+std::vector<int> retained_rows(const Model& m);
+
+void derive_kinematics(Derivation& d);              // velocities; accelerations too when inverse
 void derive_constraints(Derivation& d);
+void derive_element_accelerations(Derivation& d);  // forward, accelerations: sdd from xdd
+void derive_acceleration_kinematics(Derivation& d); // forward: omega_dot, input points, centres of mass
 void derive_forces(Derivation& d);
 void derive_dynamic_coordinates(Derivation& d);
 void derive_solve(Derivation& d);
 void derive_state_residuals(Derivation& d);  // needs derive_kinematics
 
 // All stages in order. Throws RobotFileError for robots that do not fit.
-std::unique_ptr<Derivation> derive(const Model& m);
+std::unique_ptr<Derivation> derive(const Model& m, Direction direction = Direction::inverse);
 
 }  // namespace kedyn

@@ -76,16 +76,11 @@ void derive_dynamic_coordinates(Derivation& d) {
     if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);
   }
 
-  // Retained rows of the Cartesian motion basis.
-  const bool spatial = m.platform.kind == PlatformKind::spatial;
-  for (int r = 0; r < 3; ++r)
-    if (!m.planar() || r != m.plane_axis) d.rows.push_back(r);
-  if (spatial)
-    for (int r = 0; r < 3; ++r)
-      if (!m.planar() || r == m.plane_axis) d.rows.push_back(3 + r);
-
-  const auto& gamma = P.efforts();
-  d.A.assign(d.rows.size(), std::vector<ex>(gamma.size()));
+  // Rows of the retained twist components: A Gamma + b = 0 (idm), or
+  // M xdd + b = 0 with Gamma an input (fdm).
+  const auto& unknowns = P.efforts();
+  const std::string matrix = d.direction == Direction::forward ? "M_" : "A_";
+  d.A.assign(d.rows.size(), std::vector<ex>(unknowns.size()));
   d.b.assign(d.rows.size(), 0);
   static const char* axis[] = {"x", "y", "z"};
   for (size_t i = 0; i < d.rows.size(); ++i) {
@@ -94,10 +89,10 @@ void derive_dynamic_coordinates(Derivation& d) {
     for (size_t l = 0; l < d.legs.size(); ++l) eq += r < 3 ? leg_force[l][r] : leg_torque[l][r - 3];
     const std::string row = std::string(r < 3 ? "f" : "t") + axis[r % 3];
     GiNaC::exmap zero;
-    for (const auto& g : gamma) zero[g] = 0;
+    for (const auto& g : unknowns) zero[g] = 0;
     d.b[i] = P.intern("b_" + row, eq.subs(zero));
-    for (size_t k = 0; k < gamma.size(); ++k)
-      d.A[i][k] = P.intern("A_" + row + "_" + d.layout.actuators()[k].ident, eq.diff(gamma[k]));
+    for (size_t k = 0; k < unknowns.size(); ++k)
+      d.A[i][k] = P.intern(matrix + row + "_" + P.effort_names()[k], eq.diff(unknowns[k]));
   }
 }
 

@@ -49,14 +49,18 @@ void derive_forces(Derivation& d) {
   StageProgram& P = d.program;
   P.set_stage(Stage::forces);
 
-  // Efforts: one symbol per actuator, in file order.
-  std::vector<GiNaC::symbol> gamma;
-  std::vector<std::string> names;
-  for (const auto& a : d.layout.actuators()) {
-    gamma.emplace_back("Gamma_" + a.ident);
-    names.push_back(a.ident);
+  // Efforts: one symbol per actuator, in file order; the idm's unknowns, the fdm's inputs.
+  if (d.direction == Direction::inverse) {
+    std::vector<std::string> names;
+    for (const auto& a : d.layout.actuators()) {
+      d.gamma.emplace_back("Gamma_" + a.ident);
+      names.push_back(a.ident);
+    }
+    P.set_efforts(d.gamma, names);
+  } else {
+    for (size_t k = 0; k < d.layout.actuators().size(); ++k) d.gamma.push_back(d.layout.gamma(k));
   }
-  P.set_efforts(gamma, names);
+  const auto& gamma = d.gamma;
 
   // Body forces of the parts: f = m (g - S_ddot), tau = inertia torque + e x f.
   for (auto& es : d.elements) {

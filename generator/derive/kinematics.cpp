@@ -30,23 +30,82 @@ void element_inputs(Derivation& d, ElementState& es) {
   const Element& e = *es.element;
   es.fixed = e.joint.kind == JointKind::fixed;
   es.varying_d = e.type == ElementType::telescopic;
+  // Accelerations are inputs of the idm only; the other directions derive
+  // them from xdd (accelerations.cpp).
+  const bool sdd_input = d.direction == Direction::inverse;
   if (es.fixed) {
     es.x = e.joint.direction;
     es.xd = es.xdd = zero3();
   } else {
     es.x = input_vec(d, e.name + ".x", false, 0);
     es.xd = input_vec(d, e.name + ".x_dot", true, 1);
-    es.xdd = input_vec(d, e.name + ".x_dot", true, 2);
+    es.xdd = sdd_input ? input_vec(d, e.name + ".x_dot", true, 2) : zero3();
   }
   if (es.varying_d) {
     es.d = input_scalar(d, e.name + ".d", 0);
     es.dd = input_scalar(d, e.name + ".d_dot", 1);
-    es.ddd = input_scalar(d, e.name + ".d_dot", 2);
+    es.ddd = sdd_input ? input_scalar(d, e.name + ".d_dot", 2) : ex(0);
   } else {
     es.d = e.length;
     es.dd = es.ddd = 0;
   }
   es.z = e.joint.axis;
+}
+
+// Platform acceleration of the forward directions: the retained
+// components of xdd, zero across a plane.
+void platform_acceleration_from_xdd(Derivation& d) {
+  PlatformState& pf = d.platform;
+  pf.a = zero3();
+  pf.alpha = zero3();
+  for (int r : d.rows) (r < 3 ? pf.a[r] : pf.alpha[r - 3]) = d.layout.xdd(r);
+}
+
+// omega_dot = x cross x_ddot (eq. 13).
+void angular_acceleration(StageProgram& P, ElementState& es) {
+  es.omegad = es.fixed ? zero3() : P.intern("omegad_" + es.element->name, cross(es.x, es.xdd));
+}
+
+// Input-point accelerations along each leg (eq. 33) and the centres of mass
+// of the parts (eq. 27, 33; eccentric terms of eq. 15).
+void point_accelerations(Derivation& d) {
+  const Model& m = d.model;
+  StageProgram& P = d.program;
+  // A_ddot_{j+1} = A_ddot_j + d_ddot x + 2 d_dot x_dot + d x_ddot.
+  for (size_t l = 0; l < d.legs.size(); ++l) {
+    Vec3 acc = zero3();
+    for (int j = d.legs[l].first; j <= d.legs[l].last; ++j) {
+      ElementState& es = d.elements[j];
+      es.acc_input = acc;
+      const Vec3 step = es.ddd * es.x + 2 * es.dd * es.xd + es.d * es.xdd;
+      const std::string next = j < d.legs[l].last ? d.elements[j + 1].element->name : m.legs[l].name + "_tip";
+      acc = P.intern("acc_A_" + next, acc + step);
+    }
+    // The idm reads E's acceleration from leg 1; the forward directions have it as xdd.
+    if (l == 0 && m.platform.kind == PlatformKind::point && d.direction == Direction::inverse) d.platform.a = acc;
+  }
+
+  for (auto& es : d.elements) {
+    const std::string& name = es.element->name;
+    for (const Part& part : es.element->parts) {
+      PartState ps;
+      ps.part = &part;
+      Vec3 acc;
+      if (part.at_output) {
+        ps.lever = es.d - part.com;
+        acc = es.acc_input + es.ddd * es.x + 2 * es.dd * es.xd + ps.lever * es.xdd;
+      } else {
+        ps.lever = part.com;
+        acc = es.acc_input + part.com * es.xdd;
+      }
+      if (!part.ecc1.is_zero() || !part.ecc2.is_zero()) {
+        ps.ecc = P.intern("e_" + name, part.ecc1 * es.y + part.ecc2 * es.z);
+        acc += cross(es.omegad, ps.ecc) + cross(es.omega, cross(es.omega, ps.ecc));
+      }
+      ps.acc = P.intern(std::string("acc_S_") + name + (part.at_output ? "_out" : ""), acc);
+      es.parts.push_back(ps);
+    }
+  }
 }
 
 }  // namespace
@@ -56,6 +115,7 @@ void derive_kinematics(Derivation& d) {
   StageProgram& P = d.program;
   P.set_stage(Stage::kinematics);
   if (m.planar()) d.n[m.plane_axis] = 1;
+  const bool inverse = d.direction == Direction::inverse;
 
   for (const auto& ref : elements_in_order(m)) {
     ElementState es;
@@ -79,50 +139,16 @@ void derive_kinematics(Derivation& d) {
     const bool turns_about_axis = es.element->joint.kind == JointKind::revolute || (m.planar() && !es.fixed);
     if (turns_about_axis) es.y = P.intern("y_" + name, cross(es.z, es.x));
     es.omega = es.fixed ? zero3() : P.intern("omega_" + name, cross(es.x, es.xd));
-    es.omegad = es.fixed ? zero3() : P.intern("omegad_" + name, cross(es.x, es.xdd));
+    if (inverse) angular_acceleration(P, es);
   }
-
-  // Input-point accelerations along each leg (eq. 33): A_ddot_{j+1} = A_ddot_j + d_ddot x + 2 d_dot x_dot + d x_ddot.
-  for (size_t l = 0; l < d.legs.size(); ++l) {
-    Vec3 acc = zero3();
-    for (int j = d.legs[l].first; j <= d.legs[l].last; ++j) {
-      ElementState& es = d.elements[j];
-      es.acc_input = acc;
-      const Vec3 step = es.ddd * es.x + 2 * es.dd * es.xd + es.d * es.xdd;
-      const std::string next = j < d.legs[l].last ? d.elements[j + 1].element->name : m.legs[l].name + "_tip";
-      acc = P.intern("acc_A_" + next, acc + step);
-    }
-    if (l == 0 && m.platform.kind == PlatformKind::point) d.platform.a = acc;
-  }
-
-  // Centres of mass of the parts (eq. 27, 33; eccentric terms of eq. 15).
-  for (auto& es : d.elements) {
-    const std::string& name = es.element->name;
-    for (const Part& part : es.element->parts) {
-      PartState ps;
-      ps.part = &part;
-      Vec3 acc;
-      if (part.at_output) {
-        ps.lever = es.d - part.com;
-        acc = es.acc_input + es.ddd * es.x + 2 * es.dd * es.xd + ps.lever * es.xdd;
-      } else {
-        ps.lever = part.com;
-        acc = es.acc_input + part.com * es.xdd;
-      }
-      if (!part.ecc1.is_zero() || !part.ecc2.is_zero()) {
-        ps.ecc = P.intern("e_" + name, part.ecc1 * es.y + part.ecc2 * es.z);
-        acc += cross(es.omegad, ps.ecc) + cross(es.omega, cross(es.omega, ps.ecc));
-      }
-      ps.acc = P.intern(std::string("acc_S_") + name + (part.at_output ? "_out" : ""), acc);
-      es.parts.push_back(ps);
-    }
-  }
+  if (inverse) point_accelerations(d);
 
   // Platform motion.
   PlatformState& pf = d.platform;
+  if (!inverse) platform_acceleration_from_xdd(d);
   if (m.platform.kind != PlatformKind::point) {
     pf.v = input_vec(d, "platform.v", true, 1);
-    pf.a = input_vec(d, "platform.v", true, 2);
+    if (inverse) pf.a = input_vec(d, "platform.v", true, 2);
   }
   if (m.platform.kind == PlatformKind::spatial) {
     const int o = d.layout.state_offset("platform.R");
@@ -135,11 +161,17 @@ void derive_kinematics(Derivation& d) {
     for (int k = 0; k < 3; ++k) {
       const bool kept = !m.planar() || k == m.plane_axis;
       pf.omega[k] = kept ? ex(d.layout.sd(ow + k)) : ex(0);
-      pf.alpha[k] = kept ? ex(d.layout.sdd(ow + k)) : ex(0);
+      if (inverse) pf.alpha[k] = kept ? ex(d.layout.sdd(ow + k)) : ex(0);
     }
     for (size_t l = 0; l < d.legs.size(); ++l)
       d.legs[l].r = P.intern("r_" + m.legs[l].name, mul(pf.R, m.legs[l].attach));
   }
+}
+
+void derive_acceleration_kinematics(Derivation& d) {
+  d.program.set_stage(Stage::kinematics);
+  for (auto& es : d.elements) angular_acceleration(d.program, es);
+  point_accelerations(d);
 }
 
 }  // namespace kedyn

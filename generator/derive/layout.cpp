@@ -76,6 +76,18 @@ Layout::Layout(const Model& m) {
     }
   for (size_t i = 0; i < m.parameters.size(); ++i)
     inputs_.push_back({m.parameters[i].symbol, InputArray::param, static_cast<int>(i), m.parameters[i].name});
+  for (size_t k = 0; k < actuators_.size(); ++k) {
+    gamma_.emplace_back("gamma[" + std::to_string(k) + "]");
+    inputs_.push_back({gamma_.back(), InputArray::gamma, static_cast<int>(k), "Gamma_" + actuators_[k].ident});
+  }
+  static const char* axes[] = {"x", "y", "z"};
+  const int n_xdd = m.platform.kind == PlatformKind::spatial ? 6 : 3;
+  for (int k = 0; k < n_xdd; ++k) {
+    xdd_names_.push_back(std::string(k < 3 ? (m.platform.kind == PlatformKind::point ? "a_E_" : "a_") : "alpha_") +
+                         axes[k % 3]);
+    xdd_.emplace_back("xdd[" + std::to_string(k) + "]");
+    inputs_.push_back({xdd_.back(), InputArray::xdd, k, xdd_names_.back()});
+  }
 }
 
 int Layout::state_offset(const std::string& name) const {

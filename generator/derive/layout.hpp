@@ -17,7 +17,9 @@ struct LayoutEntry {
   int size = 0;
 };
 
-enum class InputArray { s, sd, sdd, param };
+// s, sd, sdd and param feed the idm; gamma (actuator efforts) feeds the fdm,
+// xdd (platform acceleration) feeds accelerations().
+enum class InputArray { s, sd, sdd, param, gamma, xdd };
 
 struct Input {
   GiNaC::symbol symbol;
@@ -42,12 +44,18 @@ class Layout {
   const std::vector<ActuatorInfo>& actuators() const { return actuators_; }
   int n_state() const { return n_state_; }
   int n_rate() const { return n_rate_; }
+  // Platform acceleration xdd: a (3), then alpha (3) for a spatial platform;
+  // for a point platform the acceleration of E. World frame.
+  int n_xdd() const { return static_cast<int>(xdd_.size()); }
   const std::vector<Input>& inputs() const { return inputs_; }
 
   // Symbols of s[offset + k], sd[...], sdd[...] for a layout entry; created once.
   GiNaC::symbol s(int index) const { return s_[index]; }
   GiNaC::symbol sd(int index) const { return sd_[index]; }
   GiNaC::symbol sdd(int index) const { return sdd_[index]; }
+  GiNaC::symbol gamma(int index) const { return gamma_[index]; }
+  GiNaC::symbol xdd(int index) const { return xdd_[index]; }
+  const std::string& xdd_name(int index) const { return xdd_names_[index]; }  // a_x, ..., alpha_z
   int state_offset(const std::string& name) const;
   int rate_offset(const std::string& name) const;
 
@@ -56,7 +64,8 @@ class Layout {
   std::vector<LayoutEntry> state_, rates_;
   std::vector<ActuatorInfo> actuators_;
   int n_state_ = 0, n_rate_ = 0;
-  std::vector<GiNaC::symbol> s_, sd_, sdd_;
+  std::vector<GiNaC::symbol> s_, sd_, sdd_, gamma_, xdd_;
+  std::vector<std::string> xdd_names_;
   std::vector<Input> inputs_;
 };
 

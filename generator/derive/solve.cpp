@@ -45,9 +45,36 @@ std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& 
 
 }  // namespace
 
+namespace {
+
+// fdm: M xdd + b = 0, M square (the platform's inertia seen through the legs).
+void solve_forward(Derivation& d) {
+  StageProgram& P = d.program;
+  const size_t r = d.rows.size();
+  if (r > 3) {
+    d.lu_solve = true;  // the kernel's LU writes xdd (r = n_xdd = 6)
+    return;
+  }
+  ex scale2 = 1;
+  for (size_t c = 0; c < r; ++c) {
+    ex n2 = 0;
+    for (size_t i = 0; i < r; ++i) n2 += d.A[i][c] * d.A[i][c];
+    scale2 *= P.intern("norm2_M_" + P.effort_names()[c], n2);
+  }
+  std::vector<ex> minus_b(r);
+  for (size_t i = 0; i < r; ++i) minus_b[i] = -d.b[i];
+  const std::vector<ex> x = cramer(P, d.A, minus_b, scale2, "M");
+  d.solution.assign(d.layout.n_xdd(), 0);
+  for (size_t i = 0; i < r; ++i)
+    d.solution[d.rows[i]] = P.intern("xdd_" + P.effort_names()[i], x[i]);
+}
+
+}  // namespace
+
 void derive_solve(Derivation& d) {
   StageProgram& P = d.program;
   P.set_stage(Stage::solve);
+  if (d.direction == Direction::forward) return solve_forward(d);
   const size_t r = d.rows.size();
   const size_t k = d.layout.actuators().size();
   const auto& acts = d.layout.actuators();
@@ -66,7 +93,7 @@ void derive_solve(Derivation& d) {
   }
   std::vector<ex> minus_b(r);
   for (size_t i = 0; i < r; ++i) minus_b[i] = -d.b[i];
-  d.gamma.assign(k, 0);
+  d.solution.assign(k, 0);
   if (r == k) {
     // Scale of the column-normalised determinant: prod_k |a_k|^2.
     ex scale2 = 1;
@@ -76,7 +103,7 @@ void derive_solve(Derivation& d) {
       scale2 *= P.intern("norm2_A_" + acts[c].ident, n2);
     }
     const std::vector<ex> x = cramer(P, d.A, minus_b, scale2, "A");
-    for (size_t c = 0; c < k; ++c) d.gamma[c] = P.intern("Gamma_" + acts[c].ident, x[c]);
+    for (size_t c = 0; c < k; ++c) d.solution[c] = P.intern("Gamma_" + acts[c].ident, x[c]);
     return;
   }
   // Redundant: Gamma = A^T y with (A A^T) y = -b. Guard on A D^-1 (unit columns).
@@ -106,7 +133,7 @@ void derive_solve(Derivation& d) {
   for (size_t c = 0; c < k; ++c) {
     ex g = 0;
     for (size_t i = 0; i < r; ++i) g += d.A[i][c] * y[i];
-    d.gamma[c] = P.intern("Gamma_" + acts[c].ident, g);
+    d.solution[c] = P.intern("Gamma_" + acts[c].ident, g);
   }
 }
 

@@ -42,9 +42,11 @@ class StageProgram {
   void set_stage(Stage s) { stage_ = s; }
   Stage stage() const { return stage_; }
 
-  // Actuator effort symbols, in actuator order.
+  // The unknowns the equations are linear in: the actuator efforts Gamma
+  // (idm, in actuator order) or the platform acceleration (fdm).
   void set_efforts(std::vector<GiNaC::symbol> gamma, std::vector<std::string> names);
   const std::vector<GiNaC::symbol>& efforts() const { return gamma_; }
+  const std::vector<std::string>& effort_names() const { return gamma_names_; }
 
   // Names the value; returns an expression equivalent to e that refers to
   // interned symbols (constants and bare symbols pass through unchanged).

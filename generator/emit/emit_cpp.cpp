@@ -50,30 +50,28 @@ class Printer {
     }
   }
 
-  // The function body; `out_array` receives the outputs (gamma, residual),
-  // `has_sdd`: the function takes sdd.
-  std::string body(const std::string& out_array, const std::vector<std::string>& labels, bool has_sdd) {
+  // The function body; `out_array` receives the outputs (gamma, residual,
+  // xdd, sdd), `n_out` names their count; `params` are the function's
+  // array parameters, each cast to void when the body does not read it.
+  std::string body(const std::string& out_array, const std::string& n_out, const std::vector<std::string>& labels,
+                   const std::vector<std::string>& params) {
     std::string out;
-    bool used_s = false, used_sd = false, used_sdd = false, used_p = false;
+    std::map<std::string, bool> used;
     // Inputs as named locals, in layout order.
     for (size_t i = 0; i < p_.nodes.size(); ++i) {
       const Node& n = p_.nodes[i];
       if (n.op != Op::input) continue;
       const Input& in = d_.layout.inputs()[n.input];
-      if (in.array == InputArray::param) { used_p = true; continue; }
-      const char* arr = in.array == InputArray::s ? "s" : in.array == InputArray::sd ? "sd" : "sdd";
-      (in.array == InputArray::s ? used_s : in.array == InputArray::sd ? used_sd : used_sdd) = true;
+      if (in.array == InputArray::param) { used["p"] = true; continue; }
+      const char* arr = array_name(in.array);
+      used[arr] = true;
       inputs_.emplace_back(static_cast<int>(in.array) * 100000 + in.index,
                            fmt::format("  const double {} = {}[{}];\n", in.local, arr, in.index));
     }
     std::sort(inputs_.begin(), inputs_.end());
-    std::string unused;
-    if (!used_s) unused += "  (void)s;\n";
-    if (!used_sd) unused += "  (void)sd;\n";
-    if (!used_sdd && has_sdd) unused += "  (void)sdd;\n";
-    if (!used_p) unused += "  (void)p;\n";
-    out += unused;
-    if (!inputs_.empty()) out += "  // --- inputs: state, rates, accelerations ---\n";
+    for (const auto& param : params)
+      if (!used[param]) out += "  (void)" + param + ";\n";
+    if (!inputs_.empty()) out += "  // --- inputs ---\n";
     for (const auto& [k, line] : inputs_) out += line;
 
     int stage = -1;
@@ -82,8 +80,8 @@ class Printer {
       for (; g < p_.guards.size() && p_.guards[g].before_node == static_cast<int>(i); ++g) {
         const GuardStmt& gs = p_.guards[g];
         // !(a >= b) rather than a < b: a NaN input fails the check too
-        out += fmt::format("  if (!({} >= {})) return kd_fail(gamma, Status::{});  // {}\n", expr(gs.lhs, 2),
-                           expr(gs.rhs, 2), gs.status == 1 ? "leg_singular" : "platform_singular",
+        out += fmt::format("  if (!({} >= {})) return kd_fail({}, {}, Status::{});  // {}\n", expr(gs.lhs, 2),
+                           expr(gs.rhs, 2), out_array, n_out, gs.status == 1 ? "leg_singular" : "platform_singular",
                            gs.description);
       }
       if (i == p_.nodes.size()) break;
@@ -92,14 +90,17 @@ class Printer {
       // One banner per stage, or the program's own banner once.
       const int heading = banner_ ? 0 : static_cast<int>(n.stage) + 1;
       if (heading != stage) {
+        // The forward directions return to kinematics after the constraints.
+        const bool second_order = stage > heading && n.stage == Stage::kinematics;
         stage = heading;
-        out += fmt::format("  // --- {} ---\n", banner_ ? banner_ : banner(n.stage));
+        out += fmt::format("  // --- {} ---\n", banner_ ? banner_ : second_order ? second_order_banner : banner(n.stage));
       }
       out += fmt::format("  const double {} = {};\n", name_[i], definition(static_cast<int>(i)));
     }
     if (p_.lu.n > 0) {
       const int n = p_.lu.n;
-      out += "  // --- solve Gamma = -A^-1 b: LU with partial pivoting (eq. 59) ---\n";
+      out += forward() ? "  // --- solve xdd = -M^-1 b: LU with partial pivoting ---\n"
+                       : "  // --- solve Gamma = -A^-1 b: LU with partial pivoting (eq. 59) ---\n";
       out += fmt::format("  double A[{}][{}] = {{\n", n, n);
       for (int r = 0; r < n; ++r) {
         std::string row;
@@ -110,7 +111,8 @@ class Printer {
       std::string rhs;
       for (int r = 0; r < n; ++r) rhs += (r ? ", " : "") + expr(p_.lu.b[r], 0);
       out += fmt::format("  double b[{}] = {{{}}};\n", n, rhs);
-      out += "  if (!kd_lu_solve(A, b, gamma)) return kd_fail(gamma, Status::platform_singular);\n";
+      out += fmt::format("  if (!kd_lu_solve(A, b, {0})) return kd_fail({0}, {1}, Status::platform_singular);\n",
+                         out_array, n_out);
     }
     if (!p_.outputs.empty()) out += "  // --- outputs ---\n";
     for (size_t k = 0; k < p_.outputs.size(); ++k)
@@ -123,13 +125,35 @@ class Printer {
   }
 
  private:
-  static const char* banner(Stage s) {
+  static constexpr const char* second_order_banner =
+      "second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then "
+      "omega_dot and the centres of mass (eq. 13, 27-33)";
+
+  bool forward() const { return d_.direction == Direction::forward; }
+
+  const char* banner(Stage s) const {
     switch (s) {
-      case Stage::kinematics: return "kinematics: element velocities and accelerations (eq. 11-15, 27-33)";
+      case Stage::kinematics:
+        return d_.direction == Direction::inverse ? "kinematics: element velocities and accelerations (eq. 11-15, 27-33)"
+                                                  : "kinematics: element velocities (eq. 11-15)";
       case Stage::constraints: return "motion constraints by projection on x_n (eq. 37-46)";
       case Stage::forces: return "forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21)";
-      case Stage::dynamic_coordinates: return "dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58)";
-      case Stage::solve: return "solve Gamma = -A^+ b (eq. 59)";
+      case Stage::dynamic_coordinates:
+        return forward() ? "dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58)"
+                         : "dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58)";
+      case Stage::solve: return forward() ? "solve xdd = -M^-1 b" : "solve Gamma = -A^+ b (eq. 59)";
+    }
+    return "";
+  }
+
+  static const char* array_name(InputArray a) {
+    switch (a) {
+      case InputArray::s: return "s";
+      case InputArray::sd: return "sd";
+      case InputArray::sdd: return "sdd";
+      case InputArray::gamma: return "gamma";
+      case InputArray::xdd: return "xdd";
+      case InputArray::param: return "p";
     }
     return "";
   }
@@ -189,19 +213,42 @@ std::string generate_command_options(const EmitOptions& o) {
   return s;
 }
 
-EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const Slp& residuals, const EmitOptions& o) {
+EmittedKernel emit_cpp(const KernelPrograms& k_in, const EmitOptions& o) {
+  const Derivation& d = k_in.inverse;
   const Model& m = d.model;
+  const Slp& p = k_in.idm;
+  const Slp& residuals = k_in.check_state;
   Printer printer(d, p);
   std::vector<std::string> actuator_names;
   for (const auto& a : d.layout.actuators()) actuator_names.push_back(a.name);
-  const std::string body = printer.body("gamma", actuator_names, true);
+  const std::string body = printer.body("gamma", "n_actuators", actuator_names, {"s", "sd", "sdd", "p"});
   Printer residual_printer(d, residuals, "residuals of the measured state");
   const std::string residual_body =
       residuals.outputs.empty() ? "  (void)s;\n  (void)sd;\n  (void)p;\n  (void)residual;\n"
-                                : residual_printer.body("residual", d.residual_names, false);
+                                : residual_printer.body("residual", "n_residuals", d.residual_names, {"s", "sd", "p"});
   std::string residual_list;
   for (size_t i = 0; i < d.residual_names.size(); ++i)
     residual_list += fmt::format("//   [{}] {}\n", i, d.residual_names[i]);
+
+  std::vector<std::string> xdd_names, xdd_labels;
+  for (int i = 0; i < d.layout.n_xdd(); ++i) {
+    xdd_names.push_back(d.layout.xdd_name(i));
+    xdd_labels.push_back("platform " + d.layout.xdd_name(i));
+  }
+  Printer fdm_printer(k_in.forward, k_in.fdm);
+  const std::string fdm_body = fdm_printer.body("xdd", "n_xdd", xdd_labels, {"s", "sd", "gamma", "p"});
+  std::vector<std::string> rate_labels;
+  for (const auto& e : d.layout.rates()) {
+    // p1.x_dot -> p1.x_ddot, platform.v -> platform.a, platform.omega -> platform.alpha
+    const std::string acc = e.name == "platform.v"       ? "platform.a"
+                            : e.name == "platform.omega" ? "platform.alpha"
+                                                         : e.name.substr(0, e.name.size() - 4) + "_ddot";
+    for (int c = 0; c < e.size; ++c) rate_labels.push_back(e.size == 1 ? acc : fmt::format("{}[{}]", acc, c));
+  }
+  Printer acc_printer(k_in.accelerations, k_in.element_accelerations);
+  const std::string acc_body = acc_printer.body("sdd", "n_rate", rate_labels, {"s", "sd", "xdd", "p"});
+  std::string xdd_list;
+  for (const auto& n : xdd_names) xdd_list += (xdd_list.empty() ? "" : ", ") + n;
 
   std::string layout;
   for (const auto& e : d.layout.state())
@@ -225,23 +272,28 @@ EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const Slp& residuals, 
   std::string actuator_list;
   for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
 
+  const std::vector<const Printer*> printers{&printer, &residual_printer, &fdm_printer, &acc_printer};
+  auto any_uses = [&](Op op) {
+    return std::any_of(printers.begin(), printers.end(), [op](const Printer* pr) { return pr->uses(op); });
+  };
+  const bool lu = p.lu.n > 0 || k_in.fdm.lu.n > 0;
   std::string helpers;
-  if (printer.uses(Op::sign) || residual_printer.uses(Op::sign))
+  if (any_uses(Op::sign))
     helpers += "// sign(v) with sign(0) = 0, for Coulomb friction.\n"
                "inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }\n";
-  if (printer.uses(Op::safe_div))
+  if (any_uses(Op::safe_div))
     helpers += "// a / b, or 0 when b = 0 (direction of a vector Coulomb torque at rest).\n"
                "inline double kd_safe_div(double a, double b) noexcept { return b != 0.0 ? a / b : 0.0; }\n";
-  if (p.lu.n > 0) helpers += lu_solve_source(platform_singular_threshold);
-  if (!p.guards.empty() || p.lu.n > 0)
-    helpers += "// A non-ok status writes zeros, never NaN or Inf.\n"
-               "inline Status kd_fail(double* gamma, Status status) noexcept {\n"
-               "  for (int k = 0; k < n_actuators; ++k) gamma[k] = 0.0;\n"
-               "  return status;\n"
-               "}\n";
-  const bool cmath = printer.uses(Op::sqrt) || residual_printer.uses(Op::sqrt) || p.lu.n > 0;
+  if (lu) helpers += lu_solve_source(platform_singular_threshold);
+  helpers += "// A non-ok status writes zeros, never NaN or Inf.\n"
+             "inline Status kd_fail(double* out, int n, Status status) noexcept {\n"
+             "  for (int k = 0; k < n; ++k) out[k] = 0.0;\n"
+             "  return status;\n"
+             "}\n";
+  const bool cmath = any_uses(Op::sqrt) || lu;
   const std::string includes = cmath ? "\n#include <cmath>\n" : "";
   const std::string c_indent(std::string("extern \"C\" int kedyn_" + o.name + "_idm(").size(), ' ');
+  const std::string c_indent_acc(std::string("extern \"C\" int kedyn_" + o.name + "_accelerations(").size(), ' ');
 
   EmittedKernel k;
   k.header = fmt::format(
@@ -253,12 +305,14 @@ EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const Slp& residuals, 
       fmt::arg("layout", layout), fmt::arg("actuator_list", actuator_list), fmt::arg("params", params),
       fmt::arg("leg_threshold", cpp_double(leg_singular_threshold)),
       fmt::arg("platform_threshold", cpp_double(platform_singular_threshold)), fmt::arg("c_indent", c_indent),
-      fmt::arg("n_residuals", d.residuals.size()), fmt::arg("residual_list", residual_list));
+      fmt::arg("n_residuals", d.residuals.size()), fmt::arg("residual_list", residual_list),
+      fmt::arg("n_xdd", d.layout.n_xdd()), fmt::arg("xdd_list", xdd_list), fmt::arg("c_indent_acc", c_indent_acc));
   k.source = fmt::format(fmt::runtime(templates::kernel_cpp_in), fmt::arg("generator", generator_version()),
                          fmt::arg("source", o.source), fmt::arg("name", o.name), fmt::arg("includes", includes),
                          fmt::arg("helpers", helpers), fmt::arg("body", body),
-                         fmt::arg("residual_body", residual_body),
-                         fmt::arg("params_from_array", params_from_array), fmt::arg("c_indent", c_indent));
+                         fmt::arg("residual_body", residual_body), fmt::arg("fdm_body", fdm_body),
+                         fmt::arg("acc_body", acc_body), fmt::arg("params_from_array", params_from_array),
+                         fmt::arg("c_indent", c_indent), fmt::arg("c_indent_acc", c_indent_acc));
   return k;
 }
 

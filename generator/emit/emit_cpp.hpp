@@ -22,8 +22,18 @@ struct EmittedKernel {
   std::string source;  // NAME_idm.cpp
 };
 
-// `p` computes gamma (idm), `residuals` the residuals of check_state.
-EmittedKernel emit_cpp(const Derivation& d, const Slp& p, const Slp& residuals, const EmitOptions& o);
+// The programs of one kernel, each with the derivation it was lowered from.
+struct KernelPrograms {
+  const Derivation& inverse;
+  const Slp& idm;          // gamma
+  const Slp& check_state;  // residuals, from `inverse`
+  const Derivation& forward;
+  const Slp& fdm;          // xdd
+  const Derivation& accelerations;
+  const Slp& element_accelerations;  // sdd
+};
+
+EmittedKernel emit_cpp(const KernelPrograms& programs, const EmitOptions& o);
 
 // "2.0", "0.15", "1e-18": shortest round-trip form, always a double literal.
 std::string cpp_double(double v);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <string>
 
 #include "slp/slp.hpp"
 
@@ -22,5 +23,11 @@ struct OpReport {
 };
 
 OpReport count_ops(const Slp& p);
+
+// A kernel function's total (fdm, accelerations, check_state).
+struct FunctionOps {
+  std::string name;
+  OpCount ops;
+};
 
 }  // namespace kedyn

@@ -38,7 +38,8 @@ constexpr int paper_add = 404, paper_mul = 656;
 
 }  // namespace
 
-std::string report_json(const Derivation& d, const OpReport& ops, const EmitOptions& o) {
+std::string report_json(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
+                        const EmitOptions& o) {
   const Model& m = d.model;
   std::string s = "{\n";
   s += fmt::format("  \"robot\": {},\n  \"generator\": {},\n", json_string(o.name), json_string(generator_version()));
@@ -70,11 +71,16 @@ std::string report_json(const Derivation& d, const OpReport& ops, const EmitOpti
   for (int i = 0; i < n_stages; ++i)
     s += fmt::format("{}\n      {}: {}", i ? "," : "", json_string(stage_name(static_cast<Stage>(i))),
                      json_counts(ops.stages[i]));
-  s += "\n    }\n  }\n}\n";
+  s += "\n    }\n  },\n";
+  s += "  \"functions\": {";
+  for (size_t i = 0; i < functions.size(); ++i)
+    s += fmt::format("{}\n    {}: {}", i ? "," : "", json_string(functions[i].name), json_counts(functions[i].ops));
+  s += "\n  }\n}\n";
   return s;
 }
 
-std::string report_markdown(const Derivation& d, const OpReport& ops, const EmitOptions& o) {
+std::string report_markdown(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
+                            const EmitOptions& o) {
   const Model& m = d.model;
   std::string rows;
   auto row = [](const std::string& name, const OpCount& c) {
@@ -82,6 +88,8 @@ std::string report_markdown(const Derivation& d, const OpReport& ops, const Emit
   };
   for (int i = 0; i < n_stages; ++i) rows += row(stage_name(static_cast<Stage>(i)), ops.stages[i]);
   rows += row("**total**", ops.total);
+  std::string function_rows;
+  for (const auto& f : functions) function_rows += row(f.name, f.ops);
   std::string actuator_list;
   for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
   std::string paper;
@@ -105,7 +113,8 @@ std::string report_markdown(const Derivation& d, const OpReport& ops, const Emit
                      fmt::arg("n_actuators", d.layout.actuators().size()),
                      fmt::arg("actuator_list", actuator_list),
                      fmt::arg("n_params", o.bake ? 0 : m.parameters.size()), fmt::arg("stage_rows", rows),
-                     fmt::arg("arithmetic", ops.total.arithmetic()), fmt::arg("paper", paper));
+                     fmt::arg("arithmetic", ops.total.arithmetic()), fmt::arg("paper", paper),
+                     fmt::arg("function_rows", function_rows));
 }
 
 }  // namespace kedyn

@@ -11,7 +11,10 @@
 
 namespace kedyn {
 
-std::string report_json(const Derivation& d, const OpReport& ops, const EmitOptions& o);
-std::string report_markdown(const Derivation& d, const OpReport& ops, const EmitOptions& o);
+// `functions`: totals of the kernel's other functions, after the idm's stages.
+std::string report_json(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
+                        const EmitOptions& o);
+std::string report_markdown(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
+                            const EmitOptions& o);
 
 }  // namespace kedyn

@@ -8,6 +8,18 @@
 
 namespace kedyn {
 
+const std::vector<double>& NumericInputs::array(InputArray a) const {
+  switch (a) {
+    case InputArray::s: return s;
+    case InputArray::sd: return sd;
+    case InputArray::sdd: return sdd;
+    case InputArray::param: return params;
+    case InputArray::gamma: return gamma;
+    case InputArray::xdd: return xdd;
+  }
+  return params;
+}
+
 Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in) {
   Interpretation r;
   r.values.assign(p.nodes.size(), 0.0);
@@ -22,11 +34,7 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
     switch (n.op) {
       case Op::input: {
         const Input& input = layout.inputs()[n.input];
-        const auto& arr = input.array == InputArray::s    ? in.s
-                          : input.array == InputArray::sd ? in.sd
-                          : input.array == InputArray::sdd ? in.sdd
-                                                           : in.params;
-        v = arr.at(input.index);
+        v = in.array(input.array).at(input.index);
         break;
       }
       case Op::constant: v = n.value; break;

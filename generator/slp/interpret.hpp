@@ -12,6 +12,8 @@ namespace kedyn {
 
 struct NumericInputs {
   std::vector<double> s, sd, sdd, params;  // params in file order
+  std::vector<double> gamma, xdd;          // fdm and accelerations() inputs
+  const std::vector<double>& array(InputArray a) const;
 };
 
 struct Interpretation {

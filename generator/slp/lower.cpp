@@ -43,9 +43,9 @@ class Lowering {
     for (size_t i = 0; i < inputs.size(); ++i) input_of_[inputs[i].symbol] = static_cast<int>(i);
   }
 
-  // The IDM: definitions, guards, A and b (LU) or gamma.
+  // The derivation's program: definitions, guards, A and b (LU) or the solution.
   Slp run() {
-    return run_program(d_.program, d_.gamma, d_.lu_solve);
+    return run_program(d_.program, d_.solution, d_.lu_solve);
   }
 
   // check_state: the residuals over s and sd.

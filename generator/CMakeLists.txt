@@ -27,6 +27,8 @@ add_library(kedyn_generator STATIC
   report/report.cpp
   emit/emit_cpp.cpp
   check/home_check.cpp
+  check/sample_trajectory.cpp
+  check/plot_svg.cpp
   pipeline.cpp)
 target_include_directories(kedyn_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(kedyn_generator PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp)

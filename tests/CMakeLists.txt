@@ -17,6 +17,7 @@ kedyn_generator_test(test_constraints_all_robots)
 kedyn_generator_test(test_lowering_values)
 kedyn_generator_test(test_home_check)
 kedyn_generator_test(test_expression_limits)
+kedyn_generator_test(test_plot_svg)
 
 # The checked-in generated/ must equal what the generator emits now.
 foreach(robot_file ${KEDYN_ROBOT_FILES})

@@ -1,7 +1,7 @@
 // kedyn CLI (SPEC section 7):
 //   kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]
 //   kedyn report   ROBOT.yaml [--bake]
-//   kedyn check    ROBOT.yaml
+//   kedyn check    ROBOT.yaml [--plot FILE.svg]
 // Exit 0 on success, 1 on a bad robot file, 2 on bad usage.
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +14,7 @@
 #include "model/error.hpp"
 #include "model/read_robot.hpp"
 #include "check/home_check.hpp"
+#include "check/plot_svg.hpp"
 #include "pipeline.hpp"
 
 namespace fs = std::filesystem;
@@ -23,7 +24,7 @@ namespace {
 constexpr const char* usage =
     "usage: kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]\n"
     "       kedyn report   ROBOT.yaml [--bake] [--no-cse]\n"
-    "       kedyn check    ROBOT.yaml\n";
+    "       kedyn check    ROBOT.yaml [--plot FILE.svg]\n";
 
 int bad_usage(const std::string& why) {
   std::cerr << "kedyn: " << why << "\n" << usage;
@@ -53,6 +54,21 @@ bool write_all(const fs::path& dir, const std::vector<std::pair<std::string, std
   return true;
 }
 
+// One file, written to FILE.tmp and then renamed onto FILE.
+bool write_file(const fs::path& file, const std::string& text) {
+  std::error_code ec;
+  const fs::path tmp = fs::path(file.string() + ".tmp");
+  std::ofstream out(tmp, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out || (fs::rename(tmp, file, ec), ec)) {
+    fs::remove(tmp, ec);
+    std::cerr << "kedyn: cannot write " << file.string() << "\n";
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,13 +81,13 @@ int main(int argc, char** argv) {
   }
   if (command != "generate" && command != "report" && command != "check")
     return bad_usage("unknown command '" + command + "'");
-  std::string robot_file, out_dir;
+  std::string robot_file, out_dir, plot_file;
   kedyn::GenerateOptions options;
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
-    if (a == "-o" || a == "--name") {
-      if (i + 1 >= args.size()) return bad_usage(a + " needs a value");
-      (a == "-o" ? out_dir : options.name) = args[++i];
+    if (a == "-o" || a == "--name" || a == "--plot") {
+      if (i + 1 >= args.size() || (a == "--plot" && args[i + 1].empty())) return bad_usage(a + " needs a value");
+      (a == "-o" ? out_dir : a == "--plot" ? plot_file : options.name) = args[++i];
     } else if (a == "--bake") {
       options.bake = true;
     } else if (a == "--no-cse") {
@@ -87,6 +103,7 @@ int main(int argc, char** argv) {
   if (robot_file.empty()) return bad_usage("missing ROBOT.yaml");
   if (command == "generate" && out_dir.empty()) return bad_usage("generate needs -o DIR");
   if (command != "generate" && !out_dir.empty()) return bad_usage("-o is only for generate");
+  if (command != "check" && !plot_file.empty()) return bad_usage("--plot is only for check");
   if (!options.name.empty() && !std::regex_match(options.name, std::regex("[A-Za-z_][A-Za-z0-9_]*")))
     return bad_usage("--name must be a C++ identifier");
 
@@ -102,6 +119,8 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "check") {
+      // the picture first: an error in it leaves no file and no "ok"
+      if (!plot_file.empty() && !write_file(plot_file, kedyn::plot_svg(*g.derivation, g.program))) return 1;
       std::cout << robot_file << ": ok: " << model.legs.size() << " legs, " << g.derivation->layout.actuators().size()
                 << " actuators, " << g.derivation->rows.size() << " motion directions, "
                 << g.ops.total.arithmetic() << " arithmetic operations\n";
@@ -110,6 +129,7 @@ int main(int argc, char** argv) {
       } else {
         std::cout << "  legs close and A has full rank at home and " << home.poses - 1 << " poses near it\n";
       }
+      if (!plot_file.empty()) std::cout << "  plot written to " << plot_file << "\n";
       return 0;
     }
     const std::string n = g.emit.name;

@@ -1,0 +1,207 @@
+#include "check/sample_trajectory.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "check/home_check.hpp"
+#include "model/exact.hpp"
+
+namespace kedyn {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+Point3 add(Point3 a, Point3 b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Point3 scale(double s, Point3 a) { return {s * a[0], s * a[1], s * a[2]}; }
+double norm(Point3 a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+// Default-parameter values of the model's expressions.
+struct Numeric {
+  explicit Numeric(const Model& m) {
+    for (const auto& prm : m.parameters) defaults[prm.symbol] = exact_from_double(prm.value);
+  }
+  GiNaC::exmap defaults;
+  double operator()(const ex& e) const { return to_double(e.subs(defaults)); }
+  Point3 operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
+};
+
+Point3 read3(const std::vector<double>& a, int o) { return {a[o], a[o + 1], a[o + 2]}; }
+
+const LayoutEntry* find_entry(const std::vector<LayoutEntry>& table, const std::string& name) {
+  for (const auto& e : table)
+    if (e.name == name) return &e;
+  return nullptr;
+}
+
+// Rotation by `angle` about the unit `axis` (Rodrigues; generator side).
+Rot3 rotation(const Point3& axis, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const Point3& k = axis;
+  Rot3 Q;
+  const Rot3 K{{{0, -k[2], k[1]}, {k[2], 0, -k[0]}, {-k[1], k[0], 0}}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Q[i][j] = (i == j ? c : 0) + (1 - c) * k[i] * k[j] + s * K[i][j];
+  return Q;
+}
+
+Rot3 multiply(const Rot3& A, const Rot3& B) {
+  Rot3 C;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) C[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
+  return C;
+}
+
+}  // namespace
+
+RobotGeometry robot_geometry(const Derivation& d, const NumericInputs& in) {
+  const Model& m = d.model;
+  const Numeric num(m);
+  RobotGeometry g;
+  g.platform = m.platform.kind;
+  g.gravity = num(m.gravity);
+  const auto& actuators = d.layout.actuators();
+  for (size_t l = 0; l < d.legs.size(); ++l) {
+    const LegState& leg = d.legs[l];
+    RobotGeometry::LegPolyline pl;
+    pl.name = m.legs[l].name;
+    Point3 P = num(m.legs[l].base);
+    pl.points.push_back(P);
+    for (int j = leg.first; j <= leg.last; ++j) {
+      const ElementState& es = d.elements[j];
+      const std::string& name = es.element->name;
+      const Point3 x = es.fixed ? num(es.x) : read3(in.s, d.layout.state_offset(name + ".x"));
+      const double len = es.varying_d ? in.s[d.layout.state_offset(name + ".d")] : num(es.d);
+      P = add(P, scale(len, x));
+      pl.points.push_back(P);
+      RobotGeometry::Segment seg;
+      seg.element = name;
+      seg.fixed = es.fixed;
+      for (size_t k = 0; k < actuators.size(); ++k)
+        if (actuators[k].element == name) {
+          seg.actuator = static_cast<int>(k);
+          seg.force = actuators[k].mobility == "d";
+        }
+      pl.segments.push_back(seg);
+    }
+    g.tips.push_back(P);
+    g.legs.push_back(std::move(pl));
+  }
+  if (m.platform.kind == PlatformKind::point) {
+    if (!g.tips.empty()) g.p = g.tips[0];
+  } else {
+    g.p = read3(in.s, d.layout.state_offset("platform.p"));
+  }
+  return g;
+}
+
+PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, double t) {
+  const double w = 2 * pi / traj.period, th = w * t, c = std::cos(th), s = std::sin(th);
+  Point3 eu{0, 0, 0}, ev{0, 0, 0};
+  eu[traj.axis_u] = 1;
+  ev[traj.axis_v] = 1;
+  const double r = traj.radius;
+  PlatformMotion mo;
+  mo.p = add(m.home.p, add(scale(r * c, eu), scale(r * s, ev)));
+  mo.v = add(scale(-r * w * s, eu), scale(r * w * c, ev));
+  mo.a = add(scale(-r * w * w * c, eu), scale(-r * w * w * s, ev));
+  const double A = traj.rotation_amplitude;
+  mo.R = multiply(rotation(traj.rotation_axis, A * s), m.home.R);
+  mo.omega = scale(A * w * c, traj.rotation_axis);
+  mo.alpha = scale(-A * w * w * s, traj.rotation_axis);
+  return mo;
+}
+
+bool trajectory_state(const Derivation& d, const TestTrajectory& traj, double t, NumericInputs& in) {
+  const Model& m = d.model;
+  const Layout& layout = d.layout;
+  const double h = 1e-4 * traj.period;
+  NumericInputs minus, plus;
+  std::string why;
+  int leg = 0;
+  const PlatformMotion mo = trajectory_motion(m, traj, t);
+  const PlatformMotion mo_minus = trajectory_motion(m, traj, t - h);
+  const PlatformMotion mo_plus = trajectory_motion(m, traj, t + h);
+  if (!static_state_at(d, mo.p, mo.R, in, why, leg) || !static_state_at(d, mo_minus.p, mo_minus.R, minus, why, leg) ||
+      !static_state_at(d, mo_plus.p, mo_plus.R, plus, why, leg))
+    return false;
+  for (const auto& e : layout.state()) {
+    if (e.name == "platform.p") {
+      const int o = layout.rate_offset("platform.v");
+      for (int k = 0; k < 3; ++k) in.sd[o + k] = mo.v[k], in.sdd[o + k] = mo.a[k];
+    } else if (e.name == "platform.R") {
+      const int o = layout.rate_offset("platform.omega");
+      for (int k = 0; k < 3; ++k) in.sd[o + k] = mo.omega[k], in.sdd[o + k] = mo.alpha[k];
+    } else if (const LayoutEntry* r = find_entry(layout.rates(), e.name + "_dot")) {
+      // central differences of the inverse kinematics (O(h^2))
+      for (int k = 0; k < e.size && k < r->size; ++k) {
+        const double sm = minus.s[e.offset + k], s0 = in.s[e.offset + k], sp = plus.s[e.offset + k];
+        in.sd[r->offset + k] = (sp - sm) / (2 * h);
+        in.sdd[r->offset + k] = (sp - 2 * s0 + sm) / (h * h);
+      }
+    }
+  }
+  return true;
+}
+
+TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n) {
+  const Model& m = d.model;
+  if (!m.home.given) throw std::logic_error("sample_trajectory needs home:");
+  if (n < 1) n = 1;
+  TestTrajectory traj;
+  traj.period = 1.0;
+  if (m.planar()) {
+    const int k = m.plane_axis;
+    traj.axis_u = (k + 1) % 3;
+    traj.axis_v = (k + 2) % 3;
+    traj.rotation_axis = {0, 0, 0};
+    traj.rotation_axis[k] = 1;
+  } else {
+    traj.axis_u = 0;
+    traj.axis_v = 1;
+    traj.rotation_axis = scale(1 / std::sqrt(3.0), {1, 1, 1});
+  }
+  if (m.platform.kind == PlatformKind::spatial) traj.rotation_amplitude = 0.05;
+  // The circle's radius: 4 % of the longest leg at home (its reach).
+  double size = 0;
+  {
+    NumericInputs home;
+    std::string why;
+    int leg = 0;
+    if (static_state_at(d, m.home.p, m.home.R, home, why, leg)) {
+      const RobotGeometry g = robot_geometry(d, home);
+      for (const auto& pl : g.legs) {
+        double len = 0;
+        for (size_t j = 1; j < pl.points.size(); ++j)
+          len += norm(add(pl.points[j], scale(-1, pl.points[j - 1])));
+        size = std::max(size, len);
+      }
+    }
+  }
+  traj.radius = 0.04 * (size > 0 ? size : 0.25);
+  const size_t n_act = d.layout.actuators().size();
+  for (int i = 0; i <= n; ++i) {
+    TrajectorySample smp;
+    smp.t = traj.period * i / n;
+    smp.p = trajectory_motion(m, traj, smp.t).p;
+    smp.gamma.assign(n_act, 0.0);
+    NumericInputs in;
+    if (!trajectory_state(d, traj, smp.t, in)) {
+      smp.status = 3;
+    } else {
+      const Interpretation r = interpret(idm, d.layout, in);
+      smp.status = r.status;
+      if (r.status == 0) {
+        bool finite = r.gamma.size() == n_act;
+        for (double v : r.gamma) finite = finite && std::isfinite(v);
+        if (finite)
+          smp.gamma = r.gamma;
+        else
+          smp.status = 4;
+      }
+    }
+    traj.samples.push_back(std::move(smp));
+  }
+  return traj;
+}
+
+}  // namespace kedyn

@@ -1,0 +1,81 @@
+// Consistent states along a test trajectory around the home pose, and the
+// actuator efforts the IDM program gives there (`kedyn check --plot`).
+//
+// The platform's reference point (E for a point platform, p otherwise) runs
+// once around a circle centred at home, in the robot's plane (plane: robots)
+// or in the x-y plane; a spatial platform also turns to and fro about a
+// fixed axis (n for plane: robots). Positions come from the legs' inverse
+// kinematics (static_state_at); the elements' rates and accelerations are
+// central finite differences of those positions in time, the platform's are
+// analytic. The IDM program is evaluated by the SLP interpreter.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "derive/derivation.hpp"
+#include "slp/interpret.hpp"
+#include "slp/slp.hpp"
+
+namespace kedyn {
+
+using Point3 = std::array<double, 3>;
+using Rot3 = std::array<Point3, 3>;
+
+// The robot's geometry at one state: what a picture of it needs.
+struct RobotGeometry {
+  struct Segment {
+    std::string element;
+    bool fixed = false;     // fixed direction (a slider's rail)
+    int actuator = -1;      // index in Layout::actuators(), or -1
+    bool force = false;     // the actuator drives d (prismatic), else the joint
+  };
+  struct LegPolyline {
+    std::string name;
+    std::vector<Point3> points;     // the base point, then one point per element: + d_j x_j
+    std::vector<Segment> segments;  // one per element
+  };
+  std::vector<LegPolyline> legs;
+  PlatformKind platform = PlatformKind::point;
+  Point3 p{0, 0, 0};        // E (point platform) or the platform's centre of mass
+  std::vector<Point3> tips; // each leg's tip point (its last joint point)
+  Point3 gravity{0, 0, 0};
+};
+
+// Joint points of every leg for a state `in` (its s; default parameters).
+RobotGeometry robot_geometry(const Derivation& d, const NumericInputs& in);
+
+struct TrajectorySample {
+  // 0 ok, 1 leg_singular, 2 platform_singular (the kernel's status),
+  // 3 no consistent state (a leg cannot reach its tip), 4 non-finite result
+  int status = 0;
+  double t = 0;
+  Point3 p{0, 0, 0};           // the platform's reference point
+  std::vector<double> gamma;   // actuators in layout order; zeros unless ok
+};
+
+struct TestTrajectory {
+  double period = 1.0;            // s
+  double radius = 0;              // m, of the circle of the reference point
+  int axis_u = 0, axis_v = 1;     // the circle's plane: p = home + r (cos e_u + sin e_v)
+  double rotation_amplitude = 0;  // rad; spatial platforms only
+  Point3 rotation_axis{0, 0, 1};  // world frame, unit
+  std::vector<TrajectorySample> samples;  // t = k period / n, k = 0..n (closed)
+};
+
+// Platform pose at time t: p, v, a and R, omega, alpha (world frame).
+struct PlatformMotion {
+  Point3 p, v, a, omega, alpha;
+  Rot3 R;
+};
+PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, double t);
+
+// Requires home: (std::logic_error otherwise). n intervals, n + 1 samples.
+TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n = 200);
+
+// A consistent state (positions, rates, accelerations) at time t; false when
+// a leg cannot reach its tip at t or at t +- the finite-difference step.
+bool trajectory_state(const Derivation& d, const TestTrajectory& traj, double t, NumericInputs& in);
+
+}  // namespace kedyn

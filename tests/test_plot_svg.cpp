@@ -1,0 +1,280 @@
+// `kedyn check --plot`: the SVG of every bundled robot is well-formed XML
+// (checked by a small parser below), has one effort polyline per actuator
+// and one polyline per leg and view, prints no nan or inf, and is the same
+// bytes on every run; the states along the test trajectory are consistent.
+#define CATCH_CONFIG_MAIN
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <map>
+#include <regex>
+
+#include "check/plot_svg.hpp"
+#include "check/sample_trajectory.hpp"
+#include "model/error.hpp"
+#include "model/read_robot.hpp"
+#include "pipeline.hpp"
+#include "test_support.hpp"
+
+using namespace kedyn;
+
+namespace {
+
+struct XmlElement {
+  std::string name;
+  std::map<std::string, std::string> attrs;
+};
+
+struct XmlCheck {
+  bool ok = true;
+  std::string why;
+  std::vector<XmlElement> elements;  // in document order
+  std::string root;
+  int roots = 0;
+};
+
+bool name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == ':' || c == '.'; }
+
+// '&' must start one of XML's entities or a character reference.
+bool entities_ok(const std::string& s) {
+  static const std::regex entity("^&(amp|lt|gt|quot|apos|#[0-9]+|#x[0-9a-fA-F]+);");
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i] == '&' && !std::regex_search(s.substr(i, 12), entity)) return false;
+  return true;
+}
+
+// A small well-formedness checker: one root, balanced tags, quoted
+// attributes, no raw '<' or bare '&' in text or attribute values.
+XmlCheck check_xml(const std::string& doc) {
+  XmlCheck r;
+  auto fail = [&](const std::string& why, size_t at) {
+    if (r.ok) r.why = why + " at offset " + std::to_string(at);
+    r.ok = false;
+  };
+  std::vector<std::string> stack;
+  size_t i = 0;
+  if (doc.compare(0, 5, "<?xml") == 0) {
+    i = doc.find("?>");
+    if (i == std::string::npos) return fail("unterminated declaration", 0), r;
+    i += 2;
+  }
+  while (i < doc.size() && r.ok) {
+    if (doc[i] != '<') {
+      const size_t end = doc.find('<', i);
+      const std::string text = doc.substr(i, end == std::string::npos ? std::string::npos : end - i);
+      if (!entities_ok(text)) fail("bare & in text", i);
+      if (stack.empty() && text.find_first_not_of(" \t\r\n") != std::string::npos) fail("text outside the root", i);
+      if (end == std::string::npos) break;
+      i = end;
+      continue;
+    }
+    if (doc.compare(i, 4, "<!--") == 0) {
+      const size_t end = doc.find("-->", i);
+      if (end == std::string::npos) return fail("unterminated comment", i), r;
+      i = end + 3;
+      continue;
+    }
+    if (doc.compare(i, 2, "</") == 0) {
+      size_t j = i + 2;
+      while (j < doc.size() && name_char(doc[j])) ++j;
+      const std::string name = doc.substr(i + 2, j - i - 2);
+      while (j < doc.size() && std::isspace(static_cast<unsigned char>(doc[j]))) ++j;
+      if (j >= doc.size() || doc[j] != '>') return fail("bad end tag", i), r;
+      if (stack.empty() || stack.back() != name) return fail("unbalanced </" + name + ">", i), r;
+      stack.pop_back();
+      i = j + 1;
+      continue;
+    }
+    size_t j = i + 1;
+    while (j < doc.size() && name_char(doc[j])) ++j;
+    XmlElement e;
+    e.name = doc.substr(i + 1, j - i - 1);
+    if (e.name.empty() || !(std::isalpha(static_cast<unsigned char>(e.name[0])) || e.name[0] == '_'))
+      return fail("raw < or bad tag name", i), r;
+    bool empty = false;
+    for (;;) {
+      const size_t ws = j;
+      while (j < doc.size() && std::isspace(static_cast<unsigned char>(doc[j]))) ++j;
+      if (j >= doc.size()) return fail("unterminated tag", i), r;
+      if (doc[j] == '>') { ++j; break; }
+      if (doc.compare(j, 2, "/>") == 0) { j += 2, empty = true; break; }
+      if (j == ws) return fail("attributes must be separated by white space", j), r;
+      const size_t a = j;
+      while (j < doc.size() && name_char(doc[j])) ++j;
+      const std::string attr = doc.substr(a, j - a);
+      if (attr.empty() || j >= doc.size() || doc[j] != '=') return fail("bad attribute", a), r;
+      ++j;
+      if (j >= doc.size() || (doc[j] != '"' && doc[j] != '\'')) return fail("unquoted attribute " + attr, j), r;
+      const char q = doc[j];
+      const size_t end = doc.find(q, j + 1);
+      if (end == std::string::npos) return fail("unterminated attribute", j), r;
+      const std::string value = doc.substr(j + 1, end - j - 1);
+      if (value.find('<') != std::string::npos) return fail("< in attribute " + attr, j), r;
+      if (!entities_ok(value)) return fail("bare & in attribute " + attr, j), r;
+      if (e.attrs.count(attr)) return fail("duplicate attribute " + attr, a), r;
+      e.attrs[attr] = value;
+      j = end + 1;
+    }
+    if (stack.empty()) {
+      ++r.roots;
+      r.root = e.name;
+      if (r.roots > 1) return fail("a second root element", i), r;
+    }
+    if (!empty) stack.push_back(e.name);
+    r.elements.push_back(std::move(e));
+    i = j;
+  }
+  if (r.ok && !stack.empty()) fail("unclosed <" + stack.back() + ">", doc.size());
+  if (r.ok && r.roots != 1) fail("no root element", 0);
+  return r;
+}
+
+int count(const XmlCheck& x, const std::string& element, const std::string& cls) {
+  return static_cast<int>(std::count_if(x.elements.begin(), x.elements.end(), [&](const XmlElement& e) {
+    const auto c = e.attrs.find("class");
+    return e.name == element && c != e.attrs.end() && c->second == cls;
+  }));
+}
+
+bool has_nan_or_inf(const std::string& doc) {
+  static const std::regex bad("(^|[^A-Za-z])(nan|inf)([^A-Za-z]|$)", std::regex::icase);
+  return std::regex_search(doc, bad);
+}
+
+std::vector<std::string> bundled_robots() {
+  std::vector<std::string> names;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(KEDYN_SOURCE_DIR) + "/robots"))
+    if (f.path().extension() == ".yaml") names.push_back(f.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("the XML checker of this test rejects what it should") {
+  CHECK(check_xml("<svg a=\"1\"><g/></svg>").ok);
+  CHECK(check_xml("<?xml version=\"1.0\"?>\n<svg>a &amp; b<!-- c --></svg>\n").ok);
+  CHECK_FALSE(check_xml("<svg><g></svg>").ok);
+  CHECK_FALSE(check_xml("<svg a=1></svg>").ok);
+  CHECK_FALSE(check_xml("<svg>a < b</svg>").ok);
+  CHECK_FALSE(check_xml("<svg>a & b</svg>").ok);
+  CHECK_FALSE(check_xml("<svg/><svg/>").ok);
+  CHECK_FALSE(check_xml("<svg a=\"x<y\"/>").ok);
+  CHECK(has_nan_or_inf("x=\"nan\""));
+  CHECK(has_nan_or_inf("-inf,3"));
+  CHECK_FALSE(has_nan_or_inf("information, finance"));
+}
+
+TEST_CASE("xml_escape escapes markup and replaces what XML cannot hold") {
+  CHECK(xml_escape("a<b>&\"c\"'d'") == "a&lt;b&gt;&amp;&quot;c&quot;&apos;d&apos;");
+  CHECK(xml_escape("\x01x\x7f") == "?x?");
+  CHECK(xml_escape("\xce\x93 ok") == "\xce\x93 ok");        // Gamma, valid UTF-8
+  CHECK(xml_escape("\xff\xc0\x80 x") == "??? x");          // invalid bytes and an overlong form
+}
+
+TEST_CASE("every bundled robot's plot is well-formed, complete, finite and deterministic") {
+  const auto robots = bundled_robots();
+  REQUIRE(robots.size() >= 5);
+  for (const auto& robot : robots) {
+    INFO(robot);
+    const Model m = read_robot_text(robot_text(robot), robot + ".yaml");
+    const Generated g = generate(m, {}, "x");
+    const std::string svg = plot_svg(*g.derivation, g.program);
+    const XmlCheck x = check_xml(svg);
+    INFO(x.why);
+    REQUIRE(x.ok);
+    CHECK(x.root == "svg");
+    CHECK(x.elements.front().attrs.at("xmlns") == "http://www.w3.org/2000/svg");
+    CHECK(x.elements.front().attrs.at("version") == "1.1");
+    const int views = m.planar() ? 1 : 2;
+    CHECK(count(x, "polyline", "effort") == static_cast<int>(g.derivation->layout.actuators().size()));
+    CHECK(count(x, "polyline", "leg") == static_cast<int>(m.legs.size()) * views);
+    CHECK(count(x, "polyline", "path") == views);
+    CHECK(count(x, "path", "not-ok") == 0);
+    for (const auto& a : g.derivation->layout.actuators()) CHECK(svg.find(">" + a.name + " (") != std::string::npos);
+    CHECK(svg.find(">" + m.robot + "</text>") != std::string::npos);
+    CHECK_FALSE(has_nan_or_inf(svg));
+    // no external resources, no scripts
+    CHECK(svg.find("<script") == std::string::npos);
+    CHECK(svg.find("href") == std::string::npos);
+    CHECK(svg.find("@import") == std::string::npos);
+    // the same bytes again, also from a fresh derivation
+    CHECK(plot_svg(*g.derivation, g.program) == svg);
+    const Model m2 = read_robot_text(robot_text(robot), robot + ".yaml");  // outlives g2
+    const Generated g2 = generate(m2, {}, "x");
+    CHECK(plot_svg(*g2.derivation, g2.program) == svg);
+  }
+}
+
+TEST_CASE("the test trajectory's states are consistent and every sample is ok") {
+  for (const auto& robot : bundled_robots()) {
+    INFO(robot);
+    const Model m = read_robot_text(robot_text(robot), robot + ".yaml");
+    const Generated g = generate(m, {}, "x");
+    const TestTrajectory traj = sample_trajectory(*g.derivation, g.program);
+    REQUIRE(traj.samples.size() == 201);
+    CHECK(traj.radius > 0.005);
+    CHECK(traj.samples.back().t == Approx(traj.period));
+    for (const auto& s : traj.samples) {
+      CHECK(s.status == 0);
+      for (double v : s.gamma) CHECK(std::isfinite(v));
+    }
+    // the efforts move along the path (rates and accelerations are not zero)
+    double spread = 0;
+    for (const auto& s : traj.samples) spread = std::max(spread, std::fabs(s.gamma[0] - traj.samples[0].gamma[0]));
+    CHECK(spread > 0);
+    // positions consistent to rounding, rates to the finite differences' O(h^2)
+    for (double t : {0.0, 0.13, 0.5, 0.77}) {
+      NumericInputs in;
+      REQUIRE(trajectory_state(*g.derivation, traj, t, in));
+      const Interpretation r = interpret(g.residual_program, g.derivation->layout, in);
+      for (double v : r.gamma) CHECK(std::abs(v) < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("samples where the robot cannot follow the test path are marked, not plotted") {
+  // E near the top of the five-bar's workspace: the circle leaves it (the legs reach 0.335 m on the axis)
+  const std::string text = replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]}", "home: {p: [0, 0.33, 0]}");
+  const Model m = read_robot_text(text, "five_bar.yaml");
+  const Generated g = generate(m, {}, "x");
+  const TestTrajectory traj = sample_trajectory(*g.derivation, g.program);
+  int bad = 0;
+  for (const auto& s : traj.samples) bad += s.status != 0;
+  CHECK(bad > 0);
+  CHECK(bad < static_cast<int>(traj.samples.size()));
+  const std::string svg = plot_svg(*g.derivation, g.program);
+  const XmlCheck x = check_xml(svg);
+  INFO(x.why);
+  REQUIRE(x.ok);
+  CHECK(count(x, "path", "not-ok") == 2 * bad);  // on the path and on the time axis
+  CHECK(count(x, "polyline", "effort") >= 2);
+  CHECK_FALSE(has_nan_or_inf(svg));
+  CHECK(svg.find("not ok: " + std::to_string(bad) + " of 201 samples") != std::string::npos);
+}
+
+TEST_CASE("names and descriptions from the robot file are escaped") {
+  std::string text = replaced(robot_text("five_bar"), "description: planar 2-dof five-bar, the paper's running example",
+                              "description: 'a <b> & \"c\" ''d'' </svg>'");
+  const Model m = read_robot_text(text, "five_bar.yaml");
+  const Generated g = generate(m, {}, "x");
+  const std::string svg = plot_svg(*g.derivation, g.program);
+  const XmlCheck x = check_xml(svg);
+  INFO(x.why);
+  REQUIRE(x.ok);
+  CHECK(svg.find("a &lt;b&gt; &amp; &quot;c&quot; &apos;d&apos; &lt;/svg&gt;") != std::string::npos);
+}
+
+TEST_CASE("a robot without home: cannot be plotted, and the error names the file") {
+  const std::string text = replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]}", "");
+  const Model m = read_robot_text(text, "five_bar.yaml");
+  const Generated g = generate(m, {}, "x");
+  try {
+    plot_svg(*g.derivation, g.program);
+    FAIL("no error");
+  } catch (const RobotFileError& e) {
+    CHECK(e.formatted().rfind("five_bar.yaml:", 0) == 0);
+    CHECK(e.formatted().find("--plot needs a home:") != std::string::npos);
+  }
+}

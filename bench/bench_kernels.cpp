@@ -1,97 +1,306 @@
 // Timings of the generated kernels against the numeric reference of the
-// same method (tests/physics), all on the same consistent states:
-//   (a) kernel with run-time parameters, (b) --bake, (c) Eigen reference,
-//   (d) five-bar fed by encoders (forward kinematics + kernel).
+// same method (tests/physics), for every bundled robot, all on the same
+// consistent states:
+//   (a) ROBOT/kernel     kernel with run-time parameters (kedyn_ROBOT),
+//   (b) ROBOT/baked      the --bake kernel (kedyn_ROBOT_baked),
+//   (c) ROBOT/reference  the hand-written fixed-size Eigen reference,
+//   (d) five_bar/encoders  five-bar fed by encoders (forward kinematics + kernel).
+// Per robot, 64 random consistent states are built once, before any timing,
+// and cycled; every case of a robot reads the same states, and the run-time
+// kernel gets the reference's parameter values (which are the robot file's,
+// the values --bake folds in). At start-up every case is checked against the
+// reference on all 64 states (relative deviation <= 1e-9, status ok); the
+// program aborts otherwise.
+// The reference is called through a non-inlined wrapper with the kernel's
+// signature, so that both pay one function call per evaluation and the
+// compiler cannot hoist work of the reference out of the timing loop.
 // `bench_kernels --calls CASE N` runs one case N times, for callgrind.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <functional>
-#include <map>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "delta_baked_idm.hpp"
+#include "delta_idm.hpp"
+#include "delta_model.hpp"
 #include "five_bar_baked_idm.hpp"
 #include "five_bar_encoders.hpp"
 #include "five_bar_idm.hpp"
 #include "five_bar_model.hpp"
+#include "gough_stewart_baked_idm.hpp"
+#include "gough_stewart_idm.hpp"
+#include "gough_stewart_model.hpp"
+#include "orthoglide_baked_idm.hpp"
+#include "orthoglide_idm.hpp"
+#include "orthoglide_model.hpp"
+#include "rrr3_baked_idm.hpp"
+#include "rrr3_idm.hpp"
+#include "rrr3_model.hpp"
+
+#define KEDYN_BENCH_NOINLINE __attribute__((noinline))
 
 namespace {
 
-namespace fbm = kedyn_physics::five_bar;
+constexpr int n_states = 64;  // a power of two: the cycle index is i & (n_states - 1)
+constexpr std::uint32_t seed = 2026u;
+constexpr double tolerance = 1e-9;
 
-constexpr int n_states = 64;
+// One robot: its oracle types, how to draw a consistent state, and the three
+// evaluations with one signature. KEDYN_BENCH_ROBOT fills in the parts that
+// differ only by name.
+#define KEDYN_BENCH_ROBOT(ROBOT, STATE, PARAMS)                                                          \
+  static constexpr const char* name = #ROBOT;                                                           \
+  static constexpr int na = kedyn::ROBOT::n_actuators;                                                  \
+  using State = kedyn_physics::ROBOT::STATE;                                                            \
+  using RefParams = kedyn_physics::ROBOT::PARAMS;                                                       \
+  using KernelParams = kedyn::ROBOT::Params;                                                            \
+  static_assert(kedyn::ROBOT::n_state == kedyn_physics::ROBOT::n_state, "state size");                 \
+  static_assert(kedyn::ROBOT::n_rate == kedyn_physics::ROBOT::n_rate, "rate size");                    \
+  static_assert(kedyn::ROBOT::n_actuators == kedyn_physics::ROBOT::n_actuators, "actuators");          \
+  static_assert(kedyn::ROBOT::n_params == kedyn_physics::ROBOT::n_params, "parameters");               \
+  static_assert(sizeof(KernelParams) == kedyn::ROBOT::n_params * sizeof(double), "Params: doubles");   \
+  static KernelParams kernel_params(const RefParams& p) {                                               \
+    KernelParams kp;                                                                                    \
+    kedyn_physics::ROBOT::assign_params(kp, p);                                                         \
+    return kp;                                                                                          \
+  }                                                                                                     \
+  static int kernel(const double* s, const double* sd, const double* sdd, const KernelParams& p,        \
+                    double* g) noexcept {                                                               \
+    return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, p, g));                                       \
+  }                                                                                                     \
+  static int baked(const double* s, const double* sd, const double* sdd, double* g) noexcept {         \
+    static constexpr kedyn::ROBOT##_baked::Params bp{};                                                 \
+    return static_cast<int>(kedyn::ROBOT##_baked::idm(s, sd, sdd, bp, g));                              \
+  }                                                                                                     \
+  KEDYN_BENCH_NOINLINE static int reference(const double* s, const double* sd, const double* sdd,     \
+                                            const RefParams& p, double* g) noexcept {                   \
+    return kedyn_physics::ROBOT::reference_idm(s, sd, sdd, p, g);                                       \
+  }
 
-struct FiveBarSamples {
-  std::vector<fbm::FiveBarState> states;
-  fbm::FiveBarParams params;
-  FiveBarSamples() {
-    std::mt19937 rng(2026);
-    states.resize(n_states);
-    for (auto& st : states) fbm::random_state(rng, params, st);
+struct FiveBar {
+  KEDYN_BENCH_ROBOT(five_bar, FiveBarState, FiveBarParams)
+  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
+    return kedyn_physics::five_bar::random_state(rng, p, st);
   }
 };
-const FiveBarSamples& five_bar() {
-  static const FiveBarSamples samples;
-  return samples;
+struct RRR3 {
+  KEDYN_BENCH_ROBOT(rrr3, RRR3State, RRR3Params)
+  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
+    return kedyn_physics::rrr3::random_state(rng, p, st);
+  }
+};
+struct Delta {
+  KEDYN_BENCH_ROBOT(delta, DeltaState, DeltaParams)
+  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
+    return kedyn_physics::delta::random_state(rng, p, st);
+  }
+};
+struct Orthoglide {
+  KEDYN_BENCH_ROBOT(orthoglide, OrthoglideState, OrthoglideParams)
+  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
+    return kedyn_physics::orthoglide::random_state(rng, p, st);
+  }
+};
+struct GoughStewart {
+  KEDYN_BENCH_ROBOT(gough_stewart, GoughStewartState, GoughStewartParams)
+  static bool random(std::mt19937& rng, const RefParams&, State& st) {
+    return kedyn_physics::gough_stewart::random_state(rng, st);
+  }
+};
+
+// The states and parameters of one robot, built once.
+template <class R>
+struct Samples {
+  std::vector<typename R::State> states;
+  typename R::RefParams params{};                   // the oracle's defaults = the robot file's
+  typename R::KernelParams kp = R::kernel_params(params);  // the same values, in the kernel's struct
+  Samples() {
+    std::mt19937 rng(seed);
+    states.resize(n_states);
+    for (auto& st : states) {
+      if (!R::random(rng, params, st)) {
+        std::fprintf(stderr, "bench_kernels: %s: no consistent random state\n", R::name);
+        std::abort();
+      }
+    }
+  }
+};
+template <class R>
+const Samples<R>& samples() {
+  static const Samples<R> s;
+  return s;
 }
 
-using Case = std::function<double(int)>;  // runs call i, returns a result to keep
+enum class Kind { kernel, baked, reference, encoders };
 
-std::map<std::string, Case> cases() {
-  std::map<std::string, Case> c;
-  c["five_bar/kernel"] = [](int i) {
-    static const kedyn::five_bar::Params p{};
-    const auto& st = five_bar().states[i % n_states];
-    double g[2];
-    kedyn::five_bar::idm(st.s.data(), st.sd.data(), st.sdd.data(), p, g);
-    return g[0] + g[1];
-  };
-  c["five_bar/baked"] = [](int i) {
-    const auto& st = five_bar().states[i % n_states];
-    double g[2];
-    kedyn::five_bar_baked::idm(st.s.data(), st.sd.data(), st.sdd.data(), {}, g);
-    return g[0] + g[1];
-  };
-  c["five_bar/reference"] = [](int i) {
-    const auto& st = five_bar().states[i % n_states];
-    double g[2];
-    fbm::reference_idm(st.s.data(), st.sd.data(), st.sdd.data(), five_bar().params, g);
-    return g[0] + g[1];
-  };
-  c["five_bar/encoders"] = [](int i) {
-    static const kedyn::five_bar::Params p{};
-    const auto& st = five_bar().states[i % n_states];
-    double s[12], sd[12], sdd[12], g[2];
+// One evaluation of case (R, K) on state i of the cycle.
+template <class R, Kind K>
+inline int evaluate(const Samples<R>& S, int i, double* g) {
+  const auto& st = S.states[i & (n_states - 1)];
+  if constexpr (K == Kind::kernel) {
+    return R::kernel(st.s.data(), st.sd.data(), st.sdd.data(), S.kp, g);
+  } else if constexpr (K == Kind::baked) {
+    return R::baked(st.s.data(), st.sd.data(), st.sdd.data(), g);
+  } else if constexpr (K == Kind::reference) {
+    return R::reference(st.s.data(), st.sd.data(), st.sdd.data(), S.params, g);
+  } else {
+    static_assert(std::is_same<R, FiveBar>::value, "encoders: five-bar only");
+    double s[12], sd[12], sdd[12];
     kedyn_bench::five_bar_state_from_encoders(st.q, st.qd, st.qdd, {}, s, sd, sdd);
-    kedyn::five_bar::idm(s, sd, sdd, p, g);
-    return g[0] + g[1];
-  };
+    return R::kernel(s, sd, sdd, S.kp, g);
+  }
+}
+
+template <class R, Kind K>
+void run_benchmark(benchmark::State& state) {
+  const Samples<R>& S = samples<R>();
+  double g[R::na];
+  int i = 0;
+  for (auto _ : state) {
+    int status = evaluate<R, K>(S, i++, g);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(g);
+  }
+}
+
+template <class R, Kind K>
+void run_calls(int n) {
+  const Samples<R>& S = samples<R>();
+  double g[R::na];
+  for (int i = 0; i < n; ++i) {
+    int status = evaluate<R, K>(S, i, g);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(g);
+  }
+}
+
+// ‖a − b‖∞ / ‖b‖∞ (b the reference), NaN → +inf.
+template <int N>
+double rel_dev(const double* a, const double* b) {
+  double d = 0.0, n = 0.0;
+  for (int k = 0; k < N; ++k) {
+    const double e = std::abs(a[k] - b[k]);
+    d = (e == e && d == d) ? std::max(d, e) : HUGE_VAL;
+    n = std::max(n, std::abs(b[k]));
+  }
+  const double r = d / (n > 0.0 ? n : 1.0);
+  return r == r ? r : HUGE_VAL;
+}
+
+// Every case of robot R against its reference on all states; aborts on a
+// mismatch. Also checks that the run-time kernel's parameter values are the
+// defaults of its Params (the robot file's, which --bake folds in).
+template <class R>
+double check_case(const Samples<R>& S, Kind k, const char* label) {
+  double worst = 0.0;
+  for (int i = 0; i < n_states; ++i) {
+    double ref[R::na], g[R::na];
+    int rs = R::reference(S.states[i].s.data(), S.states[i].sd.data(), S.states[i].sdd.data(), S.params, ref);
+    int ks = -1;
+    switch (k) {
+      case Kind::kernel: ks = evaluate<R, Kind::kernel>(S, i, g); break;
+      case Kind::baked: ks = evaluate<R, Kind::baked>(S, i, g); break;
+      case Kind::reference: ks = evaluate<R, Kind::reference>(S, i, g); break;
+      case Kind::encoders:
+        if constexpr (std::is_same<R, FiveBar>::value) ks = evaluate<R, Kind::encoders>(S, i, g);
+        break;
+    }
+    const double dev = rel_dev<R::na>(g, ref);
+    if (rs != 0 || ks != 0 || !(dev <= tolerance)) {
+      std::fprintf(stderr, "bench_kernels: %s/%s disagrees with the reference on state %d: status %d vs %d, rel dev %.3e\n",
+                   R::name, label, i, ks, rs, dev);
+      std::abort();
+    }
+    worst = std::max(worst, dev);
+  }
+  return worst;
+}
+
+template <class R>
+void check_robot(bool verbose) {
+  const Samples<R>& S = samples<R>();
+  const typename R::KernelParams defaults{};
+  if (std::memcmp(&defaults, &S.kp, sizeof defaults) != 0) {
+    std::fprintf(stderr, "bench_kernels: %s: reference parameters differ from the robot file's defaults\n", R::name);
+    std::abort();
+  }
+  const double dk = check_case(S, Kind::kernel, "kernel");
+  const double db = check_case(S, Kind::baked, "baked");
+  double de = -1.0;
+  if constexpr (std::is_same<R, FiveBar>::value) de = check_case(S, Kind::encoders, "encoders");
+  if (verbose) {
+    std::fprintf(stderr, "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e", R::name,
+                 n_states, dk, db);
+    if (de >= 0.0) std::fprintf(stderr, ", encoders %.2e", de);
+    std::fprintf(stderr, "\n");
+  }
+}
+
+struct Case {
+  std::string name;
+  void (*bench)(benchmark::State&);
+  void (*calls)(int);
+};
+
+template <class R>
+void add_robot(std::vector<Case>& c) {
+  const std::string r = R::name;
+  c.push_back({r + "/kernel", run_benchmark<R, Kind::kernel>, run_calls<R, Kind::kernel>});
+  c.push_back({r + "/baked", run_benchmark<R, Kind::baked>, run_calls<R, Kind::baked>});
+  c.push_back({r + "/reference", run_benchmark<R, Kind::reference>, run_calls<R, Kind::reference>});
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> c;
+  add_robot<FiveBar>(c);
+  c.push_back({"five_bar/encoders", run_benchmark<FiveBar, Kind::encoders>, run_calls<FiveBar, Kind::encoders>});
+  add_robot<RRR3>(c);
+  add_robot<Delta>(c);
+  add_robot<Orthoglide>(c);
+  add_robot<GoughStewart>(c);
   return c;
+}
+
+void check_all(bool verbose) {
+  check_robot<FiveBar>(verbose);
+  check_robot<RRR3>(verbose);
+  check_robot<Delta>(verbose);
+  check_robot<Orthoglide>(verbose);
+  check_robot<GoughStewart>(verbose);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto all = cases();
-  if (argc == 4 && std::strcmp(argv[1], "--calls") == 0) {
-    const auto it = all.find(argv[2]);
-    if (it == all.end()) return 2;
+  const std::vector<Case> all = cases();
+  if (argc >= 2 && std::strcmp(argv[1], "--calls") == 0) {
+    if (argc != 4) {
+      std::fprintf(stderr, "usage: bench_kernels --calls CASE N\n");
+      return 2;
+    }
+    const auto it = std::find_if(all.begin(), all.end(), [&](const Case& c) { return c.name == argv[2]; });
     const int n = std::atoi(argv[3]);
-    double sink = 0;
-    for (int i = 0; i < n; ++i) sink += it->second(i);
-    benchmark::DoNotOptimize(sink);
+    if (it == all.end() || n < 0) {
+      std::fprintf(stderr, "bench_kernels: unknown case %s (see --benchmark_list_tests=true)\n", argv[2]);
+      return 2;
+    }
+    check_all(false);  // same start-up work for every N: cancels in Ir(2N) - Ir(N)
+    it->calls(n);
     return 0;
   }
-  for (const auto& [name, fn] : all) {
-    benchmark::RegisterBenchmark(name.c_str(), [fn = fn](benchmark::State& state) {
-      int i = 0;
-      for (auto _ : state) benchmark::DoNotOptimize(fn(i++));
-    });
-  }
+  bool listing = false;
+  for (int k = 1; k < argc; ++k) listing = listing || std::strncmp(argv[k], "--benchmark_list_tests", 22) == 0;
+  check_all(!listing);
+  for (const Case& c : all) benchmark::RegisterBenchmark(c.name.c_str(), c.bench);
   benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
   return 0;
 }

@@ -18,7 +18,7 @@ std::string home_error(const std::string& text) {
   try {
     const Model m = read_robot_text(text, "robot.yaml");
     const Generated g = generate(m, {}, "robot.yaml");
-    check_home(*g.derivation, g.program);
+    check_home(*g.derivation, g.program, &g.fdm_program);
   } catch (const RobotFileError& e) {
     return e.formatted();
   }
@@ -32,7 +32,8 @@ TEST_CASE("every bundled robot closes and has full rank at home and near it") {
     INFO(robot);
     const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
     const Generated g = generate(m, {}, "x");
-    CHECK(check_home(*g.derivation, g.program).poses == 8);
+    // the fdm agrees with the idm there: static efforts give zero acceleration
+    CHECK(check_home(*g.derivation, g.program, &g.fdm_program).poses == 8);
     // the static state it builds satisfies check_state's residuals
     NumericInputs in;
     std::string why;
@@ -40,6 +41,12 @@ TEST_CASE("every bundled robot closes and has full rank at home and near it") {
     REQUIRE(static_state_at(*g.derivation, m.home.p, m.home.R, in, why, leg));
     const Interpretation r = interpret(g.residual_program, g.derivation->layout, in);
     for (double v : r.gamma) CHECK(std::abs(v) < 1e-12);
+    // the fdm check can fail: efforts other than the static ones accelerate the robot
+    in.gamma = interpret(g.program, g.derivation->layout, in).gamma;
+    for (double& v : in.gamma) v += 0.1;
+    double x2 = 0;
+    for (double v : interpret(g.fdm_program, g.derivation->layout, in).gamma) x2 += v * v;
+    CHECK(x2 > 1e-6);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "check/home_check.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <random>
 
 #include "model/error.hpp"
@@ -110,7 +111,7 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
   return true;
 }
 
-HomeCheck check_home(const Derivation& d, const Slp& idm) {
+HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
   HomeCheck result;
   const Model& m = d.model;
   if (!m.home.given) return result;
@@ -155,6 +156,21 @@ HomeCheck check_home(const Derivation& d, const Slp& idm) {
     if (r.status == 2)
       throw RobotFileError(m.file, m.robot_pos,
                            "the actuators cannot determine the motion " + where + ": A is rank-deficient");
+    if (fdm != nullptr) {
+      in.gamma = r.gamma;
+      const Interpretation f = interpret(*fdm, d.layout, in);
+      if (f.status == 2)
+        throw RobotFileError(m.file, m.robot_pos,
+                             "the forward dynamic model is singular " + where +
+                                 ": some direction of the platform's motion carries no inertia (give the moving "
+                                 "parts mass)");
+      // Static efforts hold the robot still: the fdm must return xdd = 0
+      // (to rounding: 1e-6 m/s^2 is 1e-7 g).
+      double x2 = 0;
+      for (double v : f.gamma) x2 += v * v;
+      if (f.status != 0 || !(std::sqrt(x2) <= 1e-6))
+        throw std::logic_error("the forward dynamic model disagrees with the inverse one " + where);
+    }
     ++result.poses;
   }
   return result;

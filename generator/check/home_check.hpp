@@ -27,6 +27,9 @@ bool static_state_at(const Derivation& d, const std::array<double, 3>& p,
                      int& failed_leg);
 
 // Throws RobotFileError when a check fails. Does nothing without home:.
-HomeCheck check_home(const Derivation& d, const Slp& idm);
+// With `fdm`, also checks at every pose that the forward model is regular
+// (M invertible: every motion direction carries inertia) and returns zero
+// acceleration under the idm's static efforts, the two models' agreement.
+HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm = nullptr);
 
 }  // namespace kedyn

@@ -113,7 +113,7 @@ int main(int argc, char** argv) {
     for (const auto& w : warnings) std::cerr << w << "\n";
     const std::string source = fs::path(robot_file).filename().string();
     const kedyn::Generated g = kedyn::generate(model, options, source);
-    const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.program);
+    const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.program, &g.fdm_program);
     if (command == "report") {
       std::cout << g.report_md;
       return 0;
@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
       if (home.poses == 0) {
         std::cout << "  no home: given, so the numerical checks (legs close, A full rank) were skipped\n";
       } else {
-        std::cout << "  legs close and A has full rank at home and " << home.poses - 1 << " poses near it\n";
+        std::cout << "  legs close, A has full rank and the fdm holds the static pose at home and " << home.poses - 1
+                  << " poses near it\n";
       }
       if (!plot_file.empty()) std::cout << "  plot written to " << plot_file << "\n";
       return 0;

@@ -61,3 +61,8 @@ if(KEDYN_BUILD_TESTS)
   find_package(Catch2 REQUIRED)
   add_subdirectory(tests)
 endif()
+
+option(KEDYN_BUILD_EXAMPLES "Build the examples (examples/)" ON)
+if(KEDYN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()

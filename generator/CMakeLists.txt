@@ -23,6 +23,7 @@ add_library(kedyn_generator STATIC
   slp/lower.cpp
   slp/lu_solve.cpp
   opt/dead_code.cpp
+  opt/static_pivot_lu.cpp
   report/op_count.cpp
   report/report.cpp
   emit/emit_cpp.cpp

@@ -4,6 +4,7 @@
 
 #include "model/error.hpp"
 #include "opt/dead_code.hpp"
+#include "opt/static_pivot_lu.hpp"
 #include "report/report.hpp"
 #include "slp/lower.hpp"
 
@@ -11,9 +12,11 @@ namespace kedyn {
 
 namespace {
 
-// Lowering, dead-code elimination, and a finite check of every constant.
-Slp optimise(const Model& model, Slp p) {
+// Dead-code elimination, the LU's fast path, and a finite check of every constant.
+Slp optimise(const Derivation& d, Slp p) {
+  const Model& model = d.model;
   p = eliminate_dead_code(p);
+  if (p.lu.n > 0) p = eliminate_dead_code(add_static_pivot_lu(p, home_pivot_order(d, p), platform_singular_threshold));
   for (const Node& n : p.nodes)
     if (n.op == Op::constant && !std::isfinite(n.value))
       throw RobotFileError(model.file, model.robot_pos, "a constant of the model overflows a double");
@@ -35,10 +38,10 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
                              "): a leg is singular by construction");
   }
   const LowerOptions lower_options{options.cse, options.bake};
-  g.program = optimise(model, lower(*g.derivation, lower_options));
-  g.residual_program = optimise(model, lower_state_residuals(*g.derivation, lower_options));
-  g.fdm_program = optimise(model, lower(*g.forward, lower_options));
-  g.accelerations_program = optimise(model, lower(*g.accelerations, lower_options));
+  g.program = optimise(*g.derivation, lower(*g.derivation, lower_options));
+  g.residual_program = optimise(*g.derivation, lower_state_residuals(*g.derivation, lower_options));
+  g.fdm_program = optimise(*g.forward, lower(*g.forward, lower_options));
+  g.accelerations_program = optimise(*g.accelerations, lower(*g.accelerations, lower_options));
   g.ops = count_ops(g.program);
   g.function_ops = {{"fdm", count_ops(g.fdm_program).total},
                     {"accelerations", count_ops(g.accelerations_program).total},

@@ -419,24 +419,87 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double A_ty_s4_force = x_s4_x * r_leg4_z - x_s4_z * r_leg4_x;
   const double A_ty_s5_force = x_s5_z * t24 - x_s5_x * t26;
   const double A_ty_s6_force = x_s6_x * r_leg6_z - x_s6_z * r_leg6_x;
-  const double b_tz = -(r_leg4_y * w_leg4_x - t25 * w_leg5_x + r_leg6_y * w_leg6_x - tau_platform_z - r_leg3_x * w_leg3_y - r_leg1_x * w_leg1_y + r_leg3_y * w_leg3_x - r_leg4_x * w_leg4_y + r_leg2_y * w_leg2_x - r_leg2_x * w_leg2_y + t24 * w_leg5_y - r_leg6_x * w_leg6_y + r_leg1_y * w_leg1_x);
+  const double t86 = r_leg4_y * w_leg4_x - t25 * w_leg5_x + r_leg6_y * w_leg6_x - tau_platform_z - r_leg3_x * w_leg3_y - r_leg1_x * w_leg1_y + r_leg3_y * w_leg3_x - r_leg4_x * w_leg4_y + r_leg2_y * w_leg2_x - r_leg2_x * w_leg2_y + t24 * w_leg5_y - r_leg6_x * w_leg6_y + r_leg1_y * w_leg1_x;
+  const double b_tz = -t86;
   const double A_tz_s1_force = x_s1_y * r_leg1_x - x_s1_x * r_leg1_y;
   const double A_tz_s2_force = x_s2_y * r_leg2_x - x_s2_x * r_leg2_y;
   const double A_tz_s3_force = x_s3_y * r_leg3_x - x_s3_x * r_leg3_y;
   const double A_tz_s4_force = x_s4_y * r_leg4_x - x_s4_x * r_leg4_y;
   const double A_tz_s5_force = x_s5_x * t25 - x_s5_y * t24;
   const double A_tz_s6_force = x_s6_y * r_leg6_x - x_s6_x * r_leg6_y;
-  // --- solve Gamma = -A^-1 b: LU with partial pivoting (eq. 59) ---
-  double A[6][6] = {
-      {x_s1_x, x_s2_x, x_s3_x, x_s4_x, x_s5_x, x_s6_x},
-      {x_s1_y, x_s2_y, x_s3_y, x_s4_y, x_s5_y, x_s6_y},
-      {x_s1_z, x_s2_z, x_s3_z, x_s4_z, x_s5_z, x_s6_z},
-      {A_tx_s1_force, A_tx_s2_force, A_tx_s3_force, A_tx_s4_force, A_tx_s5_force, A_tx_s6_force},
-      {A_ty_s1_force, A_ty_s2_force, A_ty_s3_force, A_ty_s4_force, A_ty_s5_force, A_ty_s6_force},
-      {A_tz_s1_force, A_tz_s2_force, A_tz_s3_force, A_tz_s4_force, A_tz_s5_force, A_tz_s6_force},
-  };
-  double b[6] = {b_fx, b_fy, b_fz, b_tx, b_ty, b_tz};
-  if (!kd_lu_solve(A, b, gamma)) return kd_fail(gamma, n_actuators, Status::platform_singular);
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double lu_inv_pivot_0 = 1.0 / x_s1_z;
+  const double lu_l_10 = A_tx_s1_force * lu_inv_pivot_0;
+  const double t87 = A_tx_s2_force - x_s2_z * lu_l_10;
+  const double t88 = A_tx_s3_force - x_s3_z * lu_l_10;
+  const double t89 = A_tx_s4_force - x_s4_z * lu_l_10;
+  const double t90 = A_tx_s5_force - x_s5_z * lu_l_10;
+  const double t91 = A_tx_s6_force - x_s6_z * lu_l_10;
+  const double t92 = b_tx - b_fz * lu_l_10;
+  const double lu_l_20 = x_s1_x * lu_inv_pivot_0;
+  const double lu_l_30 = A_ty_s1_force * lu_inv_pivot_0;
+  const double lu_l_40 = x_s1_y * lu_inv_pivot_0;
+  const double lu_l_50 = A_tz_s1_force * lu_inv_pivot_0;
+  const double lu_inv_pivot_1 = 1.0 / t87;
+  const double lu_l_21 = (x_s2_x - x_s2_z * lu_l_20) * lu_inv_pivot_1;
+  const double t93 = x_s3_x - x_s3_z * lu_l_20 - t88 * lu_l_21;
+  const double t94 = x_s4_x - x_s4_z * lu_l_20 - t89 * lu_l_21;
+  const double t95 = x_s5_x - x_s5_z * lu_l_20 - t90 * lu_l_21;
+  const double t96 = x_s6_x - x_s6_z * lu_l_20 - t91 * lu_l_21;
+  const double t97 = b_fx - b_fz * lu_l_20 - t92 * lu_l_21;
+  const double lu_l_31 = (A_ty_s2_force - x_s2_z * lu_l_30) * lu_inv_pivot_1;
+  const double lu_l_41 = (x_s2_y - x_s2_z * lu_l_40) * lu_inv_pivot_1;
+  const double lu_l_51 = (A_tz_s2_force - x_s2_z * lu_l_50) * lu_inv_pivot_1;
+  const double lu_inv_pivot_2 = 1.0 / t93;
+  const double lu_l_32 = (A_ty_s3_force - x_s3_z * lu_l_30 - t88 * lu_l_31) * lu_inv_pivot_2;
+  const double t98 = A_ty_s4_force - x_s4_z * lu_l_30 - t89 * lu_l_31 - t94 * lu_l_32;
+  const double t99 = A_ty_s5_force - x_s5_z * lu_l_30 - t90 * lu_l_31 - t95 * lu_l_32;
+  const double t100 = A_ty_s6_force - x_s6_z * lu_l_30 - t91 * lu_l_31 - t96 * lu_l_32;
+  const double t101 = b_ty - b_fz * lu_l_30 - t92 * lu_l_31 - t97 * lu_l_32;
+  const double lu_l_42 = (x_s3_y - x_s3_z * lu_l_40 - t88 * lu_l_41) * lu_inv_pivot_2;
+  const double lu_l_52 = (A_tz_s3_force - x_s3_z * lu_l_50 - t88 * lu_l_51) * lu_inv_pivot_2;
+  const double lu_inv_pivot_3 = 1.0 / t98;
+  const double lu_l_43 = (x_s4_y - x_s4_z * lu_l_40 - t89 * lu_l_41 - t94 * lu_l_42) * lu_inv_pivot_3;
+  const double t102 = x_s5_y - x_s5_z * lu_l_40 - t90 * lu_l_41 - t95 * lu_l_42 - t99 * lu_l_43;
+  const double t103 = x_s6_y - x_s6_z * lu_l_40 - t91 * lu_l_41 - t96 * lu_l_42 - t100 * lu_l_43;
+  const double t104 = b_fy - b_fz * lu_l_40 - t92 * lu_l_41 - t97 * lu_l_42 - t101 * lu_l_43;
+  const double lu_l_53 = (A_tz_s4_force - x_s4_z * lu_l_50 - t89 * lu_l_51 - t94 * lu_l_52) * lu_inv_pivot_3;
+  const double lu_inv_pivot_4 = 1.0 / t102;
+  const double lu_l_54 = (A_tz_s5_force - x_s5_z * lu_l_50 - t90 * lu_l_51 - t95 * lu_l_52 - t99 * lu_l_53) * lu_inv_pivot_4;
+  const double t105 = A_tz_s6_force - x_s6_z * lu_l_50 - t91 * lu_l_51 - t96 * lu_l_52 - t100 * lu_l_53 - t103 * lu_l_54;
+  const double t106 = x_s1_z * t87 * t93 * t98 * t102 * t105;
+  const double lu_inv_pivot_5 = 1.0 / t105;
+  // --- the row order fixed at generation time is good here unless a multiplier exceeds 2.0:
+  //     then LU with partial pivoting ---
+  if (!((std::fabs(lu_l_10) <= 2.0) & (std::fabs(lu_l_20) <= 2.0) & (std::fabs(lu_l_30) <= 2.0) & (std::fabs(lu_l_40) <= 2.0) &
+        (std::fabs(lu_l_50) <= 2.0) & (std::fabs(lu_l_21) <= 2.0) & (std::fabs(lu_l_31) <= 2.0) & (std::fabs(lu_l_41) <= 2.0) &
+        (std::fabs(lu_l_51) <= 2.0) & (std::fabs(lu_l_32) <= 2.0) & (std::fabs(lu_l_42) <= 2.0) & (std::fabs(lu_l_52) <= 2.0) &
+        (std::fabs(lu_l_43) <= 2.0) & (std::fabs(lu_l_53) <= 2.0) & (std::fabs(lu_l_54) <= 2.0))) {
+    double A[6][6] = {
+        {x_s1_x, x_s2_x, x_s3_x, x_s4_x, x_s5_x, x_s6_x},
+        {x_s1_y, x_s2_y, x_s3_y, x_s4_y, x_s5_y, x_s6_y},
+        {x_s1_z, x_s2_z, x_s3_z, x_s4_z, x_s5_z, x_s6_z},
+        {A_tx_s1_force, A_tx_s2_force, A_tx_s3_force, A_tx_s4_force, A_tx_s5_force, A_tx_s6_force},
+        {A_ty_s1_force, A_ty_s2_force, A_ty_s3_force, A_ty_s4_force, A_ty_s5_force, A_ty_s6_force},
+        {A_tz_s1_force, A_tz_s2_force, A_tz_s3_force, A_tz_s4_force, A_tz_s5_force, A_tz_s6_force},
+    };
+    double b[6] = {b_fx, b_fy, b_fz, b_tx, b_ty, b_tz};
+    if (!kd_lu_solve(A, b, gamma)) return kd_fail(gamma, n_actuators, Status::platform_singular);
+    return Status::ok;
+  }
+  if (!(t106 * t106 >= (x_s1_z * x_s1_z + A_tx_s1_force * A_tx_s1_force + x_s1_x * x_s1_x + A_ty_s1_force * A_ty_s1_force + x_s1_y * x_s1_y + A_tz_s1_force * A_tz_s1_force) * (x_s2_z * x_s2_z + A_tx_s2_force * A_tx_s2_force + x_s2_x * x_s2_x + A_ty_s2_force * A_ty_s2_force + x_s2_y * x_s2_y + A_tz_s2_force * A_tz_s2_force) * (x_s3_z * x_s3_z + A_tx_s3_force * A_tx_s3_force + x_s3_x * x_s3_x + A_ty_s3_force * A_ty_s3_force + x_s3_y * x_s3_y + A_tz_s3_force * A_tz_s3_force) * (x_s4_z * x_s4_z + A_tx_s4_force * A_tx_s4_force + x_s4_x * x_s4_x + A_ty_s4_force * A_ty_s4_force + x_s4_y * x_s4_y + A_tz_s4_force * A_tz_s4_force) * (x_s5_z * x_s5_z + A_tx_s5_force * A_tx_s5_force + x_s5_x * x_s5_x + A_ty_s5_force * A_ty_s5_force + x_s5_y * x_s5_y + A_tz_s5_force * A_tz_s5_force) * (x_s6_z * x_s6_z + A_tx_s6_force * A_tx_s6_force + x_s6_x * x_s6_x + A_ty_s6_force * A_ty_s6_force + x_s6_y * x_s6_y + A_tz_s6_force * A_tz_s6_force) * 1e-18)) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det| (unit columns) < 1e-9
+  const double t107 = (t86 + b_fz * lu_l_50 + t92 * lu_l_51 + t97 * lu_l_52 + t101 * lu_l_53 + t104 * lu_l_54) * lu_inv_pivot_5;
+  const double t108 = lu_inv_pivot_4 * (t104 + t103 * t107);
+  const double t109 = lu_inv_pivot_3 * (t101 - t99 * t108 + t100 * t107);
+  const double t110 = lu_inv_pivot_2 * (t97 - t94 * t109 - t95 * t108 + t96 * t107);
+  const double t111 = lu_inv_pivot_1 * (t92 - t88 * t110 - t89 * t109 - t90 * t108 + t91 * t107);
+  // --- outputs ---
+  gamma[0] = -(lu_inv_pivot_0 * (b_fz - x_s2_z * t111 - x_s3_z * t110 - x_s4_z * t109 - x_s5_z * t108 + x_s6_z * t107));  // s1.force
+  gamma[1] = -t111;  // s2.force
+  gamma[2] = -t110;  // s3.force
+  gamma[3] = -t109;  // s4.force
+  gamma[4] = -t108;  // s5.force
+  gamma[5] = t107;  // s6.force
   return Status::ok;
 }
 
@@ -2189,36 +2252,105 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double M_fz_alpha_z = w_leg5_z_by_alpha_z + (w_leg6_z_by_alpha_z + (w_leg3_z_by_alpha_z + (w_leg2_z_by_alpha_z + (w_leg1_z_by_alpha_z + w_leg4_z_by_alpha_z))));
   const double b_tx = tau_platform_x + (r_leg4_y * w_leg4_z - r_leg6_z * w_leg6_y - t19 * w_leg5_z - r_leg2_z * w_leg2_y + r_leg6_y * w_leg6_z + r_leg2_y * w_leg2_z - r_leg3_z * w_leg3_y) - r_leg1_z * w_leg1_y + r_leg1_y * w_leg1_z + r_leg3_y * w_leg3_z - r_leg4_z * w_leg4_y + t20 * w_leg5_y;
   const double M_tx_a_x = r_leg4_y * w_leg4_z_by_a_x - t19 * w_leg5_z_by_a_x + r_leg6_y * w_leg6_z_by_a_x + t20 * w_leg5_y_by_a_x - r_leg6_z * w_leg6_y_by_a_x + r_leg2_y * w_leg2_z_by_a_x - r_leg4_z * w_leg4_y_by_a_x + r_leg3_y * w_leg3_z_by_a_x - r_leg1_z * w_leg1_y_by_a_x + r_leg1_y * w_leg1_z_by_a_x - r_leg2_z * w_leg2_y_by_a_x - r_leg3_z * w_leg3_y_by_a_x;
-  const double M_tx_a_y = -(r_leg2_z * w_leg2_y_by_a_y - r_leg2_y * w_leg2_z_by_a_y - r_leg6_y * w_leg6_z_by_a_y + r_leg1_z * w_leg1_y_by_a_y - r_leg4_y * w_leg4_z_by_a_y - r_leg3_y * w_leg3_z_by_a_y + t19 * w_leg5_z_by_a_y - t20 * w_leg5_y_by_a_y - r_leg1_y * w_leg1_z_by_a_y + r_leg6_z * w_leg6_y_by_a_y + r_leg3_z * w_leg3_y_by_a_y + r_leg4_z * w_leg4_y_by_a_y);
-  const double M_tx_a_z = -(r_leg2_z * w_leg2_y_by_a_z - t20 * w_leg5_y_by_a_z - r_leg6_y * w_leg6_z_by_a_z + t19 * w_leg5_z_by_a_z + r_leg3_z * w_leg3_y_by_a_z - r_leg3_y * w_leg3_z_by_a_z - r_leg2_y * w_leg2_z_by_a_z + r_leg4_z * w_leg4_y_by_a_z - r_leg4_y * w_leg4_z_by_a_z - r_leg1_y * w_leg1_z_by_a_z + r_leg1_z * w_leg1_y_by_a_z + r_leg6_z * w_leg6_y_by_a_z);
+  const double t583 = r_leg2_z * w_leg2_y_by_a_y - r_leg2_y * w_leg2_z_by_a_y - r_leg6_y * w_leg6_z_by_a_y + r_leg1_z * w_leg1_y_by_a_y - r_leg4_y * w_leg4_z_by_a_y - r_leg3_y * w_leg3_z_by_a_y + t19 * w_leg5_z_by_a_y - t20 * w_leg5_y_by_a_y - r_leg1_y * w_leg1_z_by_a_y + r_leg6_z * w_leg6_y_by_a_y + r_leg3_z * w_leg3_y_by_a_y + r_leg4_z * w_leg4_y_by_a_y;
+  const double M_tx_a_y = -t583;
+  const double t584 = r_leg2_z * w_leg2_y_by_a_z - t20 * w_leg5_y_by_a_z - r_leg6_y * w_leg6_z_by_a_z + t19 * w_leg5_z_by_a_z + r_leg3_z * w_leg3_y_by_a_z - r_leg3_y * w_leg3_z_by_a_z - r_leg2_y * w_leg2_z_by_a_z + r_leg4_z * w_leg4_y_by_a_z - r_leg4_y * w_leg4_z_by_a_z - r_leg1_y * w_leg1_z_by_a_z + r_leg1_z * w_leg1_y_by_a_z + r_leg6_z * w_leg6_y_by_a_z;
+  const double M_tx_a_z = -t584;
   const double M_tx_alpha_x = t20 * w_leg5_y_by_alpha_x - (R_01 * t390 + R_00 * t386 + R_02 * t393 + (r_leg4_z * w_leg4_y_by_alpha_x + r_leg2_z * w_leg2_y_by_alpha_x) + r_leg6_z * w_leg6_y_by_alpha_x + r_leg1_z * w_leg1_y_by_alpha_x + r_leg6_y * t582 + r_leg4_y * t522 + r_leg3_y * t489 + r_leg2_y * t457 + t19 * w_leg5_z_by_alpha_x + r_leg3_z * w_leg3_y_by_alpha_x + r_leg1_y * t424);
   const double M_tx_alpha_y = t20 * w_leg5_y_by_alpha_y - (R_02 * t394 + R_00 * t387 + R_01 * t391 + (r_leg1_z * w_leg1_y_by_alpha_y + r_leg2_z * w_leg2_y_by_alpha_y - r_leg4_y * w_leg4_z_by_alpha_y) - r_leg1_y * w_leg1_z_by_alpha_y + r_leg4_z * w_leg4_y_by_alpha_y + r_leg3_z * w_leg3_y_by_alpha_y + r_leg6_z * w_leg6_y_by_alpha_y + t19 * w_leg5_z_by_alpha_y - r_leg6_y * w_leg6_z_by_alpha_y - r_leg3_y * w_leg3_z_by_alpha_y - r_leg2_y * w_leg2_z_by_alpha_y);
   const double M_tx_alpha_z = r_leg1_y * w_leg1_z_by_alpha_z - (R_01 * t392 + R_02 * t395 + R_00 * t388 + t19 * w_leg5_z_by_alpha_z) + r_leg3_z * t488 + r_leg2_z * t456 + t20 * w_leg5_y_by_alpha_z + r_leg6_y * w_leg6_z_by_alpha_z + r_leg3_y * w_leg3_z_by_alpha_z + r_leg4_y * w_leg4_z_by_alpha_z - r_leg1_z * w_leg1_y_by_alpha_z + r_leg4_z * t521 - r_leg6_z * w_leg6_y_by_alpha_z + r_leg2_y * w_leg2_z_by_alpha_z;
   const double b_ty = tau_platform_y + (r_leg6_z * w_leg6_x + r_leg4_z * w_leg4_x - r_leg3_x * w_leg3_z + r_leg1_z * w_leg1_x - r_leg2_x * w_leg2_z + r_leg2_z * w_leg2_x - r_leg1_x * w_leg1_z - t20 * w_leg5_x) - r_leg6_x * w_leg6_z + t18 * w_leg5_z - r_leg4_x * w_leg4_z + r_leg3_z * w_leg3_x;
   const double M_ty_a_x = r_leg4_z * w_leg4_x_by_a_x - t20 * w_leg5_x_by_a_x - r_leg4_x * w_leg4_z_by_a_x + t18 * w_leg5_z_by_a_x + r_leg3_z * w_leg3_x_by_a_x + r_leg6_z * w_leg6_x_by_a_x - r_leg3_x * w_leg3_z_by_a_x + r_leg1_z * w_leg1_x_by_a_x - r_leg2_z * t454 - r_leg6_x * w_leg6_z_by_a_x - r_leg2_x * w_leg2_z_by_a_x - r_leg1_x * w_leg1_z_by_a_x;
-  const double M_ty_a_y = -(r_leg4_x * w_leg4_z_by_a_y + r_leg3_x * w_leg3_z_by_a_y - r_leg1_z * w_leg1_x_by_a_y + r_leg2_x * w_leg2_z_by_a_y - r_leg6_z * w_leg6_x_by_a_y - r_leg2_z * w_leg2_x_by_a_y + r_leg6_x * w_leg6_z_by_a_y + t20 * w_leg5_x_by_a_y - t18 * w_leg5_z_by_a_y - r_leg3_z * w_leg3_x_by_a_y - r_leg4_z * w_leg4_x_by_a_y + r_leg1_x * w_leg1_z_by_a_y);
+  const double t585 = r_leg4_x * w_leg4_z_by_a_y + r_leg3_x * w_leg3_z_by_a_y - r_leg1_z * w_leg1_x_by_a_y + r_leg2_x * w_leg2_z_by_a_y - r_leg6_z * w_leg6_x_by_a_y - r_leg2_z * w_leg2_x_by_a_y + r_leg6_x * w_leg6_z_by_a_y + t20 * w_leg5_x_by_a_y - t18 * w_leg5_z_by_a_y - r_leg3_z * w_leg3_x_by_a_y - r_leg4_z * w_leg4_x_by_a_y + r_leg1_x * w_leg1_z_by_a_y;
+  const double M_ty_a_y = -t585;
   const double M_ty_a_z = r_leg2_z * w_leg2_x_by_a_z + r_leg4_z * w_leg4_x_by_a_z - r_leg1_x * w_leg1_z_by_a_z - t20 * w_leg5_x_by_a_z + r_leg3_z * w_leg3_x_by_a_z + t18 * w_leg5_z_by_a_z + r_leg6_z * w_leg6_x_by_a_z + r_leg1_z * w_leg1_x_by_a_z - r_leg4_x * w_leg4_z_by_a_z - r_leg2_x * w_leg2_z_by_a_z - r_leg3_x * w_leg3_z_by_a_z - r_leg6_x * w_leg6_z_by_a_z;
   const double M_ty_alpha_x = r_leg4_x * t522 - (R_12 * t393 + R_10 * t386 + R_11 * t390 - (t18 * w_leg5_z_by_alpha_x + r_leg2_x * t457 + r_leg1_z * w_leg1_x_by_alpha_x + r_leg3_z * w_leg3_x_by_alpha_x + r_leg6_z * w_leg6_x_by_alpha_x + r_leg1_x * t424 + r_leg6_x * t582 + r_leg4_z * w_leg4_x_by_alpha_x) + t20 * w_leg5_x_by_alpha_x - r_leg2_z * w_leg2_x_by_alpha_x - r_leg3_x * t489);
-  const double M_ty_alpha_y = -(R_10 * t387 + R_12 * t394 + R_11 * t391 + (r_leg2_x * w_leg2_z_by_alpha_y - t18 * w_leg5_z_by_alpha_y + r_leg2_z * t455 + r_leg1_x * w_leg1_z_by_alpha_y + r_leg6_z * t581 + r_leg4_z * t520 + r_leg3_z * t487) + r_leg1_z * t423 + r_leg4_x * w_leg4_z_by_alpha_y + r_leg3_x * w_leg3_z_by_alpha_y + r_leg6_x * w_leg6_z_by_alpha_y + t20 * w_leg5_x_by_alpha_y);
+  const double t586 = R_10 * t387 + R_12 * t394 + R_11 * t391 + (r_leg2_x * w_leg2_z_by_alpha_y - t18 * w_leg5_z_by_alpha_y + r_leg2_z * t455 + r_leg1_x * w_leg1_z_by_alpha_y + r_leg6_z * t581 + r_leg4_z * t520 + r_leg3_z * t487) + r_leg1_z * t423 + r_leg4_x * w_leg4_z_by_alpha_y + r_leg3_x * w_leg3_z_by_alpha_y + r_leg6_x * w_leg6_z_by_alpha_y + t20 * w_leg5_x_by_alpha_y;
+  const double M_ty_alpha_y = -t586;
   const double M_ty_alpha_z = r_leg2_z * w_leg2_x_by_alpha_z - (R_12 * t395 + R_11 * t392 + R_10 * t388 + (r_leg3_x * w_leg3_z_by_alpha_z + t20 * w_leg5_x_by_alpha_z + r_leg4_x * w_leg4_z_by_alpha_z - r_leg1_z * w_leg1_x_by_alpha_z - t18 * w_leg5_z_by_alpha_z - r_leg6_z * w_leg6_x_by_alpha_z + r_leg1_x * w_leg1_z_by_alpha_z - r_leg4_z * w_leg4_x_by_alpha_z) + r_leg6_x * w_leg6_z_by_alpha_z - r_leg3_z * w_leg3_x_by_alpha_z + r_leg2_x * w_leg2_z_by_alpha_z);
-  const double b_tz = -(r_leg4_y * w_leg4_x - t19 * w_leg5_x + r_leg6_y * w_leg6_x - tau_platform_z - r_leg3_x * w_leg3_y - r_leg1_x * w_leg1_y + r_leg3_y * w_leg3_x - r_leg4_x * w_leg4_y + r_leg2_y * w_leg2_x - r_leg2_x * w_leg2_y + t18 * w_leg5_y - r_leg6_x * w_leg6_y + r_leg1_y * w_leg1_x);
+  const double t587 = r_leg4_y * w_leg4_x - t19 * w_leg5_x + r_leg6_y * w_leg6_x - tau_platform_z - r_leg3_x * w_leg3_y - r_leg1_x * w_leg1_y + r_leg3_y * w_leg3_x - r_leg4_x * w_leg4_y + r_leg2_y * w_leg2_x - r_leg2_x * w_leg2_y + t18 * w_leg5_y - r_leg6_x * w_leg6_y + r_leg1_y * w_leg1_x;
+  const double b_tz = -t587;
   const double M_tz_a_x = r_leg2_x * w_leg2_y_by_a_x + r_leg2_y * t454 - r_leg6_y * w_leg6_x_by_a_x + r_leg4_x * w_leg4_y_by_a_x - r_leg1_y * w_leg1_x_by_a_x + t19 * w_leg5_x_by_a_x - r_leg3_y * w_leg3_x_by_a_x + r_leg1_x * w_leg1_y_by_a_x - t18 * w_leg5_y_by_a_x - r_leg4_y * w_leg4_x_by_a_x + r_leg3_x * w_leg3_y_by_a_x + r_leg6_x * w_leg6_y_by_a_x;
   const double M_tz_a_y = t19 * w_leg5_x_by_a_y - (r_leg1_y * w_leg1_x_by_a_y - r_leg1_x * w_leg1_y_by_a_y - r_leg3_x * w_leg3_y_by_a_y + r_leg6_y * w_leg6_x_by_a_y + r_leg2_y * w_leg2_x_by_a_y + r_leg4_y * w_leg4_x_by_a_y - r_leg2_x * w_leg2_y_by_a_y + r_leg3_y * w_leg3_x_by_a_y - r_leg4_x * w_leg4_y_by_a_y - r_leg6_x * w_leg6_y_by_a_y + t18 * w_leg5_y_by_a_y);
   const double M_tz_a_z = r_leg1_x * w_leg1_y_by_a_z - r_leg1_y * w_leg1_x_by_a_z - r_leg6_y * w_leg6_x_by_a_z - r_leg4_y * w_leg4_x_by_a_z + r_leg3_x * w_leg3_y_by_a_z + r_leg4_x * w_leg4_y_by_a_z + r_leg2_x * w_leg2_y_by_a_z + t19 * w_leg5_x_by_a_z - r_leg3_y * w_leg3_x_by_a_z + r_leg6_x * w_leg6_y_by_a_z - r_leg2_y * w_leg2_x_by_a_z - t18 * w_leg5_y_by_a_z;
   const double M_tz_alpha_x = r_leg3_x * w_leg3_y_by_alpha_x - (R_21 * t390 + R_22 * t393 + R_20 * t386) + t19 * w_leg5_x_by_alpha_x + r_leg1_x * w_leg1_y_by_alpha_x + r_leg2_x * w_leg2_y_by_alpha_x + r_leg4_x * w_leg4_y_by_alpha_x - r_leg2_y * w_leg2_x_by_alpha_x - t18 * w_leg5_y_by_alpha_x + r_leg6_x * w_leg6_y_by_alpha_x - r_leg6_y * w_leg6_x_by_alpha_x - r_leg4_y * w_leg4_x_by_alpha_x - r_leg3_y * w_leg3_x_by_alpha_x - r_leg1_y * w_leg1_x_by_alpha_x;
   const double M_tz_alpha_y = r_leg4_y * t520 - (R_21 * t391 + R_20 * t387 + R_22 * t394) + r_leg3_y * t487 - t18 * w_leg5_y_by_alpha_y + r_leg4_x * w_leg4_y_by_alpha_y + t19 * w_leg5_x_by_alpha_y + r_leg1_x * w_leg1_y_by_alpha_y + r_leg3_x * w_leg3_y_by_alpha_y + r_leg2_y * t455 + r_leg1_y * t423 + r_leg6_x * w_leg6_y_by_alpha_y + r_leg6_y * t581 + r_leg2_x * w_leg2_y_by_alpha_y;
   const double M_tz_alpha_z = r_leg1_x * w_leg1_y_by_alpha_z - (R_20 * t388 + R_22 * t395 + R_21 * t392 + r_leg3_x * t488) - r_leg1_y * w_leg1_x_by_alpha_z - r_leg6_y * w_leg6_x_by_alpha_z - r_leg2_y * w_leg2_x_by_alpha_z - r_leg3_y * w_leg3_x_by_alpha_z - r_leg2_x * t456 + t19 * w_leg5_x_by_alpha_z + r_leg6_x * w_leg6_y_by_alpha_z - r_leg4_x * t521 - t18 * w_leg5_y_by_alpha_z - r_leg4_y * w_leg4_x_by_alpha_z;
-  // --- solve xdd = -M^-1 b: LU with partial pivoting ---
-  double A[6][6] = {
-      {M_fx_a_x, M_fx_a_y, M_fx_a_z, M_fx_alpha_x, M_fx_alpha_y, M_fx_alpha_z},
-      {M_fy_a_x, M_fy_a_y, M_fy_a_z, M_fy_alpha_x, M_fy_alpha_y, M_fy_alpha_z},
-      {M_fz_a_x, M_fz_a_y, M_fz_a_z, M_fz_alpha_x, M_fz_alpha_y, M_fz_alpha_z},
-      {M_tx_a_x, M_tx_a_y, M_tx_a_z, M_tx_alpha_x, M_tx_alpha_y, M_tx_alpha_z},
-      {M_ty_a_x, M_ty_a_y, M_ty_a_z, M_ty_alpha_x, M_ty_alpha_y, M_ty_alpha_z},
-      {M_tz_a_x, M_tz_a_y, M_tz_a_z, M_tz_alpha_x, M_tz_alpha_y, M_tz_alpha_z},
-  };
-  double b[6] = {b_fx, b_fy, b_fz, b_tx, b_ty, b_tz};
-  if (!kd_lu_solve(A, b, xdd)) return kd_fail(xdd, n_xdd, Status::platform_singular);
+  // --- solve xdd = -M^-1 b ---
+  const double lu_inv_pivot_0 = 1.0 / M_fx_a_x;
+  const double lu_l_10 = M_fy_a_x * lu_inv_pivot_0;
+  const double t588 = M_fy_a_y - M_fx_a_y * lu_l_10;
+  const double t589 = M_fy_a_z - M_fx_a_z * lu_l_10;
+  const double t590 = M_fy_alpha_x - M_fx_alpha_x * lu_l_10;
+  const double t591 = M_fy_alpha_y - M_fx_alpha_y * lu_l_10;
+  const double t592 = M_fy_alpha_z - M_fx_alpha_z * lu_l_10;
+  const double t593 = b_fy - b_fx * lu_l_10;
+  const double lu_l_20 = M_fz_a_x * lu_inv_pivot_0;
+  const double lu_l_30 = M_tx_a_x * lu_inv_pivot_0;
+  const double lu_l_40 = M_ty_a_x * lu_inv_pivot_0;
+  const double lu_l_50 = M_tz_a_x * lu_inv_pivot_0;
+  const double lu_inv_pivot_1 = 1.0 / t588;
+  const double lu_l_21 = (M_fz_a_y - M_fx_a_y * lu_l_20) * lu_inv_pivot_1;
+  const double t594 = M_fz_a_z - M_fx_a_z * lu_l_20 - t589 * lu_l_21;
+  const double t595 = M_fz_alpha_x - M_fx_alpha_x * lu_l_20 - t590 * lu_l_21;
+  const double t596 = M_fz_alpha_y - M_fx_alpha_y * lu_l_20 - t591 * lu_l_21;
+  const double t597 = M_fz_alpha_z - M_fx_alpha_z * lu_l_20 - t592 * lu_l_21;
+  const double t598 = b_fz - b_fx * lu_l_20 - t593 * lu_l_21;
+  const double t599 = (t583 + M_fx_a_y * lu_l_30) * lu_inv_pivot_1;
+  const double lu_l_31 = -t599;
+  const double t600 = (t585 + M_fx_a_y * lu_l_40) * lu_inv_pivot_1;
+  const double lu_l_41 = -t600;
+  const double lu_l_51 = (M_tz_a_y - M_fx_a_y * lu_l_50) * lu_inv_pivot_1;
+  const double lu_inv_pivot_2 = 1.0 / t594;
+  const double lu_l_32 = (t589 * t599 - (t584 + M_fx_a_z * lu_l_30)) * lu_inv_pivot_2;
+  const double t601 = M_tx_alpha_x - M_fx_alpha_x * lu_l_30 + t590 * t599 - t595 * lu_l_32;
+  const double t602 = M_tx_alpha_y - M_fx_alpha_y * lu_l_30 + t591 * t599 - t596 * lu_l_32;
+  const double t603 = M_tx_alpha_z - M_fx_alpha_z * lu_l_30 + t592 * t599 - t597 * lu_l_32;
+  const double t604 = b_tx - b_fx * lu_l_30 + t593 * t599 - t598 * lu_l_32;
+  const double lu_l_42 = (M_ty_a_z - M_fx_a_z * lu_l_40 + t589 * t600) * lu_inv_pivot_2;
+  const double lu_l_52 = (M_tz_a_z - M_fx_a_z * lu_l_50 - t589 * lu_l_51) * lu_inv_pivot_2;
+  const double lu_inv_pivot_3 = 1.0 / t601;
+  const double lu_l_43 = (M_ty_alpha_x - M_fx_alpha_x * lu_l_40 + t590 * t600 - t595 * lu_l_42) * lu_inv_pivot_3;
+  const double t605 = t591 * t600 - (t586 + M_fx_alpha_y * lu_l_40) - t596 * lu_l_42 - t602 * lu_l_43;
+  const double t606 = M_ty_alpha_z - M_fx_alpha_z * lu_l_40 + t592 * t600 - t597 * lu_l_42 - t603 * lu_l_43;
+  const double t607 = b_ty - b_fx * lu_l_40 + t593 * t600 - t598 * lu_l_42 - t604 * lu_l_43;
+  const double lu_l_53 = (M_tz_alpha_x - M_fx_alpha_x * lu_l_50 - t590 * lu_l_51 - t595 * lu_l_52) * lu_inv_pivot_3;
+  const double lu_inv_pivot_4 = 1.0 / t605;
+  const double lu_l_54 = (M_tz_alpha_y - M_fx_alpha_y * lu_l_50 - t591 * lu_l_51 - t596 * lu_l_52 - t602 * lu_l_53) * lu_inv_pivot_4;
+  const double t608 = M_tz_alpha_z - M_fx_alpha_z * lu_l_50 - t592 * lu_l_51 - t597 * lu_l_52 - t603 * lu_l_53 - t606 * lu_l_54;
+  const double t609 = M_fx_a_x * t588 * t594 * t601 * t605 * t608;
+  const double lu_inv_pivot_5 = 1.0 / t608;
+  // --- the row order fixed at generation time is good here unless a multiplier exceeds 2.0:
+  //     then LU with partial pivoting ---
+  if (!((std::fabs(lu_l_10) <= 2.0) & (std::fabs(lu_l_20) <= 2.0) & (std::fabs(lu_l_30) <= 2.0) & (std::fabs(lu_l_40) <= 2.0) &
+        (std::fabs(lu_l_50) <= 2.0) & (std::fabs(lu_l_21) <= 2.0) & (std::fabs(lu_l_31) <= 2.0) & (std::fabs(lu_l_41) <= 2.0) &
+        (std::fabs(lu_l_51) <= 2.0) & (std::fabs(lu_l_32) <= 2.0) & (std::fabs(lu_l_42) <= 2.0) & (std::fabs(lu_l_52) <= 2.0) &
+        (std::fabs(lu_l_43) <= 2.0) & (std::fabs(lu_l_53) <= 2.0) & (std::fabs(lu_l_54) <= 2.0))) {
+    double A[6][6] = {
+        {M_fx_a_x, M_fx_a_y, M_fx_a_z, M_fx_alpha_x, M_fx_alpha_y, M_fx_alpha_z},
+        {M_fy_a_x, M_fy_a_y, M_fy_a_z, M_fy_alpha_x, M_fy_alpha_y, M_fy_alpha_z},
+        {M_fz_a_x, M_fz_a_y, M_fz_a_z, M_fz_alpha_x, M_fz_alpha_y, M_fz_alpha_z},
+        {M_tx_a_x, M_tx_a_y, M_tx_a_z, M_tx_alpha_x, M_tx_alpha_y, M_tx_alpha_z},
+        {M_ty_a_x, M_ty_a_y, M_ty_a_z, M_ty_alpha_x, M_ty_alpha_y, M_ty_alpha_z},
+        {M_tz_a_x, M_tz_a_y, M_tz_a_z, M_tz_alpha_x, M_tz_alpha_y, M_tz_alpha_z},
+    };
+    double b[6] = {b_fx, b_fy, b_fz, b_tx, b_ty, b_tz};
+    if (!kd_lu_solve(A, b, xdd)) return kd_fail(xdd, n_xdd, Status::platform_singular);
+    return Status::ok;
+  }
+  if (!(t609 * t609 >= (M_fx_a_x * M_fx_a_x + M_fy_a_x * M_fy_a_x + M_fz_a_x * M_fz_a_x + M_tx_a_x * M_tx_a_x + M_ty_a_x * M_ty_a_x + M_tz_a_x * M_tz_a_x) * (M_fx_a_y * M_fx_a_y + M_fy_a_y * M_fy_a_y + M_fz_a_y * M_fz_a_y + t583 * t583 + t585 * t585 + M_tz_a_y * M_tz_a_y) * (M_fx_a_z * M_fx_a_z + M_fy_a_z * M_fy_a_z + M_fz_a_z * M_fz_a_z + t584 * t584 + M_ty_a_z * M_ty_a_z + M_tz_a_z * M_tz_a_z) * (M_fx_alpha_x * M_fx_alpha_x + M_fy_alpha_x * M_fy_alpha_x + M_fz_alpha_x * M_fz_alpha_x + M_tx_alpha_x * M_tx_alpha_x + M_ty_alpha_x * M_ty_alpha_x + M_tz_alpha_x * M_tz_alpha_x) * (M_fx_alpha_y * M_fx_alpha_y + M_fy_alpha_y * M_fy_alpha_y + M_fz_alpha_y * M_fz_alpha_y + M_tx_alpha_y * M_tx_alpha_y + t586 * t586 + M_tz_alpha_y * M_tz_alpha_y) * (M_fx_alpha_z * M_fx_alpha_z + M_fy_alpha_z * M_fy_alpha_z + M_fz_alpha_z * M_fz_alpha_z + M_tx_alpha_z * M_tx_alpha_z + M_ty_alpha_z * M_ty_alpha_z + M_tz_alpha_z * M_tz_alpha_z) * 1e-18)) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det| (unit columns) < 1e-9
+  const double t610 = (t587 + b_fx * lu_l_50 + t593 * lu_l_51 + t598 * lu_l_52 + t604 * lu_l_53 + t607 * lu_l_54) * lu_inv_pivot_5;
+  const double t611 = lu_inv_pivot_4 * (t607 + t606 * t610);
+  const double t612 = lu_inv_pivot_3 * (t604 - t602 * t611 + t603 * t610);
+  const double t613 = lu_inv_pivot_2 * (t598 - t595 * t612 - t596 * t611 + t597 * t610);
+  const double t614 = lu_inv_pivot_1 * (t593 - t589 * t613 - t590 * t612 - t591 * t611 + t592 * t610);
+  // --- outputs ---
+  xdd[0] = -(lu_inv_pivot_0 * (b_fx - M_fx_a_y * t614 - M_fx_a_z * t613 - M_fx_alpha_x * t612 - M_fx_alpha_y * t611 + M_fx_alpha_z * t610));  // platform a_x
+  xdd[1] = -t614;  // platform a_y
+  xdd[2] = -t613;  // platform a_z
+  xdd[3] = -t612;  // platform alpha_x
+  xdd[4] = -t611;  // platform alpha_y
+  xdd[5] = t610;  // platform alpha_z
   return Status::ok;
 }
 

@@ -77,6 +77,7 @@ class Printer {
     int stage = -1;
     size_t g = 0;
     for (size_t i = 0; i <= p_.nodes.size(); ++i) {
+      if (p_.lu.fast() && p_.lu.check_before == static_cast<int>(i)) out += fallback(out_array, n_out);
       for (; g < p_.guards.size() && p_.guards[g].before_node == static_cast<int>(i); ++g) {
         const GuardStmt& gs = p_.guards[g];
         // !(a >= b) rather than a < b: a NaN input fails the check too
@@ -97,26 +98,49 @@ class Printer {
       }
       out += fmt::format("  const double {} = {};\n", name_[i], definition(static_cast<int>(i)));
     }
-    if (p_.lu.n > 0) {
-      const int n = p_.lu.n;
+    if (p_.lu.n > 0 && !p_.lu.fast()) {
       out += forward() ? "  // --- solve xdd = -M^-1 b: LU with partial pivoting ---\n"
                        : "  // --- solve Gamma = -A^-1 b: LU with partial pivoting (eq. 59) ---\n";
-      out += fmt::format("  double A[{}][{}] = {{\n", n, n);
-      for (int r = 0; r < n; ++r) {
-        std::string row;
-        for (int c = 0; c < n; ++c) row += (c ? ", " : "") + expr(p_.lu.A[r * n + c], 0);
-        out += "      {" + row + "},\n";
-      }
-      out += "  };\n";
-      std::string rhs;
-      for (int r = 0; r < n; ++r) rhs += (r ? ", " : "") + expr(p_.lu.b[r], 0);
-      out += fmt::format("  double b[{}] = {{{}}};\n", n, rhs);
-      out += fmt::format("  if (!kd_lu_solve(A, b, {0})) return kd_fail({0}, {1}, Status::platform_singular);\n",
-                         out_array, n_out);
+      out += pivoted_lu(out_array, n_out, "  ");
     }
     if (!p_.outputs.empty()) out += "  // --- outputs ---\n";
     for (size_t k = 0; k < p_.outputs.size(); ++k)
       out += fmt::format("  {}[{}] = {};  // {}\n", out_array, k, expr(p_.outputs[k], 0), labels[k]);
+    return out;
+  }
+
+  // The pivoted LU of A and b, writing out_array.
+  std::string pivoted_lu(const std::string& out_array, const std::string& n_out, const std::string& indent) const {
+    const int n = p_.lu.n;
+    std::string out = fmt::format("{}double A[{}][{}] = {{\n", indent, n, n);
+    for (int r = 0; r < n; ++r) {
+      std::string row;
+      for (int c = 0; c < n; ++c) row += (c ? ", " : "") + expr(p_.lu.A[r * n + c], 0);
+      out += indent + "    {" + row + "},\n";
+    }
+    out += indent + "};\n";
+    std::string rhs;
+    for (int r = 0; r < n; ++r) rhs += (r ? ", " : "") + expr(p_.lu.b[r], 0);
+    out += fmt::format("{}double b[{}] = {{{}}};\n", indent, n, rhs);
+    out += fmt::format("{0}if (!kd_lu_solve(A, b, {1})) return kd_fail({1}, {2}, Status::platform_singular);\n", indent,
+                       out_array, n_out);
+    return out;
+  }
+
+  // The fast path's check: every multiplier of the fixed row order bounded,
+  // else the pivoted LU (a NaN fails the check too).
+  std::string fallback(const std::string& out_array, const std::string& n_out) const {
+    std::string cond;
+    for (size_t k = 0; k < p_.lu.multipliers.size(); ++k)
+      cond += fmt::format("{}(std::fabs({}) <= {})", k ? (k % 4 ? " & " : " &\n        ") : "",
+                          expr(p_.lu.multipliers[k], 0), cpp_double(lu_multiplier_bound));
+    std::string out = fmt::format(
+        "  // --- the row order fixed at generation time is good here unless a multiplier exceeds {}:\n"
+        "  //     then LU with partial pivoting ---\n",
+        cpp_double(lu_multiplier_bound));
+    out += "  if (!(" + cond + ")) {\n";
+    out += pivoted_lu(out_array, n_out, "    ");
+    out += "    return Status::ok;\n  }\n";
     return out;
   }
 
@@ -276,7 +300,7 @@ EmittedKernel emit_cpp(const KernelPrograms& k_in, const EmitOptions& o) {
   auto any_uses = [&](Op op) {
     return std::any_of(printers.begin(), printers.end(), [op](const Printer* pr) { return pr->uses(op); });
   };
-  const bool lu = p.lu.n > 0 || k_in.fdm.lu.n > 0;
+  const bool lu = p.lu.n > 0 || k_in.fdm.lu.n > 0;  // the pivoted LU (fast path's fallback or the solve)
   std::string helpers;
   if (any_uses(Op::sign))
     helpers += "// sign(v) with sign(0) = 0, for Coulomb friction.\n"

@@ -7,6 +7,7 @@ std::vector<bool> live_nodes(const Slp& p) {
   for (int o : p.outputs) live[o] = true;
   for (int o : p.lu.A) live[o] = true;
   for (int o : p.lu.b) live[o] = true;
+  for (int o : p.lu.multipliers) live[o] = true;
   for (const auto& g : p.guards) live[g.lhs] = live[g.rhs] = true;
   for (size_t i = p.nodes.size(); i-- > 0;) {
     if (!live[i]) continue;
@@ -31,20 +32,24 @@ Slp eliminate_dead_code(const Slp& p) {
   }
   for (const auto& nv : p.names)
     if (live[nv.node]) out.names.push_back({nv.name, index[nv.node]});
+  // a position stays before the first live node created after it
+  auto position = [&](int before_node) {
+    for (size_t i = static_cast<size_t>(before_node); i < p.nodes.size(); ++i)
+      if (live[i]) return index[i];
+    return static_cast<int>(out.nodes.size());
+  };
   for (auto g : p.guards) {
-    // the guard stays before the first live node created after it
-    int before = static_cast<int>(out.nodes.size());
-    for (size_t i = static_cast<size_t>(g.before_node); i < p.nodes.size(); ++i)
-      if (live[i]) { before = index[i]; break; }
     g.lhs = index[g.lhs];
     g.rhs = index[g.rhs];
-    g.before_node = before;
+    g.before_node = position(g.before_node);
     out.guards.push_back(g);
   }
   for (int o : p.outputs) out.outputs.push_back(index[o]);
   out.lu.n = p.lu.n;
   for (int o : p.lu.A) out.lu.A.push_back(index[o]);
   for (int o : p.lu.b) out.lu.b.push_back(index[o]);
+  for (int o : p.lu.multipliers) out.lu.multipliers.push_back(index[o]);
+  out.lu.check_before = p.lu.fast() ? position(p.lu.check_before) : -1;
   return out;
 }
 

@@ -29,7 +29,9 @@ OpReport count_ops(const Slp& p) {
     }
   }
   for (const auto& g : p.guards) ++r.stages[static_cast<int>(p.nodes[g.lhs].stage)].cmp;
-  if (p.lu.n > 0) r.stages[static_cast<int>(Stage::solve)] += lu_solve_ops(p.lu.n);
+  // The pivoted LU runs only as the fast path's fallback; its bound check is one comparison per multiplier.
+  if (p.lu.fast()) r.stages[static_cast<int>(Stage::solve)].cmp += static_cast<int>(p.lu.multipliers.size());
+  else if (p.lu.n > 0) r.stages[static_cast<int>(Stage::solve)] += lu_solve_ops(p.lu.n);
   for (const auto& s : r.stages) r.total += s;
   return r;
 }

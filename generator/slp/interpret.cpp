@@ -24,7 +24,25 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
   Interpretation r;
   r.values.assign(p.nodes.size(), 0.0);
   size_t g = 0;
+  auto pivoted_lu = [&]() {
+    std::vector<double> A, b;
+    for (int o : p.lu.A) A.push_back(r.values[o]);
+    for (int o : p.lu.b) b.push_back(r.values[o]);
+    r.gamma.assign(p.lu.n, 0.0);
+    if (r.status == 0 && !lu_solve(p.lu.n, A, b, platform_singular_threshold, r.gamma)) {
+      r.status = 2;
+      r.gamma.assign(p.lu.n, 0.0);
+    }
+  };
   for (size_t i = 0; i <= p.nodes.size(); ++i) {
+    if (p.lu.fast() && p.lu.check_before == static_cast<int>(i) && r.status == 0) {
+      bool bounded = true;
+      for (int l : p.lu.multipliers) bounded = bounded && std::fabs(r.values[l]) <= lu_multiplier_bound;
+      if (!bounded) {  // the fixed row order is not good enough here
+        pivoted_lu();
+        return r;
+      }
+    }
     for (; g < p.guards.size() && p.guards[g].before_node == static_cast<int>(i); ++g)
       if (r.status == 0 && !(r.values[p.guards[g].lhs] >= r.values[p.guards[g].rhs])) r.status = p.guards[g].status;
     if (i == p.nodes.size()) break;
@@ -50,16 +68,7 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
     r.values[i] = v;
   }
   for (int o : p.outputs) r.gamma.push_back(r.status == 0 ? r.values[o] : 0.0);
-  if (p.lu.n > 0) {
-    std::vector<double> A, b;
-    for (int o : p.lu.A) A.push_back(r.values[o]);
-    for (int o : p.lu.b) b.push_back(r.values[o]);
-    r.gamma.assign(p.lu.n, 0.0);
-    if (r.status == 0 && !lu_solve(p.lu.n, A, b, platform_singular_threshold, r.gamma)) {
-      r.status = 2;
-      r.gamma.assign(p.lu.n, 0.0);
-    }
-  }
+  if (p.lu.n > 0 && !p.lu.fast()) pivoted_lu();
   return r;
 }
 

@@ -23,6 +23,10 @@ std::string key_of(const Node& n) {
 
 }  // namespace
 
+SlpBuilder::SlpBuilder(Slp existing) : slp(std::move(existing)), cse_(true) {
+  for (size_t i = 0; i < slp.nodes.size(); ++i) table_.emplace(key_of(slp.nodes[i]), static_cast<int>(i));
+}
+
 int SlpBuilder::make(Node n) {
   if (commutative(n.op) && n.b < n.a) std::swap(n.a, n.b);
   n.stage = stage_;

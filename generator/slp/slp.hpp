@@ -44,12 +44,20 @@ struct GuardStmt {
   int before_node;  // emitted before the first node with index >= before_node
 };
 
-// Gamma = -A^-1 b by the kernel's fixed-size LU with partial pivoting (r = k > 3).
+// x = -A^-1 b by the kernel's fixed-size LU with partial pivoting (r = k > 3).
+// With a fast path (opt/static_pivot_lu), the elimination in a row order
+// fixed at generation time is part of the program and its solution is in
+// `outputs`; only when one of its `multipliers` exceeds lu_multiplier_bound
+// (or is NaN) does the kernel fall back to the pivoted LU of A and b.
 struct LuSolve {
   int n = 0;
   std::vector<int> A;  // n x n, row-major
   std::vector<int> b;
+  std::vector<int> multipliers;  // fast path: the L entries, checked before `check_before`
+  int check_before = -1;
+  bool fast() const { return !multipliers.empty(); }
 };
+inline constexpr double lu_multiplier_bound = 2.0;
 
 struct Slp {
   LuSolve lu;  // n = 0: gamma comes from outputs
@@ -62,6 +70,8 @@ struct Slp {
 class SlpBuilder {
  public:
   explicit SlpBuilder(bool cse = true) : cse_(cse) {}
+  // Continues an existing program: new nodes are folded and shared with its nodes.
+  explicit SlpBuilder(Slp existing);
   void set_stage(Stage s) { stage_ = s; }
   int input(int index);
   int constant(double v);

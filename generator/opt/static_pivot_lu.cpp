@@ -1,0 +1,99 @@
+#include "opt/static_pivot_lu.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <utility>
+
+#include <fmt/format.h>
+
+#include "check/home_check.hpp"
+#include "slp/interpret.hpp"
+
+namespace kedyn {
+
+std::vector<int> home_pivot_order(const Derivation& d, const Slp& p) {
+  const int n = p.lu.n;
+  std::vector<int> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  const Model& m = d.model;
+  if (!m.home.given) return order;
+  NumericInputs in;
+  std::string why;
+  int leg = 0;
+  if (!static_state_at(d, m.home.p, m.home.R, in, why, leg)) return order;
+  in.gamma.assign(d.layout.actuators().size(), 0.0);
+  in.xdd.assign(d.layout.n_xdd(), 0.0);
+  const Interpretation r = interpret(p, d.layout, in);
+  std::vector<double> a(n * n);
+  for (int i = 0; i < n * n; ++i) a[i] = r.values[p.lu.A[i]];
+  for (int k = 0; k < n; ++k) {
+    int best = k;
+    for (int i = k + 1; i < n; ++i)
+      if (std::fabs(a[i * n + k]) > std::fabs(a[best * n + k])) best = i;
+    if (best != k) {
+      for (int c = 0; c < n; ++c) std::swap(a[k * n + c], a[best * n + c]);
+      std::swap(order[k], order[best]);
+    }
+    if (a[k * n + k] == 0 || !std::isfinite(a[k * n + k])) return order;
+    for (int i = k + 1; i < n; ++i) {
+      const double l = a[i * n + k] / a[k * n + k];
+      for (int c = k; c < n; ++c) a[i * n + c] -= l * a[k * n + c];
+    }
+  }
+  return order;
+}
+
+Slp add_static_pivot_lu(const Slp& p, const std::vector<int>& row_order, double threshold) {
+  const int n = p.lu.n;
+  SlpBuilder b(p);
+  b.set_stage(Stage::solve);
+  std::vector<std::vector<int>> a(n, std::vector<int>(n));
+  std::vector<int> rhs(n);
+  for (int r = 0; r < n; ++r) {
+    for (int c = 0; c < n; ++c) a[r][c] = p.lu.A[row_order[r] * n + c];
+    rhs[r] = p.lu.b[row_order[r]];
+  }
+  auto name = [&b](const std::string& s, int node) { b.slp.names.push_back({s, node}); };
+  // prod_c |a_c|^2, the scale of the unit-column determinant
+  int scale2 = -1;
+  for (int c = 0; c < n; ++c) {
+    int s = b.mul(a[0][c], a[0][c]);
+    for (int r = 1; r < n; ++r) s = b.add(s, b.mul(a[r][c], a[r][c]));
+    scale2 = scale2 < 0 ? s : b.mul(scale2, s);
+  }
+  std::vector<int> inv(n), multipliers;
+  int det = -1;
+  const int one = b.constant(1);
+  for (int k = 0; k < n; ++k) {
+    det = det < 0 ? a[k][k] : b.mul(det, a[k][k]);
+    inv[k] = b.div(one, a[k][k]);
+    name(fmt::format("lu_inv_pivot_{}", k), inv[k]);
+    for (int r = k + 1; r < n; ++r) {
+      const int l = b.mul(a[r][k], inv[k]);
+      name(fmt::format("lu_l_{}{}", r, k), l);
+      multipliers.push_back(l);
+      for (int c = k + 1; c < n; ++c) a[r][c] = b.sub(a[r][c], b.mul(l, a[k][c]));
+      rhs[r] = b.sub(rhs[r], b.mul(l, rhs[k]));
+    }
+  }
+  const int lhs = b.mul(det, det);
+  const int bound = b.mul(b.constant(threshold * threshold), scale2);
+  const int check_before = static_cast<int>(b.slp.nodes.size());
+  std::vector<int> y(n);
+  for (int i = n - 1; i >= 0; --i) {
+    int s = rhs[i];
+    for (int c = i + 1; c < n; ++c) s = b.sub(s, b.mul(a[i][c], y[c]));
+    y[i] = b.mul(s, inv[i]);
+  }
+  Slp out = std::move(b.slp);
+  out.guards.push_back({2, lhs, bound, "|det| (unit columns) < 1e-9", check_before});
+  out.outputs = y;
+  out.lu.multipliers = multipliers;
+  out.lu.check_before = check_before;
+  // the solution is -y: negations are free, the builder folds them into the output
+  SlpBuilder neg(std::move(out));
+  for (int i = 0; i < n; ++i) neg.slp.outputs[i] = neg.neg(neg.slp.outputs[i]);
+  return std::move(neg.slp);
+}
+
+}  // namespace kedyn

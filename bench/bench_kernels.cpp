@@ -83,30 +83,20 @@ constexpr double tolerance = 1e-9;
     return kedyn_physics::ROBOT::reference_idm(s, sd, sdd, p, g);                                       \
   }
 
-struct FiveBar {
-  KEDYN_BENCH_ROBOT(five_bar, FiveBarState, FiveBarParams)
-  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
-    return kedyn_physics::five_bar::random_state(rng, p, st);
-  }
-};
-struct RRR3 {
-  KEDYN_BENCH_ROBOT(rrr3, RRR3State, RRR3Params)
-  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
-    return kedyn_physics::rrr3::random_state(rng, p, st);
-  }
-};
-struct Delta {
-  KEDYN_BENCH_ROBOT(delta, DeltaState, DeltaParams)
-  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
-    return kedyn_physics::delta::random_state(rng, p, st);
-  }
-};
-struct Orthoglide {
-  KEDYN_BENCH_ROBOT(orthoglide, OrthoglideState, OrthoglideParams)
-  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
-    return kedyn_physics::orthoglide::random_state(rng, p, st);
-  }
-};
+// A robot whose oracle draws consistent states for given parameters.
+#define KEDYN_BENCH_ROBOT_DRAWN(NAME, ROBOT, STATE, PARAMS)                 \
+  struct NAME {                                                             \
+    KEDYN_BENCH_ROBOT(ROBOT, STATE, PARAMS)                                 \
+    static bool random(std::mt19937& rng, const RefParams& p, State& st) {  \
+      return kedyn_physics::ROBOT::random_state(rng, p, st);                \
+    }                                                                       \
+  };
+
+KEDYN_BENCH_ROBOT_DRAWN(FiveBar, five_bar, FiveBarState, FiveBarParams)
+KEDYN_BENCH_ROBOT_DRAWN(RRR3, rrr3, RRR3State, RRR3Params)
+KEDYN_BENCH_ROBOT_DRAWN(Delta, delta, DeltaState, DeltaParams)
+KEDYN_BENCH_ROBOT_DRAWN(Orthoglide, orthoglide, OrthoglideState, OrthoglideParams)
+// The Gough-Stewart oracle draws poses from its own defaults.
 struct GoughStewart {
   KEDYN_BENCH_ROBOT(gough_stewart, GoughStewartState, GoughStewartParams)
   static bool random(std::mt19937& rng, const RefParams&, State& st) {

@@ -12,6 +12,8 @@
 //    on (s, sd) with accelerations(fdm(...)) (R integrated as 9 numbers by
 //    R_dot = [omega]x R); with viscous friction and forces on, the energy
 //    change equals the work of the forces minus the dissipated energy.
+// The checks shared by every robot are in fdm_checks.hpp.
+#include "fdm_checks.hpp"
 #include "gough_stewart_kernel_access.hpp"
 
 #include <catch2/catch.hpp>
@@ -24,12 +26,16 @@
 
 using namespace kedyn_physics::gough_stewart;
 namespace kk = kedyn::gough_stewart;
+using fdm_checks::rk4;
 
 static_assert(kk::n_xdd == 6, "spatial platform: xdd = (a, alpha)");
 
 namespace {
 
-double rel(double a, double b) { return std::abs(a - b) / (1.0 + std::abs(b)); }
+KEDYN_FDM_KERNEL(Kernel, gough_stewart);
+
+// The oracle draws poses from its own defaults, not from p.
+bool draw(std::mt19937& rng, const GoughStewartParams&, GoughStewartState& st) { return random_state(rng, st); }
 
 // The oracle's energy state from a kernel state (s, sd): the pose (p, R as
 // stored, v, omega; the energies read only the pose) and the strut lengths
@@ -61,85 +67,35 @@ TEST_CASE("gough_stewart fdm: the platform acceleration of consistent states, fr
   std::mt19937 rng(1011);
   const GoughStewartParams cases[] = {GoughStewartParams{}, GoughStewartParams{}.without_friction().without_rotor(),
                                       perturbed_params(rng), perturbed_params(rng)};
-  double worst_a = 0, worst_alpha = 0, worst_sdd = 0, worst_round_trip = 0;
-  int states = 0;
-  for (const GoughStewartParams& p : cases) {
-    const kk::Params kp = kernel_params(p);
-    double pa[n_params];
-    p.to_array(pa);
-    for (int n = 0; n < 300; ++n) {
-      GoughStewartState st;
-      REQUIRE(random_state(rng, st));
-      double gamma[n_actuators];
-      REQUIRE(reference_idm_state(st, p, gamma) == 0);
-      double xdd[kk::n_xdd], xdd_c[kk::n_xdd];
-      REQUIRE(kk::fdm(st.s.data(), st.sd.data(), gamma, kp, xdd) == kk::Status::ok);
-      REQUIRE(kedyn_gough_stewart_fdm(st.s.data(), st.sd.data(), gamma, pa, xdd_c) == 0);
-      for (int k = 0; k < kk::n_xdd; ++k) CHECK(xdd_c[k] == xdd[k]);
-      worst_a = std::max(worst_a, (Vec3(xdd[0], xdd[1], xdd[2]) - st.pose.a).norm() / (1.0 + st.pose.a.norm()));
-      worst_alpha =
-          std::max(worst_alpha, (Vec3(xdd[3], xdd[4], xdd[5]) - st.pose.al).norm() / (1.0 + st.pose.al.norm()));
-
-      double sdd[n_rate], sdd_c[n_rate];
-      REQUIRE(kk::accelerations(st.s.data(), st.sd.data(), xdd, kp, sdd) == kk::Status::ok);
-      REQUIRE(kedyn_gough_stewart_accelerations(st.s.data(), st.sd.data(), xdd, pa, sdd_c) == 0);
-      for (int k = 0; k < n_rate; ++k) {
-        CHECK(sdd_c[k] == sdd[k]);
-        worst_sdd = std::max(worst_sdd, rel(sdd[k], st.sdd[k]));
-      }
-      // Back through the oracle's idm.
-      double gamma2[n_actuators];
-      REQUIRE(reference_idm(st.s.data(), st.sd.data(), sdd, p, gamma2) == 0);
-      for (int k = 0; k < n_actuators; ++k) worst_round_trip = std::max(worst_round_trip, rel(gamma2[k], gamma[k]));
-      ++states;
-    }
-  }
+  double worst_a = 0, worst_alpha = 0;
+  const fdm_checks::OracleFit fit = fdm_checks::fdm_against_oracle<Kernel, GoughStewartState>(
+      rng, cases, 300, draw, [&](const GoughStewartState& st, const double* xdd) {
+        worst_a = std::max(worst_a, (Vec3(xdd[0], xdd[1], xdd[2]) - st.pose.a).norm() / (1.0 + st.pose.a.norm()));
+        worst_alpha =
+            std::max(worst_alpha, (Vec3(xdd[3], xdd[4], xdd[5]) - st.pose.al).norm() / (1.0 + st.pose.al.norm()));
+      });
   std::printf("gough_stewart fdm (%d states): |a - oracle| %.2e, |alpha - oracle| %.2e, |sdd - oracle| %.2e, "
               "reference idm round trip %.2e\n",
-              states, worst_a, worst_alpha, worst_sdd, worst_round_trip);
+              fit.states, worst_a, worst_alpha, fit.worst_sdd, fit.worst_round_trip);
   CHECK(worst_a < 1e-12);
   CHECK(worst_alpha < 1e-12);
-  CHECK(worst_sdd < 1e-12);
-  CHECK(worst_round_trip < 1e-12);
+  CHECK(fit.worst_sdd < 1e-12);
+  CHECK(fit.worst_round_trip < 1e-12);
 }
 
 TEST_CASE("gough_stewart fdm: random forces survive the round trip through the kernel's idm",
           "[physics][gough_stewart][fdm]") {
   std::mt19937 rng(1012);
   const double scale = 100.0;  // N
-  const GoughStewartParams p{};
-  const kk::Params kp = kernel_params(p);
-  double worst = 0;
-  for (int n = 0; n < 300; ++n) {
-    GoughStewartState st;
-    REQUIRE(random_state(rng, st));
-    double gamma[n_actuators];
-    for (double& g : gamma) g = uniform(rng, -scale, scale);
-    double xdd[kk::n_xdd], sdd[n_rate], back[n_actuators];
-    REQUIRE(kk::fdm(st.s.data(), st.sd.data(), gamma, kp, xdd) == kk::Status::ok);
-    REQUIRE(kk::accelerations(st.s.data(), st.sd.data(), xdd, kp, sdd) == kk::Status::ok);
-    REQUIRE(kk::idm(st.s.data(), st.sd.data(), sdd, kp, back) == kk::Status::ok);
-    for (int k = 0; k < n_actuators; ++k) worst = std::max(worst, std::abs(back[k] - gamma[k]) / scale);
-  }
+  const double worst = fdm_checks::kernel_round_trip<Kernel, GoughStewartState>(
+      rng, GoughStewartParams{}, 300, scale, draw, [&](double* gamma) {
+        for (int k = 0; k < n_actuators; ++k) gamma[k] = uniform(rng, -scale, scale);
+      });
   std::printf("gough_stewart fdm: Gamma -> xdd -> sdd -> Gamma %.2e\n", worst);
   CHECK(worst < 1e-13);
 }
 
 namespace {
-
-// One RK4 step of y' = f(y) on an array.
-template <size_t N, class F>
-void rk4(std::array<double, N>& y, double h, const F& f) {
-  std::array<double, N> k1, k2, k3, k4, t;
-  f(y, k1);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + 0.5 * h * k1[i];
-  f(t, k2);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + 0.5 * h * k2[i];
-  f(t, k3);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + h * k3[i];
-  f(t, k4);
-  for (size_t i = 0; i < N; ++i) y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-}
 
 constexpr double dt = 2e-4;
 constexpr int steps = 500;  // 0.1 s: the platform falls a few cm and turns by a few degrees
@@ -218,56 +174,36 @@ TEST_CASE("gough_stewart fdm: a simulator integrating (s, sd) with accelerations
           "[physics][gough_stewart][fdm][energy]") {
   // y = (s, sd, W), as a simulator linking the kernel holds (s, sd); W, the
   // work of the forces minus the dissipated energy, integrated alongside.
-  auto run = [](const GoughStewartParams& p, const double* gamma, double& worst_energy, double& worst_residual,
-                double& t_max, Vec3& p_end) {
-    const kk::Params kp = kernel_params(p);
-    constexpr int n_y = n_state + n_rate + 1;
-    bool ok = true;
-    auto f = [&](const std::array<double, n_y>& y, std::array<double, n_y>& dy) {
-      const double* s = y.data();
-      const double* sd = y.data() + n_state;
-      double xdd[kk::n_xdd], sdd[n_rate];
-      ok = ok && kk::fdm(s, sd, gamma, kp, xdd) == kk::Status::ok;
-      ok = ok && kk::accelerations(s, sd, xdd, kp, sdd) == kk::Status::ok;
-      // Struts' x, d and p: their rates; R: R_dot = [omega]x R.
-      for (int i = 0; i < off_R; ++i) dy[i] = sd[i];
-      const Mat3 dR = skew(load3(sd, off_w)) * load_R(s);
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) dy[off_R + 3 * r + c] = dR(r, c);
-      for (int i = 0; i < n_rate; ++i) dy[n_state + i] = sdd[i];
-      const GoughStewartState o = oracle_state(s, sd);
-      dy[n_y - 1] = input_power(gamma, o) - dissipated_power(o, p);
-    };
+  auto run = [](const GoughStewartParams& p, const double* gamma) {
     GoughStewartState st;
     REQUIRE(inverse_kinematics(pose(p0, Mat3::Identity(), v0, w0), st));
-    std::array<double, n_y> y{};
-    for (int i = 0; i < n_state; ++i) y[i] = st.s[i];
-    for (int i = 0; i < n_rate; ++i) y[n_state + i] = st.sd[i];
-    const double e0 = energy(oracle_state(y.data(), y.data() + n_state), p);
-    worst_energy = worst_residual = t_max = 0;
-    for (int n = 0; n < steps && ok; ++n) {
-      rk4(y, dt, f);
-      const GoughStewartState o = oracle_state(y.data(), y.data() + n_state);
-      const Energies e = energies(o, p);
-      t_max = std::max(t_max, e.T);
-      worst_energy = std::max(worst_energy, std::abs(e.T + e.V - e0 - y[n_y - 1]));
-      double res[kk::n_residuals];
-      kk::check_state(y.data(), y.data() + n_state, kp, res);
-      for (double r : res) worst_residual = std::max(worst_residual, std::abs(r));
-    }
-    REQUIRE(ok);
-    p_end = load3(y.data(), off_p);
+    return fdm_checks::simulate<Kernel>(
+        p, gamma, st.s.data(), st.sd.data(), steps, dt,
+        [](const double* s, const double* sd, double* ds) {
+          // Struts' x, d and p: their rates; R: R_dot = [omega]x R.
+          for (int i = 0; i < off_R; ++i) ds[i] = sd[i];
+          const Mat3 dR = skew(load3(sd, off_w)) * load_R(s);
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) ds[off_R + 3 * r + c] = dR(r, c);
+        },
+        [&](const double* s, const double* sd) {
+          const GoughStewartState o = oracle_state(s, sd);
+          return input_power(gamma, o) - dissipated_power(o, p);
+        },
+        [&](const double* s, const double* sd) {
+          const Energies e = energies(oracle_state(s, sd), p);
+          return fdm_checks::TV{e.T, e.V};
+        });
   };
   const double zero[n_actuators] = {0, 0, 0, 0, 0, 0};
-  double e, r, t;
-  Vec3 pe;
-  run(GoughStewartParams{}.without_friction(), zero, e, r, t, pe);
+  auto r = run(GoughStewartParams{}.without_friction(), zero);
+  Vec3 pe = load3(r.s.data(), off_p);
   std::printf("gough_stewart free fall (s, sd): max |T+V - E0| %.2e J, max T %.3e J, max residual %.2e, p -> "
               "(%.4f, %.4f, %.4f)\n",
-              e, t, r, pe.x(), pe.y(), pe.z());
-  CHECK(t > 1e-1);
-  CHECK(e < 1e-11 * t);
-  CHECK(r < 1e-10);
+              r.worst_energy, r.t_max, r.worst_residual, pe.x(), pe.y(), pe.z());
+  CHECK(r.t_max > 1e-1);
+  CHECK(r.worst_energy < 1e-11 * r.t_max);
+  CHECK(r.worst_residual < 1e-10);
   CHECK(pe.z() < p0.z() - 0.01);  // it fell
 
   // Viscous friction (actuators, base joints, tips; Coulomb off) and
@@ -277,11 +213,12 @@ TEST_CASE("gough_stewart fdm: a simulator integrating (s, sd) with accelerations
   viscous.fu = GoughStewartParams{}.fu;
   viscous.ft = GoughStewartParams{}.ft;
   const double forces[n_actuators] = {30.0, 10.0, 25.0, 5.0, 20.0, 15.0};
-  run(viscous, forces, e, r, t, pe);
+  r = run(viscous, forces);
+  pe = load3(r.s.data(), off_p);
   std::printf("gough_stewart driven, viscous: max |T+V - E0 - W| %.2e J, max T %.3e J, max residual %.2e, p -> "
               "(%.4f, %.4f, %.4f)\n",
-              e, t, r, pe.x(), pe.y(), pe.z());
-  CHECK(t > 1e-2);
-  CHECK(e < 1e-11 * t);
-  CHECK(r < 1e-10);
+              r.worst_energy, r.t_max, r.worst_residual, pe.x(), pe.y(), pe.z());
+  CHECK(r.t_max > 1e-2);
+  CHECK(r.worst_energy < 1e-11 * r.t_max);
+  CHECK(r.worst_residual < 1e-10);
 }

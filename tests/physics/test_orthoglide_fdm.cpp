@@ -10,6 +10,8 @@
 //    inverse kinematics, and as a simulator does, on (s, sd) with
 //    accelerations(fdm(...)); with viscous friction and forces on, the
 //    energy change equals the work of the forces minus the dissipated energy.
+// The checks shared by every robot are in fdm_checks.hpp.
+#include "fdm_checks.hpp"
 #include "orthoglide_kernel_access.hpp"
 
 #include <catch2/catch.hpp>
@@ -22,12 +24,15 @@
 
 using namespace kedyn_physics::orthoglide;
 namespace kk = kedyn::orthoglide;
+using fdm_checks::rk4;
 
 static_assert(kk::n_xdd == 3, "translating platform: xdd = a");
 
 namespace {
 
-double rel(double a, double b) { return std::abs(a - b) / (1.0 + std::abs(b)); }
+KEDYN_FDM_KERNEL(Kernel, orthoglide);
+
+bool draw(std::mt19937& rng, const OrthoglideParams& p, OrthoglideState& st) { return random_state(rng, p, st); }
 
 inline Vec3 load3(const double* a, int o) { return Vec3(a[o], a[o + 1], a[o + 2]); }
 
@@ -59,81 +64,31 @@ TEST_CASE("orthoglide fdm: the platform acceleration of consistent states, from 
   std::mt19937 rng(811);
   const OrthoglideParams cases[] = {OrthoglideParams{}, OrthoglideParams{}.without_friction().without_rotor(),
                                     perturbed_params(rng), perturbed_params(rng)};
-  double worst_xdd = 0, worst_sdd = 0, worst_round_trip = 0;
-  int states = 0;
-  for (const OrthoglideParams& p : cases) {
-    const kk::Params kp = kernel_params(p);
-    double pa[n_params];
-    p.to_array(pa);
-    for (int n = 0; n < 300; ++n) {
-      OrthoglideState st;
-      REQUIRE(random_state(rng, p, st));
-      double gamma[n_actuators];
-      REQUIRE(reference_idm_state(st, p, gamma) == 0);
-      double xdd[kk::n_xdd], xdd_c[kk::n_xdd];
-      REQUIRE(kk::fdm(st.s.data(), st.sd.data(), gamma, kp, xdd) == kk::Status::ok);
-      REQUIRE(kedyn_orthoglide_fdm(st.s.data(), st.sd.data(), gamma, pa, xdd_c) == 0);
-      for (int k = 0; k < kk::n_xdd; ++k) CHECK(xdd_c[k] == xdd[k]);
-      worst_xdd = std::max(worst_xdd, (Vec3(xdd[0], xdd[1], xdd[2]) - st.a).norm() / (1.0 + st.a.norm()));
-
-      double sdd[n_rate], sdd_c[n_rate];
-      REQUIRE(kk::accelerations(st.s.data(), st.sd.data(), xdd, kp, sdd) == kk::Status::ok);
-      REQUIRE(kedyn_orthoglide_accelerations(st.s.data(), st.sd.data(), xdd, pa, sdd_c) == 0);
-      for (int k = 0; k < n_rate; ++k) {
-        CHECK(sdd_c[k] == sdd[k]);
-        worst_sdd = std::max(worst_sdd, rel(sdd[k], st.sdd[k]));
-      }
-      // Back through the oracle's idm.
-      double gamma2[n_actuators];
-      REQUIRE(reference_idm(st.s.data(), st.sd.data(), sdd, p, gamma2) == 0);
-      for (int k = 0; k < n_actuators; ++k) worst_round_trip = std::max(worst_round_trip, rel(gamma2[k], gamma[k]));
-      ++states;
-    }
-  }
+  double worst_xdd = 0;
+  const fdm_checks::OracleFit fit = fdm_checks::fdm_against_oracle<Kernel, OrthoglideState>(
+      rng, cases, 300, draw, [&](const OrthoglideState& st, const double* xdd) {
+        worst_xdd = std::max(worst_xdd, (Vec3(xdd[0], xdd[1], xdd[2]) - st.a).norm() / (1.0 + st.a.norm()));
+      });
   std::printf("orthoglide fdm (%d states): |xdd - a| %.2e, |sdd - oracle| %.2e, reference idm round trip %.2e\n",
-              states, worst_xdd, worst_sdd, worst_round_trip);
+              fit.states, worst_xdd, fit.worst_sdd, fit.worst_round_trip);
   CHECK(worst_xdd < 1e-12);
-  CHECK(worst_sdd < 1e-12);
-  CHECK(worst_round_trip < 1e-12);
+  CHECK(fit.worst_sdd < 1e-12);
+  CHECK(fit.worst_round_trip < 1e-12);
 }
 
 TEST_CASE("orthoglide fdm: random forces survive the round trip through the kernel's idm",
           "[physics][orthoglide][fdm]") {
   std::mt19937 rng(812);
   const double scale = 50.0;  // N
-  const OrthoglideParams p{};
-  const kk::Params kp = kernel_params(p);
-  double worst = 0;
-  for (int n = 0; n < 300; ++n) {
-    OrthoglideState st;
-    REQUIRE(random_state(rng, p, st));
-    double gamma[n_actuators];
-    for (double& g : gamma) g = uniform(rng, -scale, scale);
-    double xdd[kk::n_xdd], sdd[n_rate], back[n_actuators];
-    REQUIRE(kk::fdm(st.s.data(), st.sd.data(), gamma, kp, xdd) == kk::Status::ok);
-    REQUIRE(kk::accelerations(st.s.data(), st.sd.data(), xdd, kp, sdd) == kk::Status::ok);
-    REQUIRE(kk::idm(st.s.data(), st.sd.data(), sdd, kp, back) == kk::Status::ok);
-    for (int k = 0; k < n_actuators; ++k) worst = std::max(worst, std::abs(back[k] - gamma[k]) / scale);
-  }
+  const double worst = fdm_checks::kernel_round_trip<Kernel, OrthoglideState>(
+      rng, OrthoglideParams{}, 300, scale, draw, [&](double* gamma) {
+        for (int k = 0; k < n_actuators; ++k) gamma[k] = uniform(rng, -scale, scale);
+      });
   std::printf("orthoglide fdm: Gamma -> xdd -> sdd -> Gamma %.2e\n", worst);
   CHECK(worst < 1e-13);
 }
 
 namespace {
-
-// One RK4 step of y' = f(y) on an array.
-template <size_t N, class F>
-void rk4(std::array<double, N>& y, double h, const F& f) {
-  std::array<double, N> k1, k2, k3, k4, t;
-  f(y, k1);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + 0.5 * h * k1[i];
-  f(t, k2);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + 0.5 * h * k2[i];
-  f(t, k3);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + h * k3[i];
-  f(t, k4);
-  for (size_t i = 0; i < N; ++i) y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-}
 
 constexpr double dt = 2e-4;
 constexpr int steps = 500;  // 0.1 s: the platform falls a few cm from home, legs stay regular
@@ -185,51 +140,29 @@ TEST_CASE("orthoglide fdm: a simulator integrating (s, sd) with accelerations(fd
           "[physics][orthoglide][fdm][energy]") {
   // y = (s, sd, W), as a simulator linking the kernel holds (s, sd); W, the
   // work of the forces minus the dissipated energy, integrated alongside.
-  auto run = [](const OrthoglideParams& p, const double* gamma, double& worst_energy, double& worst_residual,
-                double& t_max, Vec3& p_end) {
-    const kk::Params kp = kernel_params(p);
-    constexpr int n_y = n_state + n_rate + 1;
-    bool ok = true;
-    auto f = [&](const std::array<double, n_y>& y, std::array<double, n_y>& dy) {
-      const double* s = y.data();
-      const double* sd = y.data() + n_state;
-      double xdd[kk::n_xdd], sdd[n_rate];
-      ok = ok && kk::fdm(s, sd, gamma, kp, xdd) == kk::Status::ok;
-      ok = ok && kk::accelerations(s, sd, xdd, kp, sdd) == kk::Status::ok;
-      for (int i = 0; i < n_state; ++i) dy[i] = sd[i];  // s and sd share the layout
-      for (int i = 0; i < n_rate; ++i) dy[n_state + i] = sdd[i];
-      const OrthoglideState o = oracle_state(s, sd);
-      dy[n_y - 1] = input_power(gamma, o) - dissipated_power(o, p);
-    };
+  auto run = [](const OrthoglideParams& p, const double* gamma) {
     OrthoglideState st;
     REQUIRE(inverse_kinematics(p0, v0, Vec3::Zero(), p, st));
-    std::array<double, n_y> y{};
-    for (int i = 0; i < n_state; ++i) y[i] = st.s[i];
-    for (int i = 0; i < n_rate; ++i) y[n_state + i] = st.sd[i];
-    const double e0 = energy(oracle_state(y.data(), y.data() + n_state), p);
-    worst_energy = worst_residual = t_max = 0;
-    for (int n = 0; n < steps && ok; ++n) {
-      rk4(y, dt, f);
-      const OrthoglideState o = oracle_state(y.data(), y.data() + n_state);
-      t_max = std::max(t_max, kinetic_energy(o, p));
-      worst_energy = std::max(worst_energy, std::abs(energy(o, p) - e0 - y[n_y - 1]));
-      double res[kk::n_residuals];
-      kk::check_state(y.data(), y.data() + n_state, kp, res);
-      for (double r : res) worst_residual = std::max(worst_residual, std::abs(r));
-    }
-    REQUIRE(ok);
-    p_end = load3(y.data(), off_pos);
+    return fdm_checks::simulate<Kernel>(
+        p, gamma, st.s.data(), st.sd.data(), steps, dt, fdm_checks::same_layout_rates<Kernel>,
+        [&](const double* s, const double* sd) {
+          const OrthoglideState o = oracle_state(s, sd);
+          return input_power(gamma, o) - dissipated_power(o, p);
+        },
+        [&](const double* s, const double* sd) {
+          const OrthoglideState o = oracle_state(s, sd);
+          return fdm_checks::TV{kinetic_energy(o, p), potential_energy(o, p)};
+        });
   };
   const double zero[n_actuators] = {0.0, 0.0, 0.0};
-  double e, r, t;
-  Vec3 pe;
-  run(OrthoglideParams{}.without_friction(), zero, e, r, t, pe);
+  auto r = run(OrthoglideParams{}.without_friction(), zero);
+  Vec3 pe = load3(r.s.data(), off_pos);
   std::printf("orthoglide free fall (s, sd): max |T+V - E0| %.2e J, max T %.3e J, max residual %.2e, p -> (%.4f, "
               "%.4f, %.4f)\n",
-              e, t, r, pe.x(), pe.y(), pe.z());
-  CHECK(t > 1e-2);
-  CHECK(e < 1e-11 * t);
-  CHECK(r < 1e-10);
+              r.worst_energy, r.t_max, r.worst_residual, pe.x(), pe.y(), pe.z());
+  CHECK(r.t_max > 1e-2);
+  CHECK(r.worst_energy < 1e-11 * r.t_max);
+  CHECK(r.worst_residual < 1e-10);
   CHECK(pe.z() < p0.z() - 0.01);  // it fell
 
   // Viscous friction (actuators and universal joints, Coulomb off) and
@@ -238,11 +171,12 @@ TEST_CASE("orthoglide fdm: a simulator integrating (s, sd) with accelerations(fd
   viscous.fv = OrthoglideParams{}.fv;
   viscous.fu = OrthoglideParams{}.fu;
   const double forces[n_actuators] = {8.0, -5.0, 3.0};
-  run(viscous, forces, e, r, t, pe);
+  r = run(viscous, forces);
+  pe = load3(r.s.data(), off_pos);
   std::printf("orthoglide driven, viscous: max |T+V - E0 - W| %.2e J, max T %.3e J, max residual %.2e, p -> (%.4f, "
               "%.4f, %.4f)\n",
-              e, t, r, pe.x(), pe.y(), pe.z());
-  CHECK(t > 1e-2);
-  CHECK(e < 1e-11 * t);
-  CHECK(r < 1e-10);
+              r.worst_energy, r.t_max, r.worst_residual, pe.x(), pe.y(), pe.z());
+  CHECK(r.t_max > 1e-2);
+  CHECK(r.worst_energy < 1e-11 * r.t_max);
+  CHECK(r.worst_residual < 1e-10);
 }

@@ -13,6 +13,8 @@
 //    accelerations(fdm(...)) (R integrated as 9 numbers by R_dot = [omega]x R);
 //    with viscous friction and torques on, the energy change equals the work
 //    of the torques minus the dissipated energy.
+// The checks shared by every robot are in fdm_checks.hpp.
+#include "fdm_checks.hpp"
 #include "rrr3_kernel_access.hpp"
 
 #include <catch2/catch.hpp>
@@ -25,12 +27,16 @@
 
 using namespace kedyn_physics::rrr3;
 namespace kk = kedyn::rrr3;
+using fdm_checks::rel;
+using fdm_checks::rk4;
 
 static_assert(kk::n_xdd == 6, "spatial platform: xdd = (a, alpha)");
 
 namespace {
 
-double rel(double a, double b) { return std::abs(a - b) / (1.0 + std::abs(b)); }
+KEDYN_FDM_KERNEL(Kernel, rrr3);
+
+bool draw(std::mt19937& rng, const RRR3Params& p, RRR3State& st) { return random_state(rng, p, st); }
 
 // The oracle's energy state from a kernel state (s, sd): absolute bar angles
 // from the in-plane directions, rates (x × x_dot)_z, platform p, phi from R's
@@ -62,85 +68,35 @@ TEST_CASE("rrr3 fdm: the platform acceleration of consistent states, from the re
   std::mt19937 rng(911);
   const RRR3Params cases[] = {RRR3Params{}, RRR3Params{}.without_friction().without_rotor(), perturbed_params(rng),
                               perturbed_params(rng)};
-  double worst_xdd = 0, worst_sdd = 0, worst_round_trip = 0;
-  int states = 0;
-  for (const RRR3Params& p : cases) {
-    const kk::Params kp = kernel_params(p);
-    double pa[n_params];
-    p.to_array(pa);
-    for (int n = 0; n < 300; ++n) {
-      RRR3State st;
-      REQUIRE(random_state(rng, p, st));
-      double gamma[n_actuators];
-      REQUIRE(reference_idm_state(st, p, gamma) == 0);
-      double xdd[kk::n_xdd], xdd_c[kk::n_xdd];
-      REQUIRE(kk::fdm(st.s.data(), st.sd.data(), gamma, kp, xdd) == kk::Status::ok);
-      REQUIRE(kedyn_rrr3_fdm(st.s.data(), st.sd.data(), gamma, pa, xdd_c) == 0);
-      for (int k = 0; k < kk::n_xdd; ++k) CHECK(xdd_c[k] == xdd[k]);
-      // In-plane: a_x, a_y, alpha_z; the rest written 0.
-      worst_xdd = std::max(worst_xdd, std::hypot(xdd[0] - st.a.x(), xdd[1] - st.a.y()) / (1.0 + st.a.norm()));
-      worst_xdd = std::max(worst_xdd, rel(xdd[5], st.wd));
-      CHECK(xdd[2] == 0.0);
-      CHECK(xdd[3] == 0.0);
-      CHECK(xdd[4] == 0.0);
-
-      double sdd[n_rate], sdd_c[n_rate];
-      REQUIRE(kk::accelerations(st.s.data(), st.sd.data(), xdd, kp, sdd) == kk::Status::ok);
-      REQUIRE(kedyn_rrr3_accelerations(st.s.data(), st.sd.data(), xdd, pa, sdd_c) == 0);
-      for (int k = 0; k < n_rate; ++k) {
-        CHECK(sdd_c[k] == sdd[k]);
-        worst_sdd = std::max(worst_sdd, rel(sdd[k], st.sdd[k]));
-      }
-      // Back through the oracle's idm.
-      double gamma2[n_actuators];
-      REQUIRE(reference_idm(st.s.data(), st.sd.data(), sdd, p, gamma2) == 0);
-      for (int k = 0; k < n_actuators; ++k) worst_round_trip = std::max(worst_round_trip, rel(gamma2[k], gamma[k]));
-      ++states;
-    }
-  }
+  double worst_xdd = 0;
+  const fdm_checks::OracleFit fit = fdm_checks::fdm_against_oracle<Kernel, RRR3State>(
+      rng, cases, 300, draw, [&](const RRR3State& st, const double* xdd) {
+        // In-plane: a_x, a_y, alpha_z; the rest written 0.
+        worst_xdd = std::max(worst_xdd, std::hypot(xdd[0] - st.a.x(), xdd[1] - st.a.y()) / (1.0 + st.a.norm()));
+        worst_xdd = std::max(worst_xdd, rel(xdd[5], st.wd));
+        CHECK(xdd[2] == 0.0);
+        CHECK(xdd[3] == 0.0);
+        CHECK(xdd[4] == 0.0);
+      });
   std::printf("rrr3 fdm (%d states): |xdd - (a, alpha)| %.2e, |sdd - oracle| %.2e, reference idm round trip %.2e\n",
-              states, worst_xdd, worst_sdd, worst_round_trip);
+              fit.states, worst_xdd, fit.worst_sdd, fit.worst_round_trip);
   CHECK(worst_xdd < 1e-12);
-  CHECK(worst_sdd < 1e-12);
-  CHECK(worst_round_trip < 1e-12);
+  CHECK(fit.worst_sdd < 1e-12);
+  CHECK(fit.worst_round_trip < 1e-12);
 }
 
 TEST_CASE("rrr3 fdm: random torques survive the round trip through the kernel's idm", "[physics][rrr3][fdm]") {
   std::mt19937 rng(912);
   const double scale = 2.0;  // N m
-  const RRR3Params p{};
-  const kk::Params kp = kernel_params(p);
-  double worst = 0;
-  for (int n = 0; n < 300; ++n) {
-    RRR3State st;
-    REQUIRE(random_state(rng, p, st));
-    double gamma[n_actuators];
-    for (double& g : gamma) g = uniform(rng, -scale, scale);
-    double xdd[kk::n_xdd], sdd[n_rate], back[n_actuators];
-    REQUIRE(kk::fdm(st.s.data(), st.sd.data(), gamma, kp, xdd) == kk::Status::ok);
-    REQUIRE(kk::accelerations(st.s.data(), st.sd.data(), xdd, kp, sdd) == kk::Status::ok);
-    REQUIRE(kk::idm(st.s.data(), st.sd.data(), sdd, kp, back) == kk::Status::ok);
-    for (int k = 0; k < n_actuators; ++k) worst = std::max(worst, std::abs(back[k] - gamma[k]) / scale);
-  }
+  const double worst = fdm_checks::kernel_round_trip<Kernel, RRR3State>(
+      rng, RRR3Params{}, 300, scale, draw, [&](double* gamma) {
+        for (int k = 0; k < n_actuators; ++k) gamma[k] = uniform(rng, -scale, scale);
+      });
   std::printf("rrr3 fdm: Gamma -> xdd -> sdd -> Gamma %.2e\n", worst);
   CHECK(worst < 1e-13);
 }
 
 namespace {
-
-// One RK4 step of y' = f(y) on an array.
-template <size_t N, class F>
-void rk4(std::array<double, N>& y, double h, const F& f) {
-  std::array<double, N> k1, k2, k3, k4, t;
-  f(y, k1);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + 0.5 * h * k1[i];
-  f(t, k2);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + 0.5 * h * k2[i];
-  f(t, k3);
-  for (size_t i = 0; i < N; ++i) t[i] = y[i] + h * k3[i];
-  f(t, k4);
-  for (size_t i = 0; i < N; ++i) y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-}
 
 constexpr double dt = 2e-4;
 constexpr int steps = 500;  // 0.1 s: a few cm and ~0.1 rad from home, legs stay regular
@@ -194,57 +150,38 @@ TEST_CASE("rrr3 fdm: a simulator integrating (s, sd) with accelerations(fdm) kee
           "[physics][rrr3][fdm][energy]") {
   // y = (s, sd, W), as a simulator linking the kernel holds (s, sd); W, the
   // work of the torques minus the dissipated energy, integrated alongside.
-  auto run = [](const RRR3Params& p, const double* gamma, double& worst_energy, double& worst_residual,
-                double& t_max, Vec2& p_end) {
-    const kk::Params kp = kernel_params(p);
-    constexpr int n_y = n_state + n_rate + 1;
-    bool ok = true;
-    auto f = [&](const std::array<double, n_y>& y, std::array<double, n_y>& dy) {
-      const double* s = y.data();
-      const double* sd = y.data() + n_state;
-      double xdd[kk::n_xdd], sdd[n_rate];
-      ok = ok && kk::fdm(s, sd, gamma, kp, xdd) == kk::Status::ok;
-      ok = ok && kk::accelerations(s, sd, xdd, kp, sdd) == kk::Status::ok;
-      // Bars' x and p: their rates; R: R_dot = [omega]x R.
-      for (int i = 0; i < off_R; ++i) dy[i] = sd[i];
-      const Vec3 w(sd[off_omega], sd[off_omega + 1], sd[off_omega + 2]);
-      for (int c = 0; c < 3; ++c) {
-        const Vec3 col(s[off_R + c], s[off_R + 3 + c], s[off_R + 6 + c]);
-        const Vec3 dcol = w.cross(col);
-        for (int r = 0; r < 3; ++r) dy[off_R + 3 * r + c] = dcol(r);
-      }
-      for (int i = 0; i < n_rate; ++i) dy[n_state + i] = sdd[i];
-      const RRR3State o = oracle_state(s, sd);
-      dy[n_y - 1] = input_power(gamma, o) - dissipated_power(o, p);
-    };
+  auto run = [](const RRR3Params& p, const double* gamma) {
     RRR3State st;
     REQUIRE(inverse_kinematics(p0, v0, Vec2::Zero(), phi0, w0, 0.0, p, st));
-    std::array<double, n_y> y{};
-    for (int i = 0; i < n_state; ++i) y[i] = st.s[i];
-    for (int i = 0; i < n_rate; ++i) y[n_state + i] = st.sd[i];
-    const double e0 = energy(oracle_state(y.data(), y.data() + n_state), p);
-    worst_energy = worst_residual = t_max = 0;
-    for (int n = 0; n < steps && ok; ++n) {
-      rk4(y, dt, f);
-      const RRR3State o = oracle_state(y.data(), y.data() + n_state);
-      t_max = std::max(t_max, kinetic_energy(o, p));
-      worst_energy = std::max(worst_energy, std::abs(energy(o, p) - e0 - y[n_y - 1]));
-      double res[kk::n_residuals];
-      kk::check_state(y.data(), y.data() + n_state, kp, res);
-      for (double r : res) worst_residual = std::max(worst_residual, std::abs(r));
-    }
-    REQUIRE(ok);
-    p_end = Vec2(y[off_pos], y[off_pos + 1]);
+    return fdm_checks::simulate<Kernel>(
+        p, gamma, st.s.data(), st.sd.data(), steps, dt,
+        [](const double* s, const double* sd, double* ds) {
+          // Bars' x and p: their rates; R: R_dot = [omega]x R.
+          for (int i = 0; i < off_R; ++i) ds[i] = sd[i];
+          const Vec3 w(sd[off_omega], sd[off_omega + 1], sd[off_omega + 2]);
+          for (int c = 0; c < 3; ++c) {
+            const Vec3 col(s[off_R + c], s[off_R + 3 + c], s[off_R + 6 + c]);
+            const Vec3 dcol = w.cross(col);
+            for (int r = 0; r < 3; ++r) ds[off_R + 3 * r + c] = dcol(r);
+          }
+        },
+        [&](const double* s, const double* sd) {
+          const RRR3State o = oracle_state(s, sd);
+          return input_power(gamma, o) - dissipated_power(o, p);
+        },
+        [&](const double* s, const double* sd) {
+          const RRR3State o = oracle_state(s, sd);
+          return fdm_checks::TV{kinetic_energy(o, p), potential_energy(o, p)};
+        });
   };
   const double zero[n_actuators] = {0.0, 0.0, 0.0};
-  double e, r, t;
-  Vec2 pe;
-  run(RRR3Params{}.without_friction(), zero, e, r, t, pe);
-  std::printf("rrr3 coasting (s, sd): max |T+V - E0| %.2e J, max T %.3e J, max residual %.2e, p -> (%.4f, %.4f)\n", e,
-              t, r, pe.x(), pe.y());
-  CHECK(t > 1e-3);
-  CHECK(e < 1e-13 * t);
-  CHECK(r < 1e-10);
+  auto r = run(RRR3Params{}.without_friction(), zero);
+  Vec2 pe(r.s[off_pos], r.s[off_pos + 1]);
+  std::printf("rrr3 coasting (s, sd): max |T+V - E0| %.2e J, max T %.3e J, max residual %.2e, p -> (%.4f, %.4f)\n",
+              r.worst_energy, r.t_max, r.worst_residual, pe.x(), pe.y());
+  CHECK(r.t_max > 1e-3);
+  CHECK(r.worst_energy < 1e-13 * r.t_max);
+  CHECK(r.worst_residual < 1e-10);
 
   // Viscous friction (actuators, elbows, tips; Coulomb off) and constant
   // torques: energy change = work - dissipation.
@@ -253,10 +190,11 @@ TEST_CASE("rrr3 fdm: a simulator integrating (s, sd) with accelerations(fdm) kee
   viscous.fe = RRR3Params{}.fe;
   viscous.ft = RRR3Params{}.ft;
   const double torques[n_actuators] = {0.05, -0.03, 0.02};
-  run(viscous, torques, e, r, t, pe);
+  r = run(viscous, torques);
+  pe = Vec2(r.s[off_pos], r.s[off_pos + 1]);
   std::printf("rrr3 driven, viscous: max |T+V - E0 - W| %.2e J, max T %.3e J, max residual %.2e, p -> (%.4f, %.4f)\n",
-              e, t, r, pe.x(), pe.y());
-  CHECK(t > 1e-3);
-  CHECK(e < 1e-13 * t);
-  CHECK(r < 1e-10);
+              r.worst_energy, r.t_max, r.worst_residual, pe.x(), pe.y());
+  CHECK(r.t_max > 1e-3);
+  CHECK(r.worst_energy < 1e-13 * r.t_max);
+  CHECK(r.worst_residual < 1e-10);
 }

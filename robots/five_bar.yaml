@@ -9,7 +9,7 @@ plane: [0, 0, 1]
 parameters: {g0: 9.81, lp: 0.15, la: 0.20, mp: 0.30, ma: 0.20, mE: 0.05,
              Irot: 1.0e-4, fv: 0.01, fc: 0.02, fp: 0.001}
 platform: {kind: point, mass: mE, joint: {viscous: fp}}
-home: {p: [0, 0.25, 0]}
+home: {p: [0, 0.25, 0], branches: [1, -1]}  # elbows out, like the oracle
 legs:
   - name: leg1
     base: [-0.10, 0, 0]

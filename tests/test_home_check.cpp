@@ -6,6 +6,7 @@
 
 #include "check/home_check.hpp"
 #include "model/error.hpp"
+#include "model/exact.hpp"
 #include "model/read_robot.hpp"
 #include "pipeline.hpp"
 #include "test_support.hpp"
@@ -51,14 +52,15 @@ TEST_CASE("every bundled robot closes and has full rank at home and near it") {
 }
 
 TEST_CASE("a leg that cannot reach its tip at home is an error naming the leg") {
-  CHECK(home_error(replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]}", "home: {p: [0, 0.9, 0]}")) ==
+  CHECK(home_error(replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]", "home: {p: [0, 0.9, 0]")) ==
         "robot.yaml:14:5: leg leg1 does not close at the home pose: it cannot reach its tip (the tip is out of "
         "its workspace)");
 }
 
 TEST_CASE("actuators that cannot determine the motion are an error") {
-  // Both legs on one base point: their distal bars coincide, A has two parallel columns.
-  CHECK(home_error(replaced(robot_text("five_bar"), "base: [0.10, 0, 0]", "base: [-0.10, 0, 0]")) ==
+  // Both legs on one base point in one working mode: their distal bars coincide, A has two parallel columns.
+  CHECK(home_error(replaced(replaced(robot_text("five_bar"), "base: [0.10, 0, 0]", "base: [-0.10, 0, 0]"),
+                            "branches: [1, -1]", "branches: [1, 1]")) ==
         "robot.yaml:5:8: the actuators cannot determine the motion at the home pose: A is rank-deficient");
 }
 
@@ -84,4 +86,40 @@ TEST_CASE("an under-actuated robot is an error") {
   CHECK(home_error(text) ==
         "robot.yaml:6:8: the robot has 2 actuators for 3 motion directions: it is under-actuated (a planar robot "
         "needs plane:)");
+}
+
+TEST_CASE("home branches choose the working mode the self-check builds") {
+  // The five-bar's elbows out (leg 1 to the left of its base-E line, leg 2 to
+  // the right), the Delta's arms pointing outward: what the robot files ask.
+  auto rate_direction = [](const Generated& g, const NumericInputs& in, const std::string& element) {
+    const int o = g.derivation->layout.state_offset(element + ".x");
+    return std::array<double, 3>{in.s[o], in.s[o + 1], in.s[o + 2]};
+  };
+  for (const char* robot : {"five_bar", "delta"}) {
+    INFO(robot);
+    const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
+    const Generated g = generate(m, {}, "x");
+    NumericInputs in;
+    std::string why;
+    int leg = -1;
+    REQUIRE(static_state_at(*g.derivation, m.home.p, m.home.R, in, why, leg));
+    if (std::string(robot) == "five_bar") {
+      CHECK(rate_direction(g, in, "p1")[0] < 0);  // base at x = -0.1: elbow further left
+      CHECK(rate_direction(g, in, "p2")[0] > 0);
+    } else {
+      for (int l = 0; l < 3; ++l) {
+        const std::string e = "p" + std::to_string(l + 1);
+        const auto x = rate_direction(g, in, e);
+        const double bx = to_double(m.legs[l].base[0]), by = to_double(m.legs[l].base[1]);
+        CHECK(x[0] * bx + x[1] * by > 0);  // outward from the base circle's centre
+      }
+    }
+    // the other branch is the other working mode
+    Model flipped = m;
+    for (int& b : flipped.home.branches) b = -b;
+    const Generated gf = generate(flipped, {}, "x");
+    NumericInputs inf;
+    REQUIRE(static_state_at(*gf.derivation, flipped.home.p, flipped.home.R, inf, why, leg));
+    CHECK(rate_direction(gf, inf, "p1")[0] != Approx(rate_direction(g, in, "p1")[0]));
+  }
 }

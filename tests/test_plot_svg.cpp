@@ -236,7 +236,7 @@ TEST_CASE("the test trajectory's states are consistent and every sample is ok") 
 
 TEST_CASE("samples where the robot cannot follow the test path are marked, not plotted") {
   // E near the top of the five-bar's workspace: the circle leaves it (the legs reach 0.335 m on the axis)
-  const std::string text = replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]}", "home: {p: [0, 0.33, 0]}");
+  const std::string text = replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]", "home: {p: [0, 0.33, 0]");
   const Model m = read_robot_text(text, "five_bar.yaml");
   const Generated g = generate(m, {}, "x");
   const TestTrajectory traj = sample_trajectory(*g.derivation, g.program);
@@ -267,7 +267,7 @@ TEST_CASE("names and descriptions from the robot file are escaped") {
 }
 
 TEST_CASE("a robot without home: cannot be plotted, and the error names the file") {
-  const std::string text = replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]}", "");
+  const std::string text = replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0], branches: [1, -1]}", "");
   const Model m = read_robot_text(text, "five_bar.yaml");
   const Generated g = generate(m, {}, "x");
   try {

@@ -104,6 +104,19 @@ TEST_CASE("malformed files are located and explained") {
         "robot.yaml:6:3: the robot has no actuator");
 }
 
+TEST_CASE("home branches choose each leg's working mode, one entry of 1 or -1 per leg") {
+  const std::string with_home = minimal + "home: {p: [0.1, 0.6, 0], branches: [1, -1]}\n";
+  CHECK(error_of(with_home) == "no error");
+  const Model m = read_robot_text(with_home, "robot.yaml");
+  CHECK(m.home.branches == std::vector<int>{1, -1});
+  CHECK(error_of(replaced(with_home, "branches: [1, -1]", "branches: [1]")) ==
+        "robot.yaml:16:36: home branches must be a list of 2 entries, one per leg, each 1 or -1");
+  CHECK(error_of(replaced(with_home, "branches: [1, -1]", "branches: [1, 0]")) ==
+        "robot.yaml:16:40: home branches: each entry is 1 or -1");
+  CHECK(error_of(replaced(with_home, "branches: [1, -1]", "branchs: [1, -1]")) ==
+        "robot.yaml:16:26: unknown key 'branchs' in home (did you mean 'branches'?)");
+}
+
 TEST_CASE("masses, types and empty robots") {
   const std::string with_part = replaced(minimal, "actuator: {mobility: joint}}\n      - {name: a1",
                                          "actuator: {mobility: joint}, parts: [{mass: M, com: 0.1}]}\n      - {name: a1");

@@ -9,7 +9,7 @@ gravity: [0, 0, -g0]
 parameters: {g0: 9.81, lp: 0.25, la: 0.60, mp: 0.35, ma: 0.12, mP: 0.30,
              Irot: 3.0e-4, fv: 0.02, fc: 0.05, fs: 0.001}
 platform: {kind: translating, mass: mP}
-home: {p: [0, 0, -0.45]}
+home: {p: [0, 0, -0.45], branches: [-1, -1, -1]}  # arms outward, elbows outside
 legs:
   - name: leg1
     base: [0.20, 0, 0]

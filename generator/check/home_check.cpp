@@ -71,6 +71,7 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
       (j < leg.rate_element ? A : offset) = add(j < leg.rate_element ? A : offset, step);
     }
     const double dn = last.varying_d ? 0 : num(last.d);
+    const double branch = m.home.branches.empty() ? 1.0 : m.home.branches[l];
     V w = sub(sub(tip, A), offset);
     switch (leg.rate) {
       case LegRate::strut: {
@@ -84,8 +85,9 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
         const V xk = num(k.x);
         const double bq = dot(w, xk), disc = bq * bq - dot(w, w) + dn * dn;
         if (disc < 0) { why = "its last element is too short to reach the tip"; return false; }
-        double dk = bq - std::sqrt(disc);
-        if (dk <= 0) dk = bq + std::sqrt(disc);
+        // branch +1: the shorter positive stroke, -1: the longer
+        double dk = branch > 0 ? bq - std::sqrt(disc) : bq + std::sqrt(disc);
+        if (dk <= 0 && branch > 0) dk = bq + std::sqrt(disc);
         if (dk <= 0) { why = "its slider would need a negative length"; return false; }
         put_d(k, dk);
         put_x(last, scale(1 / dn, sub(w, scale(dk, xk))));
@@ -101,7 +103,7 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
         if (wp <= 0 || std::fabs(c) > wp) { why = "it cannot reach its tip (the tip is out of its workspace)"; return false; }
         const V u = scale(1 / wp, w_perp), v = cross(z, u);
         const double cq = c / wp, sq = std::sqrt(std::max(0.0, 1 - cq * cq));
-        const V xk = add(scale(cq, u), scale(sq, v));
+        const V xk = add(scale(cq, u), scale(branch * sq, v));  // branch: left (+1) or right of w
         put_x(k, xk);
         put_x(last, scale(1 / dn, sub(w, scale(dk, xk))));
         break;

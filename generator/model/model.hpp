@@ -100,6 +100,11 @@ struct Parameter {
 struct Home {
   std::array<double, 3> p{0, 0, 0};
   std::array<std::array<double, 3>, 3> R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  // Working mode per leg, +1 or -1 (home: branches): a revolute leg's rate
+  // element turns to the left (+1) or right of the line from its joint to the
+  // tip, seen along the joint axis; a slider takes its shorter (+1) or longer
+  // stroke; a strut has one solution. Empty: +1 for every leg.
+  std::vector<int> branches;
   bool given = false;
 };
 

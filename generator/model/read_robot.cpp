@@ -439,7 +439,7 @@ class Reader {
   }
 
   void read_home(Model& m, const YAML::Node& n) {
-    const Map map(*this, n, "home", {"p", "R"});
+    const Map map(*this, n, "home", {"p", "R", "branches"});
     auto number = [&](const YAML::Node& c) { return at_defaults(expr(c, "home")); };
     const YAML::Node p = map.required("p");
     if (!p.IsSequence() || p.size() != 3) fail(p, "home p must be a list of 3 numbers");
@@ -451,6 +451,16 @@ class Reader {
       for (int i = 0; i < 3; ++i) {
         if (!r[i].IsSequence() || r[i].size() != 3) fail(r[i], "home R rows must have 3 numbers");
         for (int k = 0; k < 3; ++k) m.home.R[i][k] = number(r[i][k]);
+      }
+    }
+    if (map.has("branches")) {
+      const YAML::Node b = map.get("branches");
+      if (!b.IsSequence() || b.size() != m.legs.size())
+        fail(b, "home branches must be a list of " + std::to_string(m.legs.size()) + " entries, one per leg, each 1 or -1");
+      for (size_t l = 0; l < b.size(); ++l) {
+        const double v = number(b[l]);
+        if (v != 1 && v != -1) fail(b[l], "home branches: each entry is 1 or -1");
+        m.home.branches.push_back(static_cast<int>(v));
       }
     }
     m.home.given = true;

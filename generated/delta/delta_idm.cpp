@@ -3,6 +3,9 @@
 // (37-46), forces (Table 2, 16-21), dynamic coordinates (52-57), solve (58-59).
 // Locals: x_e = s (direction of element e), xd_e = sd, xdd_e = sdd; d_e, dd_e,
 // ddd_e its length and derivatives; platform p, v, a, R, omega, alpha.
+// fdm and accelerations derive xdd_e and ddd_e from the platform acceleration
+// xdd (a_E_x.. for a point platform); in the fdm, NAME_by_a_x is the
+// coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
 #include "delta_idm.hpp"
 
 namespace kedyn::delta {

@@ -47,6 +47,24 @@ std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& 
 
 namespace {
 
+std::vector<ex> negated(const std::vector<ex>& b) {
+  std::vector<ex> minus_b;
+  for (const ex& v : b) minus_b.push_back(-v);
+  return minus_b;
+}
+
+// Scale of the column-normalised determinant of a square M: prod_c |m_c|^2,
+// each |m_c|^2 named after the unknown of column c.
+ex unit_column_scale2(StageProgram& P, const Matrix& M, const std::string& prefix) {
+  ex scale2 = 1;
+  for (size_t c = 0; c < M.size(); ++c) {
+    ex n2 = 0;
+    for (size_t i = 0; i < M.size(); ++i) n2 += M[i][c] * M[i][c];
+    scale2 *= P.intern(prefix + P.effort_names()[c], n2);
+  }
+  return scale2;
+}
+
 // fdm: M xdd + b = 0, M square (the platform's inertia seen through the legs).
 void solve_forward(Derivation& d) {
   StageProgram& P = d.program;
@@ -55,15 +73,7 @@ void solve_forward(Derivation& d) {
     d.lu_solve = true;  // the kernel's LU writes xdd (r = n_xdd = 6)
     return;
   }
-  ex scale2 = 1;
-  for (size_t c = 0; c < r; ++c) {
-    ex n2 = 0;
-    for (size_t i = 0; i < r; ++i) n2 += d.A[i][c] * d.A[i][c];
-    scale2 *= P.intern("norm2_M_" + P.effort_names()[c], n2);
-  }
-  std::vector<ex> minus_b(r);
-  for (size_t i = 0; i < r; ++i) minus_b[i] = -d.b[i];
-  const std::vector<ex> x = cramer(P, d.A, minus_b, scale2, "M");
+  const std::vector<ex> x = cramer(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M");
   d.solution.assign(d.layout.n_xdd(), 0);
   for (size_t i = 0; i < r; ++i)
     d.solution[d.rows[i]] = P.intern("xdd_" + P.effort_names()[i], x[i]);
@@ -91,18 +101,10 @@ void derive_solve(Derivation& d) {
     d.lu_solve = true;
     return;
   }
-  std::vector<ex> minus_b(r);
-  for (size_t i = 0; i < r; ++i) minus_b[i] = -d.b[i];
+  const std::vector<ex> minus_b = negated(d.b);
   d.solution.assign(k, 0);
   if (r == k) {
-    // Scale of the column-normalised determinant: prod_k |a_k|^2.
-    ex scale2 = 1;
-    for (size_t c = 0; c < k; ++c) {
-      ex n2 = 0;
-      for (size_t i = 0; i < r; ++i) n2 += d.A[i][c] * d.A[i][c];
-      scale2 *= P.intern("norm2_A_" + acts[c].ident, n2);
-    }
-    const std::vector<ex> x = cramer(P, d.A, minus_b, scale2, "A");
+    const std::vector<ex> x = cramer(P, d.A, minus_b, unit_column_scale2(P, d.A, "norm2_A_"), "A");
     for (size_t c = 0; c < k; ++c) d.solution[c] = P.intern("Gamma_" + acts[c].ident, x[c]);
     return;
   }

@@ -1,6 +1,5 @@
 #include "opt/static_pivot_lu.hpp"
 
-#include <cmath>
 #include <numeric>
 #include <utility>
 
@@ -8,6 +7,7 @@
 
 #include "check/home_check.hpp"
 #include "slp/interpret.hpp"
+#include "slp/lu_solve.hpp"
 
 namespace kedyn {
 
@@ -24,22 +24,9 @@ std::vector<int> home_pivot_order(const Derivation& d, const Slp& p) {
   in.gamma.assign(d.layout.actuators().size(), 0.0);
   in.xdd.assign(d.layout.n_xdd(), 0.0);
   const Interpretation r = interpret(p, d.layout, in);
-  std::vector<double> a(n * n);
+  std::vector<double> a(n * n), x;
   for (int i = 0; i < n * n; ++i) a[i] = r.values[p.lu.A[i]];
-  for (int k = 0; k < n; ++k) {
-    int best = k;
-    for (int i = k + 1; i < n; ++i)
-      if (std::fabs(a[i * n + k]) > std::fabs(a[best * n + k])) best = i;
-    if (best != k) {
-      for (int c = 0; c < n; ++c) std::swap(a[k * n + c], a[best * n + c]);
-      std::swap(order[k], order[best]);
-    }
-    if (a[k * n + k] == 0 || !std::isfinite(a[k * n + k])) return order;
-    for (int i = k + 1; i < n; ++i) {
-      const double l = a[i * n + k] / a[k * n + k];
-      for (int c = k; c < n; ++c) a[i * n + c] -= l * a[k * n + c];
-    }
-  }
+  lu_solve(n, a, std::vector<double>(n, 0.0), 0.0, x, &order);
   return order;
 }
 
@@ -85,15 +72,15 @@ Slp add_static_pivot_lu(const Slp& p, const std::vector<int>& row_order, double 
     for (int c = i + 1; c < n; ++c) s = b.sub(s, b.mul(a[i][c], y[c]));
     y[i] = b.mul(s, inv[i]);
   }
+  // the solution is -y: negations are free
+  std::vector<int> outputs;
+  for (int v : y) outputs.push_back(b.neg(v));
   Slp out = std::move(b.slp);
   out.guards.push_back({2, lhs, bound, "|det| (unit columns) < 1e-9", check_before});
-  out.outputs = y;
+  out.outputs = outputs;
   out.lu.multipliers = multipliers;
   out.lu.check_before = check_before;
-  // the solution is -y: negations are free, the builder folds them into the output
-  SlpBuilder neg(std::move(out));
-  for (int i = 0; i < n; ++i) neg.slp.outputs[i] = neg.neg(neg.slp.outputs[i]);
-  return std::move(neg.slp);
+  return out;
 }
 
 }  // namespace kedyn

@@ -77,8 +77,15 @@ OpCount lu_solve_ops(int n) {
   return c;
 }
 
-bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x) {
+bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x,
+              std::vector<int>* row_order) {
   auto a = [&](int r, int c) -> double& { return A[r * n + c]; };
+  std::vector<int> order(n);
+  for (int i = 0; i < n; ++i) order[i] = i;
+  auto finish = [&](bool solved) {
+    if (row_order) *row_order = order;
+    return solved;
+  };
   double scale2 = 1;
   for (int c = 0; c < n; ++c) {
     double s = a(0, c) * a(0, c);
@@ -93,8 +100,9 @@ bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double thresh
     if (p != k) {
       for (int c = k; c < n; ++c) std::swap(a(k, c), a(p, c));
       std::swap(b[k], b[p]);
+      std::swap(order[k], order[p]);
     }
-    if (a(k, k) == 0) return false;
+    if (a(k, k) == 0) return finish(false);
     det *= a(k, k);
     const double inv = 1 / a(k, k);
     a(k, k) = inv;
@@ -104,7 +112,7 @@ bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double thresh
       b[r] -= l * b[k];
     }
   }
-  if (!(det * det >= threshold * threshold * scale2)) return false;
+  if (!(det * det >= threshold * threshold * scale2)) return finish(false);
   std::vector<double> y(n);
   for (int i = n - 1; i >= 0; --i) {
     double s = b[i];
@@ -113,7 +121,7 @@ bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double thresh
   }
   x.assign(n, 0);
   for (int i = 0; i < n; ++i) x[i] = -y[i];
-  return true;
+  return finish(true);
 }
 
 }  // namespace kedyn

@@ -19,7 +19,9 @@ std::string lu_solve_source(double threshold);
 // Operations of one kd_lu_solve<n> call, as the emitted loops execute them.
 OpCount lu_solve_ops(int n);
 
-// Numeric twin of the emitted solver (row-major A, modified in place).
-bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x);
+// Numeric twin of the emitted solver (row-major A). With `row_order`, also
+// the order of A's rows that its partial pivoting chose, as far as it got.
+bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x,
+              std::vector<int>* row_order = nullptr);
 
 }  // namespace kedyn

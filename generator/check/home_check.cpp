@@ -17,19 +17,30 @@ V scale(double s, V a) { return {s * a[0], s * a[1], s * a[2]}; }
 double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 V cross(V a, V b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 
-struct Numeric {
-  GiNaC::exmap defaults;
-  double operator()(const ex& e) const { return to_double(e.subs(defaults)); }
-  V operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
-};
-
 }  // namespace
+
+AtDefaults::AtDefaults(const Model& m) {
+  for (const auto& prm : m.parameters) defaults[prm.symbol] = exact_from_double(prm.value);
+}
+
+double AtDefaults::operator()(const ex& e) const { return to_double(e.subs(defaults)); }
+
+std::array<V, 3> rotated(const V& axis, double angle, const std::array<V, 3>& R) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const V& k = axis;
+  const std::array<V, 3> K{{{0, -k[2], k[1]}, {k[2], 0, -k[0]}, {-k[1], k[0], 0}}};
+  std::array<V, 3> Q, QR;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) Q[i][j] = (i == j ? c : 0) + (1 - c) * k[i] * k[j] + s * K[i][j];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) QR[i][j] = Q[i][0] * R[0][j] + Q[i][1] * R[1][j] + Q[i][2] * R[2][j];
+  return QR;
+}
 
 bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R, NumericInputs& in,
                      std::string& why, int& failed_leg) {
   const Model& m = d.model;
-  Numeric num;
-  for (const auto& prm : m.parameters) num.defaults[prm.symbol] = exact_from_double(prm.value);
+  const AtDefaults num(m);
   in.s.assign(d.layout.n_state(), 0.0);
   in.sd.assign(d.layout.n_rate(), 0.0);
   in.sdd.assign(d.layout.n_rate(), 0.0);
@@ -131,17 +142,7 @@ HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
         if (m.planar()) axis = {0, 0, 0}, axis[m.plane_axis] = 1;
         const double n = std::sqrt(dot(axis, axis)), angle = 0.05 * u(rng);
         axis = scale(1 / n, axis);
-        // Rodrigues' rotation (generator side, trigonometry allowed) applied to R.
-        std::array<V, 3> Q;
-        const double c = std::cos(angle), s = std::sin(angle);
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j)
-            Q[i][j] = (i == j ? c : 0) + (1 - c) * axis[i] * axis[j] +
-                      s * (i == j ? 0 : ((j == (i + 1) % 3) ? -axis[3 - i - j] : axis[3 - i - j]));
-        std::array<V, 3> QR;
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j) QR[i][j] = Q[i][0] * R[0][j] + Q[i][1] * R[1][j] + Q[i][2] * R[2][j];
-        R = QR;
+        R = rotated(axis, angle, R);
       }
     }
     NumericInputs in;

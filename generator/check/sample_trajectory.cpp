@@ -15,16 +15,6 @@ Point3 add(Point3 a, Point3 b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
 Point3 scale(double s, Point3 a) { return {s * a[0], s * a[1], s * a[2]}; }
 double norm(Point3 a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
-// Default-parameter values of the model's expressions.
-struct Numeric {
-  explicit Numeric(const Model& m) {
-    for (const auto& prm : m.parameters) defaults[prm.symbol] = exact_from_double(prm.value);
-  }
-  GiNaC::exmap defaults;
-  double operator()(const ex& e) const { return to_double(e.subs(defaults)); }
-  Point3 operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
-};
-
 Point3 read3(const std::vector<double>& a, int o) { return {a[o], a[o + 1], a[o + 2]}; }
 
 const LayoutEntry* find_entry(const std::vector<LayoutEntry>& table, const std::string& name) {
@@ -33,29 +23,11 @@ const LayoutEntry* find_entry(const std::vector<LayoutEntry>& table, const std::
   return nullptr;
 }
 
-// Rotation by `angle` about the unit `axis` (Rodrigues; generator side).
-Rot3 rotation(const Point3& axis, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  const Point3& k = axis;
-  Rot3 Q;
-  const Rot3 K{{{0, -k[2], k[1]}, {k[2], 0, -k[0]}, {-k[1], k[0], 0}}};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) Q[i][j] = (i == j ? c : 0) + (1 - c) * k[i] * k[j] + s * K[i][j];
-  return Q;
-}
-
-Rot3 multiply(const Rot3& A, const Rot3& B) {
-  Rot3 C;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) C[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
-  return C;
-}
-
 }  // namespace
 
 RobotGeometry robot_geometry(const Derivation& d, const NumericInputs& in) {
   const Model& m = d.model;
-  const Numeric num(m);
+  const AtDefaults num(m);
   RobotGeometry g;
   g.platform = m.platform.kind;
   g.gravity = num(m.gravity);
@@ -105,7 +77,7 @@ PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, dou
   mo.v = add(scale(-r * w * s, eu), scale(r * w * c, ev));
   mo.a = add(scale(-r * w * w * c, eu), scale(-r * w * w * s, ev));
   const double A = traj.rotation_amplitude;
-  mo.R = multiply(rotation(traj.rotation_axis, A * s), m.home.R);
+  mo.R = rotated(traj.rotation_axis, A * s, m.home.R);
   mo.omega = scale(A * w * c, traj.rotation_axis);
   mo.alpha = scale(-A * w * w * s, traj.rotation_axis);
   return mo;

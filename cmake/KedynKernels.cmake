@@ -10,7 +10,7 @@ function(kedyn_add_kernel name robot_file)
     set(name ${name}_baked)
   endif()
   set(out ${KEDYN_GENERATED_DIR}/${name})
-  set(outputs ${out}/${name}_idm.hpp ${out}/${name}_idm.cpp
+  set(outputs ${out}/${name}_idm.hpp ${out}/${name}_idm.h ${out}/${name}_idm.cpp
               ${out}/${name}.report.json ${out}/${name}.report.md)
   add_custom_command(
     OUTPUT ${outputs}

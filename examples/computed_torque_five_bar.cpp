@@ -70,6 +70,9 @@ const char* status_name(kb::Status st) {
     case kb::Status::ok: return "ok";
     case kb::Status::leg_singular: return "leg_singular";
     case kb::Status::platform_singular: return "platform_singular";
+    case kb::Status::not_converged: return "not_converged";
+    case kb::Status::unreachable: return "unreachable";
+    case kb::Status::invalid_input: return "invalid_input";
   }
   return "unknown";
 }

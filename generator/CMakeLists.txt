@@ -16,6 +16,7 @@ add_library(kedyn_generator STATIC
   derive/solve.cpp
   derive/state_residuals.cpp
   derive/accelerations.cpp
+  derive/jacobian.cpp
   derive/derivation.cpp
   derive/evaluate.cpp
   slp/interpret.cpp
@@ -30,6 +31,7 @@ add_library(kedyn_generator STATIC
   check/home_check.cpp
   check/sample_trajectory.cpp
   check/plot_svg.cpp
+  kernel_functions.cpp
   pipeline.cpp)
 target_include_directories(kedyn_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(kedyn_generator PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp)

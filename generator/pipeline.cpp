@@ -1,6 +1,7 @@
 #include "pipeline.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "model/error.hpp"
 #include "opt/dead_code.hpp"
@@ -23,35 +24,43 @@ Slp optimise(const Derivation& d, Slp p) {
   return p;
 }
 
-}  // namespace
-
-Generated generate(const Model& model, const GenerateOptions& options, const std::string& source) {
-  Generated g;
+// The derivation a function is lowered from, derived once per (direction, options).
+const Derivation& derivation_for(Generated& g, const Model& model, const KernelFunctionSpec& spec) {
+  for (const auto& d : g.derivations)
+    if (d->direction == spec.direction && d->options.wrench == spec.options.wrench) return *d;
   try {
-    g.derivation = derive(model);
-    g.forward = derive(model, Direction::forward);
-    g.accelerations = derive(model, Direction::accelerations);
+    g.derivations.push_back(derive(model, spec.direction, spec.options));
   } catch (const GiNaC::pole_error& e) {
     // e.g. a slider along the plane normal: kappa is zero at every configuration
     throw RobotFileError(model.file, model.robot_pos,
                          std::string("the model divides by zero at every configuration (") + e.what() +
                              "): a leg is singular by construction");
   }
+  return *g.derivations.back();
+}
+
+}  // namespace
+
+const KernelFunction& Generated::function(const std::string& name) const {
+  for (const auto& f : functions)
+    if (f.spec->name == name) return f;
+  throw std::logic_error("no kernel function " + name);
+}
+
+Generated generate(const Model& model, const GenerateOptions& options, const std::string& source) {
+  Generated g;
   const LowerOptions lower_options{options.cse, options.bake};
-  g.program = optimise(*g.derivation, lower(*g.derivation, lower_options));
-  g.residual_program = optimise(*g.derivation, lower_state_residuals(*g.derivation, lower_options));
-  g.fdm_program = optimise(*g.forward, lower(*g.forward, lower_options));
-  g.accelerations_program = optimise(*g.accelerations, lower(*g.accelerations, lower_options));
-  g.ops = count_ops(g.program);
-  g.function_ops = {{"fdm", count_ops(g.fdm_program).total},
-                    {"accelerations", count_ops(g.accelerations_program).total},
-                    {"check_state", count_ops(g.residual_program).total}};
+  for (const KernelFunctionSpec& spec : kernel_function_specs()) {
+    const Derivation& d = derivation_for(g, model, spec);
+    Slp program = optimise(d, spec.residuals ? lower_state_residuals(d, lower_options) : lower(d, lower_options));
+    const OpReport ops = count_ops(program);
+    g.functions.push_back({&spec, &d, std::move(program), ops});
+  }
+  g.derivation = g.derivations.front().get();
   g.emit = {options.name.empty() ? model.robot : options.name, source, options.bake, options.cse};
-  g.kernel = emit_cpp({*g.derivation, g.program, g.residual_program, *g.forward, g.fdm_program, *g.accelerations,
-                       g.accelerations_program},
-                      g.emit);
-  g.report_json = report_json(*g.derivation, g.ops, g.function_ops, g.emit);
-  g.report_md = report_markdown(*g.derivation, g.ops, g.function_ops, g.emit);
+  g.kernel = emit_cpp(g.functions, g.emit);
+  g.report_json = report_json(g.functions, g.emit);
+  g.report_md = report_markdown(g.functions, g.emit);
   return g;
 }
 

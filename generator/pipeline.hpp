@@ -1,13 +1,16 @@
 // The generator as a list of steps (Halide's Lower.cpp): read -> derive ->
 // lower to SLP (CSE by hash-consing, zero folding) -> dead-code elimination
-// -> count -> emit. Each step is a free function of its own file.
+// -> count -> emit. Each step is a free function of its own file; every
+// kernel function of kernel_functions.hpp goes through the same steps.
 #pragma once
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "derive/derivation.hpp"
 #include "emit/emit_cpp.hpp"
+#include "kernel_functions.hpp"
 #include "report/op_count.hpp"
 #include "slp/slp.hpp"
 
@@ -20,19 +23,18 @@ struct GenerateOptions {
 };
 
 struct Generated {
-  std::unique_ptr<Derivation> derivation;     // inverse
-  std::unique_ptr<Derivation> forward;        // fdm
-  std::unique_ptr<Derivation> accelerations;  // accelerations()
-  Slp program;            // idm, after all passes
-  Slp residual_program;   // check_state
-  Slp fdm_program;
-  Slp accelerations_program;
-  OpReport ops;           // idm, by stage
-  std::vector<FunctionOps> function_ops;  // the kernel's other functions
+  // One derivation per (direction, options) that some function needs; the
+  // first is the idm's.
+  std::vector<std::unique_ptr<Derivation>> derivations;
+  const Derivation* derivation = nullptr;  // the idm's: layout, residuals
+  std::vector<KernelFunction> functions;   // kernel_function_specs() order
   EmitOptions emit;
   EmittedKernel kernel;
   std::string report_json;
   std::string report_md;
+
+  const KernelFunction& function(const std::string& name) const;
+  const Slp& slp(const std::string& name) const { return function(name).program; }
 };
 
 // `model` must outlive the result. `source` names the robot file in comments.

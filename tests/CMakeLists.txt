@@ -22,7 +22,7 @@ kedyn_generator_test(test_plot_svg)
 # The checked-in generated/ must equal what the generator emits now.
 foreach(robot_file ${KEDYN_ROBOT_FILES})
   get_filename_component(robot ${robot_file} NAME_WE)
-  foreach(f ${robot}_idm.hpp ${robot}_idm.cpp ${robot}.report.json ${robot}.report.md)
+  foreach(f ${robot}_idm.hpp ${robot}_idm.h ${robot}_idm.cpp ${robot}.report.json ${robot}.report.md)
     add_test(NAME "golden: ${robot}/${f}"
              COMMAND ${CMAKE_COMMAND} -E compare_files ${CMAKE_SOURCE_DIR}/generated/${robot}/${f}
                      ${KEDYN_GENERATED_DIR}/${robot}/${f})
@@ -53,7 +53,13 @@ target_include_directories(test_check_state PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/
 target_compile_options(test_check_state PRIVATE -Wall -Wextra)
 catch_discover_tests(test_check_state TEST_PREFIX "test_check_state: ")
 
-# find_package(kedyn) + kedyn_generate() in a downstream project.
+# A C11 program through the C header, linked without libstdc++.
+add_test(NAME "C consumer: gcc -std=c11, no libstdc++"
+         COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DSRC=${CMAKE_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/c_consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/c_consumer.cmake)
+
+# find_package(kedyn) + kedyn_generate() in a downstream C++ project and in a
+# project(x C) one.
 add_test(NAME "downstream find_package(kedyn)"
          COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream_work -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)

@@ -5,18 +5,23 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${WORK}/pre
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S ${SRC}/tests/downstream -B ${WORK}/build
-                        -DCMAKE_PREFIX_PATH=${WORK}/prefix -DROBOT=${SRC}/robots/five_bar.yaml
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "configure failed:\n${out}\n${err}")
-endif()
-execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/build RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "build failed:\n${out}\n${err}")
-endif()
-execute_process(COMMAND ${WORK}/build/downstream RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-message(STATUS "${out}")
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "downstream kernel failed: ${out}")
-endif()
+# tests/downstream is C++; tests/downstream_c is declared project(x C).
+foreach(project downstream downstream_c)
+  execute_process(COMMAND ${CMAKE_COMMAND} -S ${SRC}/tests/${project} -B ${WORK}/${project}
+                          -DCMAKE_PREFIX_PATH=${WORK}/prefix -DROBOT=${SRC}/robots/five_bar.yaml
+                          -DKEDYN_SRC=${SRC}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${project}: configure failed:\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK}/${project} RESULT_VARIABLE rc OUTPUT_VARIABLE out
+                  ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${project}: build failed:\n${out}\n${err}")
+  endif()
+  execute_process(COMMAND ${WORK}/${project}/${project} RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  message(STATUS "${project}: ${out}")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${project}: the kernel failed: ${out}")
+  endif()
+endforeach()

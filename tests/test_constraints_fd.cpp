@@ -26,7 +26,7 @@ TEST_CASE("five-bar motion constraints match finite differences of the closure")
     const auto vel = five_bar_fk::derivative(t, 1);
     const auto acc = five_bar_fk::derivative(t, 2);
     NumericInputs in{{pos.begin(), pos.begin() + 12}, {vel.begin(), vel.begin() + 12},
-                     {acc.begin(), acc.begin() + 12}, params, {}, {}};
+                     {acc.begin(), acc.begin() + 12}, params, {}, {}, {}};
     const GiNaC::exmap values = evaluate_definitions(d, in);
     const double Ed[3] = {vel[12], vel[13], vel[14]};
     const double qd[2] = {five_bar_fk::q1_dot(t), five_bar_fk::q2_dot(t)};
@@ -44,8 +44,8 @@ TEST_CASE("five-bar motion constraints match finite differences of the closure")
         worst = std::max(worst, std::abs(xdot_n - vel[n + k]));
       }
       // omega of the actuated bar is the joint rate about z
-      const Interpretation r = interpret(g.program, d.layout, in);
-      CHECK(named_value(g.program, r, leg == 0 ? "omega_p1_z" : "omega_p2_z") == Approx(qd[leg]).epsilon(1e-9));
+      const Interpretation r = interpret(g.slp("idm"), d.layout, in);
+      CHECK(named_value(g.slp("idm"), r, leg == 0 ? "omega_p1_z" : "omega_p2_z") == Approx(qd[leg]).epsilon(1e-9));
     }
   }
   WARN("largest x_dot_n deviation from finite differences: " << worst);

@@ -19,7 +19,7 @@ std::string home_error(const std::string& text) {
   try {
     const Model m = read_robot_text(text, "robot.yaml");
     const Generated g = generate(m, {}, "robot.yaml");
-    check_home(*g.derivation, g.program, &g.fdm_program);
+    check_home(*g.derivation, g.slp("idm"), &g.slp("fdm"));
   } catch (const RobotFileError& e) {
     return e.formatted();
   }
@@ -34,19 +34,19 @@ TEST_CASE("every bundled robot closes and has full rank at home and near it") {
     const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
     const Generated g = generate(m, {}, "x");
     // the fdm agrees with the idm there: static efforts give zero acceleration
-    CHECK(check_home(*g.derivation, g.program, &g.fdm_program).poses == 8);
+    CHECK(check_home(*g.derivation, g.slp("idm"), &g.slp("fdm")).poses == 8);
     // the static state it builds satisfies check_state's residuals
     NumericInputs in;
     std::string why;
     int leg = -1;
     REQUIRE(static_state_at(*g.derivation, m.home.p, m.home.R, in, why, leg));
-    const Interpretation r = interpret(g.residual_program, g.derivation->layout, in);
+    const Interpretation r = interpret(g.slp("check_state"), g.derivation->layout, in);
     for (double v : r.gamma) CHECK(std::abs(v) < 1e-12);
     // the fdm check can fail: efforts other than the static ones accelerate the robot
-    in.gamma = interpret(g.program, g.derivation->layout, in).gamma;
+    in.gamma = interpret(g.slp("idm"), g.derivation->layout, in).gamma;
     for (double& v : in.gamma) v += 0.1;
     double x2 = 0;
-    for (double v : interpret(g.fdm_program, g.derivation->layout, in).gamma) x2 += v * v;
+    for (double v : interpret(g.slp("fdm"), g.derivation->layout, in).gamma) x2 += v * v;
     CHECK(x2 > 1e-6);
   }
 }

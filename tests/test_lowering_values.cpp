@@ -29,7 +29,7 @@ TEST_CASE("SLP values equal the unoptimised derivation") {
         for (int i = 0; i < d.layout.n_state(); ++i) in.s.push_back(u(rng));
         for (int i = 0; i < d.layout.n_rate(); ++i) in.sd.push_back(u(rng)), in.sdd.push_back(u(rng));
         for (const auto& p : m.parameters) in.params.push_back(bake ? p.value : p.value * (1 + 0.3 * u(rng)));
-        const Interpretation r = interpret(g.program, d.layout, in);
+        const Interpretation r = interpret(g.slp("idm"), d.layout, in);
         const GiNaC::exmap values = evaluate_definitions(d, in);
         REQUIRE(r.status == 0);
         for (size_t k = 0; k < d.solution.size(); ++k) {
@@ -45,7 +45,7 @@ TEST_CASE("without CSE (--no-cse) the program costs more operations") {
   const Model m = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
   GenerateOptions plain;
   plain.cse = false;
-  const int with = generate(m, {}, "x").ops.total.arithmetic();
-  const int without = generate(m, plain, "x").ops.total.arithmetic();
+  const int with = generate(m, {}, "x").function("idm").ops.total.arithmetic();
+  const int without = generate(m, plain, "x").function("idm").ops.total.arithmetic();
   CHECK(with < without);
 }

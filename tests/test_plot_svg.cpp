@@ -180,7 +180,7 @@ TEST_CASE("every bundled robot's plot is well-formed, complete, finite and deter
     INFO(robot);
     const Model m = read_robot_text(robot_text(robot), robot + ".yaml");
     const Generated g = generate(m, {}, "x");
-    const std::string svg = plot_svg(*g.derivation, g.program);
+    const std::string svg = plot_svg(*g.derivation, g.slp("idm"));
     const XmlCheck x = check_xml(svg);
     INFO(x.why);
     REQUIRE(x.ok);
@@ -200,10 +200,10 @@ TEST_CASE("every bundled robot's plot is well-formed, complete, finite and deter
     CHECK(svg.find("href") == std::string::npos);
     CHECK(svg.find("@import") == std::string::npos);
     // the same bytes again, also from a fresh derivation
-    CHECK(plot_svg(*g.derivation, g.program) == svg);
+    CHECK(plot_svg(*g.derivation, g.slp("idm")) == svg);
     const Model m2 = read_robot_text(robot_text(robot), robot + ".yaml");  // outlives g2
     const Generated g2 = generate(m2, {}, "x");
-    CHECK(plot_svg(*g2.derivation, g2.program) == svg);
+    CHECK(plot_svg(*g2.derivation, g2.slp("idm")) == svg);
   }
 }
 
@@ -212,7 +212,7 @@ TEST_CASE("the test trajectory's states are consistent and every sample is ok") 
     INFO(robot);
     const Model m = read_robot_text(robot_text(robot), robot + ".yaml");
     const Generated g = generate(m, {}, "x");
-    const TestTrajectory traj = sample_trajectory(*g.derivation, g.program);
+    const TestTrajectory traj = sample_trajectory(*g.derivation, g.slp("idm"));
     REQUIRE(traj.samples.size() == 201);
     CHECK(traj.radius > 0.005);
     CHECK(traj.samples.back().t == Approx(traj.period));
@@ -228,7 +228,7 @@ TEST_CASE("the test trajectory's states are consistent and every sample is ok") 
     for (double t : {0.0, 0.13, 0.5, 0.77}) {
       NumericInputs in;
       REQUIRE(trajectory_state(*g.derivation, traj, t, in));
-      const Interpretation r = interpret(g.residual_program, g.derivation->layout, in);
+      const Interpretation r = interpret(g.slp("check_state"), g.derivation->layout, in);
       for (double v : r.gamma) CHECK(std::abs(v) < 1e-6);
     }
   }
@@ -239,12 +239,12 @@ TEST_CASE("samples where the robot cannot follow the test path are marked, not p
   const std::string text = replaced(robot_text("five_bar"), "home: {p: [0, 0.25, 0]", "home: {p: [0, 0.33, 0]");
   const Model m = read_robot_text(text, "five_bar.yaml");
   const Generated g = generate(m, {}, "x");
-  const TestTrajectory traj = sample_trajectory(*g.derivation, g.program);
+  const TestTrajectory traj = sample_trajectory(*g.derivation, g.slp("idm"));
   int bad = 0;
   for (const auto& s : traj.samples) bad += s.status != 0;
   CHECK(bad > 0);
   CHECK(bad < static_cast<int>(traj.samples.size()));
-  const std::string svg = plot_svg(*g.derivation, g.program);
+  const std::string svg = plot_svg(*g.derivation, g.slp("idm"));
   const XmlCheck x = check_xml(svg);
   INFO(x.why);
   REQUIRE(x.ok);
@@ -259,7 +259,7 @@ TEST_CASE("names and descriptions from the robot file are escaped") {
                               "description: 'a <b> & \"c\" ''d'' </svg>'");
   const Model m = read_robot_text(text, "five_bar.yaml");
   const Generated g = generate(m, {}, "x");
-  const std::string svg = plot_svg(*g.derivation, g.program);
+  const std::string svg = plot_svg(*g.derivation, g.slp("idm"));
   const XmlCheck x = check_xml(svg);
   INFO(x.why);
   REQUIRE(x.ok);
@@ -271,7 +271,7 @@ TEST_CASE("a robot without home: cannot be plotted, and the error names the file
   const Model m = read_robot_text(text, "five_bar.yaml");
   const Generated g = generate(m, {}, "x");
   try {
-    plot_svg(*g.derivation, g.program);
+    plot_svg(*g.derivation, g.slp("idm"));
     FAIL("no error");
   } catch (const RobotFileError& e) {
     CHECK(e.formatted().rfind("five_bar.yaml:", 0) == 0);

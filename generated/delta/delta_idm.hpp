@@ -2,10 +2,13 @@
 //   kedyn generate delta.yaml -o <dir> --name delta
 // Inverse dynamic model Gamma = IDM(s, sd, sdd) of the robot "delta"
 // (Clavel Delta, parallelograms lumped into one rod per leg, translating platform), by the linear method of Ozgur, Andreff and Martinet
-// (kinematic elements as state), with its forward dynamic model and
-// second-order kinematics. C++17, standard library only, real-time
-// safe: no heap, no exceptions, no I/O, no trigonometry.
+// (kinematic elements as state), with its forward dynamic model,
+// second-order kinematics, external wrench and Jacobian. C++17, standard
+// library only, real-time safe: no heap, no exceptions, no I/O, no
+// trigonometry. The C interface (kedyn_delta_*) is in delta_idm.h.
 #pragma once
+
+#include "delta_idm.h"
 
 namespace kedyn::delta {
 
@@ -48,20 +51,24 @@ struct Params {
   double fs = 0.001;
 };
 
-enum class Status : int { ok = 0, leg_singular = 1, platform_singular = 2 };
+enum class Status : int {
+  ok = 0,
+  leg_singular = 1,
+  platform_singular = 2,
+  not_converged = 3,  // reserved for the front ends
+  unreachable = 4,    // reserved for the front ends
+  invalid_input = 5,
+};
 
 // Status thresholds (dimensionless). leg_singular: |x_n . g| / |g| below
-// leg_singular_threshold for some leg (METHOD section 3). platform_singular:
-// |det| of A with unit-norm columns (A A^T if redundant) below
-// platform_singular_threshold. On a non-ok status every gamma entry is 0.
+// leg_singular_threshold for some leg (docs/method.md, motion constraints).
+// platform_singular: |det| of A with unit-norm columns (A A^T if redundant)
+// below platform_singular_threshold. On a non-ok status every output entry
+// is 0.
 inline constexpr double leg_singular_threshold = 1e-09;
 inline constexpr double platform_singular_threshold = 1e-09;
 
-// s[n_state], sd[n_rate], sdd[n_rate] in, gamma[n_actuators] out.
-Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
-
-// How far a measured (s, sd) is from a consistent state: residual[n_residuals],
-// all zero for a consistent state (SI units):
+// Residuals of check_state:
 //   [0] p1.unit
 //   [1] p1.x_dot
 //   [2] p1.axis
@@ -99,10 +106,23 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
 //   [34] leg3.closure_dot_y
 //   [35] leg3.closure_dot_z
 inline constexpr int n_residuals = 36;
-void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
 
 // Platform acceleration xdd (world frame): a_x, a_y, a_z.
 inline constexpr int n_xdd = 3;
+
+// External wrench on the platform (world frame): f_ext_x, f_ext_y, f_ext_z, m_ext_x, m_ext_y, m_ext_z.
+inline constexpr int n_wrench = 6;
+
+// Platform rates X_dot, the columns of the Jacobian: v_x, v_y, v_z.
+inline constexpr int n_dof = 3;
+
+// Inverse dynamic model: s[n_state], sd[n_rate], sdd[n_rate] in,
+// gamma[n_actuators] out.
+Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
+
+// How far a measured (s, sd) is from a consistent state: residual[n_residuals],
+// all zero for a consistent state (SI units; the list is above n_residuals).
+void check_state(const double* s, const double* sd, const Params& p, double* residual) noexcept;
 
 // Forward dynamic model: the platform acceleration xdd[n_xdd] that the
 // efforts gamma[n_actuators] produce in the state (s, sd). The idm's
@@ -118,16 +138,25 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
 // acceleration xdd[n_xdd] imposes in the state (s, sd). After fdm it is what
 // a simulator integrates; from a task-space reference it gives the idm's
 // sdd. leg_singular as in idm, then every sdd entry is 0.
-Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p, double* sdd) noexcept;
+Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p,
+                     double* sdd) noexcept;
+
+// idm with the wrench[n_wrench] that the environment applies to the platform
+// (a tool force, a payload): the efforts that produce the motion against it.
+// With a zero wrench it equals idm.
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Params& p, const double* wrench,
+                  double* gamma) noexcept;
+
+// fdm with the wrench[n_wrench] that the environment applies to the platform.
+// With a zero wrench it equals fdm.
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Params& p,
+                  const double* wrench, double* xdd) noexcept;
+
+// Jacobian J[n_actuators * n_dof], row-major, of the joint coordinates:
+// q_dot = J X_dot, X_dot the platform rates listed above n_dof. The idm's
+// A is J^T (virtual power: A Gamma + b = 0 is J^T Gamma = -b), so J loses
+// rank at a platform singularity. leg_singular as in idm, then every J
+// entry is 0.
+Status jacobian(const double* s, const Params& p, double* J) noexcept;
 
 }  // namespace kedyn::delta
-
-// C ABI: params holds n_params values in file order, or is NULL for the defaults.
-extern "C" int kedyn_delta_idm(const double* s, const double* sd, const double* sdd, const double* params,
-                               double* gamma) noexcept;
-extern "C" void kedyn_delta_check_state(const double* s, const double* sd, const double* params,
-                                       double* residual) noexcept;
-extern "C" int kedyn_delta_fdm(const double* s, const double* sd, const double* gamma, const double* params,
-                               double* xdd) noexcept;
-extern "C" int kedyn_delta_accelerations(const double* s, const double* sd, const double* xdd,
-                                         const double* params, double* sdd) noexcept;

@@ -2,7 +2,8 @@
 // Stages follow the paper: kinematics (eq. 11-15, 27-33), motion constraints
 // (37-46), forces (Table 2, 16-21), dynamic coordinates (52-57), solve (58-59).
 // Locals: x_e = s (direction of element e), xd_e = sd, xdd_e = sdd; d_e, dd_e,
-// ddd_e its length and derivatives; platform p, v, a, R, omega, alpha.
+// ddd_e its length and derivatives; platform p, v, a, R, omega, alpha;
+// f_ext, m_ext the external wrench.
 // fdm and accelerations derive xdd_e and ddd_e from the platform acceleration
 // xdd (a_E_x.. for a point platform); in the fdm, NAME_by_a_x is the
 // coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
@@ -377,7 +378,8 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   return Status::ok;
 }
 
-Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p, double* sdd) noexcept {
+Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p,
+                     double* sdd) noexcept {
   // --- inputs ---
   const double x_p1_x = s[0];
   const double x_p1_y = s[1];
@@ -444,6 +446,359 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   return Status::ok;
 }
 
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Params& p, const double* wrench,
+                  double* gamma) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xdd_p1_x = sdd[0];
+  const double xdd_p1_y = sdd[1];
+  const double xdd_a1_x = sdd[3];
+  const double xdd_a1_y = sdd[4];
+  const double xdd_p2_x = sdd[6];
+  const double xdd_p2_y = sdd[7];
+  const double xdd_a2_x = sdd[9];
+  const double xdd_a2_y = sdd[10];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omegad_a1_z = x_a1_x * xdd_a1_y - x_a1_y * xdd_a1_x;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y - x_p2_y * xdd_p2_x;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double acc_A_a1_x = xdd_p1_x * p.lp;
+  const double acc_A_a1_y = xdd_p1_y * p.lp;
+  const double t0 = xdd_a1_x * p.la;
+  const double acc_A_leg1_tip_x = acc_A_a1_x + t0;
+  const double t1 = xdd_a1_y * p.la;
+  const double acc_A_leg1_tip_y = acc_A_a1_y + t1;
+  const double acc_A_a2_x = xdd_p2_x * p.lp;
+  const double acc_A_a2_y = xdd_p2_y * p.lp;
+  const double acc_S_p1_x = acc_A_a1_x * 0.5;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_a1_x = acc_A_a1_x + t0 * 0.5;
+  const double acc_S_a1_y = acc_A_a1_y + t1 * 0.5;
+  const double acc_S_p2_x = acc_A_a2_x * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_a2_x = acc_A_a2_x + xdd_a2_x * p.la * 0.5;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * p.la * 0.5;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = p.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t2 = p.lp * p.lp;
+  const double t3 = acc_S_a1_x * p.ma;
+  const double t4 = p.ma * (acc_S_a1_y + p.g0);
+  const double t5 = p.la * p.la;
+  const double t6 = acc_S_a2_x * p.ma;
+  const double t7 = p.ma * (acc_S_a2_y + p.g0);
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t8 = qd_a1 * p.fp;
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t9 = p.fp * qd_a2;
+  const double qd_E_a2 = omega_a2_z - omega_a1_z;
+  const double t10 = p.fp * qd_E_a2;
+  const double f_E_x = f_ext_x - acc_A_leg1_tip_x * p.mE;
+  const double f_E_y = f_ext_y - p.mE * (acc_A_leg1_tip_y + p.g0);
+  const double tau_joint_p1_z = t8 - (omegad_p1_z * p.Irot + kd_sign(omega_p1_z) * p.fc + omega_p1_z * p.fv);
+  const double tau_joint_a1_z = t10 - t8;
+  const double tau_joint_p2_z = t9 - (p.fc * kd_sign(omega_p2_z) + omegad_p2_z * p.Irot + omega_p2_z * p.fv);
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_joint_a1_z - 0.08333333333333333 * (omegad_a1_z * p.ma * t5);
+  const double t11 = 0.5 * (p.la * t3) + x_a1_y * tau_total_a1_z;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - 0.5 * (p.la * t4);
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t12 = (omegad_p1_z * p.mp * t2 * 0.08333333333333333 + (0.5 * (x_p1_x * (2.0 * (p.lp * t4) + p.lp * (p.mp * (acc_S_p1_y + p.g0)))) - 0.5 * (x_p1_y * (p.lp * t3 * 2.0 + p.lp * (acc_S_p1_x * p.mp))) - tau_joint_p1_z) + inv_d_a1 * (x_p1_x * (p.lp * F_x_a1_y) + x_p1_y * (p.lp * t11))) / kappa_leg1;
+  const double mu_leg1_by_p1_tau = 1.0 / kappa_leg1;
+  const double w_leg1_x_by_p1_tau = x_a1_x * mu_leg1_by_p1_tau;
+  const double w_leg1_y = F_x_a1_y * inv_d_a1 - x_a1_y * t12;
+  const double w_leg1_y_by_p1_tau = x_a1_y * mu_leg1_by_p1_tau;
+  const double t13 = 0.08333333333333333 * (t5 * (omegad_a2_z * p.ma)) + (t9 + t10);
+  const double F_x_a2_x = x_a2_y * t13 - 0.5 * (p.la * t6);
+  const double t14 = 0.5 * (p.la * t7) + x_a2_x * t13;
+  const double mu_leg2 = (inv_d_a1 * (x_p2_y * (p.lp * F_x_a2_x) + x_p2_x * (p.lp * t14)) - (0.08333333333333333 * (t2 * (omegad_p2_z * p.mp)) + (0.5 * (x_p2_x * (2.0 * (p.lp * t7) + p.lp * (p.mp * (acc_S_p2_y + p.g0)))) - (tau_joint_p2_z + 0.5 * (x_p2_y * (p.lp * (acc_S_p2_x * p.mp) + 2.0 * (p.lp * t6))))))) / kappa_leg2;
+  const double mu_leg2_by_p2_tau = 1.0 / kappa_leg2;
+  const double w_leg2_x = inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_x_by_p2_tau = x_a2_x * mu_leg2_by_p2_tau;
+  const double w_leg2_y = x_a2_y * mu_leg2 - inv_d_a1 * t14;
+  const double w_leg2_y_by_p2_tau = x_a2_y * mu_leg2_by_p2_tau;
+  const double b_fx = f_E_x + w_leg2_x - (t11 * inv_d_a1 + x_a1_x * t12);
+  const double b_fy = w_leg1_y + (f_E_y + w_leg2_y);
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau;
+  const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
+  const double det_A = w_leg1_x_by_p1_tau * w_leg2_y_by_p2_tau - w_leg1_y_by_p1_tau * w_leg2_x_by_p2_tau;
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  const double inv_det_A = 1.0 / det_A;
+  const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
+  const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
+  // --- outputs ---
+  gamma[0] = Gamma_p1_tau;  // p1.tau
+  gamma[1] = Gamma_p2_tau;  // p2.tau
+  return Status::ok;
+}
+
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Params& p,
+                  const double* wrench, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double Gamma_p1_tau = gamma[0];
+  const double Gamma_p2_tau = gamma[1];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * p.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double t0 = x_p1_x * p.lp;
+  const double a_rel_leg1_x = xd2_p1 * t0;
+  const double t1 = x_p1_y * p.lp;
+  const double a_rel_leg1_y = xd2_p1 * t1;
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * p.la + x_a1_x * a_rel_leg1_x);
+  const double udd_leg1_by_a_E_x = x_a1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_E_y = x_a1_y * inv_kappa_leg1;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t2 = p.lp * udd_leg1;
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x + x_p1_y * t2);
+  const double xdd_a1_x_by_a_E_x = inv_d_a1 * (1.0 + t1 * udd_leg1_by_a_E_x);
+  const double t3 = p.lp * inv_d_a1;
+  const double xdd_a1_x_by_a_E_y = udd_leg1_by_a_E_y * (x_p1_y * t3);
+  const double t4 = inv_d_a1 * (x_p1_x * t2 - a_rel_leg1_y);
+  const double t5 = udd_leg1_by_a_E_x * (x_p1_x * t3);
+  const double t6 = inv_d_a1 * (t0 * udd_leg1_by_a_E_y - 1.0);
+  const double t7 = x_p1_y * udd_leg1 + x_p1_x * xd2_p1;
+  const double t8 = x_p1_y * udd_leg1_by_a_E_x;
+  const double t9 = x_p1_y * udd_leg1_by_a_E_y;
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double xdd_p1_y_by_a_E_x = x_p1_x * udd_leg1_by_a_E_x;
+  const double xdd_p1_y_by_a_E_y = x_p1_x * udd_leg1_by_a_E_y;
+  const double xd2_p2 = xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double t10 = x_p2_x * p.lp;
+  const double a_rel_leg2_x = xd2_p2 * t10;
+  const double t11 = x_p2_y * p.lp;
+  const double a_rel_leg2_y = xd2_p2 * t11;
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y + p.la * xd2_a2);
+  const double udd_leg2_by_a_E_x = x_a2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_E_y = x_a2_y * inv_kappa_leg2;
+  const double t12 = p.lp * udd_leg2;
+  const double xdd_a2_x = inv_d_a1 * (a_rel_leg2_x + x_p2_y * t12);
+  const double xdd_a2_x_by_a_E_x = inv_d_a1 * (1.0 + t11 * udd_leg2_by_a_E_x);
+  const double xdd_a2_x_by_a_E_y = udd_leg2_by_a_E_y * (x_p2_y * t3);
+  const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y - x_p2_x * t12);
+  const double t13 = udd_leg2_by_a_E_x * (x_p2_x * t3);
+  const double t14 = inv_d_a1 * (t10 * udd_leg2_by_a_E_y - 1.0);
+  const double t15 = x_p2_y * udd_leg2 + x_p2_x * xd2_p2;
+  const double t16 = x_p2_y * udd_leg2_by_a_E_x;
+  const double t17 = x_p2_y * udd_leg2_by_a_E_y;
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  const double xdd_p2_y_by_a_E_x = x_p2_x * udd_leg2_by_a_E_x;
+  const double xdd_p2_y_by_a_E_y = x_p2_x * udd_leg2_by_a_E_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y + x_p1_y * t7;
+  const double omegad_p1_z_by_a_E_x = x_p1_x * xdd_p1_y_by_a_E_x + x_p1_y * t8;
+  const double omegad_p1_z_by_a_E_y = x_p1_x * xdd_p1_y_by_a_E_y + x_p1_y * t9;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y + x_p2_y * t15;
+  const double omegad_p2_z_by_a_E_x = x_p2_x * xdd_p2_y_by_a_E_x + x_p2_y * t16;
+  const double omegad_p2_z_by_a_E_y = x_p2_x * xdd_p2_y_by_a_E_y + x_p2_y * t17;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double t18 = p.lp * t7;
+  const double t19 = p.lp * t8;
+  const double t20 = p.lp * t9;
+  const double acc_A_a1_y = p.lp * xdd_p1_y;
+  const double acc_A_a1_y_by_a_E_x = p.lp * xdd_p1_y_by_a_E_x;
+  const double acc_A_a1_y_by_a_E_y = p.lp * xdd_p1_y_by_a_E_y;
+  const double t21 = p.lp * t15;
+  const double t22 = p.lp * t16;
+  const double t23 = p.lp * t17;
+  const double acc_A_a2_y = p.lp * xdd_p2_y;
+  const double acc_A_a2_y_by_a_E_x = p.lp * xdd_p2_y_by_a_E_x;
+  const double acc_A_a2_y_by_a_E_y = p.lp * xdd_p2_y_by_a_E_y;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_p1_y_by_a_E_x = acc_A_a1_y_by_a_E_x * 0.5;
+  const double acc_S_p1_y_by_a_E_y = acc_A_a1_y_by_a_E_y * 0.5;
+  const double acc_S_a1_x = p.la * xdd_a1_x * 0.5 - t18;
+  const double acc_S_a1_x_by_a_E_x = p.la * xdd_a1_x_by_a_E_x * 0.5 - t19;
+  const double acc_S_a1_x_by_a_E_y = p.la * xdd_a1_x_by_a_E_y * 0.5 - t20;
+  const double acc_S_a1_y = acc_A_a1_y - p.la * t4 * 0.5;
+  const double acc_S_a1_y_by_a_E_x = acc_A_a1_y_by_a_E_x - p.la * t5 * 0.5;
+  const double acc_S_a1_y_by_a_E_y = acc_A_a1_y_by_a_E_y - p.la * t6 * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_p2_y_by_a_E_x = acc_A_a2_y_by_a_E_x * 0.5;
+  const double acc_S_p2_y_by_a_E_y = acc_A_a2_y_by_a_E_y * 0.5;
+  const double acc_S_a2_x = p.la * xdd_a2_x * 0.5 - t21;
+  const double acc_S_a2_x_by_a_E_x = p.la * xdd_a2_x_by_a_E_x * 0.5 - t22;
+  const double acc_S_a2_x_by_a_E_y = p.la * xdd_a2_x_by_a_E_y * 0.5 - t23;
+  const double acc_S_a2_y = acc_A_a2_y + p.la * xdd_a2_y * 0.5;
+  const double acc_S_a2_y_by_a_E_x = acc_A_a2_y_by_a_E_x - p.la * t13 * 0.5;
+  const double acc_S_a2_y_by_a_E_y = acc_A_a2_y_by_a_E_y - p.la * t14 * 0.5;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double f_p1_x = t18 * 0.5 * p.mp;
+  const double f_p1_x_by_a_E_x = t19 * 0.5 * p.mp;
+  const double f_p1_x_by_a_E_y = t20 * 0.5 * p.mp;
+  const double t24 = p.lp * p.lp;
+  const double t25 = acc_S_a1_x * p.ma;
+  const double t26 = acc_S_a1_x_by_a_E_x * p.ma;
+  const double t27 = acc_S_a1_x_by_a_E_y * p.ma;
+  const double t28 = p.ma * (acc_S_a1_y + p.g0);
+  const double t29 = acc_S_a1_y_by_a_E_x * p.ma;
+  const double t30 = acc_S_a1_y_by_a_E_y * p.ma;
+  const double t31 = p.la * p.la;
+  const double tau_a1_z = 0.08333333333333333 * ((x_a1_y * xdd_a1_x + x_a1_x * t4) * p.ma * t31);
+  const double tau_a1_z_by_a_E_x = 0.08333333333333333 * (t31 * ((x_a1_x * t5 + x_a1_y * xdd_a1_x_by_a_E_x) * p.ma));
+  const double tau_a1_z_by_a_E_y = 0.08333333333333333 * (t31 * ((x_a1_x * t6 + x_a1_y * xdd_a1_x_by_a_E_y) * p.ma));
+  const double f_p2_x = t21 * 0.5 * p.mp;
+  const double f_p2_x_by_a_E_x = t22 * 0.5 * p.mp;
+  const double f_p2_x_by_a_E_y = t23 * 0.5 * p.mp;
+  const double t32 = acc_S_a2_x * p.ma;
+  const double t33 = acc_S_a2_x_by_a_E_x * p.ma;
+  const double t34 = acc_S_a2_x_by_a_E_y * p.ma;
+  const double t35 = p.ma * (acc_S_a2_y + p.g0);
+  const double t36 = acc_S_a2_y_by_a_E_x * p.ma;
+  const double t37 = acc_S_a2_y_by_a_E_y * p.ma;
+  const double tau_a2_z_by_a_E_x = 0.08333333333333333 * (t31 * ((x_a2_y * xdd_a2_x_by_a_E_x + x_a2_x * t13) * p.ma));
+  const double tau_a2_z_by_a_E_y = 0.08333333333333333 * (t31 * ((x_a2_x * t14 + x_a2_y * xdd_a2_x_by_a_E_y) * p.ma));
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t38 = qd_a1 * p.fp;
+  const double T_p2 = Gamma_p2_tau - (p.fc * kd_sign(omega_p2_z) + omegad_p2_z * p.Irot + omega_p2_z * p.fv);
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t39 = p.fp * qd_a2;
+  const double qd_E_a2 = omega_a2_z - omega_a1_z;
+  const double t40 = p.fp * qd_E_a2;
+  const double f_E_y = f_ext_y - p.g0 * p.mE;
+  const double tau_joint_p1_z = t38 - (omegad_p1_z * p.Irot + kd_sign(omega_p1_z) * p.fc - Gamma_p1_tau + omega_p1_z * p.fv);
+  const double tau_joint_a1_z = t40 - t38;
+  const double tau_joint_p2_z = T_p2 + t39;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_a1_z + tau_joint_a1_z;
+  const double t41 = 0.5 * (p.la * t25) + x_a1_y * tau_total_a1_z;
+  const double t42 = 0.5 * (p.la * t26) + x_a1_y * tau_a1_z_by_a_E_x;
+  const double t43 = 0.5 * (p.la * t27) + x_a1_y * tau_a1_z_by_a_E_y;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - 0.5 * (p.la * t28);
+  const double F_x_a1_y_by_a_E_x = x_a1_x * tau_a1_z_by_a_E_x - 0.5 * (p.la * t29);
+  const double F_x_a1_y_by_a_E_y = x_a1_x * tau_a1_z_by_a_E_y - 0.5 * (p.la * t30);
+  const double t44 = (omegad_p1_z * p.mp * t24 * 0.08333333333333333 + (0.5 * (x_p1_y * (p.lp * f_p1_x - p.lp * t25 * 2.0)) + 0.5 * (x_p1_x * (2.0 * (p.lp * t28) + p.lp * (p.mp * (acc_S_p1_y + p.g0)))) - tau_joint_p1_z) + inv_d_a1 * (x_p1_x * (p.lp * F_x_a1_y) + x_p1_y * (p.lp * t41))) / kappa_leg1;
+  const double t45 = (0.08333333333333333 * (t24 * (omegad_p1_z_by_a_E_x * p.mp)) + (omegad_p1_z_by_a_E_x * p.Irot + (0.5 * (x_p1_x * (2.0 * (p.lp * t29) + p.lp * (acc_S_p1_y_by_a_E_x * p.mp))) + 0.5 * (x_p1_y * (p.lp * f_p1_x_by_a_E_x - 2.0 * (p.lp * t26))))) + inv_d_a1 * (x_p1_y * (p.lp * t42) + x_p1_x * (p.lp * F_x_a1_y_by_a_E_x))) / kappa_leg1;
+  const double t46 = (0.08333333333333333 * (t24 * (omegad_p1_z_by_a_E_y * p.mp)) + (omegad_p1_z_by_a_E_y * p.Irot + (0.5 * (x_p1_y * (p.lp * f_p1_x_by_a_E_y - 2.0 * (p.lp * t27))) + 0.5 * (x_p1_x * (p.lp * (acc_S_p1_y_by_a_E_y * p.mp) + 2.0 * (p.lp * t30))))) + inv_d_a1 * (x_p1_y * (p.lp * t43) + x_p1_x * (p.lp * F_x_a1_y_by_a_E_y))) / kappa_leg1;
+  const double w_leg1_y = inv_d_a1 * F_x_a1_y - x_a1_y * t44;
+  const double w_leg1_y_by_a_E_x = inv_d_a1 * F_x_a1_y_by_a_E_x - x_a1_y * t45;
+  const double w_leg1_y_by_a_E_y = inv_d_a1 * F_x_a1_y_by_a_E_y - x_a1_y * t46;
+  const double t47 = 0.08333333333333333 * (t31 * (omegad_a2_z * p.ma)) + (t39 + t40);
+  const double F_x_a2_x = x_a2_y * t47 - 0.5 * (p.la * t32);
+  const double t48 = 0.5 * (p.la * t33) + x_a2_y * tau_a2_z_by_a_E_x;
+  const double t49 = 0.5 * (p.la * t34) + x_a2_y * tau_a2_z_by_a_E_y;
+  const double t50 = 0.5 * (p.la * t35) + x_a2_x * t47;
+  const double F_x_a2_y_by_a_E_x = x_a2_x * tau_a2_z_by_a_E_x - 0.5 * (p.la * t36);
+  const double F_x_a2_y_by_a_E_y = x_a2_x * tau_a2_z_by_a_E_y - 0.5 * (p.la * t37);
+  const double mu_leg2 = (inv_d_a1 * (x_p2_y * (p.lp * F_x_a2_x) + x_p2_x * (p.lp * t50)) - (0.08333333333333333 * (t24 * (omegad_p2_z * p.mp)) + (0.5 * (x_p2_y * (p.lp * f_p2_x - 2.0 * (p.lp * t32))) - tau_joint_p2_z + 0.5 * (x_p2_x * (2.0 * (p.lp * t35) + p.lp * (p.mp * (acc_S_p2_y + p.g0))))))) / kappa_leg2;
+  const double t51 = (0.08333333333333333 * (t24 * (omegad_p2_z_by_a_E_x * p.mp)) + (omegad_p2_z_by_a_E_x * p.Irot + (0.5 * (x_p2_x * (2.0 * (p.lp * t36) + p.lp * (acc_S_p2_y_by_a_E_x * p.mp))) + 0.5 * (x_p2_y * (p.lp * f_p2_x_by_a_E_x - 2.0 * (p.lp * t33))))) + inv_d_a1 * (x_p2_x * (p.lp * F_x_a2_y_by_a_E_x) + x_p2_y * (p.lp * t48))) / kappa_leg2;
+  const double t52 = (0.08333333333333333 * (t24 * (omegad_p2_z_by_a_E_y * p.mp)) + omegad_p2_z_by_a_E_y * p.Irot + 0.5 * (x_p2_x * (2.0 * (p.lp * t37) + p.lp * (acc_S_p2_y_by_a_E_y * p.mp))) + 0.5 * (x_p2_y * (p.lp * f_p2_x_by_a_E_y - 2.0 * (p.lp * t34))) + inv_d_a1 * (x_p2_y * (p.lp * t49) + x_p2_x * (p.lp * F_x_a2_y_by_a_E_y))) / kappa_leg2;
+  const double w_leg2_x = inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_y = x_a2_y * mu_leg2 - inv_d_a1 * t50;
+  const double w_leg2_y_by_a_E_x = inv_d_a1 * F_x_a2_y_by_a_E_x - x_a2_y * t51;
+  const double w_leg2_y_by_a_E_y = inv_d_a1 * F_x_a2_y_by_a_E_y - x_a2_y * t52;
+  const double b_fx = w_leg2_x + f_ext_x - (inv_d_a1 * t41 + x_a1_x * t44);
+  const double t53 = inv_d_a1 * t42 + x_a1_x * t45 + (p.mE + (x_a2_x * t51 + inv_d_a1 * t48));
+  const double t54 = inv_d_a1 * t43 + x_a1_x * t46 + (inv_d_a1 * t49 + x_a2_x * t52);
+  const double b_fy = w_leg1_y + (f_E_y + w_leg2_y);
+  const double M_fy_a_E_x = w_leg1_y_by_a_E_x + w_leg2_y_by_a_E_x;
+  const double M_fy_a_E_y = w_leg1_y_by_a_E_y - (p.mE - w_leg2_y_by_a_E_y);
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_E_x = t53 * t53 + M_fy_a_E_x * M_fy_a_E_x;
+  const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t54 * t54;
+  const double det_M = t54 * M_fy_a_E_x - t53 * M_fy_a_E_y;
+  if (!(det_M * det_M >= 1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  const double inv_det_M = 1.0 / det_M;
+  const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t54 * b_fy));
+  const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t53 * b_fy);
+  // --- outputs ---
+  xdd[0] = xdd_a_E_x;  // platform a_E_x
+  xdd[1] = xdd_a_E_y;  // platform a_E_y
+  xdd[2] = 0.0;  // platform a_E_z
+  return Status::ok;
+}
+
+Status jacobian(const double* s, const Params& p, double* J) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * p.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- Jacobian: q_dot = J X_dot, row i = (C_i^T x_n / kappa)^T (eq. 37-43) ---
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double J_p1_tau_E_dot_x = x_a1_x * inv_kappa_leg1;
+  const double J_p1_tau_E_dot_y = x_a1_y * inv_kappa_leg1;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double J_p2_tau_E_dot_x = x_a2_x * inv_kappa_leg2;
+  const double J_p2_tau_E_dot_y = x_a2_y * inv_kappa_leg2;
+  // --- outputs ---
+  J[0] = J_p1_tau_E_dot_x;  // d p1.tau / d E_dot_x
+  J[1] = J_p1_tau_E_dot_y;  // d p1.tau / d E_dot_y
+  J[2] = J_p2_tau_E_dot_x;  // d p2.tau / d E_dot_x
+  J[3] = J_p2_tau_E_dot_y;  // d p2.tau / d E_dot_y
+  return Status::ok;
+}
+
 }  // namespace kedyn::five_bar
 
 extern "C" int kedyn_five_bar_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -465,7 +820,7 @@ extern "C" int kedyn_five_bar_idm(const double* s, const double* sd, const doubl
 }
 
 extern "C" void kedyn_five_bar_check_state(const double* s, const double* sd, const double* params,
-                                          double* residual) noexcept {
+                                           double* residual) noexcept {
   kedyn::five_bar::Params p;
   if (params != nullptr) {
     p.g0 = params[0];
@@ -482,8 +837,8 @@ extern "C" void kedyn_five_bar_check_state(const double* s, const double* sd, co
   kedyn::five_bar::check_state(s, sd, p, residual);
 }
 
-extern "C" int kedyn_five_bar_fdm(const double* s, const double* sd, const double* gamma, const double* params,
-                                  double* xdd) noexcept {
+extern "C" int kedyn_five_bar_fdm(const double* s, const double* sd, const double* gamma,
+                                  const double* params, double* xdd) noexcept {
   kedyn::five_bar::Params p;
   if (params != nullptr) {
     p.g0 = params[0];
@@ -517,3 +872,57 @@ extern "C" int kedyn_five_bar_accelerations(const double* s, const double* sd, c
   }
   return static_cast<int>(kedyn::five_bar::accelerations(s, sd, xdd, p, sdd));
 }
+
+extern "C" int kedyn_five_bar_idm_wrench(const double* s, const double* sd, const double* sdd,
+                                         const double* params, const double* wrench, double* gamma) noexcept {
+  kedyn::five_bar::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mE = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fp = params[9];
+  }
+  return static_cast<int>(kedyn::five_bar::idm_wrench(s, sd, sdd, p, wrench, gamma));
+}
+
+extern "C" int kedyn_five_bar_fdm_wrench(const double* s, const double* sd, const double* gamma,
+                                         const double* params, const double* wrench, double* xdd) noexcept {
+  kedyn::five_bar::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mE = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fp = params[9];
+  }
+  return static_cast<int>(kedyn::five_bar::fdm_wrench(s, sd, gamma, p, wrench, xdd));
+}
+
+extern "C" int kedyn_five_bar_jacobian(const double* s, const double* params, double* J) noexcept {
+  kedyn::five_bar::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mE = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fp = params[9];
+  }
+  return static_cast<int>(kedyn::five_bar::jacobian(s, p, J));
+}
+

@@ -2,7 +2,8 @@
 // Stages follow the paper: kinematics (eq. 11-15, 27-33), motion constraints
 // (37-46), forces (Table 2, 16-21), dynamic coordinates (52-57), solve (58-59).
 // Locals: x_e = s (direction of element e), xd_e = sd, xdd_e = sdd; d_e, dd_e,
-// ddd_e its length and derivatives; platform p, v, a, R, omega, alpha.
+// ddd_e its length and derivatives; platform p, v, a, R, omega, alpha;
+// f_ext, m_ext the external wrench.
 // fdm and accelerations derive xdd_e and ddd_e from the platform acceleration
 // xdd (a_E_x.. for a point platform); in the fdm, NAME_by_a_x is the
 // coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
@@ -530,7 +531,8 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   return Status::ok;
 }
 
-Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p, double* sdd) noexcept {
+Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p,
+                     double* sdd) noexcept {
   // --- inputs ---
   const double x_b1_x = s[1];
   const double x_b1_y = s[2];
@@ -592,10 +594,490 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   return Status::ok;
 }
 
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Params& p, const double* wrench,
+                  double* gamma) noexcept {
+  // --- inputs ---
+  const double x_b1_x = s[1];
+  const double x_b1_y = s[2];
+  const double x_b1_z = s[3];
+  const double x_b2_x = s[5];
+  const double x_b2_y = s[6];
+  const double x_b2_z = s[7];
+  const double x_b3_x = s[9];
+  const double x_b3_y = s[10];
+  const double x_b3_z = s[11];
+  const double dd_s1 = sd[0];
+  const double xd_b1_x = sd[1];
+  const double xd_b1_y = sd[2];
+  const double xd_b1_z = sd[3];
+  const double dd_s2 = sd[4];
+  const double xd_b2_x = sd[5];
+  const double xd_b2_y = sd[6];
+  const double xd_b2_z = sd[7];
+  const double dd_s3 = sd[8];
+  const double xd_b3_x = sd[9];
+  const double xd_b3_y = sd[10];
+  const double xd_b3_z = sd[11];
+  const double ddd_s1 = sdd[0];
+  const double xdd_b1_x = sdd[1];
+  const double xdd_b1_y = sdd[2];
+  const double xdd_b1_z = sdd[3];
+  const double ddd_s2 = sdd[4];
+  const double xdd_b2_x = sdd[5];
+  const double xdd_b2_y = sdd[6];
+  const double xdd_b2_z = sdd[7];
+  const double ddd_s3 = sdd[8];
+  const double xdd_b3_x = sdd[9];
+  const double xdd_b3_y = sdd[10];
+  const double xdd_b3_z = sdd[11];
+  const double a_x = sdd[12];
+  const double a_y = sdd[13];
+  const double a_z = sdd[14];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double f_ext_z = wrench[2];
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
+  const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
+  const double omega_b1_z = xd_b1_y * x_b1_x - x_b1_y * xd_b1_x;
+  const double omegad_b1_x = x_b1_y * xdd_b1_z - x_b1_z * xdd_b1_y;
+  const double omegad_b1_y = x_b1_z * xdd_b1_x - x_b1_x * xdd_b1_z;
+  const double omegad_b1_z = x_b1_x * xdd_b1_y - x_b1_y * xdd_b1_x;
+  const double omega_b2_x = xd_b2_z * x_b2_y - xd_b2_y * x_b2_z;
+  const double omega_b2_y = x_b2_z * xd_b2_x - xd_b2_z * x_b2_x;
+  const double omega_b2_z = xd_b2_y * x_b2_x - x_b2_y * xd_b2_x;
+  const double omegad_b2_x = x_b2_y * xdd_b2_z - x_b2_z * xdd_b2_y;
+  const double omegad_b2_y = x_b2_z * xdd_b2_x - x_b2_x * xdd_b2_z;
+  const double omegad_b2_z = x_b2_x * xdd_b2_y - x_b2_y * xdd_b2_x;
+  const double omega_b3_x = x_b3_y * xd_b3_z - x_b3_z * xd_b3_y;
+  const double omega_b3_y = x_b3_z * xd_b3_x - xd_b3_z * x_b3_x;
+  const double omega_b3_z = xd_b3_y * x_b3_x - x_b3_y * xd_b3_x;
+  const double omegad_b3_x = x_b3_y * xdd_b3_z - x_b3_z * xdd_b3_y;
+  const double omegad_b3_y = x_b3_z * xdd_b3_x - x_b3_x * xdd_b3_z;
+  const double omegad_b3_z = x_b3_x * xdd_b3_y - x_b3_y * xdd_b3_x;
+  const double acc_A_leg1_tip_y = xdd_b1_y * p.L;
+  const double acc_A_leg1_tip_z = xdd_b1_z * p.L;
+  const double acc_A_leg2_tip_x = xdd_b2_x * p.L;
+  const double acc_A_leg2_tip_z = xdd_b2_z * p.L;
+  const double acc_A_leg3_tip_x = xdd_b3_x * p.L;
+  const double acc_A_leg3_tip_y = xdd_b3_y * p.L;
+  const double acc_S_b1_x = ddd_s1 + xdd_b1_x * p.L * 0.5;
+  const double acc_S_b1_y = acc_A_leg1_tip_y * 0.5;
+  const double acc_S_b1_z = acc_A_leg1_tip_z * 0.5;
+  const double acc_S_b2_x = acc_A_leg2_tip_x * 0.5;
+  const double acc_S_b2_y = ddd_s2 + xdd_b2_y * p.L * 0.5;
+  const double acc_S_b2_z = acc_A_leg2_tip_z * 0.5;
+  const double acc_S_b3_x = acc_A_leg3_tip_x * 0.5;
+  const double acc_S_b3_y = acc_A_leg3_tip_y * 0.5;
+  const double acc_S_b3_z = xdd_b3_z * p.L * 0.5 - ddd_s3;
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t0 = acc_S_b1_x * p.mb;
+  const double t1 = p.L * p.L;
+  const double t2 = acc_S_b2_y * p.mb;
+  const double t3 = p.mb * (acc_S_b3_z + p.g0);
+  const double T_tip_leg1_x = omega_b1_x * p.fu;
+  const double T_tip_leg1_y = omega_b1_y * p.fu;
+  const double T_tip_leg1_z = omega_b1_z * p.fu;
+  const double T_tip_leg2_x = omega_b2_x * p.fu;
+  const double T_tip_leg2_y = omega_b2_y * p.fu;
+  const double T_tip_leg2_z = omega_b2_z * p.fu;
+  const double T_tip_leg3_x = omega_b3_x * p.fu;
+  const double T_tip_leg3_y = omega_b3_y * p.fu;
+  const double T_tip_leg3_z = omega_b3_z * p.fu;
+  const double f_platform_x = f_ext_x - p.mP * a_x;
+  const double f_platform_y = f_ext_y - p.mP * a_y;
+  const double f_platform_z = f_ext_z - p.mP * (p.g0 + a_z);
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double t4 = omegad_b1_x * p.mb * t1 * 0.08333333333333333 + (T_tip_leg1_x + T_tip_leg1_x);
+  const double t5 = 0.08333333333333333 * (t1 * (omegad_b1_y * p.mb)) + (T_tip_leg1_y + T_tip_leg1_y);
+  const double t6 = 0.08333333333333333 * (t1 * (omegad_b1_z * p.mb)) + (T_tip_leg1_z + T_tip_leg1_z);
+  const double F_x_b1_y = x_b1_z * t4 - (0.5 * (p.L * (acc_S_b1_y * p.mb)) + x_b1_x * t6);
+  const double F_x_b1_z = x_b1_x * t5 - (0.5 * (p.L * (p.mb * (acc_S_b1_z + p.g0))) + x_b1_y * t4);
+  const double inv_d_b1 = 1.0 / p.L;
+  const double t7 = (0.5 * (p.L * t0) - x_b1_y * t6 + x_b1_z * t5) * inv_d_b1;
+  const double t8 = (ddd_s1 * p.mc + (t0 + (p.fv * dd_s1 + ddd_s1 * p.mrot + kd_sign(dd_s1) * p.fc)) - t7) / x_b1_x;
+  const double mu_leg1_by_s1_force = 1.0 / x_b1_x;
+  const double w_leg1_x_by_s1_force = x_b1_x * mu_leg1_by_s1_force;
+  const double w_leg1_y = F_x_b1_y * inv_d_b1 - x_b1_y * t8;
+  const double w_leg1_y_by_s1_force = x_b1_y * mu_leg1_by_s1_force;
+  const double w_leg1_z = F_x_b1_z * inv_d_b1 - x_b1_z * t8;
+  const double w_leg1_z_by_s1_force = x_b1_z * mu_leg1_by_s1_force;
+  const double t9 = 0.08333333333333333 * (t1 * (omegad_b2_x * p.mb)) + (T_tip_leg2_x + T_tip_leg2_x);
+  const double t10 = 0.08333333333333333 * (t1 * (omegad_b2_y * p.mb)) + (T_tip_leg2_y + T_tip_leg2_y);
+  const double t11 = 0.08333333333333333 * (t1 * (omegad_b2_z * p.mb)) + (T_tip_leg2_z + T_tip_leg2_z);
+  const double t12 = inv_d_b1 * (0.5 * (p.L * t2) - x_b2_z * t9 + x_b2_x * t11);
+  const double t13 = (t2 + (ddd_s2 * p.mc + (ddd_s2 * p.mrot + p.fv * dd_s2 + p.fc * kd_sign(dd_s2))) - t12) / x_b2_y;
+  const double mu_leg2_by_s2_force = 1.0 / x_b2_y;
+  const double w_leg2_x_by_s2_force = x_b2_x * mu_leg2_by_s2_force;
+  const double w_leg2_y_by_s2_force = x_b2_y * mu_leg2_by_s2_force;
+  const double w_leg2_z_by_s2_force = x_b2_z * mu_leg2_by_s2_force;
+  const double F_d_s3 = p.mc * (p.g0 - ddd_s3) + (t3 - (ddd_s3 * p.mrot + p.fc * kd_sign(dd_s3) + p.fv * dd_s3));
+  const double t14 = 0.08333333333333333 * (t1 * (omegad_b3_x * p.mb)) + (T_tip_leg3_x + T_tip_leg3_x);
+  const double t15 = 0.08333333333333333 * (t1 * (omegad_b3_y * p.mb)) + (T_tip_leg3_y + T_tip_leg3_y);
+  const double t16 = 0.08333333333333333 * (t1 * (omegad_b3_z * p.mb)) + (T_tip_leg3_z + T_tip_leg3_z);
+  const double F_x_b3_x = x_b3_y * t16 - x_b3_z * t15 - 0.5 * (p.L * (acc_S_b3_x * p.mb));
+  const double t17 = inv_d_b1 * (0.5 * (p.L * t3) - x_b3_x * t15 + x_b3_y * t14);
+  const double t18 = (F_d_s3 - t17) / x_b3_z;
+  const double t19 = 1.0 / x_b3_z;
+  const double w_leg3_x = inv_d_b1 * F_x_b3_x - x_b3_x * t18;
+  const double t20 = x_b3_x * t19;
+  const double t21 = x_b3_y * t19;
+  const double t22 = x_b3_z * t19;
+  const double b_fx = w_leg3_x + (f_platform_x - (inv_d_b1 * (0.5 * (p.L * (acc_S_b2_x * p.mb)) + (x_b2_z * t10 - x_b2_y * t11)) + x_b2_x * t13)) - (t7 + x_b1_x * t8);
+  const double b_fy = w_leg1_y + (f_platform_y - (t12 + x_b2_y * t13) - (inv_d_b1 * (0.5 * (p.L * (acc_S_b3_y * p.mb)) + (x_b3_x * t16 - x_b3_z * t14)) + x_b3_y * t18));
+  const double b_fz = w_leg1_z + (f_platform_z - (x_b2_z * t13 + inv_d_b1 * (0.5 * (p.L * (p.mb * (acc_S_b2_z + p.g0))) + (x_b2_y * t9 - x_b2_x * t10))) - (t17 + x_b3_z * t18));
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_s1_force = w_leg1_y_by_s1_force * w_leg1_y_by_s1_force + w_leg1_z_by_s1_force * w_leg1_z_by_s1_force + w_leg1_x_by_s1_force * w_leg1_x_by_s1_force;
+  const double norm2_A_s2_force = w_leg2_y_by_s2_force * w_leg2_y_by_s2_force + w_leg2_z_by_s2_force * w_leg2_z_by_s2_force + w_leg2_x_by_s2_force * w_leg2_x_by_s2_force;
+  const double norm2_A_s3_force = t22 * t22 + t20 * t20 + t21 * t21;
+  const double t23 = w_leg1_y_by_s1_force * w_leg2_z_by_s2_force - w_leg1_z_by_s1_force * w_leg2_y_by_s2_force;
+  const double t24 = w_leg2_y_by_s2_force * t22 - w_leg2_z_by_s2_force * t21;
+  const double t25 = w_leg1_y_by_s1_force * t22 - w_leg1_z_by_s1_force * t21;
+  const double det_A = w_leg2_x_by_s2_force * t25 - (t20 * t23 + w_leg1_x_by_s1_force * t24);
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  const double inv_det_A = 1.0 / det_A;
+  const double t26 = w_leg2_y_by_s2_force * b_fz - w_leg2_z_by_s2_force * b_fy;
+  const double t27 = t21 * b_fz - t22 * b_fy;
+  const double Gamma_s1_force = inv_det_A * (w_leg2_x_by_s2_force * t27 - t20 * t26 + b_fx * t24);
+  const double t28 = w_leg1_y_by_s1_force * b_fz - w_leg1_z_by_s1_force * b_fy;
+  const double Gamma_s2_force = -(inv_det_A * (w_leg1_x_by_s1_force * t27 + b_fx * t25 - t20 * t28));
+  const double Gamma_s3_force = inv_det_A * (w_leg2_x_by_s2_force * t28 - b_fx * t23 - w_leg1_x_by_s1_force * t26);
+  // --- outputs ---
+  gamma[0] = Gamma_s1_force;  // s1.force
+  gamma[1] = Gamma_s2_force;  // s2.force
+  gamma[2] = Gamma_s3_force;  // s3.force
+  return Status::ok;
+}
+
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Params& p,
+                  const double* wrench, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_b1_x = s[1];
+  const double x_b1_y = s[2];
+  const double x_b1_z = s[3];
+  const double x_b2_x = s[5];
+  const double x_b2_y = s[6];
+  const double x_b2_z = s[7];
+  const double x_b3_x = s[9];
+  const double x_b3_y = s[10];
+  const double x_b3_z = s[11];
+  const double dd_s1 = sd[0];
+  const double xd_b1_x = sd[1];
+  const double xd_b1_y = sd[2];
+  const double xd_b1_z = sd[3];
+  const double dd_s2 = sd[4];
+  const double xd_b2_x = sd[5];
+  const double xd_b2_y = sd[6];
+  const double xd_b2_z = sd[7];
+  const double dd_s3 = sd[8];
+  const double xd_b3_x = sd[9];
+  const double xd_b3_y = sd[10];
+  const double xd_b3_z = sd[11];
+  const double Gamma_s1_force = gamma[0];
+  const double Gamma_s2_force = gamma[1];
+  const double Gamma_s3_force = gamma[2];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double f_ext_z = wrench[2];
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
+  const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
+  const double omega_b1_z = xd_b1_y * x_b1_x - x_b1_y * xd_b1_x;
+  const double omega_b2_x = xd_b2_z * x_b2_y - xd_b2_y * x_b2_z;
+  const double omega_b2_y = x_b2_z * xd_b2_x - xd_b2_z * x_b2_x;
+  const double omega_b2_z = xd_b2_y * x_b2_x - x_b2_y * xd_b2_x;
+  const double omega_b3_x = x_b3_y * xd_b3_z - x_b3_z * xd_b3_y;
+  const double omega_b3_y = x_b3_z * xd_b3_x - xd_b3_z * x_b3_x;
+  const double omega_b3_z = xd_b3_y * x_b3_x - x_b3_y * xd_b3_x;
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  const double xd2_b1 = xd_b1_z * xd_b1_z + xd_b1_y * xd_b1_y + xd_b1_x * xd_b1_x;
+  const double inv_kappa_leg1 = 1.0 / x_b1_x;
+  const double udd_leg1 = xd2_b1 * (inv_kappa_leg1 * p.L);
+  const double udd_leg1_by_a_x = x_b1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_y = x_b1_y * inv_kappa_leg1;
+  const double udd_leg1_by_a_z = x_b1_z * inv_kappa_leg1;
+  const double inv_d_b1 = 1.0 / p.L;
+  const double t0 = udd_leg1 * inv_d_b1;
+  const double t1 = inv_d_b1 * (udd_leg1_by_a_x - 1.0);
+  const double t2 = udd_leg1_by_a_y * inv_d_b1;
+  const double t3 = udd_leg1_by_a_z * inv_d_b1;
+  const double xd2_b2 = xd_b2_y * xd_b2_y + xd_b2_z * xd_b2_z + xd_b2_x * xd_b2_x;
+  const double inv_kappa_leg2 = 1.0 / x_b2_y;
+  const double udd_leg2 = xd2_b2 * (p.L * inv_kappa_leg2);
+  const double udd_leg2_by_a_x = x_b2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_y = x_b2_y * inv_kappa_leg2;
+  const double udd_leg2_by_a_z = x_b2_z * inv_kappa_leg2;
+  const double t4 = inv_d_b1 * udd_leg2;
+  const double t5 = inv_d_b1 * udd_leg2_by_a_x;
+  const double t6 = inv_d_b1 * (udd_leg2_by_a_y - 1.0);
+  const double t7 = inv_d_b1 * udd_leg2_by_a_z;
+  const double xd2_b3 = xd_b3_x * xd_b3_x + xd_b3_z * xd_b3_z + xd_b3_y * xd_b3_y;
+  const double t8 = 1.0 / x_b3_z;
+  const double t9 = xd2_b3 * (p.L * t8);
+  const double t10 = x_b3_x * t8;
+  const double t11 = x_b3_y * t8;
+  const double t12 = x_b3_z * t8;
+  const double t13 = inv_d_b1 * t9;
+  const double t14 = inv_d_b1 * t10;
+  const double t15 = inv_d_b1 * t11;
+  const double xdd_b3_z_by_a_z = inv_d_b1 * (1.0 - t12);
+  const double omegad_b1_x_by_a_z = x_b1_y * inv_d_b1;
+  const double t16 = x_b1_x * inv_d_b1;
+  const double omegad_b1_z = x_b1_y * t0;
+  const double omegad_b1_z_by_a_x = x_b1_y * t1;
+  const double omegad_b1_z_by_a_y = t16 + x_b1_y * t2;
+  const double omegad_b1_z_by_a_z = x_b1_y * t3;
+  const double omegad_b2_x = x_b2_z * t4;
+  const double omegad_b2_x_by_a_x = x_b2_z * t5;
+  const double omegad_b2_x_by_a_y = x_b2_z * t6;
+  const double t17 = x_b2_y * inv_d_b1;
+  const double omegad_b2_x_by_a_z = x_b2_z * t7 + t17;
+  const double omegad_b2_y_by_a_x = x_b2_z * inv_d_b1;
+  const double t18 = x_b3_z * inv_d_b1;
+  const double omegad_b3_x_by_a_z = x_b3_y * xdd_b3_z_by_a_z;
+  const double omegad_b3_y = x_b3_x * t13;
+  const double omegad_b3_y_by_a_x = t18 + x_b3_x * t14;
+  const double omegad_b3_y_by_a_y = x_b3_x * t15;
+  const double omegad_b3_z_by_a_y = x_b3_x * inv_d_b1;
+  const double acc_A_leg1_tip_y_by_a_y = p.L * inv_d_b1;
+  const double acc_S_b1_x = udd_leg1 - p.L * t0 * 0.5;
+  const double acc_S_b1_x_by_a_x = udd_leg1_by_a_x - p.L * t1 * 0.5;
+  const double acc_S_b1_x_by_a_y = udd_leg1_by_a_y - p.L * t2 * 0.5;
+  const double acc_S_b1_x_by_a_z = udd_leg1_by_a_z - p.L * t3 * 0.5;
+  const double acc_S_b1_y_by_a_y = acc_A_leg1_tip_y_by_a_y * 0.5;
+  const double acc_S_b2_y = udd_leg2 - p.L * t4 * 0.5;
+  const double acc_S_b2_y_by_a_x = udd_leg2_by_a_x - p.L * t5 * 0.5;
+  const double acc_S_b2_y_by_a_y = udd_leg2_by_a_y - p.L * t6 * 0.5;
+  const double acc_S_b2_y_by_a_z = udd_leg2_by_a_z - p.L * t7 * 0.5;
+  const double acc_S_b3_z = t9 - p.L * t13 * 0.5;
+  const double acc_S_b3_z_by_a_x = t10 - p.L * t14 * 0.5;
+  const double acc_S_b3_z_by_a_y = t11 - p.L * t15 * 0.5;
+  const double acc_S_b3_z_by_a_z = t12 + p.L * xdd_b3_z_by_a_z * 0.5;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t19 = acc_S_b1_x * p.mb;
+  const double t20 = acc_S_b1_x_by_a_x * p.mb;
+  const double t21 = acc_S_b1_x_by_a_y * p.mb;
+  const double t22 = acc_S_b1_x_by_a_z * p.mb;
+  const double t23 = p.L * p.L;
+  const double tau_b1_x_by_a_y = x_b1_z * inv_d_b1 * p.mb * t23 * 0.08333333333333333;
+  const double t24 = 0.08333333333333333 * (t23 * (omegad_b1_x_by_a_z * p.mb));
+  const double tau_b1_y = 0.08333333333333333 * (t23 * (x_b1_z * t0 * p.mb));
+  const double t25 = p.mb * t23;
+  const double tau_b1_y_by_a_x = 0.08333333333333333 * (x_b1_z * t1 * t25);
+  const double tau_b1_y_by_a_y = 0.08333333333333333 * (x_b1_z * t2 * t25);
+  const double tau_b1_y_by_a_z = 0.08333333333333333 * ((x_b1_z * t3 + t16) * t25);
+  const double t26 = 0.08333333333333333 * (t23 * (omegad_b1_z_by_a_x * p.mb));
+  const double t27 = 0.08333333333333333 * (t23 * (omegad_b1_z_by_a_y * p.mb));
+  const double t28 = 0.08333333333333333 * (t23 * (omegad_b1_z_by_a_z * p.mb));
+  const double t29 = acc_S_b2_y * p.mb;
+  const double t30 = acc_S_b2_y_by_a_x * p.mb;
+  const double t31 = acc_S_b2_y_by_a_y * p.mb;
+  const double t32 = acc_S_b2_y_by_a_z * p.mb;
+  const double t33 = 0.08333333333333333 * (t23 * (omegad_b2_x_by_a_x * p.mb));
+  const double t34 = 0.08333333333333333 * (t23 * (omegad_b2_x_by_a_y * p.mb));
+  const double t35 = 0.08333333333333333 * (t23 * (omegad_b2_x_by_a_z * p.mb));
+  const double t36 = 0.08333333333333333 * (t23 * (omegad_b2_y_by_a_x * p.mb));
+  const double tau_b2_y_by_a_z = 0.08333333333333333 * (t23 * (x_b2_x * inv_d_b1 * p.mb));
+  const double tau_b2_z = 0.08333333333333333 * (t23 * (x_b2_x * t4 * p.mb));
+  const double tau_b2_z_by_a_x = 0.08333333333333333 * (t23 * ((t17 + x_b2_x * t5) * p.mb));
+  const double tau_b2_z_by_a_y = 0.08333333333333333 * (t23 * (x_b2_x * t6 * p.mb));
+  const double tau_b2_z_by_a_z = 0.08333333333333333 * (t23 * (x_b2_x * t7 * p.mb));
+  const double t37 = p.mb * (acc_S_b3_z + p.g0);
+  const double t38 = acc_S_b3_z_by_a_x * p.mb;
+  const double t39 = acc_S_b3_z_by_a_y * p.mb;
+  const double t40 = acc_S_b3_z_by_a_z * p.mb;
+  const double tau_b3_x = 0.08333333333333333 * (t23 * (x_b3_y * t13 * p.mb));
+  const double tau_b3_x_by_a_x = 0.08333333333333333 * (t23 * (x_b3_y * t14 * p.mb));
+  const double tau_b3_x_by_a_y = 0.08333333333333333 * (t23 * ((x_b3_y * t15 + t18) * p.mb));
+  const double t41 = 0.08333333333333333 * (t23 * (omegad_b3_x_by_a_z * p.mb));
+  const double t42 = 0.08333333333333333 * (t23 * (omegad_b3_y_by_a_x * p.mb));
+  const double t43 = 0.08333333333333333 * (t23 * (omegad_b3_y_by_a_y * p.mb));
+  const double tau_b3_y_by_a_z = 0.08333333333333333 * (t23 * (x_b3_x * xdd_b3_z_by_a_z * p.mb));
+  const double tau_b3_z_by_a_x = 0.08333333333333333 * (t23 * (x_b3_y * inv_d_b1 * p.mb));
+  const double t44 = 0.08333333333333333 * (t23 * (omegad_b3_z_by_a_y * p.mb));
+  const double T_tip_leg1_x = omega_b1_x * p.fu;
+  const double T_tip_leg1_y = omega_b1_y * p.fu;
+  const double T_tip_leg1_z = omega_b1_z * p.fu;
+  const double T_tip_leg2_x = omega_b2_x * p.fu;
+  const double T_tip_leg2_y = omega_b2_y * p.fu;
+  const double T_tip_leg2_z = omega_b2_z * p.fu;
+  const double F_act_s3 = Gamma_s3_force - (p.fc * kd_sign(dd_s3) - t9 * p.mrot + p.fv * dd_s3);
+  const double F_act_s3_by_a_x = t10 * p.mrot;
+  const double F_act_s3_by_a_y = t11 * p.mrot;
+  const double F_act_s3_by_a_z = t12 * p.mrot;
+  const double T_tip_leg3_x = omega_b3_x * p.fu;
+  const double T_tip_leg3_y = omega_b3_y * p.fu;
+  const double T_tip_leg3_z = omega_b3_z * p.fu;
+  const double f_platform_z = f_ext_z - p.g0 * p.mP;
+  const double t45 = T_tip_leg1_x + T_tip_leg1_x;
+  const double t46 = T_tip_leg2_y + T_tip_leg2_y;
+  const double t47 = T_tip_leg3_z + T_tip_leg3_z;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double t48 = 0.5 * (p.L * (acc_S_b1_y_by_a_y * p.mb));
+  const double t49 = 0.5 * (p.L * (p.g0 * p.mb));
+  const double tau_total_b1_y = tau_b1_y - (T_tip_leg1_y + T_tip_leg1_y);
+  const double t50 = 0.08333333333333333 * (t23 * (omegad_b1_z * p.mb)) + (T_tip_leg1_z + T_tip_leg1_z);
+  const double F_x_b1_x = x_b1_z * tau_total_b1_y - (0.5 * (p.L * t19) - x_b1_y * t50);
+  const double F_x_b1_x_by_a_x = x_b1_z * tau_b1_y_by_a_x + x_b1_y * t26 - 0.5 * (p.L * t20);
+  const double F_x_b1_x_by_a_y = x_b1_z * tau_b1_y_by_a_y - (0.5 * (p.L * t21) - x_b1_y * t27);
+  const double F_x_b1_x_by_a_z = x_b1_z * tau_b1_y_by_a_z - 0.5 * (p.L * t22) + x_b1_y * t28;
+  const double F_x_b1_y = x_b1_z * t45 - x_b1_x * t50;
+  const double F_x_b1_y_by_a_z = x_b1_z * t24 - x_b1_x * t28;
+  const double F_x_b1_z_by_a_y = x_b1_y * tau_b1_x_by_a_y - x_b1_x * tau_b1_y_by_a_y;
+  const double t51 = inv_d_b1 * F_x_b1_x;
+  const double t52 = (udd_leg1 * p.mc + (t19 + (udd_leg1 * p.mrot + p.fv * dd_s1 - Gamma_s1_force + kd_sign(dd_s1) * p.fc)) + t51) / x_b1_x;
+  const double t53 = inv_d_b1 * F_x_b1_x_by_a_x;
+  const double t54 = (udd_leg1_by_a_x * p.mrot + (udd_leg1_by_a_x * p.mc + t20) + t53) / x_b1_x;
+  const double t55 = inv_d_b1 * F_x_b1_x_by_a_y;
+  const double t56 = (udd_leg1_by_a_y * p.mrot + (udd_leg1_by_a_y * p.mc + t21) + t55) / x_b1_x;
+  const double t57 = inv_d_b1 * F_x_b1_x_by_a_z;
+  const double t58 = (udd_leg1_by_a_z * p.mrot + (udd_leg1_by_a_z * p.mc + t22) + t57) / x_b1_x;
+  const double w_leg1_x = t51 - x_b1_x * t52;
+  const double w_leg1_x_by_a_x = t53 - x_b1_x * t54;
+  const double w_leg1_x_by_a_y = t55 - x_b1_x * t56;
+  const double w_leg1_x_by_a_z = t57 - x_b1_x * t58;
+  const double w_leg1_y = inv_d_b1 * F_x_b1_y - x_b1_y * t52;
+  const double w_leg1_y_by_a_z = inv_d_b1 * F_x_b1_y_by_a_z - x_b1_y * t58;
+  const double w_leg1_z_by_a_y = inv_d_b1 * F_x_b1_z_by_a_y - x_b1_z * t56;
+  const double t59 = 0.08333333333333333 * (t23 * (omegad_b2_x * p.mb)) + (T_tip_leg2_x + T_tip_leg2_x);
+  const double tau_total_b2_z = tau_b2_z - (T_tip_leg2_z + T_tip_leg2_z);
+  const double F_x_b2_x_by_a_z = x_b2_z * tau_b2_y_by_a_z - x_b2_y * tau_b2_z_by_a_z;
+  const double F_x_b2_y = x_b2_x * tau_total_b2_z - (0.5 * (p.L * t29) - x_b2_z * t59);
+  const double F_x_b2_y_by_a_x = x_b2_x * tau_b2_z_by_a_x - 0.5 * (p.L * t30) + x_b2_z * t33;
+  const double F_x_b2_y_by_a_y = x_b2_z * t34 - 0.5 * (p.L * t31) + x_b2_x * tau_b2_z_by_a_y;
+  const double F_x_b2_y_by_a_z = x_b2_z * t35 - 0.5 * (p.L * t32) + x_b2_x * tau_b2_z_by_a_z;
+  const double F_x_b2_z = x_b2_x * t46 - (t49 + x_b2_y * t59);
+  const double F_x_b2_z_by_a_x = x_b2_x * t36 - x_b2_y * t33;
+  const double t60 = inv_d_b1 * F_x_b2_y;
+  const double t61 = (t29 + (udd_leg2 * p.mc + (udd_leg2 * p.mrot + p.fv * dd_s2 - Gamma_s2_force + p.fc * kd_sign(dd_s2))) + t60) / x_b2_y;
+  const double t62 = inv_d_b1 * F_x_b2_y_by_a_x;
+  const double t63 = (t30 + (udd_leg2_by_a_x * p.mc + udd_leg2_by_a_x * p.mrot) + t62) / x_b2_y;
+  const double t64 = inv_d_b1 * F_x_b2_y_by_a_y;
+  const double t65 = (t31 + (udd_leg2_by_a_y * p.mc + udd_leg2_by_a_y * p.mrot) + t64) / x_b2_y;
+  const double t66 = inv_d_b1 * F_x_b2_y_by_a_z;
+  const double t67 = (t32 + (udd_leg2_by_a_z * p.mc + udd_leg2_by_a_z * p.mrot) + t66) / x_b2_y;
+  const double w_leg2_x_by_a_z = inv_d_b1 * F_x_b2_x_by_a_z - x_b2_x * t67;
+  const double w_leg2_y = t60 - x_b2_y * t61;
+  const double w_leg2_y_by_a_x = t62 - x_b2_y * t63;
+  const double w_leg2_y_by_a_y = t64 - x_b2_y * t65;
+  const double w_leg2_y_by_a_z = t66 - x_b2_y * t67;
+  const double w_leg2_z = inv_d_b1 * F_x_b2_z - x_b2_z * t61;
+  const double w_leg2_z_by_a_x = inv_d_b1 * F_x_b2_z_by_a_x - x_b2_z * t63;
+  const double F_d_s3 = p.mc * (t9 + p.g0) + (t37 + F_act_s3);
+  const double F_d_s3_by_a_x = F_act_s3_by_a_x + (t10 * p.mc + t38);
+  const double F_d_s3_by_a_y = F_act_s3_by_a_y + (t11 * p.mc + t39);
+  const double F_d_s3_by_a_z = F_act_s3_by_a_z + (t12 * p.mc + t40);
+  const double tau_total_b3_x = tau_b3_x - (T_tip_leg3_x + T_tip_leg3_x);
+  const double t68 = 0.08333333333333333 * (t23 * (omegad_b3_y * p.mb)) + (T_tip_leg3_y + T_tip_leg3_y);
+  const double F_x_b3_x = x_b3_y * t47 - x_b3_z * t68;
+  const double F_x_b3_x_by_a_y = x_b3_y * t44 - x_b3_z * t43;
+  const double F_x_b3_x_by_a_z = x_b3_z * tau_b3_y_by_a_z;
+  const double F_x_b3_y_by_a_x = x_b3_x * tau_b3_z_by_a_x - x_b3_z * tau_b3_x_by_a_x;
+  const double F_x_b3_y_by_a_z = x_b3_z * t41;
+  const double F_x_b3_z = x_b3_y * tau_total_b3_x - (0.5 * (p.L * t37) - x_b3_x * t68);
+  const double F_x_b3_z_by_a_x = x_b3_y * tau_b3_x_by_a_x - (0.5 * (p.L * t38) - x_b3_x * t42);
+  const double F_x_b3_z_by_a_y = x_b3_y * tau_b3_x_by_a_y - 0.5 * (p.L * t39) + x_b3_x * t43;
+  const double t69 = inv_d_b1 * F_x_b3_z;
+  const double t70 = (F_d_s3 + t69) / x_b3_z;
+  const double t71 = inv_d_b1 * F_x_b3_z_by_a_x;
+  const double t72 = (F_d_s3_by_a_x + t71) / x_b3_z;
+  const double t73 = inv_d_b1 * F_x_b3_z_by_a_y;
+  const double t74 = (F_d_s3_by_a_y + t73) / x_b3_z;
+  const double t75 = inv_d_b1 * (0.5 * (p.L * t40) + (x_b3_x * tau_b3_y_by_a_z + x_b3_y * t41));
+  const double t76 = (F_d_s3_by_a_z - t75) / x_b3_z;
+  const double w_leg3_x = inv_d_b1 * F_x_b3_x - x_b3_x * t70;
+  const double w_leg3_x_by_a_y = inv_d_b1 * F_x_b3_x_by_a_y - x_b3_x * t74;
+  const double w_leg3_x_by_a_z = inv_d_b1 * F_x_b3_x_by_a_z - x_b3_x * t76;
+  const double w_leg3_y_by_a_x = inv_d_b1 * F_x_b3_y_by_a_x - x_b3_y * t72;
+  const double w_leg3_y_by_a_z = inv_d_b1 * F_x_b3_y_by_a_z - x_b3_y * t76;
+  const double w_leg3_z = t69 - x_b3_z * t70;
+  const double w_leg3_z_by_a_x = t71 - x_b3_z * t72;
+  const double w_leg3_z_by_a_y = t73 - x_b3_z * t74;
+  const double b_fx = w_leg1_x + (w_leg3_x + (f_ext_x - (inv_d_b1 * (x_b2_z * t46 + x_b2_y * tau_total_b2_z) + x_b2_x * t61)));
+  const double M_fx_a_x = w_leg1_x_by_a_x - (x_b2_x * t63 + inv_d_b1 * (t48 + x_b2_y * tau_b2_z_by_a_x + x_b2_z * t36) + (p.mP + (inv_d_b1 * (t48 + (x_b3_z * t42 + x_b3_y * tau_b3_z_by_a_x)) + x_b3_x * t72)));
+  const double M_fx_a_y = w_leg1_x_by_a_y + (w_leg3_x_by_a_y - (x_b2_x * t65 + inv_d_b1 * (x_b2_y * tau_b2_z_by_a_y)));
+  const double M_fx_a_z = w_leg1_x_by_a_z + (w_leg2_x_by_a_z + w_leg3_x_by_a_z);
+  const double b_fy = w_leg1_y + (w_leg2_y + f_ext_y - (inv_d_b1 * (x_b3_z * tau_total_b3_x + x_b3_x * t47) + x_b3_y * t70));
+  const double M_fy_a_x = w_leg3_y_by_a_x + (w_leg2_y_by_a_x - (x_b1_y * t54 + inv_d_b1 * (x_b1_x * t26)));
+  const double M_fy_a_y = w_leg2_y_by_a_y - p.mP - (inv_d_b1 * (t48 + (x_b1_x * t27 + x_b1_z * tau_b1_x_by_a_y)) + x_b1_y * t56) - (inv_d_b1 * (t48 + x_b3_z * tau_b3_x_by_a_y + x_b3_x * t44) + x_b3_y * t74);
+  const double M_fy_a_z = w_leg3_y_by_a_z + (w_leg1_y_by_a_z + w_leg2_y_by_a_z);
+  const double b_fz = w_leg3_z + (f_platform_z + w_leg2_z) - (inv_d_b1 * (t49 + x_b1_y * t45 + x_b1_x * tau_total_b1_y) + x_b1_z * t52);
+  const double M_fz_a_x = w_leg2_z_by_a_x + w_leg3_z_by_a_x - (inv_d_b1 * (x_b1_x * tau_b1_y_by_a_x) + x_b1_z * t54);
+  const double M_fz_a_y = w_leg1_z_by_a_y + (w_leg3_z_by_a_y - (x_b2_z * t65 + inv_d_b1 * (x_b2_y * t34)));
+  const double t77 = inv_d_b1 * (t48 + x_b1_x * tau_b1_y_by_a_z + x_b1_y * t24) + x_b1_z * t58 + (inv_d_b1 * (t48 + (x_b2_x * tau_b2_y_by_a_z + x_b2_y * t35)) + x_b2_z * t67 + (p.mP + (t75 + x_b3_z * t76)));
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_x = M_fy_a_x * M_fy_a_x + M_fz_a_x * M_fz_a_x + M_fx_a_x * M_fx_a_x;
+  const double norm2_M_a_y = M_fy_a_y * M_fy_a_y + M_fz_a_y * M_fz_a_y + M_fx_a_y * M_fx_a_y;
+  const double norm2_M_a_z = M_fx_a_z * M_fx_a_z + t77 * t77 + M_fy_a_z * M_fy_a_z;
+  const double t78 = M_fy_a_z * M_fz_a_y + M_fy_a_y * t77;
+  const double t79 = M_fy_a_z * M_fz_a_x + M_fy_a_x * t77;
+  const double t80 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
+  const double t81 = M_fx_a_x * t78 - M_fx_a_y * t79 + M_fx_a_z * t80;
+  if (!(t81 * t81 >= 1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  const double t82 = 1.0 / t81;
+  const double t83 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
+  const double t84 = b_fy * t77 + M_fy_a_z * b_fz;
+  const double xdd_a_x = t82 * (M_fx_a_z * t83 + M_fx_a_y * t84 - b_fx * t78);
+  const double t85 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
+  const double xdd_a_y = t82 * (b_fx * t79 - M_fx_a_x * t84 - M_fx_a_z * t85);
+  const double xdd_a_z = t82 * (M_fx_a_y * t85 - M_fx_a_x * t83 - b_fx * t80);
+  // --- outputs ---
+  xdd[0] = xdd_a_x;  // platform a_x
+  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[2] = xdd_a_z;  // platform a_z
+  return Status::ok;
+}
+
+Status jacobian(const double* s, const Params& p, double* J) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double x_b1_x = s[1];
+  const double x_b1_y = s[2];
+  const double x_b1_z = s[3];
+  const double x_b2_x = s[5];
+  const double x_b2_y = s[6];
+  const double x_b2_z = s[7];
+  const double x_b3_x = s[9];
+  const double x_b3_y = s[10];
+  const double x_b3_z = s[11];
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  // --- Jacobian: q_dot = J X_dot, row i = (C_i^T x_n / kappa)^T (eq. 37-43) ---
+  const double inv_kappa_leg1 = 1.0 / x_b1_x;
+  const double J_s1_force_v_x = x_b1_x * inv_kappa_leg1;
+  const double J_s1_force_v_y = x_b1_y * inv_kappa_leg1;
+  const double J_s1_force_v_z = x_b1_z * inv_kappa_leg1;
+  const double inv_kappa_leg2 = 1.0 / x_b2_y;
+  const double J_s2_force_v_x = x_b2_x * inv_kappa_leg2;
+  const double J_s2_force_v_y = x_b2_y * inv_kappa_leg2;
+  const double J_s2_force_v_z = x_b2_z * inv_kappa_leg2;
+  const double t0 = 1.0 / x_b3_z;
+  const double J_s3_force_v_x = -(x_b3_x * t0);
+  const double J_s3_force_v_y = -(x_b3_y * t0);
+  const double J_s3_force_v_z = -(x_b3_z * t0);
+  // --- outputs ---
+  J[0] = J_s1_force_v_x;  // d s1.force / d v_x
+  J[1] = J_s1_force_v_y;  // d s1.force / d v_y
+  J[2] = J_s1_force_v_z;  // d s1.force / d v_z
+  J[3] = J_s2_force_v_x;  // d s2.force / d v_x
+  J[4] = J_s2_force_v_y;  // d s2.force / d v_y
+  J[5] = J_s2_force_v_z;  // d s2.force / d v_z
+  J[6] = J_s3_force_v_x;  // d s3.force / d v_x
+  J[7] = J_s3_force_v_y;  // d s3.force / d v_y
+  J[8] = J_s3_force_v_z;  // d s3.force / d v_z
+  return Status::ok;
+}
+
 }  // namespace kedyn::orthoglide
 
-extern "C" int kedyn_orthoglide_idm(const double* s, const double* sd, const double* sdd, const double* params,
-                                    double* gamma) noexcept {
+extern "C" int kedyn_orthoglide_idm(const double* s, const double* sd, const double* sdd,
+                                    const double* params, double* gamma) noexcept {
   kedyn::orthoglide::Params p;
   if (params != nullptr) {
     p.g0 = params[0];
@@ -612,7 +1094,7 @@ extern "C" int kedyn_orthoglide_idm(const double* s, const double* sd, const dou
 }
 
 extern "C" void kedyn_orthoglide_check_state(const double* s, const double* sd, const double* params,
-                                            double* residual) noexcept {
+                                             double* residual) noexcept {
   kedyn::orthoglide::Params p;
   if (params != nullptr) {
     p.g0 = params[0];
@@ -628,8 +1110,8 @@ extern "C" void kedyn_orthoglide_check_state(const double* s, const double* sd, 
   kedyn::orthoglide::check_state(s, sd, p, residual);
 }
 
-extern "C" int kedyn_orthoglide_fdm(const double* s, const double* sd, const double* gamma, const double* params,
-                                    double* xdd) noexcept {
+extern "C" int kedyn_orthoglide_fdm(const double* s, const double* sd, const double* gamma,
+                                    const double* params, double* xdd) noexcept {
   kedyn::orthoglide::Params p;
   if (params != nullptr) {
     p.g0 = params[0];
@@ -661,3 +1143,55 @@ extern "C" int kedyn_orthoglide_accelerations(const double* s, const double* sd,
   }
   return static_cast<int>(kedyn::orthoglide::accelerations(s, sd, xdd, p, sdd));
 }
+
+extern "C" int kedyn_orthoglide_idm_wrench(const double* s, const double* sd, const double* sdd,
+                                           const double* params, const double* wrench,
+                                           double* gamma) noexcept {
+  kedyn::orthoglide::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.L = params[1];
+    p.mc = params[2];
+    p.mb = params[3];
+    p.mP = params[4];
+    p.mrot = params[5];
+    p.fv = params[6];
+    p.fc = params[7];
+    p.fu = params[8];
+  }
+  return static_cast<int>(kedyn::orthoglide::idm_wrench(s, sd, sdd, p, wrench, gamma));
+}
+
+extern "C" int kedyn_orthoglide_fdm_wrench(const double* s, const double* sd, const double* gamma,
+                                           const double* params, const double* wrench, double* xdd) noexcept {
+  kedyn::orthoglide::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.L = params[1];
+    p.mc = params[2];
+    p.mb = params[3];
+    p.mP = params[4];
+    p.mrot = params[5];
+    p.fv = params[6];
+    p.fc = params[7];
+    p.fu = params[8];
+  }
+  return static_cast<int>(kedyn::orthoglide::fdm_wrench(s, sd, gamma, p, wrench, xdd));
+}
+
+extern "C" int kedyn_orthoglide_jacobian(const double* s, const double* params, double* J) noexcept {
+  kedyn::orthoglide::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.L = params[1];
+    p.mc = params[2];
+    p.mb = params[3];
+    p.mP = params[4];
+    p.mrot = params[5];
+    p.fv = params[6];
+    p.fc = params[7];
+    p.fu = params[8];
+  }
+  return static_cast<int>(kedyn::orthoglide::jacobian(s, p, J));
+}
+

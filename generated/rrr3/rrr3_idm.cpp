@@ -2,7 +2,8 @@
 // Stages follow the paper: kinematics (eq. 11-15, 27-33), motion constraints
 // (37-46), forces (Table 2, 16-21), dynamic coordinates (52-57), solve (58-59).
 // Locals: x_e = s (direction of element e), xd_e = sd, xdd_e = sdd; d_e, dd_e,
-// ddd_e its length and derivatives; platform p, v, a, R, omega, alpha.
+// ddd_e its length and derivatives; platform p, v, a, R, omega, alpha;
+// f_ext, m_ext the external wrench.
 // fdm and accelerations derive xdd_e and ddd_e from the platform acceleration
 // xdd (a_E_x.. for a point platform); in the fdm, NAME_by_a_x is the
 // coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
@@ -709,7 +710,8 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   return Status::ok;
 }
 
-Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p, double* sdd) noexcept {
+Status accelerations(const double* s, const double* sd, const double* xdd, const Params& p,
+                     double* sdd) noexcept {
   // --- inputs ---
   const double x_p1_x = s[0];
   const double x_p1_y = s[1];
@@ -832,6 +834,668 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   return Status::ok;
 }
 
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Params& p, const double* wrench,
+                  double* gamma) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double omega_z = sd[23];
+  const double xdd_p1_x = sdd[0];
+  const double xdd_p1_y = sdd[1];
+  const double xdd_a1_x = sdd[3];
+  const double xdd_a1_y = sdd[4];
+  const double xdd_p2_x = sdd[6];
+  const double xdd_p2_y = sdd[7];
+  const double xdd_a2_x = sdd[9];
+  const double xdd_a2_y = sdd[10];
+  const double xdd_p3_x = sdd[12];
+  const double xdd_p3_y = sdd[13];
+  const double xdd_a3_x = sdd[15];
+  const double xdd_a3_y = sdd[16];
+  const double a_x = sdd[18];
+  const double a_y = sdd[19];
+  const double alpha_z = sdd[23];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double m_ext_z = wrench[5];
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omegad_a1_z = x_a1_x * xdd_a1_y - x_a1_y * xdd_a1_x;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y - x_p2_y * xdd_p2_x;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double omega_p3_z = x_p3_x * xd_p3_y - x_p3_y * xd_p3_x;
+  const double omegad_p3_z = x_p3_x * xdd_p3_y - x_p3_y * xdd_p3_x;
+  const double omega_a3_z = x_a3_x * xd_a3_y - x_a3_y * xd_a3_x;
+  const double omegad_a3_z = x_a3_x * xdd_a3_y - x_a3_y * xdd_a3_x;
+  const double acc_A_a1_x = xdd_p1_x * p.lp;
+  const double acc_A_a1_y = xdd_p1_y * p.lp;
+  const double acc_A_a2_x = xdd_p2_x * p.lp;
+  const double acc_A_a2_y = xdd_p2_y * p.lp;
+  const double acc_A_a3_x = xdd_p3_x * p.lp;
+  const double acc_A_a3_y = xdd_p3_y * p.lp;
+  const double acc_S_p1_x = acc_A_a1_x * 0.5;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_a1_x = acc_A_a1_x + xdd_a1_x * p.la * 0.5;
+  const double acc_S_a1_y = acc_A_a1_y + xdd_a1_y * p.la * 0.5;
+  const double acc_S_p2_x = acc_A_a2_x * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_a2_x = acc_A_a2_x + xdd_a2_x * p.la * 0.5;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * p.la * 0.5;
+  const double acc_S_p3_x = acc_A_a3_x * 0.5;
+  const double acc_S_p3_y = acc_A_a3_y * 0.5;
+  const double acc_S_a3_x = acc_A_a3_x + xdd_a3_x * p.la * 0.5;
+  const double acc_S_a3_y = acc_A_a3_y + xdd_a3_y * p.la * 0.5;
+  const double t0 = R_00 * 0.0433012701892219;
+  const double t1 = R_01 * 0.025;
+  const double t2 = t0 + t1;
+  const double t3 = 0.0433012701892219 * R_10;
+  const double t4 = 0.025 * R_11;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t0 - t1;
+  const double r_leg3_y = t3 - t4;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = p.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t6 = p.lp * p.lp;
+  const double t7 = acc_S_a1_x * p.ma;
+  const double t8 = acc_S_a1_y * p.ma;
+  const double t9 = p.la * p.la;
+  const double t10 = acc_S_a2_x * p.ma;
+  const double t11 = acc_S_a2_y * p.ma;
+  const double t12 = acc_S_a3_x * p.ma;
+  const double t13 = acc_S_a3_y * p.ma;
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t14 = qd_a1 * p.fe;
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t15 = p.fe * qd_a2;
+  const double qd_a3 = omega_a3_z - omega_p3_z;
+  const double t16 = p.fe * qd_a3;
+  const double qd_tip_leg1 = omega_z - omega_a1_z;
+  const double t17 = qd_tip_leg1 * p.ft;
+  const double qd_tip_leg2 = omega_z - omega_a2_z;
+  const double t18 = p.ft * qd_tip_leg2;
+  const double qd_tip_leg3 = omega_z - omega_a3_z;
+  const double t19 = p.ft * qd_tip_leg3;
+  const double f_platform_x = f_ext_x - p.mP * a_x;
+  const double f_platform_y = f_ext_y - p.mP * a_y;
+  const double tau_platform_z = m_ext_z - (t18 + (t17 + t19)) - p.IP * alpha_z;
+  const double tau_joint_p1_z = t14 - (omegad_p1_z * p.Irot + kd_sign(omega_p1_z) * p.fc + omega_p1_z * p.fv);
+  const double tau_joint_a1_z = t17 - t14;
+  const double tau_joint_p2_z = t15 - (p.fc * kd_sign(omega_p2_z) + omegad_p2_z * p.Irot + omega_p2_z * p.fv);
+  const double tau_joint_a2_z = t18 - t15;
+  const double tau_joint_p3_z = t16 - (omegad_p3_z * p.Irot + omega_p3_z * p.fv + p.fc * kd_sign(omega_p3_z));
+  const double tau_joint_a3_z = t19 - t16;
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_joint_a1_z - 0.08333333333333333 * (omegad_a1_z * p.ma * t9);
+  const double t20 = 0.5 * (p.la * t7) + x_a1_y * tau_total_a1_z;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - 0.5 * (p.la * t8);
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t21 = (omegad_p1_z * p.mp * t6 * 0.08333333333333333 + (0.5 * (x_p1_x * (2.0 * (p.lp * t8) + p.lp * (acc_S_p1_y * p.mp))) - 0.5 * (x_p1_y * (p.lp * t7 * 2.0 + p.lp * (acc_S_p1_x * p.mp))) - tau_joint_p1_z) + inv_d_a1 * (x_p1_x * (p.lp * F_x_a1_y) + x_p1_y * (p.lp * t20))) / kappa_leg1;
+  const double mu_leg1_by_p1_tau = 1.0 / kappa_leg1;
+  const double t22 = t20 * inv_d_a1 + x_a1_x * t21;
+  const double w_leg1_x_by_p1_tau = x_a1_x * mu_leg1_by_p1_tau;
+  const double w_leg1_y = F_x_a1_y * inv_d_a1 - x_a1_y * t21;
+  const double w_leg1_y_by_p1_tau = x_a1_y * mu_leg1_by_p1_tau;
+  const double tau_total_a2_z = tau_joint_a2_z - 0.08333333333333333 * (t9 * (omegad_a2_z * p.ma));
+  const double t23 = 0.5 * (p.la * t10) + x_a2_y * tau_total_a2_z;
+  const double F_x_a2_y = x_a2_x * tau_total_a2_z - 0.5 * (p.la * t11);
+  const double t24 = (0.08333333333333333 * (t6 * (omegad_p2_z * p.mp)) + (0.5 * (x_p2_x * (2.0 * (p.lp * t11) + p.lp * (acc_S_p2_y * p.mp))) - (tau_joint_p2_z + 0.5 * (x_p2_y * (p.lp * (acc_S_p2_x * p.mp) + 2.0 * (p.lp * t10))))) + inv_d_a1 * (x_p2_y * (p.lp * t23) + x_p2_x * (p.lp * F_x_a2_y))) / kappa_leg2;
+  const double mu_leg2_by_p2_tau = 1.0 / kappa_leg2;
+  const double t25 = inv_d_a1 * t23 + x_a2_x * t24;
+  const double w_leg2_x_by_p2_tau = x_a2_x * mu_leg2_by_p2_tau;
+  const double w_leg2_y = inv_d_a1 * F_x_a2_y - x_a2_y * t24;
+  const double w_leg2_y_by_p2_tau = x_a2_y * mu_leg2_by_p2_tau;
+  const double tau_total_a3_z = tau_joint_a3_z - 0.08333333333333333 * (t9 * (omegad_a3_z * p.ma));
+  const double t26 = 0.5 * (p.la * t12) + x_a3_y * tau_total_a3_z;
+  const double F_x_a3_y = x_a3_x * tau_total_a3_z - 0.5 * (p.la * t13);
+  const double t27 = (0.08333333333333333 * (t6 * (omegad_p3_z * p.mp)) + (0.5 * (x_p3_x * (p.lp * (acc_S_p3_y * p.mp) + 2.0 * (p.lp * t13))) - 0.5 * (x_p3_y * (p.lp * (acc_S_p3_x * p.mp) + 2.0 * (p.lp * t12))) - tau_joint_p3_z) + inv_d_a1 * (x_p3_x * (p.lp * F_x_a3_y) + x_p3_y * (p.lp * t26))) / kappa_leg3;
+  const double mu_leg3_by_p3_tau = 1.0 / kappa_leg3;
+  const double t28 = x_a3_x * t27 + inv_d_a1 * t26;
+  const double w_leg3_x_by_p3_tau = x_a3_x * mu_leg3_by_p3_tau;
+  const double w_leg3_y = inv_d_a1 * F_x_a3_y - x_a3_y * t27;
+  const double w_leg3_y_by_p3_tau = x_a3_y * mu_leg3_by_p3_tau;
+  const double b_fx = f_platform_x - t25 - t28 - t22;
+  const double b_fy = w_leg1_y + (w_leg3_y + (f_platform_y + w_leg2_y));
+  const double b_tz = 0.05 * (R_01 * w_leg1_y) - (t5 * t25 - (tau_platform_z + R_11 * t22 * 0.05 + r_leg3_x * w_leg3_y + r_leg3_y * t28) + t2 * w_leg2_y);
+  const double A_tz_p1_tau = 0.05 * (R_01 * w_leg1_y_by_p1_tau) - 0.05 * (R_11 * w_leg1_x_by_p1_tau);
+  const double A_tz_p2_tau = t5 * w_leg2_x_by_p2_tau - t2 * w_leg2_y_by_p2_tau;
+  const double A_tz_p3_tau = r_leg3_x * w_leg3_y_by_p3_tau - r_leg3_y * w_leg3_x_by_p3_tau;
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau + A_tz_p1_tau * A_tz_p1_tau;
+  const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau + A_tz_p2_tau * A_tz_p2_tau;
+  const double norm2_A_p3_tau = w_leg3_x_by_p3_tau * w_leg3_x_by_p3_tau + A_tz_p3_tau * A_tz_p3_tau + w_leg3_y_by_p3_tau * w_leg3_y_by_p3_tau;
+  const double t29 = w_leg3_y_by_p3_tau * A_tz_p2_tau - w_leg2_y_by_p2_tau * A_tz_p3_tau;
+  const double t30 = w_leg3_y_by_p3_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p3_tau;
+  const double t31 = w_leg2_y_by_p2_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p2_tau;
+  const double t32 = w_leg1_x_by_p1_tau * t29 - w_leg2_x_by_p2_tau * t30 + w_leg3_x_by_p3_tau * t31;
+  if (!(t32 * t32 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  const double t33 = 1.0 / t32;
+  const double t34 = w_leg2_y_by_p2_tau * b_tz - b_fy * A_tz_p2_tau;
+  const double t35 = w_leg3_y_by_p3_tau * b_tz - b_fy * A_tz_p3_tau;
+  const double Gamma_p1_tau = -(t33 * (w_leg3_x_by_p3_tau * t34 + b_fx * t29 - w_leg2_x_by_p2_tau * t35));
+  const double t36 = b_fy * A_tz_p1_tau - w_leg1_y_by_p1_tau * b_tz;
+  const double Gamma_p2_tau = -(t33 * (w_leg1_x_by_p1_tau * t35 + w_leg3_x_by_p3_tau * t36 - b_fx * t30));
+  const double Gamma_p3_tau = t33 * (w_leg1_x_by_p1_tau * t34 + w_leg2_x_by_p2_tau * t36 - b_fx * t31);
+  // --- outputs ---
+  gamma[0] = Gamma_p1_tau;  // p1.tau
+  gamma[1] = Gamma_p2_tau;  // p2.tau
+  gamma[2] = Gamma_p3_tau;  // p3.tau
+  return Status::ok;
+}
+
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Params& p,
+                  const double* wrench, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double omega_z = sd[23];
+  const double Gamma_p1_tau = gamma[0];
+  const double Gamma_p2_tau = gamma[1];
+  const double Gamma_p3_tau = gamma[2];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double m_ext_z = wrench[5];
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  const double omega_p3_z = x_p3_x * xd_p3_y - x_p3_y * xd_p3_x;
+  const double omega_a3_z = x_a3_x * xd_a3_y - x_a3_y * xd_a3_x;
+  const double t0 = R_00 * 0.0433012701892219;
+  const double t1 = R_01 * 0.025;
+  const double t2 = t0 + t1;
+  const double t3 = 0.0433012701892219 * R_10;
+  const double t4 = 0.025 * R_11;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t0 - t1;
+  const double r_leg3_y = t3 - t4;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * p.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double t6 = omega_z * omega_z;
+  const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double t7 = x_p1_x * p.lp;
+  const double a_rel_leg1_x = xd2_p1 * t7 - R_01 * t6 * 0.05;
+  const double t8 = x_p1_y * p.lp;
+  const double a_rel_leg1_y = xd2_p1 * t8 - 0.05 * (R_11 * t6);
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * p.la + x_a1_x * a_rel_leg1_x);
+  const double udd_leg1_by_a_x = x_a1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_y = x_a1_y * inv_kappa_leg1;
+  const double t9 = 0.05 * (inv_kappa_leg1 * (x_a1_x * R_11 - x_a1_y * R_01));
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t10 = p.lp * udd_leg1;
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x + x_p1_y * t10);
+  const double xdd_a1_x_by_a_x = inv_d_a1 * (1.0 + t8 * udd_leg1_by_a_x);
+  const double t11 = p.lp * inv_d_a1;
+  const double t12 = x_p1_y * t11;
+  const double xdd_a1_x_by_a_y = udd_leg1_by_a_y * t12;
+  const double t13 = t9 * t12 + 0.05 * (R_11 * inv_d_a1);
+  const double t14 = inv_d_a1 * (x_p1_x * t10 - a_rel_leg1_y);
+  const double t15 = x_p1_x * t11;
+  const double t16 = udd_leg1_by_a_x * t15;
+  const double t17 = inv_d_a1 * (t7 * udd_leg1_by_a_y - 1.0);
+  const double xdd_a1_y_by_alpha_z = t9 * t15 + 0.05 * (R_01 * inv_d_a1);
+  const double t18 = x_p1_y * udd_leg1 + x_p1_x * xd2_p1;
+  const double t19 = x_p1_y * udd_leg1_by_a_x;
+  const double t20 = x_p1_y * udd_leg1_by_a_y;
+  const double xdd_p1_x_by_alpha_z = x_p1_y * t9;
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double xdd_p1_y_by_a_x = x_p1_x * udd_leg1_by_a_x;
+  const double xdd_p1_y_by_a_y = x_p1_x * udd_leg1_by_a_y;
+  const double t21 = x_p1_x * t9;
+  const double acc_tip_leg2_x = t2 * t6;
+  const double acc_tip_leg2_y = t5 * t6;
+  const double xd2_p2 = xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double t22 = x_p2_x * p.lp;
+  const double a_rel_leg2_x = acc_tip_leg2_x + xd2_p2 * t22;
+  const double t23 = x_p2_y * p.lp;
+  const double a_rel_leg2_y = acc_tip_leg2_y + xd2_p2 * t23;
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y + p.la * xd2_a2);
+  const double udd_leg2_by_a_x = x_a2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_y = x_a2_y * inv_kappa_leg2;
+  const double t24 = inv_kappa_leg2 * (x_a2_y * t2 - x_a2_x * t5);
+  const double t25 = p.lp * udd_leg2;
+  const double xdd_a2_x = inv_d_a1 * (a_rel_leg2_x + x_p2_y * t25);
+  const double xdd_a2_x_by_a_x = inv_d_a1 * (1.0 + t23 * udd_leg2_by_a_x);
+  const double xdd_a2_x_by_a_y = udd_leg2_by_a_y * (x_p2_y * t11);
+  const double t26 = inv_d_a1 * (t23 * t24 - t5);
+  const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y - x_p2_x * t25);
+  const double t27 = udd_leg2_by_a_x * (x_p2_x * t11);
+  const double t28 = inv_d_a1 * (t22 * udd_leg2_by_a_y - 1.0);
+  const double t29 = inv_d_a1 * (t2 - t22 * t24);
+  const double t30 = x_p2_y * udd_leg2 + x_p2_x * xd2_p2;
+  const double t31 = x_p2_y * udd_leg2_by_a_x;
+  const double t32 = x_p2_y * udd_leg2_by_a_y;
+  const double xdd_p2_x_by_alpha_z = x_p2_y * t24;
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  const double xdd_p2_y_by_a_x = x_p2_x * udd_leg2_by_a_x;
+  const double xdd_p2_y_by_a_y = x_p2_x * udd_leg2_by_a_y;
+  const double t33 = x_p2_x * t24;
+  const double xd2_p3 = xd_p3_y * xd_p3_y + xd_p3_x * xd_p3_x;
+  const double t34 = x_p3_x * p.lp;
+  const double a_rel_leg3_x = xd2_p3 * t34 - r_leg3_x * t6;
+  const double t35 = x_p3_y * p.lp;
+  const double a_rel_leg3_y = xd2_p3 * t35 - r_leg3_y * t6;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_y * xd_a3_y;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (p.la * xd2_a3 + x_a3_y * a_rel_leg3_y + x_a3_x * a_rel_leg3_x);
+  const double udd_leg3_by_a_x = x_a3_x * inv_kappa_leg3;
+  const double udd_leg3_by_a_y = x_a3_y * inv_kappa_leg3;
+  const double t36 = inv_kappa_leg3 * (x_a3_x * r_leg3_y - x_a3_y * r_leg3_x);
+  const double xdd_a3_x = inv_d_a1 * (a_rel_leg3_x + t35 * udd_leg3);
+  const double xdd_a3_x_by_a_x = inv_d_a1 * (1.0 + t35 * udd_leg3_by_a_x);
+  const double xdd_a3_x_by_a_y = udd_leg3_by_a_y * (inv_d_a1 * t35);
+  const double t37 = p.lp * t36;
+  const double t38 = inv_d_a1 * (r_leg3_y + x_p3_y * t37);
+  const double xdd_a3_y = inv_d_a1 * (a_rel_leg3_y - t34 * udd_leg3);
+  const double t39 = udd_leg3_by_a_x * (inv_d_a1 * t34);
+  const double t40 = inv_d_a1 * (t34 * udd_leg3_by_a_y - 1.0);
+  const double xdd_a3_y_by_alpha_z = inv_d_a1 * (r_leg3_x + x_p3_x * t37);
+  const double t41 = x_p3_y * udd_leg3 + x_p3_x * xd2_p3;
+  const double t42 = x_p3_y * udd_leg3_by_a_x;
+  const double t43 = x_p3_y * udd_leg3_by_a_y;
+  const double xdd_p3_x_by_alpha_z = x_p3_y * t36;
+  const double xdd_p3_y = x_p3_x * udd_leg3 - x_p3_y * xd2_p3;
+  const double xdd_p3_y_by_a_x = x_p3_x * udd_leg3_by_a_x;
+  const double xdd_p3_y_by_a_y = x_p3_x * udd_leg3_by_a_y;
+  const double t44 = x_p3_x * t36;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y + x_p1_y * t18;
+  const double omegad_p1_z_by_a_x = x_p1_x * xdd_p1_y_by_a_x + x_p1_y * t19;
+  const double omegad_p1_z_by_a_y = x_p1_x * xdd_p1_y_by_a_y + x_p1_y * t20;
+  const double t45 = x_p1_y * xdd_p1_x_by_alpha_z + x_p1_x * t21;
+  const double omegad_a1_z_by_alpha_z = x_a1_y * t13 + x_a1_x * xdd_a1_y_by_alpha_z;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y + x_p2_y * t30;
+  const double omegad_p2_z_by_a_x = x_p2_x * xdd_p2_y_by_a_x + x_p2_y * t31;
+  const double omegad_p2_z_by_a_y = x_p2_y * t32 + x_p2_x * xdd_p2_y_by_a_y;
+  const double t46 = x_p2_x * t33 + x_p2_y * xdd_p2_x_by_alpha_z;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double omegad_a2_z_by_alpha_z = x_a2_y * t26 - x_a2_x * t29;
+  const double omegad_p3_z = x_p3_x * xdd_p3_y + x_p3_y * t41;
+  const double omegad_p3_z_by_a_x = x_p3_x * xdd_p3_y_by_a_x + x_p3_y * t42;
+  const double omegad_p3_z_by_a_y = x_p3_y * t43 + x_p3_x * xdd_p3_y_by_a_y;
+  const double t47 = x_p3_x * t44 + x_p3_y * xdd_p3_x_by_alpha_z;
+  const double omegad_a3_z = x_a3_x * xdd_a3_y - x_a3_y * xdd_a3_x;
+  const double omegad_a3_z_by_alpha_z = x_a3_y * t38 + x_a3_x * xdd_a3_y_by_alpha_z;
+  const double t48 = p.lp * t18;
+  const double t49 = p.lp * t19;
+  const double t50 = p.lp * t20;
+  const double acc_A_a1_x_by_alpha_z = p.lp * xdd_p1_x_by_alpha_z;
+  const double acc_A_a1_y = p.lp * xdd_p1_y;
+  const double acc_A_a1_y_by_a_x = p.lp * xdd_p1_y_by_a_x;
+  const double acc_A_a1_y_by_a_y = p.lp * xdd_p1_y_by_a_y;
+  const double t51 = p.lp * t21;
+  const double t52 = p.lp * t30;
+  const double t53 = p.lp * t31;
+  const double t54 = p.lp * t32;
+  const double acc_A_a2_x_by_alpha_z = p.lp * xdd_p2_x_by_alpha_z;
+  const double acc_A_a2_y = p.lp * xdd_p2_y;
+  const double acc_A_a2_y_by_a_x = p.lp * xdd_p2_y_by_a_x;
+  const double acc_A_a2_y_by_a_y = p.lp * xdd_p2_y_by_a_y;
+  const double t55 = p.lp * t33;
+  const double t56 = p.lp * t41;
+  const double t57 = p.lp * t42;
+  const double t58 = p.lp * t43;
+  const double acc_A_a3_x_by_alpha_z = p.lp * xdd_p3_x_by_alpha_z;
+  const double acc_A_a3_y = p.lp * xdd_p3_y;
+  const double acc_A_a3_y_by_a_x = p.lp * xdd_p3_y_by_a_x;
+  const double acc_A_a3_y_by_a_y = p.lp * xdd_p3_y_by_a_y;
+  const double t59 = p.lp * t44;
+  const double acc_S_p1_x_by_alpha_z = acc_A_a1_x_by_alpha_z * 0.5;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_p1_y_by_a_x = acc_A_a1_y_by_a_x * 0.5;
+  const double acc_S_p1_y_by_a_y = acc_A_a1_y_by_a_y * 0.5;
+  const double acc_S_a1_x = p.la * xdd_a1_x * 0.5 - t48;
+  const double acc_S_a1_x_by_a_x = p.la * xdd_a1_x_by_a_x * 0.5 - t49;
+  const double acc_S_a1_x_by_a_y = p.la * xdd_a1_x_by_a_y * 0.5 - t50;
+  const double acc_S_a1_x_by_alpha_z = acc_A_a1_x_by_alpha_z - p.la * t13 * 0.5;
+  const double acc_S_a1_y = acc_A_a1_y - p.la * t14 * 0.5;
+  const double acc_S_a1_y_by_a_x = acc_A_a1_y_by_a_x - p.la * t16 * 0.5;
+  const double acc_S_a1_y_by_a_y = acc_A_a1_y_by_a_y - p.la * t17 * 0.5;
+  const double acc_S_a1_y_by_alpha_z = p.la * xdd_a1_y_by_alpha_z * 0.5 - t51;
+  const double acc_S_p2_x_by_alpha_z = acc_A_a2_x_by_alpha_z * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_p2_y_by_a_x = acc_A_a2_y_by_a_x * 0.5;
+  const double acc_S_p2_y_by_a_y = acc_A_a2_y_by_a_y * 0.5;
+  const double acc_S_a2_x = p.la * xdd_a2_x * 0.5 - t52;
+  const double acc_S_a2_x_by_a_x = p.la * xdd_a2_x_by_a_x * 0.5 - t53;
+  const double acc_S_a2_x_by_a_y = p.la * xdd_a2_x_by_a_y * 0.5 - t54;
+  const double acc_S_a2_x_by_alpha_z = acc_A_a2_x_by_alpha_z - p.la * t26 * 0.5;
+  const double acc_S_a2_y = acc_A_a2_y + p.la * xdd_a2_y * 0.5;
+  const double acc_S_a2_y_by_a_x = acc_A_a2_y_by_a_x - p.la * t27 * 0.5;
+  const double acc_S_a2_y_by_a_y = acc_A_a2_y_by_a_y - p.la * t28 * 0.5;
+  const double acc_S_p3_x_by_alpha_z = acc_A_a3_x_by_alpha_z * 0.5;
+  const double acc_S_p3_y = acc_A_a3_y * 0.5;
+  const double acc_S_p3_y_by_a_x = acc_A_a3_y_by_a_x * 0.5;
+  const double acc_S_p3_y_by_a_y = acc_A_a3_y_by_a_y * 0.5;
+  const double acc_S_a3_x = p.la * xdd_a3_x * 0.5 - t56;
+  const double acc_S_a3_x_by_a_x = p.la * xdd_a3_x_by_a_x * 0.5 - t57;
+  const double acc_S_a3_x_by_a_y = p.la * xdd_a3_x_by_a_y * 0.5 - t58;
+  const double acc_S_a3_x_by_alpha_z = acc_A_a3_x_by_alpha_z - p.la * t38 * 0.5;
+  const double acc_S_a3_y = acc_A_a3_y + p.la * xdd_a3_y * 0.5;
+  const double acc_S_a3_y_by_a_x = acc_A_a3_y_by_a_x - p.la * t39 * 0.5;
+  const double acc_S_a3_y_by_a_y = acc_A_a3_y_by_a_y - p.la * t40 * 0.5;
+  const double acc_S_a3_y_by_alpha_z = p.la * xdd_a3_y_by_alpha_z * 0.5 - t59;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double f_p1_x = t48 * 0.5 * p.mp;
+  const double f_p1_x_by_a_x = t49 * 0.5 * p.mp;
+  const double f_p1_x_by_a_y = t50 * 0.5 * p.mp;
+  const double f_p1_y_by_alpha_z = t51 * 0.5 * p.mp;
+  const double t60 = p.lp * p.lp;
+  const double tau_p1_z_by_alpha_z = 0.08333333333333333 * (t60 * (t45 * p.mp));
+  const double t61 = acc_S_a1_x * p.ma;
+  const double t62 = acc_S_a1_x_by_a_x * p.ma;
+  const double t63 = acc_S_a1_x_by_a_y * p.ma;
+  const double t64 = acc_S_a1_x_by_alpha_z * p.ma;
+  const double t65 = acc_S_a1_y * p.ma;
+  const double t66 = acc_S_a1_y_by_a_x * p.ma;
+  const double t67 = acc_S_a1_y_by_a_y * p.ma;
+  const double t68 = acc_S_a1_y_by_alpha_z * p.ma;
+  const double t69 = p.la * p.la;
+  const double tau_a1_z = 0.08333333333333333 * ((x_a1_y * xdd_a1_x + x_a1_x * t14) * p.ma * t69);
+  const double tau_a1_z_by_a_x = 0.08333333333333333 * (t69 * ((x_a1_y * xdd_a1_x_by_a_x + x_a1_x * t16) * p.ma));
+  const double tau_a1_z_by_a_y = 0.08333333333333333 * (t69 * ((x_a1_y * xdd_a1_x_by_a_y + x_a1_x * t17) * p.ma));
+  const double t70 = p.ma * t69;
+  const double t71 = 0.08333333333333333 * (omegad_a1_z_by_alpha_z * t70);
+  const double f_p2_x = t52 * 0.5 * p.mp;
+  const double f_p2_x_by_a_x = t53 * 0.5 * p.mp;
+  const double f_p2_x_by_a_y = t54 * 0.5 * p.mp;
+  const double f_p2_y_by_alpha_z = t55 * 0.5 * p.mp;
+  const double tau_p2_z_by_alpha_z = 0.08333333333333333 * (t46 * (p.mp * t60));
+  const double t72 = acc_S_a2_x * p.ma;
+  const double t73 = acc_S_a2_x_by_a_x * p.ma;
+  const double t74 = acc_S_a2_x_by_a_y * p.ma;
+  const double t75 = acc_S_a2_x_by_alpha_z * p.ma;
+  const double t76 = acc_S_a2_y * p.ma;
+  const double t77 = acc_S_a2_y_by_a_x * p.ma;
+  const double t78 = acc_S_a2_y_by_a_y * p.ma;
+  const double f_a2_y_by_alpha_z = (t55 + p.la * t29 * 0.5) * p.ma;
+  const double tau_a2_z_by_a_x = 0.08333333333333333 * (t69 * ((x_a2_x * t27 + x_a2_y * xdd_a2_x_by_a_x) * p.ma));
+  const double tau_a2_z_by_a_y = 0.08333333333333333 * (t69 * ((x_a2_y * xdd_a2_x_by_a_y + x_a2_x * t28) * p.ma));
+  const double t79 = 0.08333333333333333 * (omegad_a2_z_by_alpha_z * t70);
+  const double f_p3_x = t56 * 0.5 * p.mp;
+  const double f_p3_x_by_a_x = t57 * 0.5 * p.mp;
+  const double f_p3_x_by_a_y = t58 * 0.5 * p.mp;
+  const double f_p3_y_by_alpha_z = t59 * 0.5 * p.mp;
+  const double tau_p3_z_by_alpha_z = 0.08333333333333333 * (t60 * (t47 * p.mp));
+  const double t80 = acc_S_a3_x * p.ma;
+  const double t81 = acc_S_a3_x_by_a_x * p.ma;
+  const double t82 = acc_S_a3_x_by_a_y * p.ma;
+  const double t83 = acc_S_a3_x_by_alpha_z * p.ma;
+  const double t84 = acc_S_a3_y * p.ma;
+  const double t85 = acc_S_a3_y_by_a_x * p.ma;
+  const double t86 = acc_S_a3_y_by_a_y * p.ma;
+  const double t87 = acc_S_a3_y_by_alpha_z * p.ma;
+  const double tau_a3_z_by_a_x = 0.08333333333333333 * (t69 * ((x_a3_y * xdd_a3_x_by_a_x + x_a3_x * t39) * p.ma));
+  const double tau_a3_z_by_a_y = 0.08333333333333333 * (t69 * ((x_a3_x * t40 + x_a3_y * xdd_a3_x_by_a_y) * p.ma));
+  const double t88 = 0.08333333333333333 * (t69 * (omegad_a3_z_by_alpha_z * p.ma));
+  const double T_p1_by_alpha_z = t45 * p.Irot;
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t89 = qd_a1 * p.fe;
+  const double T_p2 = Gamma_p2_tau - (p.fc * kd_sign(omega_p2_z) + omegad_p2_z * p.Irot + omega_p2_z * p.fv);
+  const double T_p2_by_alpha_z = t46 * p.Irot;
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t90 = p.fe * qd_a2;
+  const double T_p3 = Gamma_p3_tau - (omegad_p3_z * p.Irot + omega_p3_z * p.fv + p.fc * kd_sign(omega_p3_z));
+  const double T_p3_by_alpha_z = t47 * p.Irot;
+  const double qd_a3 = omega_a3_z - omega_p3_z;
+  const double t91 = p.fe * qd_a3;
+  const double qd_tip_leg1 = omega_z - omega_a1_z;
+  const double t92 = qd_tip_leg1 * p.ft;
+  const double qd_tip_leg2 = omega_z - omega_a2_z;
+  const double t93 = p.ft * qd_tip_leg2;
+  const double qd_tip_leg3 = omega_z - omega_a3_z;
+  const double t94 = p.ft * qd_tip_leg3;
+  const double tau_platform_z = m_ext_z - (t93 + (t92 + t94));
+  const double tau_joint_p1_z = t89 - (omegad_p1_z * p.Irot + kd_sign(omega_p1_z) * p.fc - Gamma_p1_tau + omega_p1_z * p.fv);
+  const double tau_joint_a1_z = t92 - t89;
+  const double tau_joint_p2_z = T_p2 + t90;
+  const double tau_joint_a2_z = t93 - t90;
+  const double tau_joint_p3_z = T_p3 + t91;
+  const double tau_joint_a3_z = t94 - t91;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double F_q_p1_by_alpha_z = tau_p1_z_by_alpha_z + (T_p1_by_alpha_z + (0.5 * (x_p1_x * (p.lp * f_p1_y_by_alpha_z - 2.0 * (p.lp * t68))) + 0.5 * (x_p1_y * (2.0 * (p.lp * t64) + p.lp * (acc_S_p1_x_by_alpha_z * p.mp)))));
+  const double tau_total_a1_z = tau_a1_z + tau_joint_a1_z;
+  const double t95 = 0.5 * (p.la * t61) + x_a1_y * tau_total_a1_z;
+  const double t96 = 0.5 * (p.la * t62) + x_a1_y * tau_a1_z_by_a_x;
+  const double t97 = 0.5 * (p.la * t63) + x_a1_y * tau_a1_z_by_a_y;
+  const double F_x_a1_x_by_alpha_z = x_a1_y * t71 - 0.5 * (p.la * t64);
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - 0.5 * (p.la * t65);
+  const double F_x_a1_y_by_a_x = x_a1_x * tau_a1_z_by_a_x - 0.5 * (p.la * t66);
+  const double F_x_a1_y_by_a_y = x_a1_x * tau_a1_z_by_a_y - 0.5 * (p.la * t67);
+  const double t98 = 0.5 * (p.la * t68) + x_a1_x * t71;
+  const double t99 = (omegad_p1_z * p.mp * t60 * 0.08333333333333333 + (0.5 * (x_p1_y * (p.lp * f_p1_x - p.lp * t61 * 2.0)) + 0.5 * (x_p1_x * (2.0 * (p.lp * t65) + p.lp * (acc_S_p1_y * p.mp))) - tau_joint_p1_z) + inv_d_a1 * (x_p1_x * (p.lp * F_x_a1_y) + x_p1_y * (p.lp * t95))) / kappa_leg1;
+  const double t100 = (0.08333333333333333 * (t60 * (omegad_p1_z_by_a_x * p.mp)) + (omegad_p1_z_by_a_x * p.Irot + 0.5 * (x_p1_y * (p.lp * f_p1_x_by_a_x - 2.0 * (p.lp * t62)))) + 0.5 * (x_p1_x * (p.lp * (acc_S_p1_y_by_a_x * p.mp) + 2.0 * (p.lp * t66))) + inv_d_a1 * (t8 * t96 + x_p1_x * (p.lp * F_x_a1_y_by_a_x))) / kappa_leg1;
+  const double t101 = (0.08333333333333333 * (t60 * (omegad_p1_z_by_a_y * p.mp)) + (omegad_p1_z_by_a_y * p.Irot + 0.5 * (x_p1_y * (p.lp * f_p1_x_by_a_y - 2.0 * (p.lp * t63)))) + 0.5 * (x_p1_x * (p.lp * (acc_S_p1_y_by_a_y * p.mp) + 2.0 * (p.lp * t67))) + inv_d_a1 * (x_p1_x * (p.lp * F_x_a1_y_by_a_y) + t8 * t97)) / kappa_leg1;
+  const double mu_leg1_by_alpha_z = (F_q_p1_by_alpha_z + inv_d_a1 * (t8 * F_x_a1_x_by_alpha_z + t7 * t98)) / kappa_leg1;
+  const double t102 = inv_d_a1 * t95 + x_a1_x * t99;
+  const double t103 = x_a1_x * t100 + inv_d_a1 * t96;
+  const double t104 = inv_d_a1 * t97 + x_a1_x * t101;
+  const double w_leg1_x_by_alpha_z = inv_d_a1 * F_x_a1_x_by_alpha_z + x_a1_x * mu_leg1_by_alpha_z;
+  const double w_leg1_y = inv_d_a1 * F_x_a1_y - x_a1_y * t99;
+  const double w_leg1_y_by_a_x = inv_d_a1 * F_x_a1_y_by_a_x - x_a1_y * t100;
+  const double w_leg1_y_by_a_y = inv_d_a1 * F_x_a1_y_by_a_y - x_a1_y * t101;
+  const double w_leg1_y_by_alpha_z = x_a1_y * mu_leg1_by_alpha_z - inv_d_a1 * t98;
+  const double F_q_p2_by_alpha_z = T_p2_by_alpha_z + (tau_p2_z_by_alpha_z + (0.5 * (x_p2_x * (2.0 * (p.lp * f_a2_y_by_alpha_z) + p.lp * f_p2_y_by_alpha_z)) + 0.5 * (x_p2_y * (2.0 * (p.lp * t75) + p.lp * (acc_S_p2_x_by_alpha_z * p.mp)))));
+  const double F_xf_a2_y_by_alpha_z = 0.5 * (p.la * f_a2_y_by_alpha_z);
+  const double tau_total_a2_z = tau_joint_a2_z - 0.08333333333333333 * (t69 * (omegad_a2_z * p.ma));
+  const double t105 = 0.5 * (p.la * t72) + x_a2_y * tau_total_a2_z;
+  const double t106 = 0.5 * (p.la * t73) + x_a2_y * tau_a2_z_by_a_x;
+  const double t107 = 0.5 * (p.la * t74) + x_a2_y * tau_a2_z_by_a_y;
+  const double F_x_a2_x_by_alpha_z = x_a2_y * t79 - 0.5 * (p.la * t75);
+  const double F_x_a2_y = x_a2_x * tau_total_a2_z - 0.5 * (p.la * t76);
+  const double F_x_a2_y_by_a_x = x_a2_x * tau_a2_z_by_a_x - 0.5 * (p.la * t77);
+  const double F_x_a2_y_by_a_y = x_a2_x * tau_a2_z_by_a_y - 0.5 * (p.la * t78);
+  const double F_x_a2_y_by_alpha_z = F_xf_a2_y_by_alpha_z - x_a2_x * t79;
+  const double t108 = (0.08333333333333333 * (t60 * (omegad_p2_z * p.mp)) + (0.5 * (x_p2_y * (p.lp * f_p2_x - 2.0 * (p.lp * t72))) - tau_joint_p2_z + 0.5 * (x_p2_x * (2.0 * (p.lp * t76) + p.lp * (acc_S_p2_y * p.mp)))) + inv_d_a1 * (x_p2_y * (p.lp * t105) + x_p2_x * (p.lp * F_x_a2_y))) / kappa_leg2;
+  const double t109 = (0.08333333333333333 * (t60 * (omegad_p2_z_by_a_x * p.mp)) + (omegad_p2_z_by_a_x * p.Irot + 0.5 * (x_p2_y * (p.lp * f_p2_x_by_a_x - 2.0 * (p.lp * t73)))) + 0.5 * (x_p2_x * (p.lp * (acc_S_p2_y_by_a_x * p.mp) + 2.0 * (p.lp * t77))) + inv_d_a1 * (t22 * F_x_a2_y_by_a_x + x_p2_y * (p.lp * t106))) / kappa_leg2;
+  const double t110 = (0.08333333333333333 * (t60 * (omegad_p2_z_by_a_y * p.mp)) + (omegad_p2_z_by_a_y * p.Irot + 0.5 * (x_p2_y * (p.lp * f_p2_x_by_a_y - 2.0 * (p.lp * t74))) + 0.5 * (x_p2_x * (p.lp * (acc_S_p2_y_by_a_y * p.mp) + 2.0 * (p.lp * t78)))) + inv_d_a1 * (x_p2_y * (p.lp * t107) + t22 * F_x_a2_y_by_a_y)) / kappa_leg2;
+  const double mu_leg2_by_alpha_z = (F_q_p2_by_alpha_z + inv_d_a1 * (t23 * F_x_a2_x_by_alpha_z - t22 * F_x_a2_y_by_alpha_z)) / kappa_leg2;
+  const double t111 = inv_d_a1 * t105 + x_a2_x * t108;
+  const double t112 = inv_d_a1 * t106 + x_a2_x * t109;
+  const double t113 = inv_d_a1 * t107 + x_a2_x * t110;
+  const double w_leg2_x_by_alpha_z = x_a2_x * mu_leg2_by_alpha_z + inv_d_a1 * F_x_a2_x_by_alpha_z;
+  const double w_leg2_y = inv_d_a1 * F_x_a2_y - x_a2_y * t108;
+  const double w_leg2_y_by_a_x = inv_d_a1 * F_x_a2_y_by_a_x - x_a2_y * t109;
+  const double w_leg2_y_by_a_y = inv_d_a1 * F_x_a2_y_by_a_y - x_a2_y * t110;
+  const double w_leg2_y_by_alpha_z = inv_d_a1 * F_x_a2_y_by_alpha_z + x_a2_y * mu_leg2_by_alpha_z;
+  const double F_q_p3_by_alpha_z = T_p3_by_alpha_z + (tau_p3_z_by_alpha_z + 0.5 * (x_p3_y * (p.lp * (acc_S_p3_x_by_alpha_z * p.mp) + 2.0 * (p.lp * t83)))) + 0.5 * (x_p3_x * (p.lp * f_p3_y_by_alpha_z - 2.0 * (p.lp * t87)));
+  const double tau_total_a3_z = tau_joint_a3_z - 0.08333333333333333 * (t69 * (omegad_a3_z * p.ma));
+  const double t114 = 0.5 * (p.la * t80) + x_a3_y * tau_total_a3_z;
+  const double t115 = 0.5 * (p.la * t81) + x_a3_y * tau_a3_z_by_a_x;
+  const double t116 = 0.5 * (p.la * t82) + x_a3_y * tau_a3_z_by_a_y;
+  const double F_x_a3_x_by_alpha_z = x_a3_y * t88 - 0.5 * (p.la * t83);
+  const double F_x_a3_y = x_a3_x * tau_total_a3_z - 0.5 * (p.la * t84);
+  const double F_x_a3_y_by_a_x = x_a3_x * tau_a3_z_by_a_x - 0.5 * (p.la * t85);
+  const double F_x_a3_y_by_a_y = x_a3_x * tau_a3_z_by_a_y - 0.5 * (p.la * t86);
+  const double t117 = 0.5 * (p.la * t87) + x_a3_x * t88;
+  const double t118 = (0.08333333333333333 * (t60 * (omegad_p3_z * p.mp)) + (0.5 * (x_p3_y * (p.lp * f_p3_x - 2.0 * (p.lp * t80))) + 0.5 * (x_p3_x * (p.lp * (acc_S_p3_y * p.mp) + 2.0 * (p.lp * t84))) - tau_joint_p3_z) + inv_d_a1 * (x_p3_x * (p.lp * F_x_a3_y) + x_p3_y * (p.lp * t114))) / kappa_leg3;
+  const double t119 = (0.08333333333333333 * (t60 * (omegad_p3_z_by_a_x * p.mp)) + (omegad_p3_z_by_a_x * p.Irot + (0.5 * (x_p3_y * (p.lp * f_p3_x_by_a_x - 2.0 * (p.lp * t81))) + 0.5 * (x_p3_x * (2.0 * (p.lp * t85) + p.lp * (acc_S_p3_y_by_a_x * p.mp))))) + inv_d_a1 * (x_p3_x * (p.lp * F_x_a3_y_by_a_x) + x_p3_y * (p.lp * t115))) / kappa_leg3;
+  const double t120 = (0.08333333333333333 * (t60 * (omegad_p3_z_by_a_y * p.mp)) + (omegad_p3_z_by_a_y * p.Irot + (0.5 * (x_p3_x * (p.lp * (acc_S_p3_y_by_a_y * p.mp) + 2.0 * (p.lp * t86))) + 0.5 * (x_p3_y * (p.lp * f_p3_x_by_a_y - 2.0 * (p.lp * t82))))) + inv_d_a1 * (x_p3_x * (p.lp * F_x_a3_y_by_a_y) + x_p3_y * (p.lp * t116))) / kappa_leg3;
+  const double mu_leg3_by_alpha_z = (F_q_p3_by_alpha_z + inv_d_a1 * (x_p3_x * (p.lp * t117) + t35 * F_x_a3_x_by_alpha_z)) / kappa_leg3;
+  const double t121 = x_a3_x * t118 + inv_d_a1 * t114;
+  const double t122 = inv_d_a1 * t115 + x_a3_x * t119;
+  const double t123 = x_a3_x * t120 + inv_d_a1 * t116;
+  const double w_leg3_x_by_alpha_z = inv_d_a1 * F_x_a3_x_by_alpha_z + x_a3_x * mu_leg3_by_alpha_z;
+  const double w_leg3_y = inv_d_a1 * F_x_a3_y - x_a3_y * t118;
+  const double w_leg3_y_by_a_x = inv_d_a1 * F_x_a3_y_by_a_x - x_a3_y * t119;
+  const double w_leg3_y_by_a_y = inv_d_a1 * F_x_a3_y_by_a_y - x_a3_y * t120;
+  const double w_leg3_y_by_alpha_z = x_a3_y * mu_leg3_by_alpha_z - inv_d_a1 * t117;
+  const double b_fx = f_ext_x - t111 - t121 - t102;
+  const double t124 = t103 + (t112 + (p.mP + t122));
+  const double t125 = t104 + (t113 + t123);
+  const double M_fx_alpha_z = w_leg2_x_by_alpha_z + (w_leg1_x_by_alpha_z + w_leg3_x_by_alpha_z);
+  const double b_fy = w_leg1_y + (w_leg3_y + (w_leg2_y + f_ext_y));
+  const double M_fy_a_x = w_leg3_y_by_a_x + (w_leg1_y_by_a_x + w_leg2_y_by_a_x);
+  const double M_fy_a_y = w_leg3_y_by_a_y + (w_leg1_y_by_a_y + (w_leg2_y_by_a_y - p.mP));
+  const double M_fy_alpha_z = w_leg3_y_by_alpha_z + (w_leg1_y_by_alpha_z + w_leg2_y_by_alpha_z);
+  const double b_tz = 0.05 * (R_01 * w_leg1_y) - (t5 * t111 - (tau_platform_z + 0.05 * (R_11 * t102) + r_leg3_x * w_leg3_y + r_leg3_y * t121) + t2 * w_leg2_y);
+  const double M_tz_a_x = 0.05 * (R_01 * w_leg1_y_by_a_x) - (t2 * w_leg2_y_by_a_x + t5 * t112) + r_leg3_y * t122 + 0.05 * (R_11 * t103) + r_leg3_x * w_leg3_y_by_a_x;
+  const double M_tz_a_y = r_leg3_x * w_leg3_y_by_a_y - t5 * t113 - t2 * w_leg2_y_by_a_y + r_leg3_y * t123 + 0.05 * (R_01 * w_leg1_y_by_a_y) + 0.05 * (R_11 * t104);
+  const double M_tz_alpha_z = r_leg3_x * w_leg3_y_by_alpha_z - p.IP + t5 * w_leg2_x_by_alpha_z - r_leg3_y * w_leg3_x_by_alpha_z - t2 * w_leg2_y_by_alpha_z + 0.05 * (R_01 * w_leg1_y_by_alpha_z) - 0.05 * (R_11 * w_leg1_x_by_alpha_z);
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_x = M_fy_a_x * M_fy_a_x + t124 * t124 + M_tz_a_x * M_tz_a_x;
+  const double norm2_M_a_y = M_tz_a_y * M_tz_a_y + M_fy_a_y * M_fy_a_y + t125 * t125;
+  const double norm2_M_alpha_z = M_fy_alpha_z * M_fy_alpha_z + M_tz_alpha_z * M_tz_alpha_z + M_fx_alpha_z * M_fx_alpha_z;
+  const double t126 = M_fy_a_y * M_tz_a_x - M_fy_a_x * M_tz_a_y;
+  const double t127 = M_fy_a_x * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_x;
+  const double t128 = M_fy_a_y * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_y;
+  const double t129 = M_fx_alpha_z * t126 - t125 * t127 + t124 * t128;
+  if (!(t129 * t129 >= 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  const double t130 = 1.0 / t129;
+  const double t131 = b_fy * M_tz_a_y - M_fy_a_y * b_tz;
+  const double t132 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
+  const double xdd_a_x = t130 * (M_fx_alpha_z * t131 + b_fx * t128 - t125 * t132);
+  const double t133 = b_fy * M_tz_a_x - M_fy_a_x * b_tz;
+  const double xdd_a_y = -(t130 * (b_fx * t127 - t124 * t132 + M_fx_alpha_z * t133));
+  const double xdd_alpha_z = t130 * (t124 * t131 - t125 * t133 - b_fx * t126);
+  // --- outputs ---
+  xdd[0] = xdd_a_x;  // platform a_x
+  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[2] = 0.0;  // platform a_z
+  xdd[3] = 0.0;  // platform alpha_x
+  xdd[4] = 0.0;  // platform alpha_y
+  xdd[5] = xdd_alpha_z;  // platform alpha_z
+  return Status::ok;
+}
+
+Status jacobian(const double* s, const Params& p, double* J) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  // --- kinematics: joint-axis normals y = z x x (eq. 11) ---
+  const double t0 = R_00 * 0.0433012701892219;
+  const double t1 = R_01 * 0.025;
+  const double t2 = 0.0433012701892219 * R_10;
+  const double t3 = 0.025 * R_11;
+  const double r_leg3_x = t0 - t1;
+  const double r_leg3_y = t2 - t3;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * p.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- Jacobian: q_dot = J X_dot, row i = (C_i^T x_n / kappa)^T (eq. 37-43) ---
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double J_p1_tau_v_x = x_a1_x * inv_kappa_leg1;
+  const double J_p1_tau_v_y = x_a1_y * inv_kappa_leg1;
+  const double J_p1_tau_omega_z = -(inv_kappa_leg1 * (x_a1_x * R_11 - x_a1_y * R_01) * 0.05);
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double J_p2_tau_v_x = x_a2_x * inv_kappa_leg2;
+  const double J_p2_tau_v_y = x_a2_y * inv_kappa_leg2;
+  const double J_p2_tau_omega_z = -(inv_kappa_leg2 * (x_a2_y * (t0 + t1) - x_a2_x * (t2 + t3)));
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double J_p3_tau_v_x = x_a3_x * inv_kappa_leg3;
+  const double J_p3_tau_v_y = x_a3_y * inv_kappa_leg3;
+  const double J_p3_tau_omega_z = -(inv_kappa_leg3 * (x_a3_x * r_leg3_y - x_a3_y * r_leg3_x));
+  // --- outputs ---
+  J[0] = J_p1_tau_v_x;  // d p1.tau / d v_x
+  J[1] = J_p1_tau_v_y;  // d p1.tau / d v_y
+  J[2] = J_p1_tau_omega_z;  // d p1.tau / d omega_z
+  J[3] = J_p2_tau_v_x;  // d p2.tau / d v_x
+  J[4] = J_p2_tau_v_y;  // d p2.tau / d v_y
+  J[5] = J_p2_tau_omega_z;  // d p2.tau / d omega_z
+  J[6] = J_p3_tau_v_x;  // d p3.tau / d v_x
+  J[7] = J_p3_tau_v_y;  // d p3.tau / d v_y
+  J[8] = J_p3_tau_omega_z;  // d p3.tau / d omega_z
+  return Status::ok;
+}
+
 }  // namespace kedyn::rrr3
 
 extern "C" int kedyn_rrr3_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -855,7 +1519,7 @@ extern "C" int kedyn_rrr3_idm(const double* s, const double* sd, const double* s
 }
 
 extern "C" void kedyn_rrr3_check_state(const double* s, const double* sd, const double* params,
-                                      double* residual) noexcept {
+                                       double* residual) noexcept {
   kedyn::rrr3::Params p;
   if (params != nullptr) {
     p.g0 = params[0];
@@ -913,3 +1577,63 @@ extern "C" int kedyn_rrr3_accelerations(const double* s, const double* sd, const
   }
   return static_cast<int>(kedyn::rrr3::accelerations(s, sd, xdd, p, sdd));
 }
+
+extern "C" int kedyn_rrr3_idm_wrench(const double* s, const double* sd, const double* sdd,
+                                     const double* params, const double* wrench, double* gamma) noexcept {
+  kedyn::rrr3::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.IP = params[6];
+    p.Irot = params[7];
+    p.fv = params[8];
+    p.fc = params[9];
+    p.fe = params[10];
+    p.ft = params[11];
+  }
+  return static_cast<int>(kedyn::rrr3::idm_wrench(s, sd, sdd, p, wrench, gamma));
+}
+
+extern "C" int kedyn_rrr3_fdm_wrench(const double* s, const double* sd, const double* gamma,
+                                     const double* params, const double* wrench, double* xdd) noexcept {
+  kedyn::rrr3::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.IP = params[6];
+    p.Irot = params[7];
+    p.fv = params[8];
+    p.fc = params[9];
+    p.fe = params[10];
+    p.ft = params[11];
+  }
+  return static_cast<int>(kedyn::rrr3::fdm_wrench(s, sd, gamma, p, wrench, xdd));
+}
+
+extern "C" int kedyn_rrr3_jacobian(const double* s, const double* params, double* J) noexcept {
+  kedyn::rrr3::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.IP = params[6];
+    p.Irot = params[7];
+    p.fv = params[8];
+    p.fc = params[9];
+    p.fe = params[10];
+    p.ft = params[11];
+  }
+  return static_cast<int>(kedyn::rrr3::jacobian(s, p, J));
+}
+

@@ -113,17 +113,17 @@ int main(int argc, char** argv) {
     for (const auto& w : warnings) std::cerr << w << "\n";
     const std::string source = fs::path(robot_file).filename().string();
     const kedyn::Generated g = kedyn::generate(model, options, source);
-    const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.program, &g.fdm_program);
+    const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.slp("idm"), &g.slp("fdm"));
     if (command == "report") {
       std::cout << g.report_md;
       return 0;
     }
     if (command == "check") {
       // the picture first: an error in it leaves no file and no "ok"
-      if (!plot_file.empty() && !write_file(plot_file, kedyn::plot_svg(*g.derivation, g.program))) return 1;
+      if (!plot_file.empty() && !write_file(plot_file, kedyn::plot_svg(*g.derivation, g.slp("idm")))) return 1;
       std::cout << robot_file << ": ok: " << model.legs.size() << " legs, " << g.derivation->layout.actuators().size()
                 << " actuators, " << g.derivation->rows.size() << " motion directions, "
-                << g.ops.total.arithmetic() << " arithmetic operations\n";
+                << g.function("idm").ops.total.arithmetic() << " arithmetic operations\n";
       if (home.poses == 0) {
         std::cout << "  no home: given, so the numerical checks (legs close, A full rank) were skipped\n";
       } else {
@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
     }
     const std::string n = g.emit.name;
     if (!write_all(out_dir, {{n + "_idm.hpp", g.kernel.header},
+                             {n + "_idm.h", g.kernel.c_header},
                              {n + "_idm.cpp", g.kernel.source},
                              {n + ".report.json", g.report_json},
                              {n + ".report.md", g.report_md}}))

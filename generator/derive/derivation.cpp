@@ -12,8 +12,14 @@ std::vector<int> retained_rows(const Model& m) {
   return rows;
 }
 
-std::unique_ptr<Derivation> derive(const Model& m, Direction direction) {
-  auto d = std::make_unique<Derivation>(m, direction);
+std::string twist_name(const Model& m, int r) {
+  static const char* axis[] = {"x", "y", "z"};
+  const char* what = r >= 3 ? "omega_" : m.platform.kind == PlatformKind::point ? "E_dot_" : "v_";
+  return what + std::string(axis[r % 3]);
+}
+
+std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOptions options) {
+  auto d = std::make_unique<Derivation>(m, direction, options);
   d->rows = retained_rows(m);
   if (direction == Direction::forward) {
     // The platform acceleration is the unknown: every result is split into
@@ -30,6 +36,10 @@ std::unique_ptr<Derivation> derive(const Model& m, Direction direction) {
   derive_constraints(*d);
   if (direction == Direction::accelerations) {
     derive_element_accelerations(*d);
+    return d;
+  }
+  if (direction == Direction::jacobian) {
+    derive_jacobian(*d);
     return d;
   }
   if (direction == Direction::forward) {

@@ -72,13 +72,22 @@ struct PlatformState {
 //   forward        the platform acceleration xdd from Gamma (fdm): the
 //                  equations are affine in xdd, M xdd + b(Gamma) = 0
 //   accelerations  sdd from xdd (second-order kinematics)
-enum class Direction { inverse, forward, accelerations };
+//   jacobian       J with q_dot = J X_dot, from s alone
+enum class Direction { inverse, forward, accelerations, jacobian };
+
+// What else a derivation takes in: the environment's wrench on the platform
+// (idm_wrench, fdm_wrench).
+struct DeriveOptions {
+  bool wrench = false;
+};
 
 struct Derivation {
-  Derivation(const Model& m, Direction dir) : model(m), layout(m), direction(dir) {}
+  Derivation(const Model& m, Direction dir, DeriveOptions opt = {})
+      : model(m), layout(m), direction(dir), options(opt) {}
   const Model& model;
   Layout layout;
   Direction direction;
+  DeriveOptions options;
   StageProgram program;
   std::vector<ElementState> elements;  // file order
   std::vector<LegState> legs;
@@ -88,7 +97,8 @@ struct Derivation {
   std::vector<std::vector<ex>> A;      // rows x unknowns: A (inverse) or M (forward)
   std::vector<ex> b;
   // The program's outputs: Gamma in actuator order (inverse), xdd (forward,
-  // n_xdd entries), sdd (accelerations); closed form unless lu_solve.
+  // n_xdd entries), sdd (accelerations), J row-major (jacobian); closed form
+  // unless lu_solve.
   std::vector<ex> solution;
   bool lu_solve = false;               // r = k > 3: -A^-1 b by the kernel's LU (A, b above)
   Vec3 n{0, 0, 0};                     // plane normal (planar robots)
@@ -106,6 +116,8 @@ inline constexpr double platform_singular_threshold = 1e-9;
 
 // Retained components of the platform twist (0-2 v, 3-5 omega) after the plane restriction.
 std::vector<int> retained_rows(const Model& m);
+// Name of twist component r: E_dot_x (point platform), v_x, ..., omega_z.
+std::string twist_name(const Model& m, int r);
 
 void derive_kinematics(Derivation& d);              // velocities; accelerations too when inverse
 void derive_constraints(Derivation& d);
@@ -115,8 +127,10 @@ void derive_forces(Derivation& d);
 void derive_dynamic_coordinates(Derivation& d);
 void derive_solve(Derivation& d);
 void derive_state_residuals(Derivation& d);  // needs derive_kinematics
+void derive_jacobian(Derivation& d);         // needs derive_constraints
 
 // All stages in order. Throws RobotFileError for robots that do not fit.
-std::unique_ptr<Derivation> derive(const Model& m, Direction direction = Direction::inverse);
+std::unique_ptr<Derivation> derive(const Model& m, Direction direction = Direction::inverse,
+                                   DeriveOptions options = {});
 
 }  // namespace kedyn

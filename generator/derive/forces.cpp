@@ -42,6 +42,13 @@ Vec3 friction_vector(const Friction& f, const Vec3& w_rel) {
 
 Friction sum(const Friction& a, const Friction& b) { return {a.viscous + b.viscous, a.coulomb + b.coulomb}; }
 
+// The environment's force on the platform (at E, or at p), when the
+// derivation takes a wrench; zero otherwise.
+Vec3 external_force(const Derivation& d) {
+  if (!d.options.wrench) return zero3();
+  return {d.layout.wrench(0), d.layout.wrench(1), d.layout.wrench(2)};
+}
+
 }  // namespace
 
 void derive_forces(Derivation& d) {
@@ -132,7 +139,7 @@ void derive_forces(Derivation& d) {
         first.joint_torque -= T * d.n;
       }
     }
-    pf.force = P.intern("f_E", m.platform.mass * (m.gravity - pf.a));
+    pf.force = P.intern("f_E", m.platform.mass * (m.gravity - pf.a) + external_force(d));
   } else {
     // Tip joints between each leg's last element and the platform.
     for (size_t l = 0; l < d.legs.size(); ++l) {
@@ -151,7 +158,7 @@ void derive_forces(Derivation& d) {
       pf.torque += T;
       last.joint_torque -= T;
     }
-    pf.force = P.intern("f_platform", m.platform.mass * (m.gravity - pf.a));
+    pf.force = P.intern("f_platform", m.platform.mass * (m.gravity - pf.a) + external_force(d));
     if (m.platform.kind == PlatformKind::spatial) {
       // Euler in the platform frame: omega_b = R^T omega, tau = R tau_b.
       const Mat3& I = m.platform.inertia;
@@ -160,6 +167,10 @@ void derive_forces(Derivation& d) {
       const Vec3 tb = P.intern("tau_b", -(mul(I, ab) + cross(wb, mul(I, wb))));
       pf.torque += mul(pf.R, tb);
     }
+    // The environment's moment about p (a translating platform's is carried
+    // by the legs' structure: its row is not in the motion basis).
+    if (d.options.wrench)
+      for (int k = 0; k < 3; ++k) pf.torque[k] += d.layout.wrench(3 + k);
     pf.torque = P.intern("tau_platform", pf.torque);
   }
 

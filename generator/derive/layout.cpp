@@ -88,6 +88,11 @@ Layout::Layout(const Model& m) {
     xdd_.emplace_back("xdd[" + std::to_string(k) + "]");
     inputs_.push_back({xdd_.back(), InputArray::xdd, k, xdd_names_.back()});
   }
+  const int n_wrench = m.platform.kind == PlatformKind::point ? 3 : 6;
+  for (int k = 0; k < n_wrench; ++k) {
+    wrench_.emplace_back("wrench[" + std::to_string(k) + "]");
+    inputs_.push_back({wrench_.back(), InputArray::wrench, k, std::string(k < 3 ? "f_ext_" : "m_ext_") + axes[k % 3]});
+  }
 }
 
 int Layout::state_offset(const std::string& name) const {

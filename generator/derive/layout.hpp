@@ -18,8 +18,9 @@ struct LayoutEntry {
 };
 
 // s, sd, sdd and param feed the idm; gamma (actuator efforts) feeds the fdm,
-// xdd (platform acceleration) feeds accelerations().
-enum class InputArray { s, sd, sdd, param, gamma, xdd };
+// xdd (platform acceleration) feeds accelerations(), wrench (the
+// environment's wrench on the platform) idm_wrench and fdm_wrench.
+enum class InputArray { s, sd, sdd, param, gamma, xdd, wrench };
 
 struct Input {
   GiNaC::symbol symbol;
@@ -56,6 +57,10 @@ class Layout {
   GiNaC::symbol gamma(int index) const { return gamma_[index]; }
   GiNaC::symbol xdd(int index) const { return xdd_[index]; }
   const std::string& xdd_name(int index) const { return xdd_names_[index]; }  // a_x, ..., alpha_z
+  // External wrench on the platform: force (3), then for a translating or
+  // spatial platform the moment about p (3). World frame.
+  int n_wrench() const { return static_cast<int>(wrench_.size()); }
+  GiNaC::symbol wrench(int index) const { return wrench_[index]; }
   int state_offset(const std::string& name) const;
   int rate_offset(const std::string& name) const;
 
@@ -64,7 +69,7 @@ class Layout {
   std::vector<LayoutEntry> state_, rates_;
   std::vector<ActuatorInfo> actuators_;
   int n_state_ = 0, n_rate_ = 0;
-  std::vector<GiNaC::symbol> s_, sd_, sdd_, gamma_, xdd_;
+  std::vector<GiNaC::symbol> s_, sd_, sdd_, gamma_, xdd_, wrench_;
   std::vector<std::string> xdd_names_;
   std::vector<Input> inputs_;
 };

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 
 #include "emit/templates.inc"
@@ -158,6 +159,7 @@ class Printer {
   const char* banner(Stage s) const {
     switch (s) {
       case Stage::kinematics:
+        if (d_.direction == Direction::jacobian) return "kinematics: joint-axis normals y = z x x (eq. 11)";
         return d_.direction == Direction::inverse ? "kinematics: element velocities and accelerations (eq. 11-15, 27-33)"
                                                   : "kinematics: element velocities (eq. 11-15)";
       case Stage::constraints: return "motion constraints by projection on x_n (eq. 37-46)";
@@ -165,7 +167,9 @@ class Printer {
       case Stage::dynamic_coordinates:
         return forward() ? "dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58)"
                          : "dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58)";
-      case Stage::solve: return forward() ? "solve xdd = -M^-1 b" : "solve Gamma = -A^+ b (eq. 59)";
+      case Stage::solve:
+        if (d_.direction == Direction::jacobian) return "Jacobian: q_dot = J X_dot, row i = (C_i^T x_n / kappa)^T (eq. 37-43)";
+        return forward() ? "solve xdd = -M^-1 b" : "solve Gamma = -A^+ b (eq. 59)";
     }
     return "";
   }
@@ -177,6 +181,7 @@ class Printer {
       case InputArray::sdd: return "sdd";
       case InputArray::gamma: return "gamma";
       case InputArray::xdd: return "xdd";
+      case InputArray::wrench: return "wrench";
       case InputArray::param: return "p";
     }
     return "";
@@ -237,48 +242,81 @@ std::string generate_command_options(const EmitOptions& o) {
   return s;
 }
 
-EmittedKernel emit_cpp(const KernelPrograms& k_in, const EmitOptions& o) {
-  const Derivation& d = k_in.inverse;
+namespace {
+
+std::string upper(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// "Status idm(const double* s, ..., double* gamma)", wrapped at 110 columns
+// with the arguments aligned after the parenthesis.
+std::string signature(const std::string& head, const std::vector<std::string>& args, const std::string& tail) {
+  std::string out = head + "(";
+  const size_t indent = out.size();
+  size_t column = out.size();
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string piece = args[i] + (i + 1 < args.size() ? "," : ")" + tail);
+    if (i > 0 && column + 1 + piece.size() > 110) {
+      out += "\n" + std::string(indent, ' ');
+      column = indent;
+    } else if (i > 0) {
+      out += " ";
+      ++column;
+    }
+    out += piece;
+    column += piece.size();
+  }
+  return out;
+}
+
+// Parameter declarations of a function: C++ (Params) or C ABI (params array).
+std::vector<std::string> declared_args(const KernelFunctionSpec& f, bool c_abi) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < f.args.size(); ++i) {
+    const std::string& a = f.args[i];
+    if (a == "p") out.push_back(c_abi ? "const double* params" : "const Params& p");
+    else out.push_back((i + 1 == f.args.size() ? "double* " : "const double* ") + a);
+  }
+  return out;
+}
+
+// The label of every output entry, for the emitted comments.
+std::vector<std::string> output_labels(const KernelFunction& f) {
+  const Derivation& d = *f.derivation;
+  const std::string& out = f.spec->args.back();
+  std::vector<std::string> labels;
+  if (out == "gamma")
+    for (const auto& a : d.layout.actuators()) labels.push_back(a.name);
+  if (out == "residual") labels = d.residual_names;
+  if (out == "xdd")
+    for (int i = 0; i < d.layout.n_xdd(); ++i) labels.push_back("platform " + d.layout.xdd_name(i));
+  if (out == "sdd")
+    for (const auto& e : d.layout.rates()) {
+      // p1.x_dot -> p1.x_ddot, platform.v -> platform.a, platform.omega -> platform.alpha
+      const std::string acc = e.name == "platform.v"       ? "platform.a"
+                              : e.name == "platform.omega" ? "platform.alpha"
+                                                           : e.name.substr(0, e.name.size() - 4) + "_ddot";
+      for (int c = 0; c < e.size; ++c) labels.push_back(e.size == 1 ? acc : fmt::format("{}[{}]", acc, c));
+    }
+  if (out == "J")
+    for (const auto& a : d.layout.actuators())
+      for (int r : d.rows) labels.push_back("d " + a.name + " / d " + twist_name(d.model, r));
+  return labels;
+}
+
+std::string comma_list(const std::vector<std::string>& items) {
+  std::string s;
+  for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+  return s;
+}
+
+}  // namespace
+
+EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitOptions& o) {
+  const Derivation& d = *functions.front().derivation;
   const Model& m = d.model;
-  const Slp& p = k_in.idm;
-  const Slp& residuals = k_in.check_state;
-  Printer printer(d, p);
-  std::vector<std::string> actuator_names;
-  for (const auto& a : d.layout.actuators()) actuator_names.push_back(a.name);
-  const std::string body = printer.body("gamma", "n_actuators", actuator_names, {"s", "sd", "sdd", "p"});
-  Printer residual_printer(d, residuals, "residuals of the measured state");
-  const std::string residual_body =
-      residuals.outputs.empty() ? "  (void)s;\n  (void)sd;\n  (void)p;\n  (void)residual;\n"
-                                : residual_printer.body("residual", "n_residuals", d.residual_names, {"s", "sd", "p"});
-  std::string residual_list;
-  for (size_t i = 0; i < d.residual_names.size(); ++i)
-    residual_list += fmt::format("//   [{}] {}\n", i, d.residual_names[i]);
-
-  std::vector<std::string> xdd_names, xdd_labels;
-  for (int i = 0; i < d.layout.n_xdd(); ++i) {
-    xdd_names.push_back(d.layout.xdd_name(i));
-    xdd_labels.push_back("platform " + d.layout.xdd_name(i));
-  }
-  Printer fdm_printer(k_in.forward, k_in.fdm);
-  const std::string fdm_body = fdm_printer.body("xdd", "n_xdd", xdd_labels, {"s", "sd", "gamma", "p"});
-  std::vector<std::string> rate_labels;
-  for (const auto& e : d.layout.rates()) {
-    // p1.x_dot -> p1.x_ddot, platform.v -> platform.a, platform.omega -> platform.alpha
-    const std::string acc = e.name == "platform.v"       ? "platform.a"
-                            : e.name == "platform.omega" ? "platform.alpha"
-                                                         : e.name.substr(0, e.name.size() - 4) + "_ddot";
-    for (int c = 0; c < e.size; ++c) rate_labels.push_back(e.size == 1 ? acc : fmt::format("{}[{}]", acc, c));
-  }
-  Printer acc_printer(k_in.accelerations, k_in.element_accelerations);
-  const std::string acc_body = acc_printer.body("sdd", "n_rate", rate_labels, {"s", "sd", "xdd", "p"});
-  std::string xdd_list;
-  for (const auto& n : xdd_names) xdd_list += (xdd_list.empty() ? "" : ", ") + n;
-
-  std::string layout;
-  for (const auto& e : d.layout.state())
-    layout += fmt::format("inline constexpr int {} = {};  // size {}\n", identifier_of(e.name), e.offset, e.size);
-  for (const auto& e : d.layout.rates())
-    layout += fmt::format("inline constexpr int {} = {};  // size {}\n", identifier_of(e.name), e.offset, e.size);
+  const std::string ns = "kedyn::" + o.name + "::";
 
   std::string params, params_from_array;
   const int n_params = o.bake ? 0 : static_cast<int>(m.parameters.size());
@@ -293,14 +331,43 @@ EmittedKernel emit_cpp(const KernelPrograms& k_in, const EmitOptions& o) {
     params_from_array = "  (void)params;\n";
   }
 
-  std::string actuator_list;
-  for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
+  // Every function: its declaration, definition, C ABI definition and prototype.
+  std::vector<Printer> printers;
+  printers.reserve(functions.size());
+  std::string declarations, definitions, c_abi, prototypes;
+  for (const KernelFunction& f : functions) {
+    const KernelFunctionSpec& spec = *f.spec;
+    const std::string& out = spec.args.back();
+    const std::string ret = spec.returns_status ? "Status" : "void";
+    printers.emplace_back(*f.derivation, f.program, spec.residuals ? "residuals of the measured state" : nullptr);
+    const std::vector<std::string> inputs(spec.args.begin(), spec.args.end() - 1);
+    std::string body;
+    if (f.program.outputs.empty() && f.program.lu.n == 0) {
+      for (const auto& a : spec.args) body += "  (void)" + a + ";\n";
+    } else {
+      body = printers.back().body(out, array_size(out), output_labels(f), inputs);
+    }
+    if (spec.returns_status) body += "  return Status::ok;\n";
+    declarations += spec.doc + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept;") + "\n\n";
+    definitions += "\n" + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept {") + "\n" + body +
+                   "}\n";
+    const std::string c_name = "kedyn_" + o.name + "_" + spec.name;
+    const std::string c_ret = spec.returns_status ? "int" : "void";
+    prototypes += signature(c_ret + " " + c_name, declared_args(spec, true), " KEDYN_" + upper(o.name) + "_NOEXCEPT;") +
+                  "\n";
+    std::string call = ns + spec.name + "(";
+    for (size_t i = 0; i < spec.args.size(); ++i) call += (i ? ", " : "") + spec.args[i];
+    call += ")";
+    c_abi += "\n" + signature("extern \"C\" " + c_ret + " " + c_name, declared_args(spec, true), " noexcept {") +
+             "\n  " + ns + "Params p;\n" + params_from_array +
+             (spec.returns_status ? "  return static_cast<int>(" + call + ");\n" : "  " + call + ";\n") + "}\n";
+  }
 
-  const std::vector<const Printer*> printers{&printer, &residual_printer, &fdm_printer, &acc_printer};
   auto any_uses = [&](Op op) {
-    return std::any_of(printers.begin(), printers.end(), [op](const Printer* pr) { return pr->uses(op); });
+    return std::any_of(printers.begin(), printers.end(), [op](const Printer& pr) { return pr.uses(op); });
   };
-  const bool lu = p.lu.n > 0 || k_in.fdm.lu.n > 0;  // the pivoted LU (fast path's fallback or the solve)
+  const bool lu = std::any_of(functions.begin(), functions.end(),
+                              [](const KernelFunction& f) { return f.program.lu.n > 0; });
   std::string helpers;
   if (any_uses(Op::sign))
     helpers += "// sign(v) with sign(0) = 0, for Coulomb friction.\n"
@@ -316,27 +383,60 @@ EmittedKernel emit_cpp(const KernelPrograms& k_in, const EmitOptions& o) {
              "}\n";
   const bool cmath = any_uses(Op::sqrt) || lu;
   const std::string includes = cmath ? "\n#include <cmath>\n" : "";
-  const std::string c_indent(std::string("extern \"C\" int kedyn_" + o.name + "_idm(").size(), ' ');
-  const std::string c_indent_acc(std::string("extern \"C\" int kedyn_" + o.name + "_accelerations(").size(), ' ');
 
+  // Layout: C++ constants and C macros.
+  const std::string NAME = upper(o.name);
+  std::string layout, state_offsets, rate_offsets;
+  for (const auto& e : d.layout.state()) {
+    layout += fmt::format("inline constexpr int {} = {};  // size {}\n", identifier_of(e.name), e.offset, e.size);
+    state_offsets += fmt::format("#define KEDYN_{}_S_{} {} /* size {} */\n", NAME, upper(identifier_of(e.name)),
+                                 e.offset, e.size);
+  }
+  for (const auto& e : d.layout.rates()) {
+    layout += fmt::format("inline constexpr int {} = {};  // size {}\n", identifier_of(e.name), e.offset, e.size);
+    rate_offsets += fmt::format("#define KEDYN_{}_SD_{} {} /* size {} */\n", NAME, upper(identifier_of(e.name)),
+                                e.offset, e.size);
+  }
+  std::vector<std::string> actuator_names, xdd_names, wrench_names, dof_names;
+  for (const auto& a : d.layout.actuators()) actuator_names.push_back(a.name);
+  for (int i = 0; i < d.layout.n_xdd(); ++i) xdd_names.push_back(d.layout.xdd_name(i));
+  for (const Input& in : d.layout.inputs())
+    if (in.array == InputArray::wrench) wrench_names.push_back(in.local);
+  for (int r : d.rows) dof_names.push_back(twist_name(m, r));
+  std::string residual_list;
+  for (size_t i = 0; i < d.residual_names.size(); ++i)
+    residual_list += fmt::format("//   [{}] {}\n", i, d.residual_names[i]);
+  const std::vector<std::pair<std::string, size_t>> sizes = {
+      {"N_STATE", d.layout.n_state()},          {"N_RATE", d.layout.n_rate()},
+      {"N_ACTUATORS", actuator_names.size()},   {"N_PARAMS", n_params},
+      {"N_RESIDUALS", d.residuals.size()},      {"N_XDD", xdd_names.size()},
+      {"N_WRENCH", wrench_names.size()},        {"N_DOF", dof_names.size()}};
+  std::string size_macros;
+  for (const auto& [what, n] : sizes) size_macros += fmt::format("#define KEDYN_{}_{} {}\n", NAME, what, n);
+
+  const std::string description = m.description.empty() ? m.robot : m.description;
   EmittedKernel k;
   k.header = fmt::format(
       fmt::runtime(templates::kernel_hpp_in), fmt::arg("generator", generator_version()),
       fmt::arg("source", o.source), fmt::arg("options", generate_command_options(o)), fmt::arg("robot", m.robot),
-      fmt::arg("description", m.description.empty() ? m.robot : m.description), fmt::arg("name", o.name),
-      fmt::arg("n_state", d.layout.n_state()), fmt::arg("n_rate", d.layout.n_rate()),
-      fmt::arg("n_actuators", d.layout.actuators().size()), fmt::arg("n_params", n_params),
-      fmt::arg("layout", layout), fmt::arg("actuator_list", actuator_list), fmt::arg("params", params),
-      fmt::arg("leg_threshold", cpp_double(leg_singular_threshold)),
-      fmt::arg("platform_threshold", cpp_double(platform_singular_threshold)), fmt::arg("c_indent", c_indent),
+      fmt::arg("description", description), fmt::arg("name", o.name), fmt::arg("n_state", d.layout.n_state()),
+      fmt::arg("n_rate", d.layout.n_rate()), fmt::arg("n_actuators", actuator_names.size()),
+      fmt::arg("n_params", n_params), fmt::arg("layout", layout), fmt::arg("actuator_list", comma_list(actuator_names)),
+      fmt::arg("params", params), fmt::arg("leg_threshold", cpp_double(leg_singular_threshold)),
+      fmt::arg("platform_threshold", cpp_double(platform_singular_threshold)),
       fmt::arg("n_residuals", d.residuals.size()), fmt::arg("residual_list", residual_list),
-      fmt::arg("n_xdd", d.layout.n_xdd()), fmt::arg("xdd_list", xdd_list), fmt::arg("c_indent_acc", c_indent_acc));
+      fmt::arg("n_xdd", xdd_names.size()), fmt::arg("xdd_list", comma_list(xdd_names)),
+      fmt::arg("n_wrench", wrench_names.size()), fmt::arg("wrench_list", comma_list(wrench_names)),
+      fmt::arg("n_dof", dof_names.size()), fmt::arg("dof_list", comma_list(dof_names)),
+      fmt::arg("declarations", declarations));
   k.source = fmt::format(fmt::runtime(templates::kernel_cpp_in), fmt::arg("generator", generator_version()),
                          fmt::arg("source", o.source), fmt::arg("name", o.name), fmt::arg("includes", includes),
-                         fmt::arg("helpers", helpers), fmt::arg("body", body),
-                         fmt::arg("residual_body", residual_body), fmt::arg("fdm_body", fdm_body),
-                         fmt::arg("acc_body", acc_body), fmt::arg("params_from_array", params_from_array),
-                         fmt::arg("c_indent", c_indent), fmt::arg("c_indent_acc", c_indent_acc));
+                         fmt::arg("helpers", helpers), fmt::arg("definitions", definitions), fmt::arg("c_abi", c_abi));
+  k.c_header = fmt::format(fmt::runtime(templates::kernel_h_in), fmt::arg("generator", generator_version()),
+                           fmt::arg("source", o.source), fmt::arg("name", o.name), fmt::arg("NAME", NAME),
+                           fmt::arg("robot", m.robot), fmt::arg("description", description),
+                           fmt::arg("sizes", size_macros), fmt::arg("state_offsets", state_offsets),
+                           fmt::arg("rate_offsets", rate_offsets), fmt::arg("prototypes", prototypes));
   return k;
 }
 

@@ -5,8 +5,9 @@
 
 #include <string>
 
-#include "derive/derivation.hpp"
-#include "slp/slp.hpp"
+#include <vector>
+
+#include "kernel_functions.hpp"
 
 namespace kedyn {
 
@@ -18,22 +19,13 @@ struct EmitOptions {
 };
 
 struct EmittedKernel {
-  std::string header;  // NAME_idm.hpp
-  std::string source;  // NAME_idm.cpp
+  std::string header;    // NAME_idm.hpp
+  std::string source;    // NAME_idm.cpp
+  std::string c_header;  // NAME_idm.h
 };
 
-// The programs of one kernel, each with the derivation it was lowered from.
-struct KernelPrograms {
-  const Derivation& inverse;
-  const Slp& idm;          // gamma
-  const Slp& check_state;  // residuals, from `inverse`
-  const Derivation& forward;
-  const Slp& fdm;          // xdd
-  const Derivation& accelerations;
-  const Slp& element_accelerations;  // sdd
-};
-
-EmittedKernel emit_cpp(const KernelPrograms& programs, const EmitOptions& o);
+// The kernel's files from its functions (kernel_function_specs() order).
+EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitOptions& o);
 
 // "2.0", "0.15", "1e-18": shortest round-trip form, always a double literal.
 std::string cpp_double(double v);

@@ -23,6 +23,7 @@ std::vector<int> home_pivot_order(const Derivation& d, const Slp& p) {
   if (!static_state_at(d, m.home.p, m.home.R, in, why, leg)) return order;
   in.gamma.assign(d.layout.actuators().size(), 0.0);
   in.xdd.assign(d.layout.n_xdd(), 0.0);
+  in.wrench.assign(d.layout.n_wrench(), 0.0);
   const Interpretation r = interpret(p, d.layout, in);
   std::vector<double> a(n * n), x;
   for (int i = 0; i < n * n; ++i) a[i] = r.values[p.lu.A[i]];

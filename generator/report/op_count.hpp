@@ -24,10 +24,4 @@ struct OpReport {
 
 OpReport count_ops(const Slp& p);
 
-// A kernel function's total (fdm, accelerations, check_state).
-struct FunctionOps {
-  std::string name;
-  OpCount ops;
-};
-
 }  // namespace kedyn

@@ -38,8 +38,9 @@ constexpr int paper_add = 404, paper_mul = 656;
 
 }  // namespace
 
-std::string report_json(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
-                        const EmitOptions& o) {
+std::string report_json(const std::vector<KernelFunction>& functions, const EmitOptions& o) {
+  const Derivation& d = *functions.front().derivation;
+  const OpReport& ops = functions.front().ops;
   const Model& m = d.model;
   std::string s = "{\n";
   s += fmt::format("  \"robot\": {},\n  \"generator\": {},\n", json_string(o.name), json_string(generator_version()));
@@ -62,6 +63,14 @@ std::string report_json(const Derivation& d, const OpReport& ops, const std::vec
   for (size_t i = 0; i < d.residual_names.size(); ++i)
     s += fmt::format("{}{}", i ? ", " : "", json_string(d.residual_names[i]));
   s += "],\n";
+  std::vector<std::string> wrench;
+  for (const Input& in : d.layout.inputs())
+    if (in.array == InputArray::wrench) wrench.push_back(json_string(in.local));
+  s += "  \"wrench\": [";
+  for (size_t i = 0; i < wrench.size(); ++i) s += (i ? ", " : "") + wrench[i];
+  s += "],\n  \"dof\": [";
+  for (size_t i = 0; i < d.rows.size(); ++i) s += (i ? ", " : "") + json_string(twist_name(m, d.rows[i]));
+  s += "],\n";
   s += fmt::format("  \"thresholds\": {{\"leg_singular\": {}, \"platform_singular\": {}}},\n",
                    leg_singular_threshold, platform_singular_threshold);
   s += "  \"ops\": {\n";
@@ -73,14 +82,16 @@ std::string report_json(const Derivation& d, const OpReport& ops, const std::vec
                      json_counts(ops.stages[i]));
   s += "\n    }\n  },\n";
   s += "  \"functions\": {";
-  for (size_t i = 0; i < functions.size(); ++i)
-    s += fmt::format("{}\n    {}: {}", i ? "," : "", json_string(functions[i].name), json_counts(functions[i].ops));
+  for (size_t i = 1; i < functions.size(); ++i)
+    s += fmt::format("{}\n    {}: {}", i > 1 ? "," : "", json_string(functions[i].spec->name),
+                     json_counts(functions[i].ops.total));
   s += "\n  }\n}\n";
   return s;
 }
 
-std::string report_markdown(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
-                            const EmitOptions& o) {
+std::string report_markdown(const std::vector<KernelFunction>& functions, const EmitOptions& o) {
+  const Derivation& d = *functions.front().derivation;
+  const OpReport& ops = functions.front().ops;
   const Model& m = d.model;
   std::string rows;
   auto row = [](const std::string& name, const OpCount& c) {
@@ -89,7 +100,7 @@ std::string report_markdown(const Derivation& d, const OpReport& ops, const std:
   for (int i = 0; i < n_stages; ++i) rows += row(stage_name(static_cast<Stage>(i)), ops.stages[i]);
   rows += row("**total**", ops.total);
   std::string function_rows;
-  for (const auto& f : functions) function_rows += row(f.name, f.ops);
+  for (size_t i = 1; i < functions.size(); ++i) function_rows += row(functions[i].spec->name, functions[i].ops.total);
   std::string actuator_list;
   for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
   std::string paper;

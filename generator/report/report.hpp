@@ -5,16 +5,16 @@
 
 #include <string>
 
-#include "derive/derivation.hpp"
+#include <vector>
+
 #include "emit/emit_cpp.hpp"
-#include "report/op_count.hpp"
+#include "kernel_functions.hpp"
 
 namespace kedyn {
 
-// `functions`: totals of the kernel's other functions, after the idm's stages.
-std::string report_json(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
-                        const EmitOptions& o);
-std::string report_markdown(const Derivation& d, const OpReport& ops, const std::vector<FunctionOps>& functions,
-                            const EmitOptions& o);
+// `functions` in kernel_function_specs() order: the first (idm) by stage,
+// the others by their totals.
+std::string report_json(const std::vector<KernelFunction>& functions, const EmitOptions& o);
+std::string report_markdown(const std::vector<KernelFunction>& functions, const EmitOptions& o);
 
 }  // namespace kedyn

@@ -16,6 +16,7 @@ const std::vector<double>& NumericInputs::array(InputArray a) const {
     case InputArray::param: return params;
     case InputArray::gamma: return gamma;
     case InputArray::xdd: return xdd;
+    case InputArray::wrench: return wrench;
   }
   return params;
 }

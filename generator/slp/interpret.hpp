@@ -13,6 +13,7 @@ namespace kedyn {
 struct NumericInputs {
   std::vector<double> s, sd, sdd, params;  // params in file order
   std::vector<double> gamma, xdd;          // fdm and accelerations() inputs
+  std::vector<double> wrench;              // idm_wrench and fdm_wrench
   const std::vector<double>& array(InputArray a) const;
 };
 

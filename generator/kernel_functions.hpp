@@ -1,0 +1,44 @@
+// The functions of a generated kernel, one entry each. The pipeline derives
+// and lowers each entry, the emitter prints its declaration, definition and
+// C ABI, and the report counts it, all by iterating this list: a new kernel
+// function is one entry here (and its derivation).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "derive/derivation.hpp"
+#include "report/op_count.hpp"
+#include "slp/slp.hpp"
+
+namespace kedyn {
+
+struct KernelFunctionSpec {
+  std::string name;                  // idm: kedyn::NAME::idm and kedyn_NAME_idm
+  Direction direction;               // the derivation it is lowered from
+  DeriveOptions options;
+  bool residuals = false;            // check_state: the derivation's residual program
+  bool returns_status = true;        // Status (C: int), else void
+  // Array arguments in order; "p" is the Params (C ABI: the params array),
+  // the last one is the output. Input arrays are const double*.
+  std::vector<std::string> args;
+  std::string doc;                   // the header's comment, "// " lines
+};
+
+// A function of one generated kernel: its derivation, its program after all
+// passes, and that program's operation counts.
+struct KernelFunction {
+  const KernelFunctionSpec* spec = nullptr;
+  const Derivation* derivation = nullptr;
+  Slp program;
+  OpReport ops;
+};
+
+// In emission order; the first is the idm, whose derivation defines the layout.
+const std::vector<KernelFunctionSpec>& kernel_function_specs();
+
+// Size of an argument array as a C++ expression of the header's constants
+// (gamma: n_actuators, J: n_actuators * n_dof, ...).
+std::string array_size(const std::string& arg);
+
+}  // namespace kedyn

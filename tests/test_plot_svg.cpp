@@ -2,14 +2,19 @@
 // (checked by a small parser below), has one effort polyline per actuator
 // and one polyline per leg and view, prints no nan or inf, and is the same
 // bytes on every run; the states along the test trajectory are consistent.
+// The test circle's default radius comes from the distal lengths only.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <sstream>
 
+#include "check/home_check.hpp"
 #include "check/plot_svg.hpp"
 #include "check/sample_trajectory.hpp"
 #include "model/error.hpp"
@@ -277,4 +282,73 @@ TEST_CASE("a robot without home: cannot be plotted, and the error names the file
     CHECK(e.formatted().rfind("five_bar.yaml:", 0) == 0);
     CHECK(e.formatted().find("--plot needs a home:") != std::string::npos);
   }
+}
+
+namespace {
+
+// A biglide in the x-z plane (plane: [0, 1, 0]): two sliders along x on the
+// line z = 0, their rails starting at x = rail1 and x = 0.8, and bars of
+// length 0.3 to E, which hangs at home 0.25 m below the rails.
+std::string biglide_text(const std::string& rail1 = "-0.80", const std::string& gravity = "[0, 0, -9.81]") {
+  return "robot: biglide\n"
+         "description: planar biglide in the x-z plane\n"
+         "gravity: " + gravity + "\n"
+         "plane: [0, 1, 0]\n"
+         "parameters: {L: 0.30, mc: 0.5, mb: 0.2, mE: 0.1}\n"
+         "platform: {kind: point, mass: mE}\n"
+         "home: {p: [0, 0, -0.25]}\n"
+         "legs:\n"
+         "  - name: leg1\n"
+         "    base: [" + rail1 + ", 0, 0]\n"
+         "    elements:\n"
+         "      - {name: s1, type: telescopic, joint: {kind: fixed, direction: [1, 0, 0]},\n"
+         "         actuator: {mobility: d}, parts: [{at: output, mass: mc, com: 0}]}\n"
+         "      - {name: b1, type: bar, length: L, joint: {kind: revolute, axis: [0, 1, 0]},\n"
+         "         parts: [{mass: mb, com: L/2, inertia: {perp: mb*L^2/12}}]}\n"
+         "  - name: leg2\n"
+         "    base: [0.80, 0, 0]\n"
+         "    elements:\n"
+         "      - {name: s2, type: telescopic, joint: {kind: fixed, direction: [-1, 0, 0]},\n"
+         "         actuator: {mobility: d}, parts: [{at: output, mass: mc, com: 0}]}\n"
+         "      - {name: b2, type: bar, length: L, joint: {kind: revolute, axis: [0, 1, 0]},\n"
+         "         parts: [{mass: mb, com: L/2, inertia: {perp: mb*L^2/12}}]}\n";
+}
+
+}  // namespace
+
+TEST_CASE("the test circle's radius does not depend on where a rail starts") {
+  double radius[2] = {0, 0};
+  const char* rails[2] = {"-0.80", "-2.00"};
+  for (int k = 0; k < 2; ++k) {
+    INFO(rails[k]);
+    const Model m = read_robot_text(biglide_text(rails[k]), "biglide.yaml");
+    const Generated g = generate(m, {}, "x");
+    const TestTrajectory traj = sample_trajectory(*g.derivation, g.program);
+    radius[k] = traj.radius;
+    REQUIRE(traj.samples.size() == 201);
+    int bad = 0;
+    for (const auto& s : traj.samples) bad += s.status != 0;
+    CHECK(bad == 0);
+  }
+  CHECK(radius[0] == radius[1]);
+  CHECK(radius[0] == Approx(0.05 * 0.30));  // 5 % of the shortest distal length (the bars)
+}
+
+TEST_CASE("the default radius is 5 % of the shortest distal length, a strut's at home") {
+  const Model m = read_robot_text(robot_text("gough_stewart"), "gough_stewart.yaml");
+  const Generated g = generate(m, {}, "x");
+  NumericInputs home;
+  std::string why;
+  int leg = 0;
+  REQUIRE(static_state_at(*g.derivation, m.home.p, m.home.R, home, why, leg));
+  const RobotGeometry geo = robot_geometry(*g.derivation, home);
+  double shortest = 1e300;
+  for (const auto& pl : geo.legs) {
+    const Point3 a = pl.points[pl.points.size() - 2], b = pl.points.back();
+    shortest = std::min(shortest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]));
+  }
+  CHECK(default_test_radius(*g.derivation) == Approx(0.05 * shortest));
+  const Model fb = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
+  const Generated gfb = generate(fb, {}, "x");
+  CHECK(default_test_radius(*gfb.derivation) == Approx(0.05 * 0.20));  // la
 }

@@ -1,5 +1,6 @@
 #include "check/sample_trajectory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,7 +14,6 @@ constexpr double pi = 3.14159265358979323846;
 
 Point3 add(Point3 a, Point3 b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 Point3 scale(double s, Point3 a) { return {s * a[0], s * a[1], s * a[2]}; }
-double norm(Point3 a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
 Point3 read3(const std::vector<double>& a, int o) { return {a[o], a[o + 1], a[o + 2]}; }
 
@@ -115,6 +115,28 @@ bool trajectory_state(const Derivation& d, const TestTrajectory& traj, double t,
   return true;
 }
 
+// 5 % of the shortest distal length (the rule and its reason: sample_trajectory.hpp).
+double default_test_radius(const Derivation& d) {
+  const Model& m = d.model;
+  const AtDefaults num(m);
+  NumericInputs home;
+  std::string why;
+  int leg = 0;
+  double shortest = 0;
+  if (m.home.given && static_state_at(d, m.home.p, m.home.R, home, why, leg)) {
+    bool first = true;
+    for (const LegState& l : d.legs) {
+      // the last element's length: a bar's own, a telescopic one's at home
+      const ElementState& es = d.elements[l.last];
+      const double len = std::fabs(es.varying_d ? home.s[d.layout.state_offset(es.element->name + ".d")] : num(es.d));
+      if (!std::isfinite(len)) continue;
+      shortest = first ? len : std::min(shortest, len);
+      first = false;
+    }
+  }
+  return shortest > 0 ? 0.05 * shortest : 0.01;
+}
+
 TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n) {
   const Model& m = d.model;
   if (!m.home.given) throw std::logic_error("sample_trajectory needs home:");
@@ -133,23 +155,7 @@ TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n) {
     traj.rotation_axis = scale(1 / std::sqrt(3.0), {1, 1, 1});
   }
   if (m.platform.kind == PlatformKind::spatial) traj.rotation_amplitude = 0.05;
-  // The circle's radius: 4 % of the longest leg at home (its reach).
-  double size = 0;
-  {
-    NumericInputs home;
-    std::string why;
-    int leg = 0;
-    if (static_state_at(d, m.home.p, m.home.R, home, why, leg)) {
-      const RobotGeometry g = robot_geometry(d, home);
-      for (const auto& pl : g.legs) {
-        double len = 0;
-        for (size_t j = 1; j < pl.points.size(); ++j)
-          len += norm(add(pl.points[j], scale(-1, pl.points[j - 1])));
-        size = std::max(size, len);
-      }
-    }
-  }
-  traj.radius = 0.04 * (size > 0 ? size : 0.25);
+  traj.radius = default_test_radius(d);
   const size_t n_act = d.layout.actuators().size();
   for (int i = 0; i <= n; ++i) {
     TrajectorySample smp;

@@ -4,7 +4,8 @@
 // The platform's reference point (E for a point platform, p otherwise) runs
 // once around a circle centred at home, in the robot's plane (plane: robots)
 // or in the x-y plane; a spatial platform also turns to and fro about a
-// fixed axis (n for plane: robots). Positions come from the legs' inverse
+// fixed axis (n for plane: robots). The circle's radius is
+// default_test_radius below. Positions come from the legs' inverse
 // kinematics (static_state_at); the elements' rates and accelerations are
 // central finite differences of those positions in time, the platform's are
 // analytic. The IDM program is evaluated by the SLP interpreter.
@@ -70,6 +71,16 @@ struct PlatformMotion {
   Rot3 R;
 };
 PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, double t);
+
+// The default radius of the test circle, from the platform's own reach: 5 %
+// of the shortest distal length, i.e. of the legs' last elements (those that
+// touch the platform; a telescopic one at its length at home). Moving the
+// reference point by r turns a distal element of length L by at most about
+// r / L rad, so each distal element swings by about 0.05 rad (2.9 degrees,
+// the spatial platform's rotation amplitude too) or less. The lengths before
+// the last element (proximal bars, a slider's stroke from where its rail
+// starts) do not enter. 10 mm when the legs do not close at home.
+double default_test_radius(const Derivation& d);
 
 // Requires home: (std::logic_error otherwise). n intervals, n + 1 samples.
 TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n = 200);

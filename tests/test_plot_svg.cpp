@@ -2,7 +2,9 @@
 // (checked by a small parser below), has one effort polyline per actuator
 // and one polyline per leg and view, prints no nan or inf, and is the same
 // bytes on every run; the states along the test trajectory are consistent.
-// The test circle's default radius comes from the distal lengths only.
+// A plane: robot is drawn with its first in-plane axis to the right and
+// gravity down; the test circle's default radius comes from the distal
+// lengths only.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
@@ -314,7 +316,114 @@ std::string biglide_text(const std::string& rail1 = "-0.80", const std::string& 
          "         parts: [{mass: mb, com: L/2, inertia: {perp: mb*L^2/12}}]}\n";
 }
 
+// The elements of class `cls`, in document order.
+std::vector<XmlElement> of_class(const XmlCheck& x, const std::string& element, const std::string& cls) {
+  std::vector<XmlElement> out;
+  for (const auto& e : x.elements) {
+    const auto c = e.attrs.find("class");
+    if (e.name == element && c != e.attrs.end() && c->second == cls) out.push_back(e);
+  }
+  return out;
+}
+
+double num(const XmlElement& e, const std::string& attr) { return std::stod(e.attrs.at(attr)); }
+
+// A polyline's points as (x, y) pairs.
+std::vector<std::array<double, 2>> points_of(const XmlElement& e) {
+  std::vector<std::array<double, 2>> pts;
+  std::istringstream in(e.attrs.at("points"));
+  std::string pair;
+  while (in >> pair) {
+    const auto comma = pair.find(',');
+    pts.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
+  }
+  return pts;
+}
+
+struct Plotted {
+  std::string svg;
+  XmlCheck x;
+};
+
+Plotted plot_of(const std::string& text) {
+  const Model m = read_robot_text(text, "robot.yaml");
+  const Generated g = generate(m, {}, "x");
+  Plotted p;
+  p.svg = plot_svg(*g.derivation, g.program);
+  p.x = check_xml(p.svg);
+  return p;
+}
+
+// The gravity arrow (a line) points straight down the page.
+bool gravity_points_down(const XmlCheck& x, size_t view = 0) {
+  const auto g = of_class(x, "line", "gravity");
+  if (g.size() <= view) return false;
+  return std::fabs(num(g[view], "x1") - num(g[view], "x2")) < 1e-9 && num(g[view], "y2") > num(g[view], "y1");
+}
+
 }  // namespace
+
+TEST_CASE("a planar robot in the x-z plane is drawn with x to the right and gravity down") {
+  SECTION("gravity -z: z up") {
+    const Plotted p = plot_of(biglide_text());
+    INFO(p.x.why);
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">x-z view, in the robot&apos;s plane</text>") != std::string::npos);
+    CHECK(p.svg.find("(z-x)") == std::string::npos);
+    CHECK(p.svg.find("about home in the x-z plane") != std::string::npos);
+    CHECK(p.svg.find(">x (m)</text>") < p.svg.find(">z (m)</text>"));  // horizontal label first
+    const auto bases = of_class(p.x, "rect", "base");
+    REQUIRE(bases.size() == 2);
+    CHECK(num(bases[0], "x") < num(bases[1], "x"));  // leg1 (x = -0.8) left of leg2 (x = 0.8)
+    CHECK(num(bases[0], "y") == num(bases[1], "y"));  // both at z = 0
+    const auto e = of_class(p.x, "circle", "platform");
+    REQUIRE(e.size() == 1);
+    CHECK(num(e[0], "cy") > num(bases[0], "y") + 3.5 + 50);  // E (z = -0.25) below the rails (z = 0)
+    CHECK(gravity_points_down(p.x));
+  }
+  SECTION("gravity +z: z down, the picture upside down") {
+    const Plotted p = plot_of(biglide_text("-0.80", "[0, 0, 9.81]"));
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">x-z view (z down), in the robot&apos;s plane</text>") != std::string::npos);
+    const auto bases = of_class(p.x, "rect", "base");
+    const auto e = of_class(p.x, "circle", "platform");
+    REQUIRE(bases.size() == 2);
+    REQUIRE(e.size() == 1);
+    CHECK(num(bases[0], "x") < num(bases[1], "x"));
+    CHECK(num(e[0], "cy") < num(bases[0], "y"));
+    CHECK(gravity_points_down(p.x));
+  }
+  SECTION("gravity -x: x up, z to the right") {
+    const Plotted p = plot_of(biglide_text("-0.80", "[-9.81, 0, 0]"));
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">z-x view, in the robot&apos;s plane</text>") != std::string::npos);
+    const auto bases = of_class(p.x, "rect", "base");
+    REQUIRE(bases.size() == 2);
+    CHECK(num(bases[0], "y") > num(bases[1], "y"));  // leg1 (x = -0.8) below leg2
+    CHECK(gravity_points_down(p.x));
+  }
+  SECTION("the bundled planar robots: x-y, gravity down or into the picture") {
+    const Plotted five_bar = plot_of(robot_text("five_bar"));  // gravity -y
+    CHECK(five_bar.svg.find(">x-y view, in the robot&apos;s plane</text>") != std::string::npos);
+    CHECK(gravity_points_down(five_bar.x));
+    const Plotted rrr3 = plot_of(robot_text("rrr3"));  // gravity -z, normal to the plane
+    CHECK(rrr3.svg.find(">x-y view, in the robot&apos;s plane</text>") != std::string::npos);
+    CHECK(count(rrr3.x, "line", "gravity") == 0);
+  }
+  SECTION("a spatial robot: top (x-y) and front (x-z, z up) views") {
+    const Plotted p = plot_of(robot_text("delta"));
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">top view (x-y)</text>") != std::string::npos);
+    CHECK(p.svg.find(">front view (x-z)</text>") != std::string::npos);
+    const auto legs = of_class(p.x, "polyline", "leg");
+    REQUIRE(legs.size() == 6);
+    for (size_t l = 3; l < 6; ++l) {  // the front view: each base (z = 0) above its tip (z = -0.45)
+      const auto pts = points_of(legs[l]);
+      CHECK(pts.front()[1] < pts.back()[1] - 50);
+    }
+    CHECK(gravity_points_down(p.x, 0));  // the front view's arrow (the top view shows a cross)
+  }
+}
 
 TEST_CASE("the test circle's radius does not depend on where a rail starts") {
   double radius[2] = {0, 0};
@@ -329,6 +438,8 @@ TEST_CASE("the test circle's radius does not depend on where a rail starts") {
     int bad = 0;
     for (const auto& s : traj.samples) bad += s.status != 0;
     CHECK(bad == 0);
+    CHECK(traj.axis_u == 0);  // in the x-z plane, x first
+    CHECK(traj.axis_v == 2);
   }
   CHECK(radius[0] == radius[1]);
   CHECK(radius[0] == Approx(0.05 * 0.30));  // 5 % of the shortest distal length (the bars)

@@ -90,17 +90,44 @@ class Svg {
   }
 };
 
-// One orthographic view of the robot: world axes h (to the right) and v (up).
+// One orthographic view of the robot: world axes h (to the right) and v (sv
+// = 1: up, -1: down).
 struct View {
   std::string title;
   int h = 0, v = 1;
+  double sv = 1;
   double x0 = 0, y0 = 0, w = 0, ht = 0;  // box in px
   double ch = 0, cv = 0;                 // world coordinates of the box centre
   double scale = 1;                      // px per m
   std::array<double, 2> px(const Point3& p) const {
-    return {x0 + w / 2 + (p[h] - ch) * scale, y0 + ht / 2 - (p[v] - cv) * scale};
+    return {x0 + w / 2 + (p[h] - ch) * scale, y0 + ht / 2 - sv * (p[v] - cv) * scale};
   }
 };
+
+View make_view(int h, int v, std::string title) {
+  View view;
+  view.h = h, view.v = v, view.title = std::move(title);
+  return view;
+}
+
+// The views to draw, their axes and titles (plot_svg.hpp).
+std::vector<View> choose_views(const Model& m, const Point3& gravity) {
+  const std::string plane_note = ", in the robot's plane";
+  if (!m.planar()) return {make_view(0, 1, "top view (x-y)"), make_view(0, 2, "front view (x-z)")};
+  // the in-plane axes in increasing order: (x, y), (x, z) or (y, z)
+  const int k = m.plane_axis, a = k == 0 ? 1 : 0, b = k == 2 ? 1 : 2;
+  View view = make_view(a, b, "");
+  const double gn = std::sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
+  if (gn > 0 && std::hypot(gravity[a], gravity[b]) > 1e-9 * gn) {
+    // gravity (its part in the plane) points down: its larger in-plane
+    // component is vertical, and that axis points up against it
+    if (std::fabs(gravity[a]) > std::fabs(gravity[b])) std::swap(view.h, view.v);
+    if (gravity[view.v] > 0) view.sv = -1;
+  }
+  view.title = fmt::format("{}-{} view{}{}", axis_names[view.h], axis_names[view.v],
+                           view.sv < 0 ? fmt::format(" ({} down)", axis_names[view.v]) : "", plane_note);
+  return {view};
+}
 
 bool sample_ok(const TrajectorySample& s) { return s.status == 0; }
 
@@ -250,7 +277,7 @@ void draw_view(Svg& svg, const View& view, const Derivation& d, const RobotGeome
     const double cx = view.x0 + view.w - 12, cy = view.y0 - 12;
     const std::string attrs = "class=\"gravity\" stroke=\"#555555\" stroke-width=\"1.2\" fill=\"none\"";
     if (gn > 0 && std::hypot(gh, gv) > 1e-6 * gn) {
-      const double ux = gh / std::hypot(gh, gv), uy = -gv / std::hypot(gh, gv), len = 7;
+      const double ux = gh / std::hypot(gh, gv), uy = -view.sv * gv / std::hypot(gh, gv), len = 7;
       const double tx = cx + ux * len, ty = cy + uy * len;
       svg.line(cx - ux * len, cy - uy * len, tx, ty, attrs);
       svg.out += fmt::format("<path d=\"M {} {} L {} {} L {} {} Z\" fill=\"#555555\"/>\n", fixed(tx), fixed(ty),
@@ -258,9 +285,9 @@ void draw_view(Svg& svg, const View& view, const Derivation& d, const RobotGeome
                              fixed(ty - 6 * uy - 3 * ux));
       svg.text(cx - 19, cy + 4, "g", "font-size=\"11\" font-style=\"italic\" fill=\"#555555\"");
     } else if (gn > 0) {
-      // along the view direction: the viewer looks along -(h x v)
+      // along the view direction: the viewer looks along -(right x up)
       const int nrm = 3 - view.h - view.v;
-      const double sign = ((view.v - view.h + 3) % 3 == 1) ? 1 : -1;  // h x v = sign e_nrm
+      const double sign = ((view.v - view.h + 3) % 3 == 1 ? 1 : -1) * view.sv;  // right x up = sign e_nrm
       svg.circle(cx, cy, 6, attrs);
       if (g.gravity[nrm] * sign < 0) {
         svg.cross(cx, cy, 3.8, attrs);  // into the picture
@@ -342,24 +369,15 @@ std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTraj
   svg.text(width / 2, 68, caption, "font-size=\"11\" fill=\"#555555\" text-anchor=\"middle\"");
 
   // (1) the robot
-  std::vector<View> views;
+  std::vector<View> views = choose_views(m, g.gravity);
   const double top = 95, box_h = 370;
-  if (m.planar()) {
-    const int k = m.plane_axis;
-    View v;
-    v.h = (k + 1) % 3, v.v = (k + 2) % 3;
-    v.title = fmt::format("in the robot's plane ({}-{})", axis_names[v.h], axis_names[v.v]);
-    v.x0 = 80, v.y0 = top, v.w = width - 140, v.ht = box_h;
-    views.push_back(v);
+  if (views.size() == 1) {
+    views[0].x0 = 80, views[0].w = width - 140;
   } else {
-    View a, b;
-    a.h = 0, a.v = 1, a.title = "top view (x-y)";
-    b.h = 0, b.v = 2, b.title = "front view (x-z)";
-    a.x0 = 80, b.x0 = width / 2 + 50;
-    a.w = b.w = width / 2 - 110;
-    a.y0 = b.y0 = top, a.ht = b.ht = box_h;
-    views = {a, b};
+    views[0].x0 = 80, views[1].x0 = width / 2 + 50;
+    views[0].w = views[1].w = width / 2 - 110;
   }
+  for (auto& v : views) v.y0 = top, v.ht = box_h;
   {
     std::vector<Point3> pts;
     for (const auto& leg : g.legs) pts.insert(pts.end(), leg.points.begin(), leg.points.end());

@@ -1,6 +1,11 @@
 // `kedyn check --plot`: a self-contained SVG 1.1 picture of a robot at its
-// home pose (in its plane, or in a top and a front view) and of the actuator
-// efforts along the test trajectory of sample_trajectory.hpp. The output is
+// home pose and of the actuator efforts along the test trajectory of
+// sample_trajectory.hpp. A plane: robot is drawn in its plane, with its first
+// in-plane axis (x before y before z) to the right and the second up, unless
+// gravity has a part in the plane: then the in-plane axis along which gravity
+// is largest is vertical, pointing up against gravity (flipped if need be),
+// and the other one horizontal, pointing right. Any other robot is drawn in a
+// top (x-y) and a front (x-z, z up) view. The output is
 // deterministic (fixed number formatting, no timestamps) and every text from
 // the robot file is XML-escaped.
 #pragma once

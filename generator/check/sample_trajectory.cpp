@@ -144,9 +144,9 @@ TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n) {
   TestTrajectory traj;
   traj.period = 1.0;
   if (m.planar()) {
-    const int k = m.plane_axis;
-    traj.axis_u = (k + 1) % 3;
-    traj.axis_v = (k + 2) % 3;
+    const int k = m.plane_axis;  // in-plane axes in increasing order: (x, y), (x, z) or (y, z)
+    traj.axis_u = k == 0 ? 1 : 0;
+    traj.axis_v = k == 2 ? 1 : 2;
     traj.rotation_axis = {0, 0, 0};
     traj.rotation_axis[k] = 1;
   } else {

@@ -2,10 +2,10 @@
 // actuator efforts the IDM program gives there (`kedyn check --plot`).
 //
 // The platform's reference point (E for a point platform, p otherwise) runs
-// once around a circle centred at home, in the robot's plane (plane: robots)
-// or in the x-y plane; a spatial platform also turns to and fro about a
-// fixed axis (n for plane: robots). The circle's radius is
-// default_test_radius below. Positions come from the legs' inverse
+// once around a circle centred at home, in the robot's plane (plane: robots;
+// its two in-plane axes in increasing index order) or in the x-y plane; a
+// spatial platform also turns to and fro about a fixed axis (n for plane:
+// robots). The circle's radius is default_test_radius below. Positions come from the legs' inverse
 // kinematics (static_state_at); the elements' rates and accelerations are
 // central finite differences of those positions in time, the platform's are
 // analytic. The IDM program is evaluated by the SLP interpreter.

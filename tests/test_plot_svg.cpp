@@ -4,7 +4,7 @@
 // bytes on every run; the states along the test trajectory are consistent.
 // A plane: robot is drawn with its first in-plane axis to the right and
 // gravity down; the test circle's default radius comes from the distal
-// lengths only.
+// lengths only; --radius and --view (PlotOptions) do what they say.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
@@ -345,11 +345,11 @@ struct Plotted {
   XmlCheck x;
 };
 
-Plotted plot_of(const std::string& text) {
+Plotted plot_of(const std::string& text, const PlotOptions& options = {}) {
   const Model m = read_robot_text(text, "robot.yaml");
   const Generated g = generate(m, {}, "x");
   Plotted p;
-  p.svg = plot_svg(*g.derivation, g.program);
+  p.svg = plot_svg(*g.derivation, g.program, options);
   p.x = check_xml(p.svg);
   return p;
 }
@@ -462,4 +462,79 @@ TEST_CASE("the default radius is 5 % of the shortest distal length, a strut's at
   const Model fb = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
   const Generated gfb = generate(fb, {}, "x");
   CHECK(default_test_radius(*gfb.derivation) == Approx(0.05 * 0.20));  // la
+}
+
+TEST_CASE("the radius option sets the test circle's radius (--radius)") {
+  CHECK(parse_plot_radius("0.02") == 0.02);
+  CHECK(parse_plot_radius("2e-2") == 0.02);
+  CHECK(parse_plot_radius("1") == 1.0);
+  for (const char* bad : {"", "0", "-0.02", "-0", "abc", "0.02m", " 0.02", "0.02 ", "inf", "nan", "1e999", "+0.02"}) {
+    INFO(bad);
+    CHECK_FALSE(parse_plot_radius(bad).has_value());
+  }
+  const Model m = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
+  const Generated g = generate(m, {}, "x");
+  const TestTrajectory traj = sample_trajectory(*g.derivation, g.program, 200, 0.004);
+  CHECK(traj.radius == 0.004);
+  for (const auto& s : traj.samples) {
+    const double dx = s.p[0] - m.home.p[0], dy = s.p[1] - m.home.p[1];
+    CHECK(std::hypot(dx, dy) == Approx(0.004));
+  }
+  const std::string by_default = plot_svg(*g.derivation, g.program);
+  PlotOptions options;
+  options.radius = 0.004;
+  const std::string svg = plot_svg(*g.derivation, g.program, options);
+  CHECK(svg.find("circle of radius 4.0 mm") != std::string::npos);
+  CHECK(by_default.find("circle of radius 10.0 mm") != std::string::npos);
+  CHECK(plot_svg(*g.derivation, g.program, options) == svg);  // deterministic
+  // a radius too large for the workspace: marked, not an error
+  options.radius = 0.2;
+  const std::string far = plot_svg(*g.derivation, g.program, options);
+  CHECK(check_xml(far).ok);
+  CHECK(far.find("not ok: ") != std::string::npos);
+}
+
+TEST_CASE("the view option picks the drawing's view (--view)") {
+  CHECK(parse_plot_view("auto") == PlotView::automatic);
+  CHECK(parse_plot_view("top") == PlotView::top);
+  CHECK(parse_plot_view("front") == PlotView::front);
+  CHECK(parse_plot_view("side") == PlotView::side);
+  for (const char* bad : {"", "Top", "TOP", "x-y", "xy", "automatic", "top ", "left", "3d"}) {
+    INFO(bad);
+    CHECK_FALSE(parse_plot_view(bad).has_value());
+  }
+  const Model m = read_robot_text(robot_text("delta"), "delta.yaml");
+  const Generated g = generate(m, {}, "x");
+  PlotOptions options;
+  CHECK(plot_svg(*g.derivation, g.program, options) == plot_svg(*g.derivation, g.program));
+  const std::pair<PlotView, const char*> views[] = {
+      {PlotView::top, ">top view (x-y)</text>"},
+      {PlotView::front, ">front view (x-z)</text>"},
+      {PlotView::side, ">side view (y-z)</text>"}};
+  for (const auto& [view, title] : views) {
+    INFO(title);
+    options.view = view;
+    const std::string svg = plot_svg(*g.derivation, g.program, options);
+    const XmlCheck x = check_xml(svg);
+    REQUIRE(x.ok);
+    CHECK(svg.find(title) != std::string::npos);
+    CHECK(count(x, "polyline", "leg") == 3);  // one view
+    CHECK(count(x, "polyline", "path") == 1);
+    CHECK(plot_svg(*g.derivation, g.program, options) == svg);
+    if (view != PlotView::top) {  // z up: each base (z = 0) above its tip (z = -0.45)
+      for (const auto& leg : of_class(x, "polyline", "leg")) {
+        const auto pts = points_of(leg);
+        CHECK(pts.front()[1] < pts.back()[1] - 50);
+      }
+      CHECK(gravity_points_down(x));
+    }
+  }
+  // a planar robot in another view than its plane; and in its plane's own one
+  options.view = PlotView::front;
+  const Plotted side_on = plot_of(robot_text("five_bar"), options);
+  CHECK(side_on.x.ok);
+  CHECK(side_on.svg.find(">front view (x-z)</text>") != std::string::npos);
+  options.view = PlotView::front;
+  const Plotted own = plot_of(biglide_text(), options);
+  CHECK(own.svg.find(">front view (x-z), in the robot&apos;s plane</text>") != std::string::npos);
 }

@@ -1,6 +1,7 @@
 #include "check/plot_svg.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numeric>
 #include <iterator>
@@ -110,9 +111,20 @@ View make_view(int h, int v, std::string title) {
   return view;
 }
 
-// The views to draw, their axes and titles (plot_svg.hpp).
-std::vector<View> choose_views(const Model& m, const Point3& gravity) {
+// The views to draw, their axes and titles (PlotView in plot_svg.hpp).
+std::vector<View> choose_views(const Model& m, const Point3& gravity, PlotView which) {
   const std::string plane_note = ", in the robot's plane";
+  auto fixed_view = [&](int h, int v, const char* name) {
+    std::string title = fmt::format("{} view ({}-{})", name, axis_names[h], axis_names[v]);
+    if (m.planar() && m.plane_axis == 3 - h - v) title += plane_note;
+    return std::vector<View>{make_view(h, v, title)};
+  };
+  switch (which) {
+    case PlotView::top: return fixed_view(0, 1, "top");
+    case PlotView::front: return fixed_view(0, 2, "front");
+    case PlotView::side: return fixed_view(1, 2, "side");
+    case PlotView::automatic: break;
+  }
   if (!m.planar()) return {make_view(0, 1, "top view (x-y)"), make_view(0, 2, "front view (x-z)")};
   // the in-plane axes in increasing order: (x, y), (x, z) or (y, z)
   const int k = m.plane_axis, a = k == 0 ? 1 : 0, b = k == 2 ? 1 : 2;
@@ -339,7 +351,23 @@ std::string xml_escape(std::string_view text) {
   return out;
 }
 
-std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTrajectory& traj) {
+std::optional<PlotView> parse_plot_view(std::string_view text) {
+  if (text == "auto") return PlotView::automatic;
+  if (text == "top") return PlotView::top;
+  if (text == "front") return PlotView::front;
+  if (text == "side") return PlotView::side;
+  return std::nullopt;
+}
+
+std::optional<double> parse_plot_radius(std::string_view text) {
+  double r = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, r);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(r) || !(r > 0)) return std::nullopt;
+  return r;
+}
+
+std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTrajectory& traj, PlotView which) {
   const Model& m = d.model;
   const auto& actuators = d.layout.actuators();
   Svg svg;
@@ -369,7 +397,7 @@ std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTraj
   svg.text(width / 2, 68, caption, "font-size=\"11\" fill=\"#555555\" text-anchor=\"middle\"");
 
   // (1) the robot
-  std::vector<View> views = choose_views(m, g.gravity);
+  std::vector<View> views = choose_views(m, g.gravity, which);
   const double top = 95, box_h = 370;
   if (views.size() == 1) {
     views[0].x0 = 80, views[0].w = width - 140;
@@ -534,7 +562,7 @@ std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTraj
   return svg.out;
 }
 
-std::string plot_svg(const Derivation& d, const Slp& idm) {
+std::string plot_svg(const Derivation& d, const Slp& idm, const PlotOptions& options) {
   const Model& m = d.model;
   if (!m.home.given)
     throw RobotFileError(m.file, m.robot_pos, "--plot needs a home: pose (the configuration to draw and to move about)");
@@ -544,8 +572,8 @@ std::string plot_svg(const Derivation& d, const Slp& idm) {
   if (!static_state_at(d, m.home.p, m.home.R, home, why, leg))
     throw RobotFileError(m.file, m.legs[leg].pos, "leg " + m.legs[leg].name + " does not close at the home pose: " + why);
   const RobotGeometry g = robot_geometry(d, home);
-  const TestTrajectory traj = sample_trajectory(d, idm);
-  return plot_svg(d, g, traj);
+  const TestTrajectory traj = sample_trajectory(d, idm, 200, options.radius);
+  return plot_svg(d, g, traj, options.view);
 }
 
 }  // namespace kedyn

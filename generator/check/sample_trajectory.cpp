@@ -137,7 +137,7 @@ double default_test_radius(const Derivation& d) {
   return shortest > 0 ? 0.05 * shortest : 0.01;
 }
 
-TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n) {
+TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n, double radius) {
   const Model& m = d.model;
   if (!m.home.given) throw std::logic_error("sample_trajectory needs home:");
   if (n < 1) n = 1;
@@ -155,7 +155,7 @@ TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n) {
     traj.rotation_axis = scale(1 / std::sqrt(3.0), {1, 1, 1});
   }
   if (m.platform.kind == PlatformKind::spatial) traj.rotation_amplitude = 0.05;
-  traj.radius = default_test_radius(d);
+  traj.radius = radius > 0 && std::isfinite(radius) ? radius : default_test_radius(d);
   const size_t n_act = d.layout.actuators().size();
   for (int i = 0; i <= n; ++i) {
     TrajectorySample smp;

@@ -5,10 +5,11 @@
 // once around a circle centred at home, in the robot's plane (plane: robots;
 // its two in-plane axes in increasing index order) or in the x-y plane; a
 // spatial platform also turns to and fro about a fixed axis (n for plane:
-// robots). The circle's radius is default_test_radius below. Positions come from the legs' inverse
-// kinematics (static_state_at); the elements' rates and accelerations are
-// central finite differences of those positions in time, the platform's are
-// analytic. The IDM program is evaluated by the SLP interpreter.
+// robots). The circle's default radius is default_test_radius below.
+// Positions come from the legs' inverse kinematics (static_state_at); the
+// elements' rates and accelerations are central finite differences of those
+// positions in time, the platform's are analytic. The IDM program is
+// evaluated by the SLP interpreter.
 #pragma once
 
 #include <array>
@@ -82,8 +83,10 @@ PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, dou
 // starts) do not enter. 10 mm when the legs do not close at home.
 double default_test_radius(const Derivation& d);
 
-// Requires home: (std::logic_error otherwise). n intervals, n + 1 samples.
-TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n = 200);
+// Requires home: (std::logic_error otherwise). n intervals, n + 1 samples;
+// radius in m, or 0 (or anything not positive and finite) for
+// default_test_radius.
+TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n = 200, double radius = 0);
 
 // A consistent state (positions, rates, accelerations) at time t; false when
 // a leg cannot reach its tip at t or at t +- the finite-difference step.

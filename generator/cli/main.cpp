@@ -1,7 +1,7 @@
 // kedyn CLI (SPEC section 7):
 //   kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]
 //   kedyn report   ROBOT.yaml [--bake]
-//   kedyn check    ROBOT.yaml [--plot FILE.svg]
+//   kedyn check    ROBOT.yaml [--plot FILE.svg [--radius R] [--view auto|top|front|side]]
 // Exit 0 on success, 1 on a bad robot file, 2 on bad usage.
 #include <cstdio>
 #include <filesystem>
@@ -24,7 +24,7 @@ namespace {
 constexpr const char* usage =
     "usage: kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]\n"
     "       kedyn report   ROBOT.yaml [--bake] [--no-cse]\n"
-    "       kedyn check    ROBOT.yaml [--plot FILE.svg]\n";
+    "       kedyn check    ROBOT.yaml [--plot FILE.svg [--radius R] [--view auto|top|front|side]]\n";
 
 int bad_usage(const std::string& why) {
   std::cerr << "kedyn: " << why << "\n" << usage;
@@ -83,11 +83,26 @@ int main(int argc, char** argv) {
     return bad_usage("unknown command '" + command + "'");
   std::string robot_file, out_dir, plot_file;
   kedyn::GenerateOptions options;
+  kedyn::PlotOptions plot_options;
+  std::string plot_option;  // --radius or --view, which need --plot
   for (size_t i = 1; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "-o" || a == "--name" || a == "--plot") {
       if (i + 1 >= args.size() || (a == "--plot" && args[i + 1].empty())) return bad_usage(a + " needs a value");
       (a == "-o" ? out_dir : a == "--plot" ? plot_file : options.name) = args[++i];
+    } else if (a == "--radius" || a == "--view") {
+      if (i + 1 >= args.size()) return bad_usage(a + " needs a value");
+      const std::string& value = args[++i];
+      plot_option = a;
+      if (a == "--radius") {
+        const auto r = kedyn::parse_plot_radius(value);
+        if (!r) return bad_usage("--radius must be a positive finite length in metres, not '" + value + "'");
+        plot_options.radius = *r;
+      } else {
+        const auto v = kedyn::parse_plot_view(value);
+        if (!v) return bad_usage("--view must be auto, top, front or side, not '" + value + "'");
+        plot_options.view = *v;
+      }
     } else if (a == "--bake") {
       options.bake = true;
     } else if (a == "--no-cse") {
@@ -104,6 +119,7 @@ int main(int argc, char** argv) {
   if (command == "generate" && out_dir.empty()) return bad_usage("generate needs -o DIR");
   if (command != "generate" && !out_dir.empty()) return bad_usage("-o is only for generate");
   if (command != "check" && !plot_file.empty()) return bad_usage("--plot is only for check");
+  if (!plot_option.empty() && plot_file.empty()) return bad_usage(plot_option + " needs --plot");
   if (!options.name.empty() && !std::regex_match(options.name, std::regex("[A-Za-z_][A-Za-z0-9_]*")))
     return bad_usage("--name must be a C++ identifier");
 
@@ -120,7 +136,8 @@ int main(int argc, char** argv) {
     }
     if (command == "check") {
       // the picture first: an error in it leaves no file and no "ok"
-      if (!plot_file.empty() && !write_file(plot_file, kedyn::plot_svg(*g.derivation, g.program))) return 1;
+      if (!plot_file.empty() && !write_file(plot_file, kedyn::plot_svg(*g.derivation, g.program, plot_options)))
+        return 1;
       std::cout << robot_file << ": ok: " << model.legs.size() << " legs, " << g.derivation->layout.actuators().size()
                 << " actuators, " << g.derivation->rows.size() << " motion directions, "
                 << g.ops.total.arithmetic() << " arithmetic operations\n";

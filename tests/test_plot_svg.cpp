@@ -2,14 +2,21 @@
 // (checked by a small parser below), has one effort polyline per actuator
 // and one polyline per leg and view, prints no nan or inf, and is the same
 // bytes on every run; the states along the test trajectory are consistent.
+// A plane: robot is drawn with its first in-plane axis to the right and
+// gravity down; the test circle's default radius comes from the distal
+// lengths only; --radius and --view (PlotOptions) do what they say.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <regex>
+#include <sstream>
 
+#include "check/home_check.hpp"
 #include "check/plot_svg.hpp"
 #include "check/sample_trajectory.hpp"
 #include "model/error.hpp"
@@ -277,4 +284,257 @@ TEST_CASE("a robot without home: cannot be plotted, and the error names the file
     CHECK(e.formatted().rfind("five_bar.yaml:", 0) == 0);
     CHECK(e.formatted().find("--plot needs a home:") != std::string::npos);
   }
+}
+
+namespace {
+
+// A biglide in the x-z plane (plane: [0, 1, 0]): two sliders along x on the
+// line z = 0, their rails starting at x = rail1 and x = 0.8, and bars of
+// length 0.3 to E, which hangs at home 0.25 m below the rails.
+std::string biglide_text(const std::string& rail1 = "-0.80", const std::string& gravity = "[0, 0, -9.81]") {
+  return "robot: biglide\n"
+         "description: planar biglide in the x-z plane\n"
+         "gravity: " + gravity + "\n"
+         "plane: [0, 1, 0]\n"
+         "parameters: {L: 0.30, mc: 0.5, mb: 0.2, mE: 0.1}\n"
+         "platform: {kind: point, mass: mE}\n"
+         "home: {p: [0, 0, -0.25]}\n"
+         "legs:\n"
+         "  - name: leg1\n"
+         "    base: [" + rail1 + ", 0, 0]\n"
+         "    elements:\n"
+         "      - {name: s1, type: telescopic, joint: {kind: fixed, direction: [1, 0, 0]},\n"
+         "         actuator: {mobility: d}, parts: [{at: output, mass: mc, com: 0}]}\n"
+         "      - {name: b1, type: bar, length: L, joint: {kind: revolute, axis: [0, 1, 0]},\n"
+         "         parts: [{mass: mb, com: L/2, inertia: {perp: mb*L^2/12}}]}\n"
+         "  - name: leg2\n"
+         "    base: [0.80, 0, 0]\n"
+         "    elements:\n"
+         "      - {name: s2, type: telescopic, joint: {kind: fixed, direction: [-1, 0, 0]},\n"
+         "         actuator: {mobility: d}, parts: [{at: output, mass: mc, com: 0}]}\n"
+         "      - {name: b2, type: bar, length: L, joint: {kind: revolute, axis: [0, 1, 0]},\n"
+         "         parts: [{mass: mb, com: L/2, inertia: {perp: mb*L^2/12}}]}\n";
+}
+
+// The elements of class `cls`, in document order.
+std::vector<XmlElement> of_class(const XmlCheck& x, const std::string& element, const std::string& cls) {
+  std::vector<XmlElement> out;
+  for (const auto& e : x.elements) {
+    const auto c = e.attrs.find("class");
+    if (e.name == element && c != e.attrs.end() && c->second == cls) out.push_back(e);
+  }
+  return out;
+}
+
+double num(const XmlElement& e, const std::string& attr) { return std::stod(e.attrs.at(attr)); }
+
+// A polyline's points as (x, y) pairs.
+std::vector<std::array<double, 2>> points_of(const XmlElement& e) {
+  std::vector<std::array<double, 2>> pts;
+  std::istringstream in(e.attrs.at("points"));
+  std::string pair;
+  while (in >> pair) {
+    const auto comma = pair.find(',');
+    pts.push_back({std::stod(pair.substr(0, comma)), std::stod(pair.substr(comma + 1))});
+  }
+  return pts;
+}
+
+struct Plotted {
+  std::string svg;
+  XmlCheck x;
+};
+
+Plotted plot_of(const std::string& text, const PlotOptions& options = {}) {
+  const Model m = read_robot_text(text, "robot.yaml");
+  const Generated g = generate(m, {}, "x");
+  Plotted p;
+  p.svg = plot_svg(*g.derivation, g.slp("idm"), options);
+  p.x = check_xml(p.svg);
+  return p;
+}
+
+// The gravity arrow (a line) points straight down the page.
+bool gravity_points_down(const XmlCheck& x, size_t view = 0) {
+  const auto g = of_class(x, "line", "gravity");
+  if (g.size() <= view) return false;
+  return std::fabs(num(g[view], "x1") - num(g[view], "x2")) < 1e-9 && num(g[view], "y2") > num(g[view], "y1");
+}
+
+}  // namespace
+
+TEST_CASE("a planar robot in the x-z plane is drawn with x to the right and gravity down") {
+  SECTION("gravity -z: z up") {
+    const Plotted p = plot_of(biglide_text());
+    INFO(p.x.why);
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">x-z view, in the robot&apos;s plane</text>") != std::string::npos);
+    CHECK(p.svg.find("(z-x)") == std::string::npos);
+    CHECK(p.svg.find("about home in the x-z plane") != std::string::npos);
+    CHECK(p.svg.find(">x (m)</text>") < p.svg.find(">z (m)</text>"));  // horizontal label first
+    const auto bases = of_class(p.x, "rect", "base");
+    REQUIRE(bases.size() == 2);
+    CHECK(num(bases[0], "x") < num(bases[1], "x"));  // leg1 (x = -0.8) left of leg2 (x = 0.8)
+    CHECK(num(bases[0], "y") == num(bases[1], "y"));  // both at z = 0
+    const auto e = of_class(p.x, "circle", "platform");
+    REQUIRE(e.size() == 1);
+    CHECK(num(e[0], "cy") > num(bases[0], "y") + 3.5 + 50);  // E (z = -0.25) below the rails (z = 0)
+    CHECK(gravity_points_down(p.x));
+  }
+  SECTION("gravity +z: z down, the picture upside down") {
+    const Plotted p = plot_of(biglide_text("-0.80", "[0, 0, 9.81]"));
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">x-z view (z down), in the robot&apos;s plane</text>") != std::string::npos);
+    const auto bases = of_class(p.x, "rect", "base");
+    const auto e = of_class(p.x, "circle", "platform");
+    REQUIRE(bases.size() == 2);
+    REQUIRE(e.size() == 1);
+    CHECK(num(bases[0], "x") < num(bases[1], "x"));
+    CHECK(num(e[0], "cy") < num(bases[0], "y"));
+    CHECK(gravity_points_down(p.x));
+  }
+  SECTION("gravity -x: x up, z to the right") {
+    const Plotted p = plot_of(biglide_text("-0.80", "[-9.81, 0, 0]"));
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">z-x view, in the robot&apos;s plane</text>") != std::string::npos);
+    const auto bases = of_class(p.x, "rect", "base");
+    REQUIRE(bases.size() == 2);
+    CHECK(num(bases[0], "y") > num(bases[1], "y"));  // leg1 (x = -0.8) below leg2
+    CHECK(gravity_points_down(p.x));
+  }
+  SECTION("the bundled planar robots: x-y, gravity down or into the picture") {
+    const Plotted five_bar = plot_of(robot_text("five_bar"));  // gravity -y
+    CHECK(five_bar.svg.find(">x-y view, in the robot&apos;s plane</text>") != std::string::npos);
+    CHECK(gravity_points_down(five_bar.x));
+    const Plotted rrr3 = plot_of(robot_text("rrr3"));  // gravity -z, normal to the plane
+    CHECK(rrr3.svg.find(">x-y view, in the robot&apos;s plane</text>") != std::string::npos);
+    CHECK(count(rrr3.x, "line", "gravity") == 0);
+  }
+  SECTION("a spatial robot: top (x-y) and front (x-z, z up) views") {
+    const Plotted p = plot_of(robot_text("delta"));
+    REQUIRE(p.x.ok);
+    CHECK(p.svg.find(">top view (x-y)</text>") != std::string::npos);
+    CHECK(p.svg.find(">front view (x-z)</text>") != std::string::npos);
+    const auto legs = of_class(p.x, "polyline", "leg");
+    REQUIRE(legs.size() == 6);
+    for (size_t l = 3; l < 6; ++l) {  // the front view: each base (z = 0) above its tip (z = -0.45)
+      const auto pts = points_of(legs[l]);
+      CHECK(pts.front()[1] < pts.back()[1] - 50);
+    }
+    CHECK(gravity_points_down(p.x, 0));  // the front view's arrow (the top view shows a cross)
+  }
+}
+
+TEST_CASE("the test circle's radius does not depend on where a rail starts") {
+  double radius[2] = {0, 0};
+  const char* rails[2] = {"-0.80", "-2.00"};
+  for (int k = 0; k < 2; ++k) {
+    INFO(rails[k]);
+    const Model m = read_robot_text(biglide_text(rails[k]), "biglide.yaml");
+    const Generated g = generate(m, {}, "x");
+    const TestTrajectory traj = sample_trajectory(*g.derivation, g.slp("idm"));
+    radius[k] = traj.radius;
+    REQUIRE(traj.samples.size() == 201);
+    int bad = 0;
+    for (const auto& s : traj.samples) bad += s.status != 0;
+    CHECK(bad == 0);
+    CHECK(traj.axis_u == 0);  // in the x-z plane, x first
+    CHECK(traj.axis_v == 2);
+  }
+  CHECK(radius[0] == radius[1]);
+  CHECK(radius[0] == Approx(0.05 * 0.30));  // 5 % of the shortest distal length (the bars)
+}
+
+TEST_CASE("the default radius is 5 % of the shortest distal length, a strut's at home") {
+  const Model m = read_robot_text(robot_text("gough_stewart"), "gough_stewart.yaml");
+  const Generated g = generate(m, {}, "x");
+  NumericInputs home;
+  std::string why;
+  int leg = 0;
+  REQUIRE(static_state_at(*g.derivation, m.home.p, m.home.R, home, why, leg));
+  const RobotGeometry geo = robot_geometry(*g.derivation, home);
+  double shortest = 1e300;
+  for (const auto& pl : geo.legs) {
+    const Point3 a = pl.points[pl.points.size() - 2], b = pl.points.back();
+    shortest = std::min(shortest, std::hypot(b[0] - a[0], b[1] - a[1], b[2] - a[2]));
+  }
+  CHECK(default_test_radius(*g.derivation) == Approx(0.05 * shortest));
+  const Model fb = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
+  const Generated gfb = generate(fb, {}, "x");
+  CHECK(default_test_radius(*gfb.derivation) == Approx(0.05 * 0.20));  // la
+}
+
+TEST_CASE("the radius option sets the test circle's radius (--radius)") {
+  CHECK(parse_plot_radius("0.02") == 0.02);
+  CHECK(parse_plot_radius("2e-2") == 0.02);
+  CHECK(parse_plot_radius("1") == 1.0);
+  for (const char* bad : {"", "0", "-0.02", "-0", "abc", "0.02m", " 0.02", "0.02 ", "inf", "nan", "1e999", "+0.02"}) {
+    INFO(bad);
+    CHECK_FALSE(parse_plot_radius(bad).has_value());
+  }
+  const Model m = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
+  const Generated g = generate(m, {}, "x");
+  const TestTrajectory traj = sample_trajectory(*g.derivation, g.slp("idm"), 200, 0.004);
+  CHECK(traj.radius == 0.004);
+  for (const auto& s : traj.samples) {
+    const double dx = s.p[0] - m.home.p[0], dy = s.p[1] - m.home.p[1];
+    CHECK(std::hypot(dx, dy) == Approx(0.004));
+  }
+  const std::string by_default = plot_svg(*g.derivation, g.slp("idm"));
+  PlotOptions options;
+  options.radius = 0.004;
+  const std::string svg = plot_svg(*g.derivation, g.slp("idm"), options);
+  CHECK(svg.find("circle of radius 4.0 mm") != std::string::npos);
+  CHECK(by_default.find("circle of radius 10.0 mm") != std::string::npos);
+  CHECK(plot_svg(*g.derivation, g.slp("idm"), options) == svg);  // deterministic
+  // a radius too large for the workspace: marked, not an error
+  options.radius = 0.2;
+  const std::string far = plot_svg(*g.derivation, g.slp("idm"), options);
+  CHECK(check_xml(far).ok);
+  CHECK(far.find("not ok: ") != std::string::npos);
+}
+
+TEST_CASE("the view option picks the drawing's view (--view)") {
+  CHECK(parse_plot_view("auto") == PlotView::automatic);
+  CHECK(parse_plot_view("top") == PlotView::top);
+  CHECK(parse_plot_view("front") == PlotView::front);
+  CHECK(parse_plot_view("side") == PlotView::side);
+  for (const char* bad : {"", "Top", "TOP", "x-y", "xy", "automatic", "top ", "left", "3d"}) {
+    INFO(bad);
+    CHECK_FALSE(parse_plot_view(bad).has_value());
+  }
+  const Model m = read_robot_text(robot_text("delta"), "delta.yaml");
+  const Generated g = generate(m, {}, "x");
+  PlotOptions options;
+  CHECK(plot_svg(*g.derivation, g.slp("idm"), options) == plot_svg(*g.derivation, g.slp("idm")));
+  const std::pair<PlotView, const char*> views[] = {
+      {PlotView::top, ">top view (x-y)</text>"},
+      {PlotView::front, ">front view (x-z)</text>"},
+      {PlotView::side, ">side view (y-z)</text>"}};
+  for (const auto& [view, title] : views) {
+    INFO(title);
+    options.view = view;
+    const std::string svg = plot_svg(*g.derivation, g.slp("idm"), options);
+    const XmlCheck x = check_xml(svg);
+    REQUIRE(x.ok);
+    CHECK(svg.find(title) != std::string::npos);
+    CHECK(count(x, "polyline", "leg") == 3);  // one view
+    CHECK(count(x, "polyline", "path") == 1);
+    CHECK(plot_svg(*g.derivation, g.slp("idm"), options) == svg);
+    if (view != PlotView::top) {  // z up: each base (z = 0) above its tip (z = -0.45)
+      for (const auto& leg : of_class(x, "polyline", "leg")) {
+        const auto pts = points_of(leg);
+        CHECK(pts.front()[1] < pts.back()[1] - 50);
+      }
+      CHECK(gravity_points_down(x));
+    }
+  }
+  // a planar robot in another view than its plane; and in its plane's own one
+  options.view = PlotView::front;
+  const Plotted side_on = plot_of(robot_text("five_bar"), options);
+  CHECK(side_on.x.ok);
+  CHECK(side_on.svg.find(">front view (x-z)</text>") != std::string::npos);
+  options.view = PlotView::front;
+  const Plotted own = plot_of(biglide_text(), options);
+  CHECK(own.svg.find(">front view (x-z), in the robot&apos;s plane</text>") != std::string::npos);
 }

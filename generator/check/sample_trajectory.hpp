@@ -2,12 +2,14 @@
 // actuator efforts the IDM program gives there (`kedyn check --plot`).
 //
 // The platform's reference point (E for a point platform, p otherwise) runs
-// once around a circle centred at home, in the robot's plane (plane: robots)
-// or in the x-y plane; a spatial platform also turns to and fro about a
-// fixed axis (n for plane: robots). Positions come from the legs' inverse
-// kinematics (static_state_at); the elements' rates and accelerations are
-// central finite differences of those positions in time, the platform's are
-// analytic. The IDM program is evaluated by the SLP interpreter.
+// once around a circle centred at home, in the robot's plane (plane: robots;
+// its two in-plane axes in increasing index order) or in the x-y plane; a
+// spatial platform also turns to and fro about a fixed axis (n for plane:
+// robots). The circle's default radius is default_test_radius below.
+// Positions come from the legs' inverse kinematics (static_state_at); the
+// elements' rates and accelerations are central finite differences of those
+// positions in time, the platform's are analytic. The IDM program is
+// evaluated by the SLP interpreter.
 #pragma once
 
 #include <array>
@@ -71,8 +73,20 @@ struct PlatformMotion {
 };
 PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, double t);
 
-// Requires home: (std::logic_error otherwise). n intervals, n + 1 samples.
-TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n = 200);
+// The default radius of the test circle, from the platform's own reach: 5 %
+// of the shortest distal length, i.e. of the legs' last elements (those that
+// touch the platform; a telescopic one at its length at home). Moving the
+// reference point by r turns a distal element of length L by at most about
+// r / L rad, so each distal element swings by about 0.05 rad (2.9 degrees,
+// the spatial platform's rotation amplitude too) or less. The lengths before
+// the last element (proximal bars, a slider's stroke from where its rail
+// starts) do not enter. 10 mm when the legs do not close at home.
+double default_test_radius(const Derivation& d);
+
+// Requires home: (std::logic_error otherwise). n intervals, n + 1 samples;
+// radius in m, or 0 (or anything not positive and finite) for
+// default_test_radius.
+TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n = 200, double radius = 0);
 
 // A consistent state (positions, rates, accelerations) at time t; false when
 // a leg cannot reach its tip at t or at t +- the finite-difference step.

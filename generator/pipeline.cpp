@@ -53,6 +53,8 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
   for (const KernelFunctionSpec& spec : kernel_function_specs()) {
     const Derivation& d = derivation_for(g, model, spec);
     Slp program = optimise(d, spec.residuals ? lower_state_residuals(d, lower_options) : lower(d, lower_options));
+    // A NaN or an infinity among the inputs never leaves a function that has a status to say so.
+    program.finite_inputs = spec.returns_status;
     const OpReport ops = count_ops(program);
     g.functions.push_back({&spec, &d, std::move(program), ops});
   }

@@ -58,6 +58,16 @@ add_test(NAME "C consumer: gcc -std=c11, no libstdc++"
          COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DSRC=${CMAKE_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/c_consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/c_consumer.cmake)
 
+# Non-finite inputs: invalid_input and zeros from every function of every robot.
+add_executable(test_invalid_input test_invalid_input.cpp)
+target_link_libraries(test_invalid_input PRIVATE Catch2::Catch2)
+foreach(robot_file ${KEDYN_ROBOT_FILES})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  target_link_libraries(test_invalid_input PRIVATE kedyn_${robot})
+endforeach()
+target_compile_options(test_invalid_input PRIVATE -Wall -Wextra)
+catch_discover_tests(test_invalid_input TEST_PREFIX "test_invalid_input: ")
+
 # find_package(kedyn) + kedyn_generate() in a downstream C++ project and in a
 # project(x C) one.
 add_test(NAME "downstream find_package(kedyn)"

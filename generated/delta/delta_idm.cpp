@@ -79,6 +79,16 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double a_x = sdd[18];
   const double a_y = sdd[19];
   const double a_z = sdd[20];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
+      x_p2_z)) + (x_a2_x + x_a2_y + (x_a2_z + x_p3_x) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y))) + (x_a3_z +
+      xd_p1_x + xd_p1_y + (xd_p1_z + xd_a1_x) + (xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y)) + (xd_p2_z +
+      xd_a2_x + (xd_a2_y + xd_a2_z) + (xd_p3_x + xd_p3_y + (xd_p3_z + xd_a3_x)))) + (xd_a3_y + xd_a3_z +
+      xdd_p1_x + (xdd_p1_y + xdd_p1_z) + (xdd_a1_x + xdd_a1_y + (xdd_a1_z + xdd_p2_x)) + (xdd_p2_y +
+      xdd_p2_z + (xdd_a2_x + xdd_a2_y) + (xdd_a2_z + xdd_p3_x + (xdd_p3_y + xdd_p3_z))) + (xdd_a3_x +
+      xdd_a3_y + (xdd_a3_z + a_x) + (a_y + a_z + (p.g0 + p.lp)) + (p.la + p.mp + (p.ma + p.mP) + (p.Irot +
+      p.fv + (p.fc + p.fs)))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -419,6 +429,14 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+      x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + x_a3_x + (x_a3_y + x_a3_z +
+      xd_p1_x) + (xd_p1_y + xd_p1_z + xd_a1_x + (xd_a1_y + xd_a1_z + xd_p2_x))) + (xd_p2_y + xd_p2_z +
+      xd_a2_x + (xd_a2_y + xd_a2_z + xd_p3_x) + (xd_p3_y + xd_p3_z + xd_a3_x + (xd_a3_y + xd_a3_z +
+      Gamma_p1_tau)) + (Gamma_p2_tau + Gamma_p3_tau + p.g0 + (p.lp + p.la + p.mp) + (p.ma + p.mP + p.Irot +
+      (p.fv + p.fc + p.fs))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -989,6 +1007,13 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double a_x = xdd[0];
   const double a_y = xdd[1];
   const double a_z = xdd[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y + x_a1_z) + (x_p2_x + x_p2_y + x_p2_z +
+      (x_a2_x + x_a2_y)) + (x_a2_z + x_p3_x + x_p3_y + (x_p3_z + x_a3_x) + (x_a3_y + x_a3_z + xd_p1_x +
+      (xd_p1_y + xd_p1_z))) + (xd_a1_x + xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y) + (xd_p2_z + xd_a2_x +
+      xd_a2_y + (xd_a2_z + xd_p3_x)) + (xd_p3_y + xd_p3_z + xd_a3_x + (xd_a3_y + xd_a3_z) + (a_x + a_y + a_z +
+      (p.lp + p.la))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
   const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
@@ -1137,6 +1162,16 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
+      x_p2_z)) + (x_a2_x + x_a2_y + x_a2_z + (x_p3_x + x_p3_y) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z))) +
+      (xd_p1_x + xd_p1_y + xd_p1_z + (xd_a1_x + xd_a1_y) + (xd_a1_z + xd_p2_x + (xd_p2_y + xd_p2_z)) +
+      (xd_a2_x + xd_a2_y + (xd_a2_z + xd_p3_x) + (xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y)))) + (xd_a3_z +
+      xdd_p1_x + xdd_p1_y + (xdd_p1_z + xdd_a1_x) + (xdd_a1_y + xdd_a1_z + (xdd_p2_x + xdd_p2_y)) +
+      (xdd_p2_z + xdd_a2_x + xdd_a2_y + (xdd_a2_z + xdd_p3_x) + (xdd_p3_y + xdd_p3_z + (xdd_a3_x +
+      xdd_a3_y))) + (xdd_a3_z + a_x + a_y + (a_z + f_ext_x) + (f_ext_y + f_ext_z + (p.g0 + p.lp)) + (p.la +
+      p.mp + (p.ma + p.mP) + (p.Irot + p.fv + (p.fc + p.fs)))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -1366,6 +1401,14 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+      x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y) + (x_a3_z +
+      xd_p1_x + xd_p1_y) + (xd_p1_z + xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x + xd_p2_y))) + (xd_p2_z +
+      xd_a2_x + (xd_a2_y + xd_a2_z) + (xd_p3_x + xd_p3_y + xd_p3_z) + (xd_a3_x + xd_a3_y + xd_a3_z +
+      (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau)) + (f_ext_x + f_ext_y + (f_ext_z + p.g0) + (p.lp + p.la +
+      p.mp) + (p.ma + p.mP + p.Irot + (p.fv + p.fc + p.fs))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -1914,6 +1957,10 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double x_a3_x = s[15];
   const double x_a3_y = s[16];
   const double x_a3_z = s[17];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_z + x_a1_x + (x_a1_y + x_a1_z) + (x_p2_x + x_p2_y + (x_p2_z +
+      x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + (x_a3_z + p.lp)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(J, n_actuators * n_dof, Status::invalid_input);
   // --- kinematics: joint-axis normals y = z x x (eq. 11) ---
   const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
   const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;

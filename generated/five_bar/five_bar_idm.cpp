@@ -46,6 +46,12 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double xdd_p2_y = sdd[7];
   const double xdd_a2_x = sdd[9];
   const double xdd_a2_y = sdd[10];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+      xd_p1_x)) + (xd_p1_y + xd_a1_x + (xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xdd_p1_x))) +
+      (xdd_p1_y + xdd_a1_x + xdd_a1_y + (xdd_p2_x + xdd_p2_y) + (xdd_a2_x + xdd_a2_y + (p.g0 + p.lp)) +
+      (p.la + p.mp + (p.ma + p.mE) + (p.Irot + p.fv + (p.fc + p.fp))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -195,6 +201,11 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double xd_a2_y = sd[10];
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
+      xd_p1_x + (xd_p1_y + xd_a1_x) + (xd_a1_y + xd_p2_x + xd_p2_y)) + (xd_a2_x + xd_a2_y + (Gamma_p1_tau +
+      Gamma_p2_tau) + (p.g0 + p.lp + p.la) + (p.mp + p.ma + (p.mE + p.Irot) + (p.fv + p.fc + p.fp)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -399,6 +410,11 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xd_a2_y = sd[10];
   const double a_E_x = xdd[0];
   const double a_E_y = xdd[1];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + x_a2_y +
+      (xd_p1_x + xd_p1_y)) + (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + a_E_x + a_E_y +
+      (p.lp + p.la)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
@@ -475,6 +491,12 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double xdd_a2_y = sdd[10];
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+      xd_p1_x)) + (xd_p1_y + xd_a1_x + xd_a1_y + (xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xdd_p1_x +
+      xdd_p1_y))) + (xdd_a1_x + xdd_a1_y + xdd_p2_x + (xdd_p2_y + xdd_a2_x) + (xdd_a2_y + f_ext_x + (f_ext_y +
+      p.g0)) + (p.lp + p.la + p.mp + (p.ma + p.mE) + (p.Irot + p.fv + (p.fc + p.fp))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -583,6 +605,12 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double Gamma_p2_tau = gamma[1];
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + (x_a2_x + x_a2_y)) +
+      (xd_p1_x + xd_p1_y + (xd_a1_x + xd_a1_y) + (xd_p2_x + xd_p2_y + xd_a2_x)) + (xd_a2_y + Gamma_p1_tau +
+      (Gamma_p2_tau + f_ext_x) + (f_ext_y + p.g0 + (p.lp + p.la)) + (p.mp + p.ma + (p.mE + p.Irot) + (p.fv +
+      p.fc + p.fp)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -777,6 +805,9 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double x_p2_y = s[7];
   const double x_a2_x = s[9];
   const double x_a2_y = s[10];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y + p.lp));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(J, n_actuators * n_dof, Status::invalid_input);
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;

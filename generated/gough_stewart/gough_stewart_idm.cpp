@@ -159,6 +159,19 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double alpha_x = sdd[27];
   const double alpha_y = sdd[28];
   const double alpha_z = sdd[29];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_s1_x + x_s1_y + (x_s1_z + d_s1) + (x_s2_x + x_s2_y + x_s2_z) + (d_s2 + x_s3_x +
+      (x_s3_y + x_s3_z) + (d_s3 + x_s4_x + x_s4_y)) + (x_s4_z + d_s4 + (x_s5_x + x_s5_y) + (x_s5_z + d_s5 +
+      x_s6_x) + (x_s6_y + x_s6_z + (d_s6 + R_00) + (R_01 + R_02 + R_10))) + (R_11 + R_12 + (R_20 + R_21) +
+      (R_22 + xd_s1_x + xd_s1_y) + (xd_s1_z + dd_s1 + (xd_s2_x + xd_s2_y) + (xd_s2_z + dd_s2 + xd_s3_x)) +
+      (xd_s3_y + xd_s3_z + (dd_s3 + xd_s4_x) + (xd_s4_y + xd_s4_z + dd_s4) + (xd_s5_x + xd_s5_y + xd_s5_z +
+      (dd_s5 + xd_s6_x + xd_s6_y)))) + (xd_s6_z + dd_s6 + (omega_x + omega_y) + (omega_z + xdd_s1_x +
+      xdd_s1_y) + (xdd_s1_z + ddd_s1 + (xdd_s2_x + xdd_s2_y) + (xdd_s2_z + ddd_s2 + xdd_s3_x)) + (xdd_s3_y +
+      xdd_s3_z + (ddd_s3 + xdd_s4_x) + (xdd_s4_y + xdd_s4_z + ddd_s4) + (xdd_s5_x + xdd_s5_y + xdd_s5_z +
+      (ddd_s5 + xdd_s6_x + xdd_s6_y))) + (xdd_s6_z + ddd_s6 + (a_x + a_y) + (a_z + alpha_x + alpha_y) +
+      (alpha_z + p.g0 + (p.mcyl + p.ccyl) + (p.Icyl + p.mrod + p.crod)) + (p.Irod + p.mP + (p.Ixx + p.Iyy) +
+      (p.Izz + p.Ixy + p.Ixz) + (p.Iyz + p.mrot + p.fv + (p.fc + p.fu + p.ft)))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_s1_x = xd_s1_z * x_s1_y - xd_s1_y * x_s1_z;
   const double omega_s1_y = x_s1_z * xd_s1_x - xd_s1_z * x_s1_x;
@@ -810,6 +823,17 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_s4_force = gamma[3];
   const double Gamma_s5_force = gamma[4];
   const double Gamma_s6_force = gamma[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_s1_x + x_s1_y + x_s1_z + (d_s1 + x_s2_x + x_s2_y) + (x_s2_z + d_s2 + x_s3_x +
+      (x_s3_y + x_s3_z)) + (d_s3 + x_s4_x + x_s4_y + (x_s4_z + d_s4 + x_s5_x) + (x_s5_y + x_s5_z + d_s5 +
+      (x_s6_x + x_s6_y))) + (x_s6_z + d_s6 + R_00 + (R_01 + R_02 + R_10) + (R_11 + R_12 + R_20 + (R_21 +
+      R_22)) + (xd_s1_x + xd_s1_y + xd_s1_z + (dd_s1 + xd_s2_x) + (xd_s2_y + xd_s2_z + dd_s2 + (xd_s3_x +
+      xd_s3_y)))) + (xd_s3_z + dd_s3 + xd_s4_x + (xd_s4_y + xd_s4_z + dd_s4) + (xd_s5_x + xd_s5_y + xd_s5_z +
+      (dd_s5 + xd_s6_x)) + (xd_s6_y + xd_s6_z + dd_s6 + (omega_x + omega_y) + (omega_z + Gamma_s1_force +
+      Gamma_s2_force + (Gamma_s3_force + Gamma_s4_force))) + (Gamma_s5_force + Gamma_s6_force + p.g0 +
+      (p.mcyl + p.ccyl + p.Icyl) + (p.mrod + p.crod + p.Irod + (p.mP + p.Ixx)) + (p.Iyy + p.Izz + p.Ixy +
+      (p.Ixz + p.Iyz) + (p.mrot + p.fv + p.fc + (p.fu + p.ft)))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_s1_x = xd_s1_z * x_s1_y - xd_s1_y * x_s1_z;
   const double omega_s1_y = x_s1_z * xd_s1_x - xd_s1_z * x_s1_x;
@@ -2425,6 +2449,15 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double alpha_x = xdd[3];
   const double alpha_y = xdd[4];
   const double alpha_z = xdd[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_s1_x + x_s1_y + (x_s1_z + d_s1) + (x_s2_x + x_s2_y + (x_s2_z + d_s2)) + (x_s3_x +
+      x_s3_y + (x_s3_z + d_s3) + (x_s4_x + x_s4_y + (x_s4_z + d_s4))) + (x_s5_x + x_s5_y + (x_s5_z + d_s5) +
+      (x_s6_x + x_s6_y + (x_s6_z + d_s6)) + (R_00 + R_01 + (R_10 + R_11) + (R_20 + R_21 + (xd_s1_x +
+      xd_s1_y)))) + (xd_s1_z + dd_s1 + (xd_s2_x + xd_s2_y) + (xd_s2_z + dd_s2 + (xd_s3_x + xd_s3_y)) +
+      (xd_s3_z + dd_s3 + (xd_s4_x + xd_s4_y) + (xd_s4_z + dd_s4 + (xd_s5_x + xd_s5_y))) + (xd_s5_z + dd_s5 +
+      (xd_s6_x + xd_s6_y) + (xd_s6_z + dd_s6 + (omega_x + omega_y)) + (omega_z + a_x + (a_y + a_z) +
+      (alpha_x + alpha_y + alpha_z))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double t0 = R_01 * 0.222943447643;
   const double t1 = R_00 * 0.200739181908;
@@ -2681,6 +2714,20 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double m_ext_x = wrench[3];
   const double m_ext_y = wrench[4];
   const double m_ext_z = wrench[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_s1_x + x_s1_y + (x_s1_z + d_s1) + (x_s2_x + x_s2_y + (x_s2_z + d_s2)) + (x_s3_x +
+      x_s3_y + (x_s3_z + d_s3) + (x_s4_x + x_s4_y + x_s4_z)) + (d_s4 + x_s5_x + (x_s5_y + x_s5_z) + (d_s5 +
+      x_s6_x + x_s6_y) + (x_s6_z + d_s6 + (R_00 + R_01) + (R_02 + R_10 + R_11))) + (R_12 + R_20 + (R_21 +
+      R_22) + (xd_s1_x + xd_s1_y + (xd_s1_z + dd_s1)) + (xd_s2_x + xd_s2_y + (xd_s2_z + dd_s2) + (xd_s3_x +
+      xd_s3_y + xd_s3_z)) + (dd_s3 + xd_s4_x + (xd_s4_y + xd_s4_z) + (dd_s4 + xd_s5_x + xd_s5_y) + (xd_s5_z +
+      dd_s5 + (xd_s6_x + xd_s6_y) + (xd_s6_z + dd_s6 + omega_x)))) + (omega_y + omega_z + (xdd_s1_x +
+      xdd_s1_y) + (xdd_s1_z + ddd_s1 + (xdd_s2_x + xdd_s2_y)) + (xdd_s2_z + ddd_s2 + (xdd_s3_x + xdd_s3_y) +
+      (xdd_s3_z + ddd_s3 + xdd_s4_x)) + (xdd_s4_y + xdd_s4_z + (ddd_s4 + xdd_s5_x) + (xdd_s5_y + xdd_s5_z +
+      ddd_s5) + (xdd_s6_x + xdd_s6_y + (xdd_s6_z + ddd_s6) + (a_x + a_y + a_z))) + (alpha_x + alpha_y +
+      (alpha_z + f_ext_x) + (f_ext_y + f_ext_z + m_ext_x) + (m_ext_y + m_ext_z + (p.g0 + p.mcyl) + (p.ccyl +
+      p.Icyl + p.mrod)) + (p.crod + p.Irod + (p.mP + p.Ixx) + (p.Iyy + p.Izz + p.Ixy) + (p.Ixz + p.Iyz +
+      (p.mrot + p.fv) + (p.fc + p.fu + p.ft)))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_s1_x = xd_s1_z * x_s1_y - xd_s1_y * x_s1_z;
   const double omega_s1_y = x_s1_z * xd_s1_x - xd_s1_z * x_s1_x;
@@ -3107,6 +3154,18 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double m_ext_x = wrench[3];
   const double m_ext_y = wrench[4];
   const double m_ext_z = wrench[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_s1_x + x_s1_y + x_s1_z + (d_s1 + x_s2_x + x_s2_y) + (x_s2_z + d_s2 + x_s3_x +
+      (x_s3_y + x_s3_z + d_s3)) + (x_s4_x + x_s4_y + x_s4_z + (d_s4 + x_s5_x + x_s5_y) + (x_s5_z + d_s5 +
+      x_s6_x + (x_s6_y + x_s6_z))) + (d_s6 + R_00 + R_01 + (R_02 + R_10 + R_11) + (R_12 + R_20 + R_21 +
+      (R_22 + xd_s1_x + xd_s1_y)) + (xd_s1_z + dd_s1 + xd_s2_x + (xd_s2_y + xd_s2_z + dd_s2) + (xd_s3_x +
+      xd_s3_y + xd_s3_z + (dd_s3 + xd_s4_x)))) + (xd_s4_y + xd_s4_z + dd_s4 + (xd_s5_x + xd_s5_y + xd_s5_z) +
+      (dd_s5 + xd_s6_x + xd_s6_y + (xd_s6_z + dd_s6 + omega_x)) + (omega_y + omega_z + Gamma_s1_force +
+      (Gamma_s2_force + Gamma_s3_force + Gamma_s4_force) + (Gamma_s5_force + Gamma_s6_force + f_ext_x +
+      (f_ext_y + f_ext_z))) + (m_ext_x + m_ext_y + m_ext_z + (p.g0 + p.mcyl + p.ccyl) + (p.Icyl + p.mrod +
+      p.crod + (p.Irod + p.mP)) + (p.Ixx + p.Iyy + p.Izz + (p.Ixy + p.Ixz + p.Iyz) + (p.mrot + p.fv + p.fc +
+      (p.fu + p.ft)))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_s1_x = xd_s1_z * x_s1_y - xd_s1_y * x_s1_z;
   const double omega_s1_y = x_s1_z * xd_s1_x - xd_s1_z * x_s1_x;
@@ -4683,6 +4742,11 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double R_11 = s[31];
   const double R_20 = s[33];
   const double R_21 = s[34];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_s1_x + x_s1_y + x_s1_z + (x_s2_x + x_s2_y + x_s2_z) + (x_s3_x + x_s3_y + x_s3_z +
+      (x_s4_x + x_s4_y + x_s4_z)) + (x_s5_x + x_s5_y + x_s5_z + (x_s6_x + x_s6_y + x_s6_z) + (R_00 + R_01 +
+      R_10 + (R_11 + R_20 + R_21)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(J, n_actuators * n_dof, Status::invalid_input);
   // --- kinematics: joint-axis normals y = z x x (eq. 11) ---
   const double t0 = R_01 * 0.222943447643;
   const double t1 = R_00 * 0.200739181908;

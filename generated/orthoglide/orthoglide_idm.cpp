@@ -58,6 +58,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double a_x = sdd[12];
   const double a_y = sdd[13];
   const double a_z = sdd[14];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y + x_b3_z +
+      (dd_s1 + xd_b1_x + xd_b1_y)) + (xd_b1_z + dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z + dd_s3) + (xd_b3_x +
+      xd_b3_y + xd_b3_z + (ddd_s1 + xdd_b1_x))) + (xdd_b1_y + xdd_b1_z + ddd_s2 + (xdd_b2_x + xdd_b2_y +
+      xdd_b2_z) + (ddd_s3 + xdd_b3_x + xdd_b3_y + (xdd_b3_z + a_x)) + (a_y + a_z + p.g0 + (p.L + p.mc +
+      p.mb) + (p.mP + p.mrot + p.fv + (p.fc + p.fu))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -281,6 +288,12 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_s1_force = gamma[0];
   const double Gamma_s2_force = gamma[1];
   const double Gamma_s3_force = gamma[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + (x_b3_y +
+      x_b3_z)) + (dd_s1 + xd_b1_x + (xd_b1_y + xd_b1_z) + (dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z))) + (dd_s3 +
+      xd_b3_x + (xd_b3_y + xd_b3_z) + (Gamma_s1_force + Gamma_s2_force + (Gamma_s3_force + p.g0)) + (p.L +
+      p.mc + (p.mb + p.mP) + (p.mrot + p.fv + (p.fc + p.fu))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -555,6 +568,11 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double a_x = xdd[0];
   const double a_y = xdd[1];
   const double a_z = xdd[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y + x_b3_z +
+      (xd_b1_x + xd_b1_y)) + (xd_b1_z + xd_b2_x + xd_b2_y + (xd_b2_z + xd_b3_x + xd_b3_y) + (xd_b3_z + a_x +
+      a_y + (a_z + p.L)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
   if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
   if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
@@ -636,6 +654,13 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y + x_b3_z +
+      (dd_s1 + xd_b1_x + xd_b1_y)) + (xd_b1_z + dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z + dd_s3) + (xd_b3_x +
+      xd_b3_y + xd_b3_z + (ddd_s1 + xdd_b1_x + xdd_b1_y))) + (xdd_b1_z + ddd_s2 + xdd_b2_x + (xdd_b2_y +
+      xdd_b2_z + ddd_s3) + (xdd_b3_x + xdd_b3_y + xdd_b3_z + (a_x + a_y + a_z)) + (f_ext_x + f_ext_y +
+      f_ext_z + (p.g0 + p.L + p.mc) + (p.mb + p.mP + p.mrot + (p.fv + p.fc + p.fu))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -782,6 +807,12 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + (x_b3_y +
+      x_b3_z)) + (dd_s1 + xd_b1_x + xd_b1_y + (xd_b1_z + dd_s2) + (xd_b2_x + xd_b2_y + (xd_b2_z + dd_s3))) +
+      (xd_b3_x + xd_b3_y + xd_b3_z + (Gamma_s1_force + Gamma_s2_force) + (Gamma_s3_force + f_ext_x +
+      (f_ext_y + f_ext_z)) + (p.g0 + p.L + p.mc + (p.mb + p.mP) + (p.mrot + p.fv + (p.fc + p.fu))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -1045,6 +1076,9 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double x_b3_x = s[9];
   const double x_b3_y = s[10];
   const double x_b3_z = s[11];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + (x_b3_y + x_b3_z));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(J, n_actuators * n_dof, Status::invalid_input);
   if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
   if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
   if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9

@@ -66,6 +66,14 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double a_x = sdd[18];
   const double a_y = sdd[19];
   const double alpha_z = sdd[23];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
+      x_p3_x + (x_p3_y + x_a3_x) + (x_a3_y + R_00 + R_01)) + (R_10 + R_11 + (xd_p1_x + xd_p1_y) + (xd_a1_x +
+      xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xd_p3_x) + (xd_p3_y + xd_a3_x + xd_a3_y))) +
+      (omega_z + xdd_p1_x + (xdd_p1_y + xdd_a1_x) + (xdd_a1_y + xdd_p2_x + xdd_p2_y) + (xdd_a2_x + xdd_a2_y +
+      (xdd_p3_x + xdd_p3_y) + (xdd_a3_x + xdd_a3_y + a_x)) + (a_y + alpha_z + (p.lp + p.la) + (p.mp + p.ma +
+      p.mP) + (p.IP + p.Irot + p.fv + (p.fc + p.fe + p.ft))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -335,6 +343,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y + x_p3_x +
+      (x_p3_y + x_a3_x)) + (x_a3_y + R_00 + R_01 + (R_10 + R_11 + xd_p1_x) + (xd_p1_y + xd_a1_x + xd_a1_y +
+      (xd_p2_x + xd_p2_y))) + (xd_a2_x + xd_a2_y + xd_p3_x + (xd_p3_y + xd_a3_x + xd_a3_y) + (omega_z +
+      Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + p.lp)) + (p.la + p.mp + p.ma + (p.mP + p.IP) + (p.Irot +
+      p.fv + p.fc + (p.fe + p.ft))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -745,6 +760,12 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double a_x = xdd[0];
   const double a_y = xdd[1];
   const double alpha_z = xdd[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+      x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + xd_p1_x))) + (xd_p1_y + xd_a1_x +
+      xd_a1_y + (xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xd_p3_x + xd_p3_y)) + (xd_a3_x + xd_a3_y +
+      (omega_z + a_x) + (a_y + alpha_z + (p.lp + p.la))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double t0 = R_00 * 0.0433012701892219;
   const double t1 = R_01 * 0.025;
@@ -884,6 +905,15 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double m_ext_z = wrench[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + (x_a2_x + x_a2_y)) +
+      (x_p3_x + x_p3_y + (x_a3_x + x_a3_y) + (R_00 + R_01 + R_10)) + (R_11 + xd_p1_x + (xd_p1_y + xd_a1_x) +
+      (xd_a1_y + xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xd_p3_x + xd_p3_y) + (xd_a3_x + xd_a3_y +
+      omega_z))) + (xdd_p1_x + xdd_p1_y + (xdd_a1_x + xdd_a1_y) + (xdd_p2_x + xdd_p2_y + (xdd_a2_x +
+      xdd_a2_y)) + (xdd_p3_x + xdd_p3_y + (xdd_a3_x + xdd_a3_y) + (a_x + a_y + alpha_z)) + (f_ext_x +
+      f_ext_y + (m_ext_z + p.lp) + (p.la + p.mp + p.ma) + (p.mP + p.IP + (p.Irot + p.fv) + (p.fc + p.fe +
+      p.ft))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -1059,6 +1089,13 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double m_ext_z = wrench[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y + x_p3_x +
+      (x_p3_y + x_a3_x + x_a3_y)) + (R_00 + R_01 + R_10 + (R_11 + xd_p1_x + xd_p1_y) + (xd_a1_x + xd_a1_y +
+      xd_p2_x + (xd_p2_y + xd_a2_x))) + (xd_a2_y + xd_p3_x + xd_p3_y + (xd_a3_x + xd_a3_y + omega_z) +
+      (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau + (f_ext_x + f_ext_y + m_ext_z)) + (p.lp + p.la + p.mp +
+      (p.ma + p.mP + p.IP) + (p.Irot + p.fv + p.fc + (p.fe + p.ft))));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -1453,6 +1490,10 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double R_01 = s[22];
   const double R_10 = s[24];
   const double R_11 = s[25];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+      x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + p.lp)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(J, n_actuators * n_dof, Status::invalid_input);
   // --- kinematics: joint-axis normals y = z x x (eq. 11) ---
   const double t0 = R_00 * 0.0433012701892219;
   const double t1 = R_01 * 0.025;

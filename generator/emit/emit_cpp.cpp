@@ -74,6 +74,7 @@ class Printer {
       if (!used[param]) out += "  (void)" + param + ";\n";
     if (!inputs_.empty()) out += "  // --- inputs ---\n";
     for (const auto& [k, line] : inputs_) out += line;
+    if (p_.finite_inputs) out += finite_check(out_array, n_out);
 
     int stage = -1;
     size_t g = 0;
@@ -108,6 +109,50 @@ class Printer {
     for (size_t k = 0; k < p_.outputs.size(); ++k)
       out += fmt::format("  {}[{}] = {};  // {}\n", out_array, k, expr(p_.outputs[k], 0), labels[k]);
     return out;
+  }
+
+  // invalid_input unless every input read is finite: a NaN or an infinity
+  // makes their sum non-finite (so does a sum that overflows, ~1e308).
+  // Summed as a balanced tree, so the check adds little latency.
+  std::string finite_check(const std::string& out_array, const std::string& n_out) const {
+    // layout order, the parameters last
+    std::vector<std::pair<long, std::string>> keyed;
+    for (size_t i = 0; i < p_.nodes.size(); ++i)
+      if (p_.nodes[i].op == Op::input) {
+        const Input& in = d_.layout.inputs()[p_.nodes[i].input];
+        const long array = in.array == InputArray::param ? 100 : static_cast<long>(in.array);
+        keyed.emplace_back(array * 100000 + in.index, name_[i]);
+      }
+    std::sort(keyed.begin(), keyed.end());
+    std::vector<std::string> terms;
+    for (const auto& [key, term] : keyed) terms.push_back(term);
+    if (terms.empty()) return "";
+    std::string sum = balanced_sum(terms, 0, terms.size());
+    // wrap at the additions, 110 columns
+    std::string wrapped, line = "  const double input_sum = ";
+    size_t start = 0;
+    while (start < sum.size()) {
+      size_t next = sum.find(" + ", start);
+      const std::string piece = sum.substr(start, next == std::string::npos ? std::string::npos : next + 3 - start);
+      if (line.size() + piece.size() > 111 && line.size() > 8) {
+        wrapped += line.substr(0, line.find_last_not_of(' ') + 1) + "\n";
+        line = "      ";
+      }
+      line += piece;
+      start = next == std::string::npos ? sum.size() : next + 3;
+    }
+    wrapped += line + ";\n";
+    return "  // --- every input finite, else invalid_input ---\n" + wrapped +
+           fmt::format("  if (!(input_sum - input_sum == 0.0)) return kd_fail({}, {}, Status::invalid_input);\n",
+                       out_array, n_out);
+  }
+
+  // a + b + (c + d) ...: a balanced tree, left-associative where unparenthesised.
+  static std::string balanced_sum(const std::vector<std::string>& t, size_t lo, size_t hi) {
+    if (hi - lo == 1) return t[lo];
+    const size_t mid = lo + (hi - lo + 1) / 2;
+    const std::string right = balanced_sum(t, mid, hi);
+    return balanced_sum(t, lo, mid) + " + " + (hi - mid > 1 ? "(" + right + ")" : right);
   }
 
   // The pivoted LU of A and b, writing out_array.

@@ -1,5 +1,7 @@
 #include "report/op_count.hpp"
 
+#include <algorithm>
+
 #include "slp/lu_solve.hpp"
 
 namespace kedyn {
@@ -29,6 +31,15 @@ OpReport count_ops(const Slp& p) {
     }
   }
   for (const auto& g : p.guards) ++r.stages[static_cast<int>(p.nodes[g.lhs].stage)].cmp;
+  if (p.finite_inputs) {
+    // n - 1 additions sum the n inputs, one subtraction and one comparison test the sum (v - v == 0)
+    const int n = static_cast<int>(std::count_if(p.nodes.begin(), p.nodes.end(),
+                                                 [](const Node& node) { return node.op == Op::input; }));
+    if (n > 0) {
+      r.stages[static_cast<int>(Stage::kinematics)].add += n;
+      ++r.stages[static_cast<int>(Stage::kinematics)].cmp;
+    }
+  }
   // The pivoted LU runs only as the fast path's fallback; its bound check is one comparison per multiplier.
   if (p.lu.fast()) r.stages[static_cast<int>(Stage::solve)].cmp += static_cast<int>(p.lu.multipliers.size());
   else if (p.lu.n > 0) r.stages[static_cast<int>(Stage::solve)] += lu_solve_ops(p.lu.n);

@@ -35,6 +35,12 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
       r.gamma.assign(p.lu.n, 0.0);
     }
   };
+  if (p.finite_inputs)
+    for (const Node& n : p.nodes)
+      if (n.op == Op::input) {
+        const Input& input = layout.inputs()[n.input];
+        if (!std::isfinite(in.array(input.array).at(input.index))) r.status = 5;
+      }
   for (size_t i = 0; i <= p.nodes.size(); ++i) {
     if (p.lu.fast() && p.lu.check_before == static_cast<int>(i) && r.status == 0) {
       bool bounded = true;
@@ -70,6 +76,7 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
   }
   for (int o : p.outputs) r.gamma.push_back(r.status == 0 ? r.values[o] : 0.0);
   if (p.lu.n > 0 && !p.lu.fast()) pivoted_lu();
+  if (r.status != 0) r.gamma.assign(r.gamma.size(), 0.0);
   return r;
 }
 

@@ -18,7 +18,7 @@ struct NumericInputs {
 };
 
 struct Interpretation {
-  int status = 0;              // 0 ok, 1 leg_singular, 2 platform_singular
+  int status = 0;              // 0 ok, 1 leg_singular, 2 platform_singular, 5 invalid_input
   std::vector<double> values;  // per node (NaN after a failed guard is possible, never reported)
   std::vector<double> gamma;
 };

@@ -65,6 +65,9 @@ struct Slp {
   std::vector<NamedValue> names;  // definitions, in order
   std::vector<GuardStmt> guards;
   std::vector<int> outputs;       // gamma, in actuator order
+  // The function returns invalid_input (and zeros) unless every input node's
+  // value is finite: one test of their sum, before anything else.
+  bool finite_inputs = false;
 };
 
 class SlpBuilder {

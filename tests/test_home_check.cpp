@@ -26,6 +26,29 @@ std::string home_error(const std::string& text) {
   return "no error";
 }
 
+// A planar biglide: two sliders along x (actuated strokes d), a bar from each
+// carriage to the end-effector E. Dyadic numbers: its closures are exact.
+const std::string biglide = R"(robot: biglide
+plane: [0, 0, 1]
+gravity: [0, -9.81, 0]
+parameters: {l: 0.25, m: 0.2}
+platform: {kind: point, mass: 0.1}
+home: {p: [0, 0.125, 0]}
+legs:
+  - name: leg1
+    base: [-0.5, 0, 0]
+    elements:
+      - {name: s1, type: telescopic, joint: {kind: fixed, direction: [1, 0, 0]}, actuator: {mobility: d},
+         parts: [{mass: m, com: 0}]}
+      - {name: a1, type: bar, length: l, joint: {kind: revolute}, parts: [{mass: m, com: 0.125}]}
+  - name: leg2
+    base: [0.5, 0, 0]
+    elements:
+      - {name: s2, type: telescopic, joint: {kind: fixed, direction: [-1, 0, 0]}, actuator: {mobility: d},
+         parts: [{mass: m, com: 0}]}
+      - {name: a2, type: bar, length: l, joint: {kind: revolute}, parts: [{mass: m, com: 0.125}]}
+)";
+
 }  // namespace
 
 TEST_CASE("every bundled robot closes and has full rank at home and near it") {
@@ -61,7 +84,14 @@ TEST_CASE("actuators that cannot determine the motion are an error") {
   // Both legs on one base point in one working mode: their distal bars coincide, A has two parallel columns.
   CHECK(home_error(replaced(replaced(robot_text("five_bar"), "base: [0.10, 0, 0]", "base: [-0.10, 0, 0]"),
                             "branches: [1, -1]", "branches: [1, 1]")) ==
-        "robot.yaml:5:8: the actuators cannot determine the motion at the home pose: A is rank-deficient");
+        "robot.yaml:12:1: the actuators cannot determine the motion at the home pose: A is rank-deficient");
+}
+
+TEST_CASE("a singular leg at home is an error naming the leg") {
+  CHECK(home_error(biglide) == "no error");
+  // E at the bars' full height: both bars stand perpendicular to their sliders
+  CHECK(home_error(replaced(biglide, "p: [0, 0.125, 0]", "p: [0, 0.25, 0]")) ==
+        "robot.yaml:8:5: leg leg1 is singular at the home pose (|x_a1 . x_s1| < 1e-9)");
 }
 
 TEST_CASE("legs that do not fit the supported structures are errors naming the leg") {

@@ -17,6 +17,23 @@ V scale(double s, V a) { return {s * a[0], s * a[1], s * a[2]}; }
 double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 V cross(V a, V b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 
+// The leg whose singularity guard failed first (the one that set status 1),
+// or -1; `what` gets the guard's test, e.g. "|x_a1 . y_p1| < 1e-9".
+int singular_leg(const Model& m, const Slp& idm, const Interpretation& r, std::string& what) {
+  for (const GuardStmt& g : idm.guards) {
+    if (g.status != 1 || r.values[g.lhs] >= r.values[g.rhs]) continue;
+    for (size_t l = 0; l < m.legs.size(); ++l) {
+      const std::string prefix = "leg " + m.legs[l].name + ": ";
+      if (g.description.rfind(prefix, 0) == 0) {
+        what = g.description.substr(prefix.size());
+        return static_cast<int>(l);
+      }
+    }
+    return -1;
+  }
+  return -1;
+}
+
 }  // namespace
 
 AtDefaults::AtDefaults(const Model& m) {
@@ -154,16 +171,21 @@ HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
                            "leg " + m.legs[failed_leg].name + " does not close " + where + ": " + why);
     }
     const Interpretation r = interpret(idm, d.layout, in);
-    if (r.status == 1)
-      throw RobotFileError(m.file, m.robot_pos, "a leg is singular " + where + " (|x_n . g| / |g| < 1e-9)");
+    if (r.status == 1) {
+      std::string what;
+      const int l = singular_leg(m, idm, r, what);
+      if (l >= 0)
+        throw RobotFileError(m.file, m.legs[l].pos, "leg " + m.legs[l].name + " is singular " + where + " (" + what + ")");
+      throw RobotFileError(m.file, m.home.pos, "a leg is singular " + where + " (|x_n . g| / |g| < 1e-9)");
+    }
     if (r.status == 2)
-      throw RobotFileError(m.file, m.robot_pos,
+      throw RobotFileError(m.file, m.home.pos,
                            "the actuators cannot determine the motion " + where + ": A is rank-deficient");
     if (fdm != nullptr) {
       in.gamma = r.gamma;
       const Interpretation f = interpret(*fdm, d.layout, in);
       if (f.status == 2)
-        throw RobotFileError(m.file, m.robot_pos,
+        throw RobotFileError(m.file, m.home.pos,
                              "the forward dynamic model is singular " + where +
                                  ": some direction of the platform's motion carries no inertia (give the moving "
                                  "parts mass)");

@@ -1,9 +1,10 @@
 // Numerical self-check of a derived robot at its home pose and at seeded
-// random poses near it (SPEC section 4, "Home"): every leg must close
+// random poses near it (docs/robot-file.md, "home"): every leg must close
 // (inverse kinematics of the supported leg structures), and the kernel's
 // program must return ok there: no leg singularity, and A of full rank,
-// i.e. the actuators determine the motion. Failures are RobotFileErrors
-// located at the home entry.
+// i.e. the actuators determine the motion. Failures are RobotFileErrors:
+// one about a single leg (it does not close, it is singular) is located at
+// that leg's entry (its name:), every other one at the home: key.
 #pragma once
 
 #include <string>

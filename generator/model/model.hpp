@@ -106,6 +106,7 @@ struct Home {
   // stroke; a strut has one solution. Empty: +1 for every leg.
   std::vector<int> branches;
   bool given = false;
+  SourcePos pos;  // the home: key, where the numerical self-check's findings point
 };
 
 struct Model {

@@ -238,7 +238,10 @@ class Reader {
     if (top.has("plane")) read_plane(m, top.get("plane"));
     read_platform(m, top.required("platform"));
     read_legs(m, top.required("legs"));
-    if (top.has("home")) read_home(m, top.get("home"));
+    if (top.has("home")) {
+      m.home.pos = pos_of(top.key_node("home"));
+      read_home(m, top.get("home"));
+    }
     check_model(m, top);
     return m;
   }

@@ -153,3 +153,29 @@ TEST_CASE("home branches choose the working mode the self-check builds") {
     CHECK(rate_direction(gf, inf, "p1")[0] != Approx(rate_direction(g, in, "p1")[0]));
   }
 }
+
+TEST_CASE("the near-home poses scale with the robot, and a failure there says how far they go") {
+  // 2% of the shortest leg's length at home: the five-bar's legs are 0.15 + 0.20 m long
+  const Model five_bar = read_robot_text(robot_text("five_bar"), "five_bar.yaml");
+  const Generated g = generate(five_bar, {}, "x");
+  NumericInputs in;
+  std::string why;
+  int leg = -1;
+  REQUIRE(static_state_at(*g.derivation, five_bar.home.p, five_bar.home.R, in, why, leg));
+  const NearHome nh = near_home(*g.derivation, in);
+  CHECK(nh.leg_length == Approx(0.35));
+  CHECK(nh.step == Approx(0.007));
+  CHECK(nh.turn == 0);
+  // the Gough-Stewart's platform turns so that its attach points (radius 0.3 m) move about as far
+  const Model gs = read_robot_text(robot_text("gough_stewart"), "gough_stewart.yaml");
+  const Generated gg = generate(gs, {}, "x");
+  REQUIRE(static_state_at(*gg.derivation, gs.home.p, gs.home.R, in, why, leg));
+  const NearHome gh = near_home(*gg.derivation, in);
+  CHECK(gh.step == Approx(0.02 * gh.leg_length));
+  CHECK(gh.turn == Approx(std::min(0.05, gh.step / 0.3)));
+  // 5 mm below the biglide's reach: home closes, a pose 1 cm from it does not
+  CHECK(home_error(replaced(biglide, "p: [0, 0.125, 0]", "p: [0, 0.245, 0]")) ==
+        "robot.yaml:8:5: leg leg1 does not close at a pose near home, 0.0105 m from it (the near-home poses are "
+        "seeded: each in-plane coordinate of p within 0.014 m of home, 2% of the shortest leg (0.7 m at home)): "
+        "its last element is too short to reach the tip; move home: further inside the workspace");
+}

@@ -1,8 +1,12 @@
 #include "check/home_check.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <stdexcept>
+#include <limits>
 #include <random>
+#include <stdexcept>
+
+#include <fmt/format.h>
 
 #include "model/error.hpp"
 #include "model/exact.hpp"
@@ -16,6 +20,7 @@ V add(V a, V b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 V scale(double s, V a) { return {s * a[0], s * a[1], s * a[2]}; }
 double dot(V a, V b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 V cross(V a, V b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+constexpr double degrees = 180 / 3.14159265358979323846;
 
 // The leg whose singularity guard failed first (the one that set status 1),
 // or -1; `what` gets the guard's test, e.g. "|x_a1 . y_p1| < 1e-9".
@@ -141,35 +146,77 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
   return true;
 }
 
+NearHome near_home(const Derivation& d, const NumericInputs& home) {
+  const Model& m = d.model;
+  const AtDefaults num(m);
+  NearHome nh;
+  nh.leg_length = std::numeric_limits<double>::infinity();
+  for (const LegState& leg : d.legs) {
+    double length = 0;
+    for (int j = leg.first; j <= leg.last; ++j) {
+      const ElementState& es = d.elements[j];
+      length += std::fabs(es.varying_d ? home.s[d.layout.state_offset(es.element->name + ".d")] : num(es.d));
+    }
+    nh.leg_length = std::min(nh.leg_length, length);
+  }
+  nh.step = near_home_fraction * nh.leg_length;
+  if (m.platform.kind == PlatformKind::spatial) {
+    double radius = 0;
+    for (const Leg& leg : m.legs) {
+      const V b = num(leg.attach);
+      radius = std::max(radius, std::sqrt(dot(b, b)));
+    }
+    nh.turn = radius > 0 ? std::min(near_home_max_turn, nh.step / radius) : near_home_max_turn;
+  }
+  return nh;
+}
+
 HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
   HomeCheck result;
   const Model& m = d.model;
   if (!m.home.given) return result;
   std::mt19937 rng(20261213);
   std::uniform_real_distribution<double> u(-1, 1);
+  NearHome nh;
   for (int pose = 0; pose < 8; ++pose) {
     V p = m.home.p;
     std::array<V, 3> R = m.home.R;
+    double turned = 0;
     if (pose > 0) {
-      // a seeded pose near home: 1 cm, and a small rotation about n (plane) or a random axis
+      // a seeded pose near home: each in-plane coordinate of p within
+      // nh.step, and a turn of up to nh.turn about n (plane) or a random axis
       for (int k = 0; k < 3; ++k)
-        if (!m.planar() || k != m.plane_axis) p[k] += 0.01 * u(rng);
+        if (!m.planar() || k != m.plane_axis) p[k] += nh.step * u(rng);
       if (m.platform.kind == PlatformKind::spatial) {
         V axis{u(rng), u(rng), u(rng)};
         if (m.planar()) axis = {0, 0, 0}, axis[m.plane_axis] = 1;
-        const double n = std::sqrt(dot(axis, axis)), angle = 0.05 * u(rng);
+        const double n = std::sqrt(dot(axis, axis));
+        turned = nh.turn * u(rng);
         axis = scale(1 / n, axis);
-        R = rotated(axis, angle, R);
+        R = rotated(axis, turned, R);
       }
     }
     NumericInputs in;
     std::string why;
     int failed_leg = 0;
-    const std::string where = pose == 0 ? "at the home pose" : "at a pose near home";
+    std::string where = "at the home pose";
+    if (pose > 0) {
+      const V offset = sub(p, m.home.p);
+      const bool spatial = m.platform.kind == PlatformKind::spatial;
+      where = fmt::format("at a pose near home, {:.3g} m{} from it (the near-home poses are seeded: each {}coordinate "
+                          "of p within {:.3g} m of home, {:g}% of the shortest leg ({:.3g} m at home){})",
+                          std::sqrt(dot(offset, offset)),
+                          spatial ? fmt::format(" and {:.3g} degrees", std::fabs(turned) * degrees) : "",
+                          m.planar() ? "in-plane " : "", nh.step,
+                          100 * near_home_fraction, nh.leg_length,
+                          spatial ? fmt::format(", R turned by up to {:.3g} degrees", nh.turn * degrees) : "");
+    }
     if (!static_state_at(d, p, R, in, why, failed_leg)) {
       throw RobotFileError(m.file, m.legs[failed_leg].pos,
-                           "leg " + m.legs[failed_leg].name + " does not close " + where + ": " + why);
+                           "leg " + m.legs[failed_leg].name + " does not close " + where + ": " + why +
+                               (pose > 0 ? "; move home: further inside the workspace" : ""));
     }
+    if (pose == 0) nh = near_home(d, in);
     const Interpretation r = interpret(idm, d.layout, in);
     if (r.status == 1) {
       std::string what;

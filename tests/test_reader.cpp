@@ -136,3 +136,41 @@ TEST_CASE("a non-unit axis is normalised with a warning") {
   CHECK(warnings[0] == "robot.yaml:9:72: warning: joint axis is not a unit vector; it is normalised");
   CHECK(to_double(m.legs[0].elements[0].joint.axis[2]) == 1.0);
 }
+
+TEST_CASE("under plane:, every point and direction of the robot lies in the plane") {
+  const std::string with_home = minimal + "home: {p: [0.1, 0.6, 0]}\n";
+  CHECK(error_of(with_home) == "no error");
+  CHECK(error_of(replaced(with_home, "p: [0.1, 0.6, 0]", "p: [0.1, 0.6, 0.05]")) ==
+        "robot.yaml:16:22: home p is out of the plane by 0.05 m (under plane:, every point of the robot has z = 0)");
+  CHECK(error_of(replaced(with_home, "base: [0.2, 0, 0]", "base: [0.2, 0, -l/10]")) ==
+        "robot.yaml:12:11: the base point of leg leg2 is out of the plane by -0.05 m (under plane:, every point of "
+        "the robot has z = 0)");
+  // a slider across the plane: no leg could close in 3-D
+  const std::string slider = replaced(with_home, "{name: a1, type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}}",
+                                      "{name: s1, type: telescopic, joint: {kind: fixed, direction: [1, 0, 0]}}\n"
+                                      "      - {name: a1, type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}}");
+  CHECK(error_of(slider) == "no error");
+  CHECK(error_of(replaced(slider, "direction: [1, 0, 0]", "direction: [1, 0, 0.1]")) ==
+        "robot.yaml:10:70: under plane:, a fixed joint's direction must lie in the plane: its z component must be 0 "
+        "(it is 0.1)");
+  CHECK(error_of(replaced(minimal, "axis: [0, 0, 1]}, actuator", "axis: [0, 1, 0]}, actuator")) ==
+        "robot.yaml:9:72: under plane:, a revolute axis must be the plane normal");
+}
+
+TEST_CASE("under plane:, a revolute tip turns about the plane normal") {
+  const std::string spatial = replaced(replaced(minimal, "platform: {kind: point}", "platform: {kind: spatial}"),
+                                       "base: [0, 0, 0]\n", "base: [0, 0, 0]\n    tip: {kind: revolute, axis: [0, 0, 1]}\n");
+  CHECK(error_of(spatial) == "no error");
+  CHECK(error_of(replaced(spatial, "tip: {kind: revolute, axis: [0, 0, 1]}", "tip: {kind: revolute, axis: [1, 0, 0]}")) ==
+        "robot.yaml:8:33: under plane:, a revolute axis must be the plane normal");
+  CHECK(error_of(replaced(spatial, "base: [0, 0, 0]\n", "base: [0, 0, 0]\n    attach: [0, 0.1, 0.01]\n")) ==
+        "robot.yaml:8:13: the attach point of leg leg1 is out of the plane by 0.01 m (under plane:, every point of "
+        "the robot has z = 0)");
+  // without an axis, the tip's axis is the normal, whichever it is
+  std::string about_y = replaced(replaced(spatial, "plane: [0, 0, 1]", "plane: [0, 1, 0]"),
+                                 "tip: {kind: revolute, axis: [0, 0, 1]}", "tip: {kind: revolute}");
+  for (int joint = 0; joint < 4; ++joint) about_y = replaced(about_y, "axis: [0, 0, 1]", "axis: [0, 1, 0]");
+  const Model m = read_robot_text(about_y, "robot.yaml");
+  CHECK(to_double(m.legs[0].tip.axis[1]) == 1.0);
+  CHECK(to_double(m.legs[0].tip.axis[2]) == 0.0);
+}

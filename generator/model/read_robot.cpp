@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
 #include "model/error.hpp"
@@ -190,6 +191,22 @@ class Reader {
     return f;
   }
 
+  // Under plane:, the robot lies in the plane through the origin normal to
+  // n: every point's n component is 0 (the kernel drops it, so a point off
+  // the plane would make legs that close in the plane but not in 3-D).
+  void point_in_plane(const Model& m, const YAML::Node& n, const Vec3& v, const std::string& what) const {
+    if (!m.planar()) return;
+    const double off = at_defaults(v[m.plane_axis]);
+    if (std::fabs(off) > 1e-12)
+      fail(n, fmt::format("{} is out of the plane by {:g} m (under plane:, every point of the robot has {} = 0)", what,
+                          off, "xyz"[m.plane_axis]));
+  }
+
+  // A unit axis along +-n.
+  static bool along_normal(const Model& m, const Vec3& axis) {
+    return std::fabs(std::fabs(to_double(axis[m.plane_axis])) - 1) <= 1e-12;
+  }
+
   Model read(const YAML::Node& root) {
     Model m;
     model_ = &m;
@@ -294,10 +311,13 @@ class Reader {
       leg.name = identifier(map.required("name"), "leg name");
       if (!leg_names.insert(leg.name).second) fail(map.get("name"), "duplicate leg name '" + leg.name + "'");
       leg.base = vec3(map.required("base"), "leg " + leg.name + " base");
+      point_in_plane(m, map.get("base"), leg.base, "the base point of leg " + leg.name);
       if (map.has("attach")) {
         if (m.platform.kind == PlatformKind::point) fail(map.get("attach"), "attach: needs a translating or spatial platform");
         leg.attach = vec3(map.get("attach"), "leg " + leg.name + " attach");
+        point_in_plane(m, map.get("attach"), leg.attach, "the attach point of leg " + leg.name);
       }
+      bool tip_axis = false;
       if (map.has("tip")) {
         if (m.platform.kind == PlatformKind::point) fail(map.get("tip"), "tip: needs a translating or spatial platform");
         const Map t(*this, map.get("tip"), "tip", {"kind", "axis", "viscous", "coulomb"});
@@ -306,13 +326,17 @@ class Reader {
         else if (kind == "universal") leg.tip.kind = JointKind::universal;
         else if (kind == "spherical") leg.tip.kind = JointKind::spherical;
         else fail(t.get("kind"), "unknown tip kind '" + kind + "' (revolute, universal or spherical)");
-        if (t.has("axis")) leg.tip.axis = unit_vec3(t.get("axis"), "tip axis");
+        tip_axis = t.has("axis");
+        if (tip_axis) leg.tip.axis = unit_vec3(t.get("axis"), "tip axis");
         else if (leg.tip.kind == JointKind::revolute && !m.planar()) fail(t.node(), "a revolute tip needs an axis");
+        if (m.planar() && leg.tip.kind == JointKind::revolute && tip_axis && !along_normal(m, leg.tip.axis))
+          fail(t.get("axis"), "under plane:, a revolute axis must be the plane normal");
         leg.tip.friction = friction(t, "tip");
       } else if (m.planar()) {
         leg.tip.kind = JointKind::revolute;
       }
-      if (m.planar() && (leg.tip.kind != JointKind::revolute || !map.has("tip"))) {
+      // In a plane every tip is a revolute about n.
+      if (m.planar() && (leg.tip.kind != JointKind::revolute || !tip_axis)) {
         leg.tip.kind = JointKind::revolute;
         leg.tip.axis = Vec3{0, 0, 0};
         leg.tip.axis[m.plane_axis] = 1;
@@ -358,16 +382,23 @@ class Reader {
     } else if (j.has("axis") && e.joint.kind == JointKind::fixed) {
       fail(j.key_node("axis"), "a fixed joint takes direction:, not axis:");
     }
-    if (e.joint.kind == JointKind::fixed) e.joint.direction = unit_vec3(j.required("direction"), "joint direction");
-    else if (j.has("direction")) fail(j.key_node("direction"), "direction: is only for a fixed joint");
+    if (e.joint.kind == JointKind::fixed) {
+      const YAML::Node dn = j.required("direction");
+      e.joint.direction = unit_vec3(dn, "joint direction");
+      // a slider or a fixed offset across the plane: no leg could close in 3-D
+      if (m.planar() && !e.joint.direction[m.plane_axis].is_zero())
+        fail(dn, fmt::format("under plane:, a fixed joint's direction must lie in the plane: its {} component must be 0 (it is {})",
+                             "xyz"[m.plane_axis], dn[m.plane_axis].Scalar()));
+    } else if (j.has("direction")) {
+      fail(j.key_node("direction"), "direction: is only for a fixed joint");
+    }
     e.joint.friction = friction(j, "joint");
     if (m.planar() && e.joint.kind != JointKind::fixed) {
       // In a plane every moving joint turns about n.
       Vec3 n{0, 0, 0};
       n[m.plane_axis] = 1;
       if (e.joint.kind == JointKind::revolute) {
-        const ex dot = (e.joint.axis[0] * n[0] + e.joint.axis[1] * n[1] + e.joint.axis[2] * n[2]).expand();
-        if (std::fabs(std::fabs(to_double(dot)) - 1) > 1e-12)
+        if (!along_normal(m, e.joint.axis))
           fail(j.has("axis") ? j.get("axis") : jn, "under plane:, a revolute axis must be the plane normal");
       } else {
         e.joint.axis = n;
@@ -447,6 +478,9 @@ class Reader {
     const YAML::Node p = map.required("p");
     if (!p.IsSequence() || p.size() != 3) fail(p, "home p must be a list of 3 numbers");
     for (int k = 0; k < 3; ++k) m.home.p[k] = number(p[k]);
+    if (m.planar() && std::fabs(m.home.p[m.plane_axis]) > 1e-12)
+      fail(p[m.plane_axis], fmt::format("home p is out of the plane by {:g} m (under plane:, every point of the robot "
+                                        "has {} = 0)", m.home.p[m.plane_axis], "xyz"[m.plane_axis]));
     if (map.has("R")) {
       if (m.platform.kind != PlatformKind::spatial) fail(map.get("R"), "home R needs a spatial platform");
       const YAML::Node r = map.get("R");

@@ -1,4 +1,4 @@
-// Robot file (YAML, SPEC section 4) -> Model. Every mistake is reported as a
+// Robot file (YAML, docs/robot-file.md) -> Model. Every mistake is reported as a
 // RobotFileError located in the file; warnings (a non-unit axis that was
 // normalised, ...) are appended to `warnings` as ready-to-print lines.
 #pragma once

@@ -3,6 +3,8 @@
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "model/error.hpp"
 #include "model/exact.hpp"
 #include "model/read_robot.hpp"
@@ -173,4 +175,24 @@ TEST_CASE("under plane:, a revolute tip turns about the plane normal") {
   const Model m = read_robot_text(about_y, "robot.yaml");
   CHECK(to_double(m.legs[0].tip.axis[1]) == 1.0);
   CHECK(to_double(m.legs[0].tip.axis[2]) == 0.0);
+}
+
+TEST_CASE("a unit vector written to 6 decimals is normalised without a warning") {
+  const std::string spatial_axes = replaced(minimal, "plane: [0, 0, 1]\n", "");
+  for (const char* axis : {"[0.707107, 0, 0.707107]", "[0, 0, 1.0000009]", "[0, 0, 0.9999991]"}) {
+    INFO(axis);
+    std::vector<std::string> warnings;
+    const Model m = read_robot_text(
+        replaced(spatial_axes, "axis: [0, 0, 1]}, actuator", std::string("axis: ") + axis + "}, actuator"), "robot.yaml",
+        &warnings);
+    CHECK(warnings.empty());
+    const Vec3& a = m.legs[0].elements[0].joint.axis;
+    CHECK(std::sqrt(to_double(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])) == Approx(1).epsilon(1e-15));
+  }
+  // off by more than 1e-6: normalised with a warning
+  std::vector<std::string> warnings;
+  read_robot_text(replaced(spatial_axes, "axis: [0, 0, 1]}, actuator", "axis: [0, 0, 1.0000011]}, actuator"), "robot.yaml",
+                  &warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "robot.yaml:8:72: warning: joint axis is not a unit vector; it is normalised");
 }

@@ -156,7 +156,9 @@ class Reader {
     return {expr(n[0], what), expr(n[1], what), expr(n[2], what)};
   }
 
-  // A direction: constant, non-zero, normalised (with a warning if needed).
+  // A direction: constant, non-zero, normalised; with a warning only when
+  // its length is off 1 by more than 1e-6 (relative), so that unit vectors
+  // written to 6 decimals, [0.707107, 0.707107, 0], pass quietly.
   Vec3 unit_vec3(const YAML::Node& n, const std::string& what) const {
     Vec3 v = vec3(n, what);
     double norm2 = 0;
@@ -167,7 +169,7 @@ class Reader {
     }
     if (norm2 == 0) fail(n, what + " must not be zero");
     if (std::fabs(norm2 - 1) > 1e-12) {
-      warn(n, what + " is not a unit vector; it is normalised");
+      if (std::fabs(std::sqrt(norm2) - 1) > 1e-6) warn(n, what + " is not a unit vector; it is normalised");
       const ex norm = GiNaC::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
       for (auto& c : v) c = c / norm;
     }

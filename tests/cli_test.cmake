@@ -1,4 +1,4 @@
-# CLI behaviour: exit codes 0/1/2, FILE:LINE:COL messages, no partial output.
+# CLI behaviour: exit codes 0/1/2/3, FILE:LINE:COL messages, no partial output.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
@@ -21,6 +21,27 @@ if(NOT last_out MATCHES "\\| \\*\\*arithmetic\\*\\* \\| 1262 \\| 1060 \\|")
 endif()
 expect_exit(0 ${KEDYN} check ${SRC}/robots/five_bar.yaml)
 
+# --version (or version): the generator's version line, the one the emitted files carry.
+expect_exit(0 ${KEDYN} --version)
+if(NOT last_out MATCHES "^kedyn [0-9]+\\.[0-9]+\\.[0-9]+\n$")
+  message(FATAL_ERROR "unexpected --version: ${last_out}")
+endif()
+string(STRIP "${last_out}" version)
+file(READ ${SRC}/generated/five_bar/five_bar_idm.hpp golden_header)
+string(FIND "${golden_header}" "${version}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "'${version}' is not the version generated/five_bar/five_bar_idm.hpp carries")
+endif()
+expect_exit(0 ${KEDYN} version)
+if(NOT last_out STREQUAL "${version}\n")
+  message(FATAL_ERROR "kedyn version and kedyn --version differ: ${last_out}")
+endif()
+expect_exit(2 ${KEDYN} --version extra)
+expect_exit(0 ${KEDYN} --help)
+if(NOT last_out MATCHES "kedyn --version" OR NOT last_out MATCHES "3 an output could not be written")
+  message(FATAL_ERROR "the usage text lacks --version or the exit codes: ${last_out}")
+endif()
+
 # A broken robot file: exit 1, FILE:LINE:COL: message, nothing written.
 file(READ ${SRC}/robots/five_bar.yaml text)
 string(REPLACE "length: la" "lenght: la" broken "${text}")
@@ -36,6 +57,36 @@ if(EXISTS ${WORK}/out)
   endif()
 endif()
 expect_exit(1 ${KEDYN} check ${WORK}/missing.yaml)
+
+# An output that cannot be written: exit 3, "cannot write", nothing left behind.
+# (Tests run as root, which permission bits do not stop: -o under a regular
+# file cannot be created by anyone, and a name longer than the file system
+# takes cannot be opened.)
+file(WRITE ${WORK}/regular "not a directory\n")
+expect_exit(3 ${KEDYN} generate ${SRC}/robots/five_bar.yaml -o ${WORK}/regular/out)
+if(NOT last_err MATCHES "kedyn: cannot write .*regular/out")
+  message(FATAL_ERROR "unexpected message: ${last_err}")
+endif()
+file(READ ${WORK}/regular regular)
+if(NOT regular STREQUAL "not a directory\n")
+  message(FATAL_ERROR "the regular file in the way was changed")
+endif()
+string(REPEAT "n" 300 long_name)
+expect_exit(3 ${KEDYN} generate ${SRC}/robots/five_bar.yaml -o ${WORK}/fresh/out --name ${long_name})
+if(EXISTS ${WORK}/fresh)
+  message(FATAL_ERROR "a failed generate left the directories it made")
+endif()
+expect_exit(3 ${KEDYN} check ${SRC}/robots/five_bar.yaml --plot ${WORK}/regular/plot.svg)
+if(NOT last_err MATCHES "kedyn: cannot write .*regular/plot.svg" OR last_out MATCHES "ok")
+  message(FATAL_ERROR "check --plot into a regular file: ${last_out}${last_err}")
+endif()
+file(MAKE_DIRECTORY ${WORK}/blocked/five_bar_idm.cpp)
+expect_exit(3 ${KEDYN} generate ${SRC}/robots/five_bar.yaml -o ${WORK}/blocked)
+file(GLOB left RELATIVE ${WORK}/blocked ${WORK}/blocked/*)
+file(GLOB hidden RELATIVE ${WORK}/blocked ${WORK}/blocked/.*)
+if(NOT left STREQUAL "five_bar_idm.cpp" OR hidden)
+  message(FATAL_ERROR "a directory in the way of one output left others behind: ${left} ${hidden}")
+endif()
 
 # A good file: four outputs and the baked variant under its own name.
 expect_exit(0 ${KEDYN} generate ${SRC}/robots/five_bar.yaml -o ${WORK}/good --bake --name five_bar_baked)

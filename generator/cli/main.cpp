@@ -1,8 +1,15 @@
-// kedyn CLI (SPEC section 7):
+// kedyn CLI (docs/cli.md):
 //   kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]
-//   kedyn report   ROBOT.yaml [--bake]
+//   kedyn report   ROBOT.yaml [--bake] [--no-cse]
 //   kedyn check    ROBOT.yaml [--plot FILE.svg [--radius R] [--view auto|top|front|side]]
-// Exit 0 on success, 1 on a bad robot file, 2 on bad usage.
+//   kedyn --version           (or kedyn version): "kedyn x.y.z", as in the emitted files
+// Exit codes:
+//   0  success
+//   1  bad robot file (FILE:LINE:COL: message on stderr)
+//   2  bad usage (with the usage text)
+//   3  an output could not be written (generate's files, check's --plot
+//      file); nothing of it is left behind
+//   4  internal error of kedyn (a bug: please report)
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "emit/emit_cpp.hpp"
 #include "model/error.hpp"
 #include "model/read_robot.hpp"
 #include "check/home_check.hpp"
@@ -24,33 +32,51 @@ namespace {
 constexpr const char* usage =
     "usage: kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]\n"
     "       kedyn report   ROBOT.yaml [--bake] [--no-cse]\n"
-    "       kedyn check    ROBOT.yaml [--plot FILE.svg [--radius R] [--view auto|top|front|side]]\n";
+    "       kedyn check    ROBOT.yaml [--plot FILE.svg [--radius R] [--view auto|top|front|side]]\n"
+    "       kedyn --version\n"
+    "exit: 0 ok, 1 bad robot file, 2 bad usage, 3 an output could not be written, 4 internal error\n";
+
+enum Exit { ok = 0, bad_robot_file = 1, usage_error = 2, write_failed = 3, internal_error = 4 };
 
 int bad_usage(const std::string& why) {
   std::cerr << "kedyn: " << why << "\n" << usage;
-  return 2;
+  return usage_error;
 }
 
 // All outputs are written beside their final names first, then renamed: an
-// error leaves no partial output.
+// error leaves no partial output, and removes the directories it created.
 bool write_all(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& files) {
   std::error_code ec;
-  fs::create_directories(dir, ec);
+  // the directories that create_directories will make, deepest first
+  std::vector<fs::path> created;
+  for (fs::path p = fs::absolute(dir, ec); !ec && !p.empty() && p != p.parent_path(); p = p.parent_path()) {
+    const bool missing = !fs::exists(p, ec) && !ec;  // not found: not an error it cannot tell
+    if (!missing) break;
+    created.push_back(p);
+  }
   std::vector<fs::path> temps;
+  auto fail = [&](const fs::path& what) {
+    for (const auto& t : temps) fs::remove(t, ec);
+    for (const auto& d : created) fs::remove(d, ec);  // only removes what is still empty
+    std::cerr << "kedyn: cannot write " << what.string() << "\n";
+    return false;
+  };
+  fs::create_directories(dir, ec);
+  if (ec) return fail(dir);
   for (const auto& [name, text] : files) {
+    // a directory in the way would fail the rename after others were done
+    if (fs::is_directory(dir / name, ec)) return fail(dir / name);
     const fs::path tmp = dir / ("." + name + ".tmp");
     std::ofstream out(tmp, std::ios::binary);
     out << text;
     out.close();
-    if (!out) {
-      for (const auto& t : temps) fs::remove(t, ec);
-      fs::remove(tmp, ec);
-      std::cerr << "kedyn: cannot write " << (dir / name).string() << "\n";
-      return false;
-    }
     temps.push_back(tmp);
+    if (!out) return fail(dir / name);
   }
-  for (size_t i = 0; i < files.size(); ++i) fs::rename(temps[i], dir / files[i].first);
+  for (size_t i = 0; i < files.size(); ++i) {
+    fs::rename(temps[i], dir / files[i].first, ec);
+    if (ec) return fail(dir / files[i].first);
+  }
   return true;
 }
 
@@ -77,7 +103,12 @@ int main(int argc, char** argv) {
   const std::string command = args[0];
   if (command == "--help" || command == "-h" || command == "help") {
     std::cout << usage;
-    return 0;
+    return ok;
+  }
+  if (command == "--version" || command == "version") {
+    if (args.size() > 1) return bad_usage(command + " takes no argument");
+    std::cout << kedyn::generator_version() << "\n";
+    return ok;
   }
   if (command != "generate" && command != "report" && command != "check")
     return bad_usage("unknown command '" + command + "'");
@@ -132,12 +163,12 @@ int main(int argc, char** argv) {
     const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.slp("idm"), &g.slp("fdm"));
     if (command == "report") {
       std::cout << g.report_md;
-      return 0;
+      return ok;
     }
     if (command == "check") {
       // the picture first: an error in it leaves no file and no "ok"
       if (!plot_file.empty() && !write_file(plot_file, kedyn::plot_svg(*g.derivation, g.slp("idm"), plot_options)))
-        return 1;
+        return write_failed;
       std::cout << robot_file << ": ok: " << model.legs.size() << " legs, " << g.derivation->layout.actuators().size()
                 << " actuators, " << g.derivation->rows.size() << " motion directions, "
                 << g.function("idm").ops.total.arithmetic() << " arithmetic operations\n";
@@ -148,7 +179,7 @@ int main(int argc, char** argv) {
                   << " poses near it\n";
       }
       if (!plot_file.empty()) std::cout << "  plot written to " << plot_file << "\n";
-      return 0;
+      return ok;
     }
     const std::string n = g.emit.name;
     if (!write_all(out_dir, {{n + "_idm.hpp", g.kernel.header},
@@ -156,13 +187,16 @@ int main(int argc, char** argv) {
                              {n + "_idm.cpp", g.kernel.source},
                              {n + ".report.json", g.report_json},
                              {n + ".report.md", g.report_md}}))
-      return 1;
-    return 0;
+      return write_failed;
+    return ok;
   } catch (const kedyn::RobotFileError& e) {
     std::cerr << e.formatted() << "\n";
-    return 1;
+    return bad_robot_file;
   } catch (const std::exception& e) {
     std::cerr << robot_file << ": internal error of kedyn (please report): " << e.what() << "\n";
-    return 3;
+    return internal_error;
+  } catch (...) {
+    std::cerr << robot_file << ": internal error of kedyn (please report): an unknown exception\n";
+    return internal_error;
   }
 }

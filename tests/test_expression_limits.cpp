@@ -40,8 +40,9 @@ TEST_CASE("every fuzz reproducer is a clean error or a valid robot") {
   CHECK(outcome(dir + "pole_error_at_defaults.yaml") ==
         "cannot evaluate expression '1/(m - 0.1)': power::eval(): division by zero");
   CHECK(outcome(dir + "ub_inf_literal.yaml") == "in '1e999': 1e999 is out of the range of a double");
-  CHECK(outcome(dir + "pole_error_slider_along_plane_normal.yaml").find("divides by zero at every configuration") !=
-        std::string::npos);
+  // a slider along the plane normal made kappa zero at every configuration; the reader now rejects it
+  CHECK(outcome(dir + "pole_error_slider_along_plane_normal.yaml") ==
+        "under plane:, a fixed joint's direction must lie in the plane: its z component must be 0 (it is 1)");
   // A multi-line description is folded into one line of the kernel's comments.
   const Model m = read_robot_file(dir + "kernel_description_block_scalar.yaml");
   CHECK(m.description == "a five-bar");

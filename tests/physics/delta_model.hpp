@@ -288,14 +288,18 @@ inline Vec3 perp_inertia_times(double Iperp, const Vec3& x, const Vec3& w) {
   return Iperp * (w - x * x.dot(w));
 }
 
+// wrench: what the environment applies to the platform (world frame: f_x,
+// f_y, f_z, then the moment about p), or nullptr for none. The platform
+// translates: the moment is carried by the structure and not read.
 inline int reference_idm(const double* s, const double* sd, const double* sdd, const DeltaParams& prm,
-                         double* gamma) noexcept {
+                         double* gamma, const double* wrench = nullptr) noexcept {
   const Vec3 g(0.0, 0.0, -prm.g0);
   const double lp = prm.lp, la = prm.la;
   const double Ip = prm.Ip(), Ia = prm.Ia();
   const Vec3 acc = load3(sdd, 18);
 
   Vec3 b = prm.mP * (g - acc);  // translating platform: m (g − a); its torques are carried by the structure
+  if (wrench != nullptr) b += load3(wrench, 0);  // the environment's force
   Mat3 A;
   for (int i = 0; i < n_legs; ++i) {
     const int op = 6 * i, oa = 6 * i + 3;

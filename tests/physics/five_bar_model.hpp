@@ -286,8 +286,10 @@ inline double input_power(const double gamma[2], const FiveBarState& st) {
 // Status as in SPEC §5: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
 inline constexpr double reference_threshold = 1e-9;
 
+// wrench: the force the environment applies at E (world frame: f_x, f_y, f_z;
+// plane: f_z is not read), or nullptr for none.
 inline int reference_idm(const double* s, const double* sd, const double* sdd,
-                         const FiveBarParams& p, double* gamma) noexcept {
+                         const FiveBarParams& p, double* gamma, const double* wrench = nullptr) noexcept {
   const Vec3 z(0.0, 0.0, 1.0);
   const Vec3 g(0.0, -p.g0, 0.0);
   const double lp = p.lp, la = p.la;
@@ -316,6 +318,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd,
   const Vec3 tau_tip[2] = {p.fp * qE * z, -p.fp * qE * z};
 
   Vec3 b = p.mE * (g - (lp * xpdd[0] + la * xadd[0]));  // platform: mE (g − Ë), Ë from leg 1
+  if (wrench != nullptr) b += Vec3(wrench[0], wrench[1], 0.0);  // the environment's force on E
   Vec3 Acol[2];
   for (int i = 0; i < 2; ++i) {
     // Forces (Table 2): gravity + Newton-Euler inertia, axisymmetric bars.

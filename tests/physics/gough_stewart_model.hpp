@@ -360,8 +360,10 @@ inline Vec3 perp_inertia_times(double Iperp, const Vec3& x, const Vec3& w) {
   return Iperp * (w - x * x.dot(w));
 }
 
+// wrench: what the environment applies to the platform (world frame: the
+// force f at p, then the moment m about p), or nullptr for none.
 inline int reference_idm(const double* s, const double* sd, const double* sdd, const GoughStewartParams& prm,
-                         double* gamma) noexcept {
+                         double* gamma, const double* wrench = nullptr) noexcept {
   const Vec3 g(0.0, 0.0, -prm.g0);
   const Mat3 R = load_R(s);
   const Vec3 wP = load3(sd, off_w), aP = load3(sdd, off_v), alP = load3(sdd, off_w);
@@ -372,6 +374,10 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
   b.head<3>() = prm.mP * (g - aP);
   b.tail<3>().setZero();  // the platform torque is added after the tip friction of every leg
   Vec3 tauP = -(IwP * alP + wP.cross(IwP * wP));
+  if (wrench != nullptr) {  // the environment's wrench
+    b.head<3>() += load3(wrench, 0);
+    tauP += load3(wrench, 3);
+  }
   Mat6 A;
   for (int i = 0; i < n_legs; ++i) {
     const int o = 4 * i;

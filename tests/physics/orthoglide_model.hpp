@@ -281,13 +281,17 @@ inline double input_power(const double gamma[3], const OrthoglideState& st) {
 // Status as in SPEC §5: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
 inline constexpr double reference_threshold = 1e-9;
 
+// wrench: what the environment applies to the platform (world frame: f_x,
+// f_y, f_z, then the moment about p), or nullptr for none. The platform
+// translates: the moment is carried by the structure and not read.
 inline int reference_idm(const double* s, const double* sd, const double* sdd, const OrthoglideParams& p,
-                         const Vec3& g, double* gamma) noexcept {
+                         const Vec3& g, double* gamma, const double* wrench = nullptr) noexcept {
   const double L = p.L;
   const double Ib = p.mb * L * L / 12.0;
   const Vec3 aP(sdd[off_pos], sdd[off_pos + 1], sdd[off_pos + 2]);
 
   Vec3 b = p.mP * (g - aP);  // platform: m (g − a); its torques are carried (translating)
+  if (wrench != nullptr) b += Vec3(wrench[0], wrench[1], wrench[2]);  // the environment's force
   Mat3 A;
   for (int i = 0; i < 3; ++i) {
     const Vec3 u = axis(i);
@@ -341,8 +345,8 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
 }
 
 inline int reference_idm(const double* s, const double* sd, const double* sdd, const OrthoglideParams& p,
-                         double* gamma) noexcept {
-  return reference_idm(s, sd, sdd, p, file_gravity(p), gamma);
+                         double* gamma, const double* wrench = nullptr) noexcept {
+  return reference_idm(s, sd, sdd, p, file_gravity(p), gamma, wrench);
 }
 
 // ---------------------------------------------------------------------------

@@ -362,8 +362,11 @@ inline double input_power(const double gamma[3], const RRR3State& st) {
 inline constexpr double reference_threshold = 1e-9;
 
 // General gravity vector (the oracle's self test also uses in-plane gravity).
+// wrench: what the environment applies to the platform (world frame: f_x,
+// f_y, f_z, then the moment m_x, m_y, m_z about p; plane: only f_x, f_y, m_z
+// are read), or nullptr for none.
 inline int reference_idm(const double* s, const double* sd, const double* sdd, const RRR3Params& p,
-                         const Vec3& g, double* gamma) noexcept {
+                         const Vec3& g, double* gamma, const double* wrench = nullptr) noexcept {
   const Vec3 z(0.0, 0.0, 1.0);
   const double lp = p.lp, la = p.la;
   const double Ip = p.mp * lp * lp / 12.0, Ia = p.ma * la * la / 12.0;
@@ -434,6 +437,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
   const Vec3 fP = p.mP * (g - aP);
   const Vec3 tP = -(IwP * alP + wP.cross(IwP * wP)) + tau_platform_tip;
   b += Vec3(fP.x(), fP.y(), tP.z());
+  if (wrench != nullptr) b += Vec3(wrench[0], wrench[1], wrench[5]);  // the environment's wrench
 
   // Solve (58-59): A Γ + b = 0, 3×3.
   const double det_unit = A.determinant() / (A.col(0).norm() * A.col(1).norm() * A.col(2).norm());
@@ -448,8 +452,8 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
 
 // The robot file's gravity (0, 0, −g0).
 inline int reference_idm(const double* s, const double* sd, const double* sdd, const RRR3Params& p,
-                         double* gamma) noexcept {
-  return reference_idm(s, sd, sdd, p, file_gravity(p), gamma);
+                         double* gamma, const double* wrench = nullptr) noexcept {
+  return reference_idm(s, sd, sdd, p, file_gravity(p), gamma, wrench);
 }
 
 // ---------------------------------------------------------------------------

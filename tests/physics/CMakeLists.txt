@@ -53,3 +53,18 @@ file(GLOB kedyn_physics_fragments CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 foreach(fragment ${kedyn_physics_fragments})
   include(${fragment})
 endforeach()
+
+# The external wrench and the Jacobian of every bundled robot: one table-driven
+# suite over per-robot traits (wrench_robots.hpp), linking the five kernels.
+set(kedyn_physics_wrench_kernels kedyn_five_bar kedyn_rrr3 kedyn_delta kedyn_orthoglide kedyn_gough_stewart)
+set(kedyn_physics_wrench_ok TRUE)
+foreach(kernel ${kedyn_physics_wrench_kernels})
+  if(NOT TARGET ${kernel})
+    set(kedyn_physics_wrench_ok FALSE)
+  endif()
+endforeach()
+if(kedyn_physics_wrench_ok)
+  kedyn_physics_test(test_wrench_jacobian ${kedyn_physics_wrench_kernels})
+else()
+  message(STATUS "tests/physics: not every bundled kernel target is defined; test_wrench_jacobian is not built")
+endif()

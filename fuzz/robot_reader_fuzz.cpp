@@ -1,4 +1,4 @@
-// libFuzzer target for the robot-file reader (SPEC section 4) and, for every
+// libFuzzer target for the robot-file reader (docs/robot-file.md) and, for every
 // input that reads, the whole derivation (kedyn::generate).
 //
 // Contract under test: a bad robot file is reported as kedyn::RobotFileError,

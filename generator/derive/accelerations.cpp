@@ -1,4 +1,4 @@
-// Second-order kinematics (METHOD sections 1 and 3, eq. 33 projected like
+// Second-order kinematics (docs/method.md and 3, eq. 33 projected like
 // eq. 37-46): the element accelerations that a platform acceleration xdd
 // imposes, for the fdm and for accelerations(). Each leg's closure
 //   a_tip = c + u g + d_n x_ddot_n  (+ d_ddot_n x_n for a strut),

@@ -1,5 +1,5 @@
-// Stage 2, motion constraints by projection (paper eq. 37-46, METHOD
-// section 3). Each leg's closure v_tip = sum_j (d_dot_j x_j + d_j x_dot_j)
+// Stage 2, motion constraints by projection (paper eq. 37-46,
+// docs/method.md). Each leg's closure v_tip = sum_j (d_dot_j x_j + d_j x_dot_j)
 // is projected on x_n, the direction of its last element, which kills
 // x_dot_n. Exactly one other scalar rate u must remain, along g:
 //   revolute of element k:  g = d_k (z x x_k)

@@ -1,4 +1,4 @@
-// The symbolic derivation of SPEC section 3 / METHOD.md, one stage per file:
+// The symbolic derivation of docs/method.md / docs/method.md, one stage per file:
 //   kinematics.cpp          element kinematics (eq. 11-15, 27-33)
 //   constraints.cpp         motion constraints by projection (eq. 37-46)
 //   forces.cpp              forces and torques (Table 2, eq. 16-21)
@@ -110,7 +110,7 @@ struct Derivation {
   std::vector<std::string> residual_names;
 };
 
-// Thresholds of the status checks (dimensionless, SPEC section 5).
+// Thresholds of the status checks (dimensionless, docs/kernel-api.md).
 inline constexpr double leg_singular_threshold = 1e-9;
 inline constexpr double platform_singular_threshold = 1e-9;
 

@@ -1,5 +1,5 @@
-// Stage 4, dynamic coordinates and constraints (paper eq. 52-57, METHOD
-// sections 4-5). Partial velocities of the redundant basis {x_dot_l, d_dot_l}
+// Stage 4, dynamic coordinates and constraints (paper eq. 52-57,
+// docs/method.md). Partial velocities of the redundant basis {x_dot_l, d_dot_l}
 // project the resultants: F_x_l = d_l (forces beyond l) + sum lever f +
 // tau x x_l, F_d_l = x_l . (forces beyond l + output part). Substituting the
 // leg's motion constraint gives the generalised force on the tip velocity,

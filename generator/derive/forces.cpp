@@ -1,4 +1,4 @@
-// Stage 3, forces and torques (paper Table 2, eq. 16-21, METHOD section 4):
+// Stage 3, forces and torques (paper Table 2, eq. 16-21, docs/method.md):
 // gravity and Newton-Euler inertia of every part, actuator efforts Gamma
 // (kept symbolic: they enter linearly), rotor inertia, and viscous/Coulomb
 // friction on the relative rate of the two bodies a joint joins.

@@ -1,4 +1,4 @@
-// Stage 1, element kinematics (paper eq. 11-15 and 27-33, METHOD section 1):
+// Stage 1, element kinematics (paper eq. 11-15 and 27-33, docs/method.md):
 // omega = x cross x_dot, omega_dot = x cross x_ddot, the acceleration of
 // every element's input point from the leg sum, and of every part's centre
 // of mass. Structural zeros of a plane are substituted here.

@@ -1,4 +1,4 @@
-// State, rate and parameter layout of the kernel (SPEC section 5) and the
+// State, rate and parameter layout of the kernel (docs/kernel-api.md) and the
 // GiNaC symbols that stand for its inputs.
 #pragma once
 

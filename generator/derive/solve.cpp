@@ -1,4 +1,4 @@
-// Stage 5, the linear solution (paper eq. 58-59, METHOD section 6):
+// Stage 5, the linear solution (paper eq. 58-59, docs/method.md):
 // Gamma = -A^-1 b in closed form for a square A (Cramer, k <= 3), by an
 // unrolled LU with partial pivoting in the kernel for k > 3, and the
 // minimum-norm Gamma = -A^T (A A^T)^-1 b for redundant actuation (k > r).

@@ -1,4 +1,4 @@
-// check_state (SPEC section 5, reserved; issue "noisy measurements"): how
+// check_state (docs/kernel-api.md, reserved; issue "noisy measurements"): how
 // far a measured state is from a consistent one. Residuals, all zero for a
 // consistent state: per moving element |x|^2 - 1, x . x_dot, and for a
 // revolute x . z, x_dot . z; per leg the closure in position and velocity

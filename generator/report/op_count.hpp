@@ -1,4 +1,4 @@
-// Operation counts of an SLP, by stage (SPEC section 6): subtraction counts
+// Operation counts of an SLP, by stage (docs/report.md): subtraction counts
 // as add, negation is free, x*x is one mul, division is div; sign() is a
 // function call (fn), a status check one comparison (cmp), safe_div a div
 // and a cmp. Counted on the program, never on emitted text.

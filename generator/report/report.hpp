@@ -1,4 +1,4 @@
-// The op-count report of a kernel (SPEC section 6): JSON with the layout of
+// The op-count report of a kernel (docs/report.md): JSON with the layout of
 // state, rates, parameters and actuators, and a Markdown table, which for
 // the five-bar shows the paper's Table 3 beside kedyn's counts.
 #pragma once

@@ -1,4 +1,4 @@
-// The kernel's solve for r = k > 3 (SPEC section 5: "a 6x6 solve is an
+// The kernel's solve for r = k > 3 (docs/kernel-api.md: "a 6x6 solve is an
 // unrolled LU with partial pivoting"): its C++ text, emitted once per kernel
 // beside the straight-line program, its exact operation count, and a
 // numeric twin for the SLP interpreter. The three are written from one

@@ -1,4 +1,4 @@
-# Independent physics checks of the generated five-bar kernel (SPEC §8).
+# Independent physics checks of the generated five-bar kernel (README, "How kernels are verified").
 # The oracle (five_bar_model.hpp) shares no code with the generator.
 #
 # Used from the parent project after it defines the library target

@@ -1,5 +1,5 @@
 // Thin glue between the Delta oracle's types and the generated kernel's API
-// (SPEC §5). Only the kernel tests include this.
+// (docs/kernel-api.md). Only the kernel tests include this.
 #pragma once
 
 #include "delta_idm.hpp"

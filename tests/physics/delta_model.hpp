@@ -11,7 +11,7 @@
 //   * kinetic / potential energies and dissipated power from the bodies'
 //     positions and velocities (angles, cos/sin, rod end points), not from
 //     the method;
-//   * reference_idm(): the paper's method (METHOD.md §1,3–6) written by hand
+//   * reference_idm(): the paper's method (docs/method.md,3–6) written by hand
 //     with fixed-size Eigen types and no allocation;
 //   * virtual_work_idm() / static_gravity_torque(): Kane's equations in the
 //     actuated angles q (Jacobian v = J q̇, J = K⁻¹ with the actuator-rate
@@ -19,7 +19,7 @@
 //   * small deterministic helpers (uniform numbers, random consistent
 //     states, 8th-order central differences).
 //
-// Conventions (SPEC §5): s = [p1.x, a1.x, p2.x, a2.x, p3.x, a3.x, platform.p]
+// Conventions (docs/kernel-api.md): s = [p1.x, a1.x, p2.x, a2.x, p3.x, a3.x, platform.p]
 // (3 each), ṡ and s̈ the same layout with ẋ, ẍ and v, a. Γ = (τ_p1, τ_p2,
 // τ_p3), torques about the (normalised) joint axes z_i by the right-hand rule.
 // Gravity (0, 0, −g0). Translating platform: tips B_i = p + b_i, b_i world
@@ -63,7 +63,7 @@ inline constexpr double home_p[3] = {0.0, 0.0, -0.45};
 
 inline Vec3 base_point(int i) { return Vec3(base_pt[i][0], base_pt[i][1], base_pt[i][2]); }
 inline Vec3 attach(int i) { return Vec3(attach_pt[i][0], attach_pt[i][1], attach_pt[i][2]); }
-// Joint axis as written, normalised (SPEC §4).
+// Joint axis as written, normalised (docs/robot-file.md).
 inline Vec3 axis(int i) { return Vec3(axis_raw[i][0], axis_raw[i][1], axis_raw[i][2]).normalized(); }
 inline Vec3 radial(int i) { return axis(i).cross(Vec3::UnitZ()).normalized(); }
 inline Vec3 down_dir(int i) { return axis(i).cross(radial(i)); }
@@ -277,7 +277,7 @@ inline double input_power(const double gamma[3], const DeltaState& st) {
 }
 
 // ---------------------------------------------------------------------------
-// Reference implementation of the paper's method (METHOD.md §1,3,4,5,6)
+// Reference implementation of the paper's method (docs/method.md,3,4,5,6)
 // ---------------------------------------------------------------------------
 inline constexpr double reference_threshold = 1e-9;
 

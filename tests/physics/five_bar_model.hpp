@@ -8,7 +8,7 @@
 //   * a smooth Lissajous trajectory of E with analytic derivatives;
 //   * kinetic / potential energies and dissipated power computed from the
 //     bodies' positions and velocities (angles, cos/sin), not from the method;
-//   * reference_idm(): the paper's method (METHOD.md §1,3–6) written by hand
+//   * reference_idm(): the paper's method (docs/method.md,3–6) written by hand
 //     with fixed-size Eigen types and no allocation — the baseline a user
 //     would write;
 //   * virtual_work_idm() / static_gravity_torque(): the classic minimal-
@@ -17,7 +17,7 @@
 //   * small deterministic helpers (uniform numbers from std::mt19937, random
 //     consistent states, 8th-order central differences).
 //
-// Conventions (SPEC §5): s = [p1.x, a1.x, p2.x, a2.x] (3 each), ṡ and s̈ the
+// Conventions (docs/kernel-api.md): s = [p1.x, a1.x, p2.x, a2.x] (3 each), ṡ and s̈ the
 // same layout with ẋ and ẍ; z components are 0. Γ = (τ_p1, τ_p2), torques
 // about +z by the right-hand rule. Gravity (0, −g0, 0). Bases P1 = (−0.1, 0),
 // P2 = (0.1, 0). Elbow branch: leg 1 elbow outside/left, leg 2 outside/right.
@@ -281,9 +281,9 @@ inline double input_power(const double gamma[2], const FiveBarState& st) {
 }
 
 // ---------------------------------------------------------------------------
-// Reference implementation of the paper's method (METHOD.md §1,3,4,5,6)
+// Reference implementation of the paper's method (docs/method.md,3,4,5,6)
 // ---------------------------------------------------------------------------
-// Status as in SPEC §5: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
+// Status as in docs/kernel-api.md: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
 inline constexpr double reference_threshold = 1e-9;
 
 // wrench: the force the environment applies at E (world frame: f_x, f_y, f_z;
@@ -343,7 +343,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd,
     const Vec3 F_xa = 0.5 * la * f_a + ta.cross(xa[i]);
 
     // Motion constraint by projection on x_a (39-43): u = q̇, g = lp y_p,
-    // κ = x_a · g; generalised force on the tip (METHOD §5).
+    // κ = x_a · g; generalised force on the tip (docs/method.md).
     const Vec3 yp = z.cross(xp[i]);
     const Vec3 gdir = lp * yp;
     const double kappa = xa[i].dot(gdir);

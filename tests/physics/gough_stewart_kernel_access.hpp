@@ -1,5 +1,5 @@
 // Thin glue between the Gough–Stewart oracle's types and the generated
-// kernel's API (SPEC §5). Only the kernel tests include this.
+// kernel's API (docs/kernel-api.md). Only the kernel tests include this.
 #pragma once
 
 #include "gough_stewart_idm.hpp"

@@ -16,14 +16,14 @@
 //     (cylinder from the base point, rod back from the tip B, rotor ½ m ḋ²,
 //     platform ½ m v² + ½ ωᵀ R I Rᵀ ω), computed from the pose, not from
 //     the state arrays;
-//   * reference_idm(): the paper's method (METHOD.md §1–6) written by hand
+//   * reference_idm(): the paper's method (docs/method.md) written by hand
 //     with fixed-size Eigen types and no allocation (6×6 PartialPivLU);
 //   * kane_idm() / static_force(): Kane's equations in the platform twist
 //     t = (v, ω) with the strut-rate map ḋ = K t (virtual work: Γ = K⁻ᵀ Q),
 //     used to prove the reference;
 //   * small deterministic helpers.
 //
-// Conventions (SPEC §5): s = [s1.x, s1.d, …, s6.x, s6.d, platform.p,
+// Conventions (docs/kernel-api.md): s = [s1.x, s1.d, …, s6.x, s6.d, platform.p,
 // platform.R (row-major, world-from-platform)], ṡ = [ẋ, ḋ per strut, v,
 // ω (world)], s̈ likewise. Γ = strut forces, positive when extending d.
 // Gravity (0, 0, −g0). p is the platform's centre of mass; tips B = p + R b.
@@ -352,7 +352,7 @@ inline double input_power(const double gamma[6], const GoughStewartState& st) {
 }
 
 // ---------------------------------------------------------------------------
-// Reference implementation of the paper's method (METHOD.md §1–6)
+// Reference implementation of the paper's method (docs/method.md)
 // ---------------------------------------------------------------------------
 inline constexpr double reference_threshold = 1e-9;
 
@@ -369,7 +369,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
   const Vec3 wP = load3(sd, off_w), aP = load3(sdd, off_v), alP = load3(sdd, off_w);
   const Mat3 IwP = R * prm.I_body() * R.transpose();
 
-  // Platform (SPEC §3: p is its centre of mass): m (g − a), −(I α + ω × I ω) + tip torques.
+  // Platform (docs/method.md: p is its centre of mass): m (g − a), −(I α + ω × I ω) + tip torques.
   Vec6 b;
   b.head<3>() = prm.mP * (g - aP);
   b.tail<3>().setZero();  // the platform torque is added after the tip friction of every leg
@@ -402,7 +402,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
     // Dynamic coordinates (52-53).
     const Vec3 F_x = prm.ccyl * f_c + (d - prm.crod) * f_r + tau_s.cross(x);
     const double F_d_tilde = x.dot(f_r) - prm.mrot * ddd - prm.fv * dd - prm.fc * sign0(dd);  // + Γ
-    // Motion constraint (u = ḋ, g = x, κ = 1) and generalised force on the tip (METHOD §5).
+    // Motion constraint (u = ḋ, g = x, κ = 1) and generalised force on the tip (docs/method.md).
     const Vec3 w_tip = x * (F_d_tilde - x.dot(F_x) / d) + F_x / d;
     b.head<3>() += w_tip;
     b.tail<3>() += r.cross(w_tip);

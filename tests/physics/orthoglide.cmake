@@ -1,4 +1,4 @@
-# Independent physics checks of the generated Orthoglide kernel (SPEC §8),
+# Independent physics checks of the generated Orthoglide kernel (README, "How kernels are verified"),
 # included by tests/physics/CMakeLists.txt (which defines kedyn_physics_test).
 # The oracle (orthoglide_model.hpp) shares no code with the generator.
 

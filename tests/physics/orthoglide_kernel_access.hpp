@@ -1,5 +1,5 @@
 // Thin glue between the Orthoglide oracle's types and the generated kernel's API
-// (SPEC §5). Only the kernel tests include this; the kernel itself is
+// (docs/kernel-api.md). Only the kernel tests include this; the kernel itself is
 // generated and is not part of this folder.
 #pragma once
 

@@ -11,7 +11,7 @@
 //   * kinetic / potential energies and dissipated power computed from the
 //     bodies' positions and velocities (carriage on its axis, bar between its
 //     two ends), not from the method;
-//   * reference_idm(): the paper's method (METHOD.md §1–6, translating
+//   * reference_idm(): the paper's method (docs/method.md, translating
 //     platform) written by hand with fixed-size Eigen types and no allocation;
 //   * virtual_work_idm() / static_force(): the classic minimal-coordinate
 //     route (platform position as coordinates, actuator rates ḋ = J v from the
@@ -28,7 +28,7 @@
 // perp inertia mb L²/12). The platform translates; tips B_i = p + b_i (b_i in
 // the world frame); platform mass mP at p. Gravity (0, 0, −g0).
 //
-// Conventions (SPEC §5, header generated/orthoglide/orthoglide_idm.hpp):
+// Conventions (docs/kernel-api.md, header generated/orthoglide/orthoglide_idm.hpp):
 //   s  = [s1.d, b1.x (3), s2.d, b2.x (3), s3.d, b3.x (3), platform.p (3)]
 //   ṡ  = [ḋ1, ẋ1 (3), ḋ2, ẋ2 (3), ḋ3, ẋ3 (3), platform.v (3)], s̈ likewise.
 // Γ = (F_s1, F_s2, F_s3), positive when it extends d.
@@ -274,11 +274,11 @@ inline double input_power(const double gamma[3], const OrthoglideState& st) {
 }
 
 // ---------------------------------------------------------------------------
-// Reference implementation of the paper's method (METHOD.md §1–6)
+// Reference implementation of the paper's method (docs/method.md)
 // ---------------------------------------------------------------------------
 // Translating platform: Ẋ = v (3), C = I₃. Per leg, the scalar rate is the
 // slider's ḋ (u = ḋ_1, g = x_1 = u_i), the last element is the bar.
-// Status as in SPEC §5: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
+// Status as in docs/kernel-api.md: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
 inline constexpr double reference_threshold = 1e-9;
 
 // wrench: what the environment applies to the platform (world frame: f_x,
@@ -329,7 +329,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
       gamma[0] = gamma[1] = gamma[2] = 0.0;
       return 1;
     }
-    // METHOD §5: w = x (F_u − g·F_ẋn/d_n)/κ + F_ẋn/d_n, with F_u = F_d + Γ_i.
+    // docs/method.md: w = x (F_u − g·F_ẋn/d_n)/κ + F_ẋn/d_n, with F_u = F_d + Γ_i.
     b += x * ((F_d - u.dot(F_x) / L) / kappa) + F_x / L;
     A.col(i) = x / kappa;
   }

@@ -1,4 +1,4 @@
-# Independent physics checks of the generated 3-RRR kernel (SPEC §8), included
+# Independent physics checks of the generated 3-RRR kernel (README, "How kernels are verified"), included
 # by tests/physics/CMakeLists.txt (which defines kedyn_physics_test). The oracle
 # (rrr3_model.hpp) shares no code with the generator.
 

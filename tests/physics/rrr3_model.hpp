@@ -10,7 +10,7 @@
 //   * a smooth trajectory of the platform around the home pose;
 //   * kinetic / potential energies and dissipated power computed from the
 //     bodies' positions and velocities (angles, cos/sin), not from the method;
-//   * reference_idm(): the paper's method (METHOD.md §1–6 for a spatial
+//   * reference_idm(): the paper's method (docs/method.md for a spatial
 //     platform restricted by `plane: z`) written by hand with fixed-size Eigen
 //     types and no allocation;
 //   * virtual_work_idm() / static_torque(): the classic minimal-coordinate
@@ -25,7 +25,7 @@
 // with p its centre of mass; gravity (0, 0, −g0) is out of the plane and is
 // carried by the joints.
 //
-// Conventions (SPEC §5, header generated/rrr3/rrr3_idm.hpp):
+// Conventions (docs/kernel-api.md, header generated/rrr3/rrr3_idm.hpp):
 //   s   = [p1.x, a1.x, p2.x, a2.x, p3.x, a3.x, platform.p (3), platform.R (9, row-major)]
 //   ṡ   = [ẋ of the six bars (3 each), platform.v (3), platform.ω (3, world)]
 //   s̈   = [ẍ of the six bars, platform.a (3), platform.α (3)]
@@ -353,12 +353,12 @@ inline double input_power(const double gamma[3], const RRR3State& st) {
 }
 
 // ---------------------------------------------------------------------------
-// Reference implementation of the paper's method (METHOD.md §1–6)
+// Reference implementation of the paper's method (docs/method.md)
 // ---------------------------------------------------------------------------
 // Spatial platform restricted by plane: z. The motion basis is
 // Ẋ = (v_x, v_y, ω_z); out-of-plane rows are dropped. Only in-plane entries
 // of s, ṡ, s̈ are read (and R's 2×2 block, ω_z, α_z).
-// Status as in SPEC §5: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
+// Status as in docs/kernel-api.md: 0 ok, 1 leg singular, 2 platform singular (gamma = 0).
 inline constexpr double reference_threshold = 1e-9;
 
 // General gravity vector (the oracle's self test also uses in-plane gravity).
@@ -433,7 +433,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
     b += Vec3(w_leg.x(), w_leg.y(), r.cross(w_leg).z());
     A.col(i) = Vec3(w_gam.x(), w_gam.y(), r.cross(w_gam).z());
   }
-  // Platform (METHOD §5): W = (m (g − a), −(I_w α + ω × I_w ω) + tip friction torques).
+  // Platform (docs/method.md): W = (m (g − a), −(I_w α + ω × I_w ω) + tip friction torques).
   const Vec3 fP = p.mP * (g - aP);
   const Vec3 tP = -(IwP * alP + wP.cross(IwP * wP)) + tau_platform_tip;
   b += Vec3(fP.x(), fP.y(), tP.z());

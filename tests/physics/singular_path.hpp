@@ -1,6 +1,6 @@
 // Machinery of the singular-path tests (test_<robot>_singular_path.cpp):
 // trajectories driven THROUGH a leg (serial) or a platform (parallel)
-// singularity, sampled densely, with the status of SPEC §5 checked against
+// singularity, sampled densely, with the status of docs/kernel-api.md checked against
 // the test's OWN dimensionless measures. Oracle side only: no generator code.
 //
 //   * J2: a truncated Taylor number (value, first, second derivative in the
@@ -28,7 +28,7 @@
 namespace kedyn_physics {
 namespace singular_path {
 
-// Documented threshold of both measures (SPEC §5, generated *_idm.hpp).
+// Documented threshold of both measures (docs/kernel-api.md, generated *_idm.hpp).
 inline constexpr double threshold = 1e-9;
 
 // ---------------------------------------------------------------------------

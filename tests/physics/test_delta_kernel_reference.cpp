@@ -1,6 +1,6 @@
 // The generated Delta kernel (C++ API and C ABI) against the hand-written
 // reference of the same method, on random consistent states with default,
-// perturbed and friction-free parameters; plus the API shape of SPEC §5
+// perturbed and friction-free parameters; plus the API shape of docs/kernel-api.md
 // (sizes, Params fields and order, statuses).
 #include "delta_checks.hpp"
 #include "delta_kernel_access.hpp"
@@ -23,7 +23,7 @@ static_assert(kk::n_actuators == 3, "three actuated base revolutes");
 static_assert(kk::n_params == 10, "ten parameters in robots/delta.yaml");
 static_assert(static_cast<int>(kk::Status::ok) == 0 && static_cast<int>(kk::Status::leg_singular) == 1 &&
                   static_cast<int>(kk::Status::platform_singular) == 2,
-              "Status values of SPEC §5");
+              "Status values of docs/kernel-api.md");
 static_assert(noexcept(kk::idm(nullptr, nullptr, nullptr, std::declval<const kk::Params&>(), nullptr)),
               "idm is noexcept");
 static_assert(std::is_same<decltype(kedyn_delta_idm(nullptr, nullptr, nullptr, nullptr, nullptr)), int>::value,

@@ -1,4 +1,4 @@
-// Singular Delta states: the kernel reports the status of SPEC §5 and writes
+// Singular Delta states: the kernel reports the status of docs/kernel-api.md and writes
 // zero torques (never NaN), through both entry points.
 //  * leg singular: the rod of one leg in the plane perpendicular to y_p = z × x_p
 //    (x_a ⟂ y_p, κ = lp x_a·y_p = 0), on an otherwise regular state; also the

@@ -1,5 +1,5 @@
 // The Delta kernel along trajectories THROUGH its two kinds of singularity
-// (SPEC §5; the machinery is singular_path.hpp):
+// (docs/kernel-api.md; the machinery is singular_path.hpp):
 //  * leg singular: leg 1 is driven in joint space: arm angle q1(t) and the rod
 //    direction x_a1 = cos ψ (cos χ x_p + sin χ z) + sin ψ y_p with ψ(t)
 //    through 0 (the rod crosses the plane spanned by the arm and the joint

@@ -1,6 +1,6 @@
 // The generated kernel (C++ API and C ABI) against the hand-written
 // reference of the same method, on random consistent states; plus the API
-// shape of SPEC §5 (sizes, Params fields and order, statuses, plane rule).
+// shape of docs/kernel-api.md (sizes, Params fields and order, statuses, plane rule).
 #include "kernel_access.hpp"
 #include "physics_checks.hpp"
 
@@ -24,7 +24,7 @@ static_assert(kk::n_params == 10, "ten parameters in robots/five_bar.yaml");
 static_assert(static_cast<int>(kk::Status::ok) == 0 &&
                   static_cast<int>(kk::Status::leg_singular) == 1 &&
                   static_cast<int>(kk::Status::platform_singular) == 2,
-              "Status values of SPEC §5");
+              "Status values of docs/kernel-api.md");
 static_assert(noexcept(kk::idm(nullptr, nullptr, nullptr, std::declval<const kk::Params&>(), nullptr)),
               "idm is noexcept");
 static_assert(std::is_same<decltype(kedyn_five_bar_idm(nullptr, nullptr, nullptr, nullptr, nullptr)), int>::value,

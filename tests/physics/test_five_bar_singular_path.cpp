@@ -1,5 +1,5 @@
 // The five-bar kernel along trajectories THROUGH its two kinds of
-// singularity (SPEC §5; the machinery is singular_path.hpp):
+// singularity (docs/kernel-api.md; the machinery is singular_path.hpp):
 //  * leg singular: leg 1 is driven in joint space (q1(t), elbow angle
 //    e(t) = φ1 − q1 through 0: the distal link a1 aligned with p1, elbow
 //    stretched), the end effector follows by forward kinematics of leg 1 and

@@ -2,7 +2,7 @@
 // hand-written reference of the same method, on random consistent states
 // (translated and rotated poses, random twists and accelerations) with
 // default, perturbed and friction-free parameters; plus the API shape of
-// SPEC §5 (sizes, Params fields and order, statuses).
+// docs/kernel-api.md (sizes, Params fields and order, statuses).
 #include "gough_stewart_checks.hpp"
 #include "gough_stewart_kernel_access.hpp"
 
@@ -24,7 +24,7 @@ static_assert(kk::n_actuators == 6, "six actuated struts");
 static_assert(kk::n_params == 19, "nineteen parameters in robots/gough_stewart.yaml");
 static_assert(static_cast<int>(kk::Status::ok) == 0 && static_cast<int>(kk::Status::leg_singular) == 1 &&
                   static_cast<int>(kk::Status::platform_singular) == 2,
-              "Status values of SPEC §5");
+              "Status values of docs/kernel-api.md");
 static_assert(noexcept(kk::idm(nullptr, nullptr, nullptr, std::declval<const kk::Params&>(), nullptr)),
               "idm is noexcept");
 static_assert(std::is_same<decltype(kedyn_gough_stewart_idm(nullptr, nullptr, nullptr, nullptr, nullptr)), int>::value,

@@ -1,5 +1,5 @@
 // The Gough–Stewart kernel along trajectories THROUGH its platform
-// singularity (SPEC §5; the machinery is singular_path.hpp).
+// singularity (docs/kernel-api.md; the machinery is singular_path.hpp).
 //
 // No leg singularity exists on this robot: every leg is a single strut
 // (u = ḋ of the last element itself), so g = x and κ = x·x = 1, and

@@ -1,6 +1,6 @@
 // The generated Orthoglide kernel (C++ API and C ABI) against the
 // hand-written reference of the same method, on random consistent states;
-// plus the API shape of SPEC §5 (sizes, layout offsets, Params fields and
+// plus the API shape of docs/kernel-api.md (sizes, layout offsets, Params fields and
 // order, statuses).
 #include "orthoglide_checks.hpp"
 #include "orthoglide_kernel_access.hpp"
@@ -34,7 +34,7 @@ static_assert(kk::layout::s1_d_dot == off_d(0) && kk::layout::b1_x_dot == off_x(
 static_assert(static_cast<int>(kk::Status::ok) == 0 &&
                   static_cast<int>(kk::Status::leg_singular) == 1 &&
                   static_cast<int>(kk::Status::platform_singular) == 2,
-              "Status values of SPEC §5");
+              "Status values of docs/kernel-api.md");
 static_assert(noexcept(kk::idm(nullptr, nullptr, nullptr, std::declval<const kk::Params&>(), nullptr)),
               "idm is noexcept");
 static_assert(std::is_same<decltype(kedyn_orthoglide_idm(nullptr, nullptr, nullptr, nullptr, nullptr)), int>::value,

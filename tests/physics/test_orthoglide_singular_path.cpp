@@ -1,5 +1,5 @@
 // The Orthoglide kernel along trajectories THROUGH its two kinds of
-// singularity (SPEC §5; the machinery is singular_path.hpp):
+// singularity (docs/kernel-api.md; the machinery is singular_path.hpp):
 //  * leg singular: leg 1 is driven in joint space: slider d1(t) and the bar
 //    direction x_1 = cos ψ (cos χ e_y + sin χ e_z) + sin ψ u_1 with ψ(t)
 //    through 0 (the bar crosses the plane perpendicular to its slider,

@@ -1,6 +1,6 @@
 // The generated 3-RRR kernel (C++ API and C ABI) against the hand-written
 // reference of the same method, on random consistent states; plus the API
-// shape of SPEC §5 (sizes, layout offsets, Params fields and order, statuses).
+// shape of docs/kernel-api.md (sizes, layout offsets, Params fields and order, statuses).
 #include "rrr3_checks.hpp"
 #include "rrr3_kernel_access.hpp"
 
@@ -27,11 +27,11 @@ static_assert(kk::layout::p1_x == off_p(0) && kk::layout::a1_x == off_a(0) &&
               "element offsets in file order");
 static_assert(kk::layout::platform_p == off_pos && kk::layout::platform_R == off_R &&
                   kk::layout::platform_v == off_pos && kk::layout::platform_omega == off_omega,
-              "platform offsets (SPEC §5)");
+              "platform offsets (docs/kernel-api.md)");
 static_assert(static_cast<int>(kk::Status::ok) == 0 &&
                   static_cast<int>(kk::Status::leg_singular) == 1 &&
                   static_cast<int>(kk::Status::platform_singular) == 2,
-              "Status values of SPEC §5");
+              "Status values of docs/kernel-api.md");
 static_assert(noexcept(kk::idm(nullptr, nullptr, nullptr, std::declval<const kk::Params&>(), nullptr)),
               "idm is noexcept");
 static_assert(std::is_same<decltype(kedyn_rrr3_idm(nullptr, nullptr, nullptr, nullptr, nullptr)), int>::value,

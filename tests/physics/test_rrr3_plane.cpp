@@ -1,4 +1,4 @@
-// The plane rule of SPEC §5 for the 3-RRR (plane: [0, 0, 1]): the kernel does
+// The plane rule of docs/kernel-api.md for the 3-RRR (plane: [0, 0, 1]): the kernel does
 // not read, and its result does not depend on, the z components of x, ẋ, ẍ,
 // p, v, a; the x, y components of ω and α; the entries of R outside its 2×2
 // block. Gravity (0, 0, −g0) is normal to the plane: it is carried by the

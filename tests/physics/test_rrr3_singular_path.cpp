@@ -1,5 +1,5 @@
 // The 3-RRR kernel along trajectories THROUGH its two kinds of singularity
-// (SPEC §5; the machinery is singular_path.hpp):
+// (docs/kernel-api.md; the machinery is singular_path.hpp):
 //  * leg singular: leg 1 is driven in joint space (q1(t), elbow angle
 //    e(t) = ψ1 − q1 through 0: the distal bar a1 aligned with p1, elbow
 //    stretched) while the platform turns, φ(t); the platform position follows

@@ -2,7 +2,7 @@
 // "The Jacobian"). X_dot holds the retained components of the platform twist
 // (point: E_dot; translating: v; spatial: v, omega). Each leg's motion
 // constraint gives its scalar rate u = x_n . v_tip / kappa with
-// v_tip = C X_dot (docs/method.md of the derivation), and an actuator's
+// v_tip = C X_dot (the motion constraints), and an actuator's
 // joint rate is u itself, or for an actuated last element of a planar leg
 // its relative turn rate n . (x_n x x_n_dot) minus the previous element's,
 // with x_n_dot = (v_tip - g u) / d_n. No inverse: J's rows are divisions by

@@ -31,7 +31,7 @@ const Derivation& derivation_for(Generated& g, const Model& model, const KernelF
   try {
     g.derivations.push_back(derive(model, spec.direction, spec.options));
   } catch (const GiNaC::pole_error& e) {
-    // e.g. a slider along the plane normal: kappa is zero at every configuration
+    // a leg whose kappa is zero at every configuration (a structural leg singularity)
     throw RobotFileError(model.file, model.robot_pos,
                          std::string("the model divides by zero at every configuration (") + e.what() +
                              "): a leg is singular by construction");

@@ -90,8 +90,9 @@ Layout::Layout(const Model& m) {
   }
   const int n_wrench = m.platform.kind == PlatformKind::point ? 3 : 6;
   for (int k = 0; k < n_wrench; ++k) {
+    wrench_names_.push_back(std::string(k < 3 ? "f_ext_" : "m_ext_") + axes[k % 3]);
     wrench_.emplace_back("wrench[" + std::to_string(k) + "]");
-    inputs_.push_back({wrench_.back(), InputArray::wrench, k, std::string(k < 3 ? "f_ext_" : "m_ext_") + axes[k % 3]});
+    inputs_.push_back({wrench_.back(), InputArray::wrench, k, wrench_names_.back()});
   }
 }
 

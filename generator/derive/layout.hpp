@@ -61,6 +61,7 @@ class Layout {
   // spatial platform the moment about p (3). World frame.
   int n_wrench() const { return static_cast<int>(wrench_.size()); }
   GiNaC::symbol wrench(int index) const { return wrench_[index]; }
+  const std::string& wrench_name(int index) const { return wrench_names_[index]; }  // f_ext_x, ..., m_ext_z
   int state_offset(const std::string& name) const;
   int rate_offset(const std::string& name) const;
 
@@ -70,7 +71,7 @@ class Layout {
   std::vector<ActuatorInfo> actuators_;
   int n_state_ = 0, n_rate_ = 0;
   std::vector<GiNaC::symbol> s_, sd_, sdd_, gamma_, xdd_, wrench_;
-  std::vector<std::string> xdd_names_;
+  std::vector<std::string> xdd_names_, wrench_names_;
   std::vector<Input> inputs_;
 };
 

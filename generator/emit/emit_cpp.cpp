@@ -445,8 +445,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
   std::vector<std::string> actuator_names, xdd_names, wrench_names, dof_names;
   for (const auto& a : d.layout.actuators()) actuator_names.push_back(a.name);
   for (int i = 0; i < d.layout.n_xdd(); ++i) xdd_names.push_back(d.layout.xdd_name(i));
-  for (const Input& in : d.layout.inputs())
-    if (in.array == InputArray::wrench) wrench_names.push_back(in.local);
+  for (int i = 0; i < d.layout.n_wrench(); ++i) wrench_names.push_back(d.layout.wrench_name(i));
   for (int r : d.rows) dof_names.push_back(twist_name(m, r));
   std::string residual_list;
   for (size_t i = 0; i < d.residual_names.size(); ++i)

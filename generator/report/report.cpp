@@ -63,11 +63,8 @@ std::string report_json(const std::vector<KernelFunction>& functions, const Emit
   for (size_t i = 0; i < d.residual_names.size(); ++i)
     s += fmt::format("{}{}", i ? ", " : "", json_string(d.residual_names[i]));
   s += "],\n";
-  std::vector<std::string> wrench;
-  for (const Input& in : d.layout.inputs())
-    if (in.array == InputArray::wrench) wrench.push_back(json_string(in.local));
   s += "  \"wrench\": [";
-  for (size_t i = 0; i < wrench.size(); ++i) s += (i ? ", " : "") + wrench[i];
+  for (int i = 0; i < d.layout.n_wrench(); ++i) s += (i ? ", " : "") + json_string(d.layout.wrench_name(i));
   s += "],\n  \"dof\": [";
   for (size_t i = 0; i < d.rows.size(); ++i) s += (i ? ", " : "") + json_string(twist_name(m, d.rows[i]));
   s += "],\n";

@@ -85,6 +85,12 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) in.s[o + 3 * i + j] = R[i][j];
   }
+  // A nacelle's pose (p, x) is (p, R x_home), R a turn about its axis.
+  const V x_nacelle{dot(R[0], m.home.x), dot(R[1], m.home.x), dot(R[2], m.home.x)};
+  if (m.platform.kind == PlatformKind::nacelle) {
+    const int o = d.layout.state_offset("platform.x");
+    for (int k = 0; k < 3; ++k) in.s[o + k] = x_nacelle[k];
+  }
   for (size_t l = 0; l < d.legs.size(); ++l) {
     failed_leg = static_cast<int>(l);
     const LegState& leg = d.legs[l];
@@ -92,6 +98,8 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
     V b = num(ml.attach);
     if (m.platform.kind == PlatformKind::spatial)
       b = {dot(R[0], b), dot(R[1], b), dot(R[2], b)};
+    if (m.platform.kind == PlatformKind::nacelle)
+      b = add(b, scale(ml.part * num(m.platform.nacelle.length) / 2, x_nacelle));
     const V tip = m.platform.kind == PlatformKind::point ? p : add(p, b);
     // Point before the moving part of the leg, and the constant offsets after u.
     V A = num(ml.base), offset{0, 0, 0};
@@ -160,10 +168,12 @@ NearHome near_home(const Derivation& d, const NumericInputs& home) {
     nh.leg_length = std::min(nh.leg_length, length);
   }
   nh.step = near_home_fraction * nh.leg_length;
-  if (m.platform.kind == PlatformKind::spatial) {
+  if (m.platform.kind == PlatformKind::spatial || m.platform.kind == PlatformKind::nacelle) {
     double radius = 0;
     for (const Leg& leg : m.legs) {
-      const V b = num(leg.attach);
+      V b = num(leg.attach);
+      if (m.platform.kind == PlatformKind::nacelle)
+        b = add(b, scale(leg.part * num(m.platform.nacelle.length) / 2, m.home.x));
       radius = std::max(radius, std::sqrt(dot(b, b)));
     }
     nh.turn = radius > 0 ? std::min(near_home_max_turn, nh.step / radius) : near_home_max_turn;
@@ -187,9 +197,10 @@ HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
       // nh.step, and a turn of up to nh.turn about n (plane) or a random axis
       for (int k = 0; k < 3; ++k)
         if (!m.planar() || k != m.plane_axis) p[k] += nh.step * u(rng);
-      if (m.platform.kind == PlatformKind::spatial) {
+      if (m.platform.kind == PlatformKind::spatial || m.platform.kind == PlatformKind::nacelle) {
         V axis{u(rng), u(rng), u(rng)};
         if (m.planar()) axis = {0, 0, 0}, axis[m.plane_axis] = 1;
+        if (m.platform.kind == PlatformKind::nacelle) axis = AtDefaults(m)(m.platform.nacelle.axis);
         const double n = std::sqrt(dot(axis, axis));
         turned = nh.turn * u(rng);
         axis = scale(1 / n, axis);
@@ -203,13 +214,16 @@ HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
     if (pose > 0) {
       const V offset = sub(p, m.home.p);
       const bool spatial = m.platform.kind == PlatformKind::spatial;
+      const bool nacelle = m.platform.kind == PlatformKind::nacelle;
       where = fmt::format("at a pose near home, {:.3g} m{} from it (the near-home poses are seeded: each {}coordinate "
                           "of p within {:.3g} m of home, {:g}% of the shortest leg ({:.3g} m at home){})",
                           std::sqrt(dot(offset, offset)),
-                          spatial ? fmt::format(" and {:.3g} degrees", std::fabs(turned) * degrees) : "",
+                          spatial || nacelle ? fmt::format(" and {:.3g} degrees", std::fabs(turned) * degrees) : "",
                           m.planar() ? "in-plane " : "", nh.step,
                           100 * near_home_fraction, nh.leg_length,
-                          spatial ? fmt::format(", R turned by up to {:.3g} degrees", nh.turn * degrees) : "");
+                          spatial ? fmt::format(", R turned by up to {:.3g} degrees", nh.turn * degrees)
+                          : nacelle ? fmt::format(", x turned about the axis by up to {:.3g} degrees", nh.turn * degrees)
+                                    : "");
     }
     if (!static_state_at(d, p, R, in, why, failed_leg)) {
       throw RobotFileError(m.file, m.legs[failed_leg].pos,

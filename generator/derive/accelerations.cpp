@@ -16,10 +16,12 @@
 namespace kedyn {
 namespace {
 
-// The tip's acceleration: a (+ alpha x r + omega x (omega x r) for a spatial platform).
+// The tip's acceleration: a (+ alpha x r + omega x (omega x r) for a
+// spatial platform, and for a nacelle's part, whose offset r turns with the links).
 Vec3 tip_acceleration(Derivation& d, const LegState& leg, const std::string& leg_name) {
   const PlatformState& pf = d.platform;
-  if (d.model.platform.kind != PlatformKind::spatial) return pf.a;
+  const PlatformKind kind = d.model.platform.kind;
+  if (kind != PlatformKind::spatial && kind != PlatformKind::nacelle) return pf.a;
   return d.program.intern("acc_tip_" + leg_name,
                           pf.a + cross(pf.alpha, leg.r) + cross(pf.omega, cross(pf.omega, leg.r)));
 }
@@ -70,6 +72,8 @@ void derive_element_accelerations(Derivation& d) {
   if (m.platform.kind != PlatformKind::point) push(d.platform.a);
   if (m.platform.kind == PlatformKind::spatial)
     for (int c = 0; c < 3; ++c) d.solution.push_back(d.platform.alpha[c]);
+  if (m.platform.kind == PlatformKind::nacelle)
+    for (int c = 0; c < 3; ++c) d.solution.push_back(d.layout.xdd(3 + c));
 }
 
 }  // namespace kedyn

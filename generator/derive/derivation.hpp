@@ -61,10 +61,16 @@ struct LegState {
 };
 
 struct PlatformState {
-  Vec3 p, v, a;              // translating/spatial; point: E from leg 1
-  Vec3 omega{0, 0, 0}, alpha{0, 0, 0};
+  Vec3 p, v, a;              // translating/spatial/nacelle; point: E from leg 1
+  Vec3 omega{0, 0, 0}, alpha{0, 0, 0};  // nacelle: theta_dot z, theta_ddot z (the links')
+  // Nacelle (docs/method.md, "The articulated nacelle"): the axis z, the
+  // links' direction x and its rates, t = z x x, x_h = t x z (x without its
+  // z component), theta_dot = t . x_dot, theta_ddot = t . x_ddot.
+  Vec3 z{0, 0, 0}, x, xd, xdd, t, xh;
+  ex theta_d = 0, theta_dd = 0;
   Mat3 R;
   Vec3 force{0, 0, 0}, torque{0, 0, 0};  // W_platform
+  ex moment = 0;                         // nacelle: W_platform's theta_dot row
 };
 
 // What a derivation computes from (s, sd) and the parameters:
@@ -92,7 +98,9 @@ struct Derivation {
   std::vector<ElementState> elements;  // file order
   std::vector<LegState> legs;
   PlatformState platform;
-  std::vector<int> rows;               // retained components of the twist: 0-2 v, 3-5 omega
+  // Retained components of the twist: 0-2 v, 3-5 omega; a nacelle's
+  // rotation about its axis is row nacelle_row (theta_dot).
+  std::vector<int> rows;
   std::vector<GiNaC::symbol> gamma;    // actuator efforts, in actuator order
   std::vector<std::vector<ex>> A;      // rows x unknowns: A (inverse) or M (forward)
   std::vector<ex> b;
@@ -109,6 +117,8 @@ struct Derivation {
   std::vector<ex> residuals;
   std::vector<std::string> residual_names;
 };
+
+inline constexpr int nacelle_row = 6;
 
 // Thresholds of the status checks (dimensionless, docs/kernel-api.md).
 inline constexpr double leg_singular_threshold = 1e-9;

@@ -18,6 +18,7 @@ void derive_dynamic_coordinates(Derivation& d) {
 
   std::vector<Vec3> leg_force(d.legs.size());  // C_i^T w_i, force part
   std::vector<Vec3> leg_torque(d.legs.size());
+  std::vector<ex> leg_moment(d.legs.size());   // nacelle: C_i^T w_i's theta_dot row, sigma (L/2) t . w
   for (size_t l = 0; l < d.legs.size(); ++l) {
     LegState& leg = d.legs[l];
     const std::string& leg_name = m.legs[l].name;
@@ -74,6 +75,8 @@ void derive_dynamic_coordinates(Derivation& d) {
     leg.w = P.intern("w_" + leg_name, mu * last.x + inv_d * F_xn);
     leg_force[l] = leg.w;
     if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);
+    if (m.platform.kind == PlatformKind::nacelle)
+      leg_moment[l] = (m.legs[l].part * m.platform.nacelle.length / 2) * dot(d.platform.t, leg.w);
   }
 
   // Rows of the retained twist components: A Gamma + b = 0 (idm), or
@@ -85,9 +88,10 @@ void derive_dynamic_coordinates(Derivation& d) {
   static const char* axis[] = {"x", "y", "z"};
   for (size_t i = 0; i < d.rows.size(); ++i) {
     const int r = d.rows[i];
-    ex eq = r < 3 ? d.platform.force[r] : d.platform.torque[r - 3];
-    for (size_t l = 0; l < d.legs.size(); ++l) eq += r < 3 ? leg_force[l][r] : leg_torque[l][r - 3];
-    const std::string row = std::string(r < 3 ? "f" : "t") + axis[r % 3];
+    ex eq = r < 3 ? d.platform.force[r] : r == nacelle_row ? d.platform.moment : d.platform.torque[r - 3];
+    for (size_t l = 0; l < d.legs.size(); ++l)
+      eq += r < 3 ? leg_force[l][r] : r == nacelle_row ? leg_moment[l] : leg_torque[l][r - 3];
+    const std::string row = r == nacelle_row ? std::string("theta") : std::string(r < 3 ? "f" : "t") + axis[r % 3];
     GiNaC::exmap zero;
     for (const auto& g : unknowns) zero[g] = 0;
     d.b[i] = P.intern("b_" + row, eq.subs(zero));

@@ -40,6 +40,38 @@ Vec3 friction_vector(const Friction& f, const Vec3& w_rel) {
   return t;
 }
 
+// The nacelle's own generalised force on (v, theta_dot) (docs/method.md, "The
+// articulated nacelle"): the parts, point masses at J_sigma + c moving at
+// a_sigma = a + sigma (L/2) x_ddot with x_ddot = theta_ddot t - theta_dot^2
+// x_h (c does not enter: a part translates); the links' masses at their
+// midpoints, which move with p; the links' and the geared tool's inertia
+// about z; friction in the 2 revolutes of every link.
+void nacelle_forces(Derivation& d, const Vec3& external) {
+  const Model& m = d.model;
+  const Nacelle& nc = m.platform.nacelle;
+  StageProgram& P = d.program;
+  PlatformState& pf = d.platform;
+  const ex half = nc.length / 2;
+  const Vec3 xdd = P.intern("xdd_h_nacelle", pf.theta_dd * pf.t - (pf.theta_d * pf.theta_d) * pf.xh);
+  const Vec3 a_left = P.intern("acc_part_left", pf.a - half * xdd);
+  const Vec3 a_right = P.intern("acc_part_right", pf.a + half * xdd);
+  const Vec3 f_left = P.intern("f_part_left", nc.left.mass * (m.gravity - a_left));
+  const Vec3 f_right = P.intern("f_part_right", nc.right.mass * (m.gravity - a_right));
+  ex link_mass = 0, inertia = nc.tool_ratio * nc.tool_ratio * nc.tool_inertia;
+  for (const auto& link : nc.links) {
+    link_mass += link.mass;
+    inertia += link.inertia;
+  }
+  pf.force = P.intern("f_platform", f_left + f_right + link_mass * (m.gravity - pf.a) + external);
+  const Friction& f = m.platform.joint;
+  const int revolutes = 2 * static_cast<int>(nc.links.size());
+  ex moment = half * (dot(pf.t, f_right) - dot(pf.t, f_left)) - inertia * pf.theta_dd;
+  if (!f.viscous.is_zero() || !f.coulomb.is_zero())
+    moment += revolutes * P.intern("T_nacelle_joint", -(f.viscous * pf.theta_d + f.coulomb * kd_sign(pf.theta_d)));
+  if (d.options.wrench) moment += d.layout.wrench(3);
+  pf.moment = P.intern("moment_platform", moment);
+}
+
 Friction sum(const Friction& a, const Friction& b) { return {a.viscous + b.viscous, a.coulomb + b.coulomb}; }
 
 // The environment's force on the platform (at E, or at p), when the
@@ -146,7 +178,9 @@ void derive_forces(Derivation& d) {
       const Tip& tip = m.legs[l].tip;
       if (tip.friction.viscous.is_zero() && tip.friction.coulomb.is_zero()) continue;
       ElementState& last = d.elements[d.legs[l].last];
-      const Vec3 w_rel = pf.omega - last.omega;
+      // A nacelle's part does not turn: the reaction on it does no work.
+      const bool on_part = m.platform.kind == PlatformKind::nacelle;
+      const Vec3 w_rel = on_part ? Vec3(-last.omega) : pf.omega - last.omega;
       const std::string tag = m.legs[l].name;
       Vec3 T;
       if (tip.kind == JointKind::revolute) {
@@ -155,23 +189,27 @@ void derive_forces(Derivation& d) {
       } else {
         T = P.intern("T_tip_" + tag, friction_vector(tip.friction, w_rel));
       }
-      pf.torque += T;
+      if (!on_part) pf.torque += T;
       last.joint_torque -= T;
     }
-    pf.force = P.intern("f_platform", m.platform.mass * (m.gravity - pf.a) + external_force(d));
-    if (m.platform.kind == PlatformKind::spatial) {
-      // Euler in the platform frame: omega_b = R^T omega, tau = R tau_b.
-      const Mat3& I = m.platform.inertia;
-      const Vec3 wb = P.intern("omega_b", mul_transposed(pf.R, pf.omega));
-      const Vec3 ab = P.intern("alpha_b", mul_transposed(pf.R, pf.alpha));
-      const Vec3 tb = P.intern("tau_b", -(mul(I, ab) + cross(wb, mul(I, wb))));
-      pf.torque += mul(pf.R, tb);
+    if (m.platform.kind == PlatformKind::nacelle) {
+      nacelle_forces(d, external_force(d));
+    } else {
+      pf.force = P.intern("f_platform", m.platform.mass * (m.gravity - pf.a) + external_force(d));
+      if (m.platform.kind == PlatformKind::spatial) {
+        // Euler in the platform frame: omega_b = R^T omega, tau = R tau_b.
+        const Mat3& I = m.platform.inertia;
+        const Vec3 wb = P.intern("omega_b", mul_transposed(pf.R, pf.omega));
+        const Vec3 ab = P.intern("alpha_b", mul_transposed(pf.R, pf.alpha));
+        const Vec3 tb = P.intern("tau_b", -(mul(I, ab) + cross(wb, mul(I, wb))));
+        pf.torque += mul(pf.R, tb);
+      }
+      // The environment's moment about p (a translating platform's is carried
+      // by the legs' structure: its row is not in the motion basis).
+      if (d.options.wrench)
+        for (int k = 0; k < 3; ++k) pf.torque[k] += d.layout.wrench(3 + k);
+      pf.torque = P.intern("tau_platform", pf.torque);
     }
-    // The environment's moment about p (a translating platform's is carried
-    // by the legs' structure: its row is not in the motion basis).
-    if (d.options.wrench)
-      for (int k = 0; k < 3; ++k) pf.torque[k] += d.layout.wrench(3 + k);
-    pf.torque = P.intern("tau_platform", pf.torque);
   }
 
   for (auto& es : d.elements)

@@ -1,6 +1,6 @@
 // The Jacobian of the joint coordinates, q_dot = J X_dot (docs/method.md,
 // "The Jacobian"). X_dot holds the retained components of the platform twist
-// (point: E_dot; translating: v; spatial: v, omega). Each leg's motion
+// (point: E_dot; translating: v; spatial: v, omega; nacelle: v, theta_dot). Each leg's motion
 // constraint gives its scalar rate u = x_n . v_tip / kappa with
 // v_tip = C X_dot (the motion constraints), and an actuator's
 // joint rate is u itself, or for an actuated last element of a planar leg
@@ -24,7 +24,11 @@ void derive_jacobian(Derivation& d) {
   std::vector<GiNaC::symbol> twist;
   for (int r : d.rows) twist.emplace_back(fmt::format("X_dot_{}", r));
   Vec3 v = zero3(), omega = zero3();
-  for (size_t c = 0; c < d.rows.size(); ++c) (d.rows[c] < 3 ? v[d.rows[c]] : omega[d.rows[c] - 3]) = twist[c];
+  for (size_t c = 0; c < d.rows.size(); ++c) {
+    const int r = d.rows[c];
+    if (r == nacelle_row) omega = twist[c] * d.platform.z;  // the links turn at theta_dot about z
+    else (r < 3 ? v[r] : omega[r - 3]) = twist[c];
+  }
 
   // The coefficients of a linear form in X_dot.
   auto coefficients = [&](const ex& form) {
@@ -41,7 +45,8 @@ void derive_jacobian(Derivation& d) {
     const ElementState& es = d.elements[e];
     const LegState& leg = d.legs[es.leg];
     const ElementState& last = d.elements[leg.last];
-    const Vec3 v_tip = m.platform.kind == PlatformKind::spatial ? v + cross(omega, leg.r) : v;
+    const bool turning = m.platform.kind == PlatformKind::spatial || m.platform.kind == PlatformKind::nacelle;
+    const Vec3 v_tip = turning ? v + cross(omega, leg.r) : v;
     // u = (C^T x_n / kappa) . X_dot
     const ex inv_kappa = P.intern("inv_kappa_" + m.legs[es.leg].name, 1 / leg.kappa);
     std::vector<ex> row = coefficients(dot(last.x, v_tip));

@@ -58,7 +58,45 @@ void platform_acceleration_from_xdd(Derivation& d) {
   PlatformState& pf = d.platform;
   pf.a = zero3();
   pf.alpha = zero3();
-  for (int r : d.rows) (r < 3 ? pf.a[r] : pf.alpha[r - 3]) = d.layout.xdd(r);
+  for (size_t i = 0; i < d.rows.size(); ++i) {
+    const int r = d.rows[i];
+    if (r == nacelle_row) {
+      // fdm: theta_ddot is the unknown; accelerations(): theta_ddot = t . x_ddot
+      pf.theta_dd = d.direction == Direction::forward
+                        ? ex(d.program.efforts()[i])
+                        : d.program.intern("theta_ddot", dot(pf.t, Vec3{d.layout.xdd(3), d.layout.xdd(4), d.layout.xdd(5)}));
+      pf.alpha = pf.theta_dd * pf.z;
+      continue;
+    }
+    (r < 3 ? pf.a[r] : pf.alpha[r - 3]) = d.layout.xdd(r);
+  }
+}
+
+// The nacelle's links (docs/method.md, "The articulated nacelle"): the
+// rotation about z is theta_dot = t . x_dot with t = z x x, and a leg on part
+// sigma has its tip offset r = sigma (L/2) x_h from p, so that the tip moves
+// at v + omega x r with omega = theta_dot z, as on a spatial platform. x_h =
+// t x z: no component of x, x_dot or x_ddot along z enters the kernel.
+void nacelle_kinematics(Derivation& d, bool inverse) {
+  const Model& m = d.model;
+  StageProgram& P = d.program;
+  PlatformState& pf = d.platform;
+  const Nacelle& nc = m.platform.nacelle;
+  pf.z = nc.axis;
+  pf.x = input_vec(d, "platform.x", false, 0);
+  pf.xd = input_vec(d, "platform.x_dot", true, 1);
+  pf.t = P.intern("t_nacelle", cross(pf.z, pf.x));
+  pf.xh = P.intern("x_h_nacelle", cross(pf.t, pf.z));
+  pf.theta_d = P.intern("theta_dot", dot(pf.t, pf.xd));
+  pf.omega = pf.theta_d * pf.z;
+  if (inverse) {
+    pf.xdd = input_vec(d, "platform.x_dot", true, 2);
+    pf.theta_dd = P.intern("theta_ddot", dot(pf.t, pf.xdd));
+    pf.alpha = pf.theta_dd * pf.z;
+  }
+  const ex half_length = nc.length / 2;
+  for (size_t l = 0; l < d.legs.size(); ++l)
+    d.legs[l].r = P.intern("r_" + m.legs[l].name, (m.legs[l].part * half_length) * pf.xh);
 }
 
 // omega_dot = x cross x_ddot (eq. 13).
@@ -145,6 +183,7 @@ void derive_kinematics(Derivation& d) {
 
   // Platform motion.
   PlatformState& pf = d.platform;
+  if (m.platform.kind == PlatformKind::nacelle) nacelle_kinematics(d, inverse);
   if (!inverse) platform_acceleration_from_xdd(d);
   if (m.platform.kind != PlatformKind::point) {
     pf.v = input_vec(d, "platform.v", true, 1);

@@ -34,13 +34,17 @@ Layout::Layout(const Model& m) {
     add(state_, n_state_, "platform.R", 9);
     add(rates_, n_rate_, "platform.omega", 3);
   }
+  if (m.platform.kind == PlatformKind::nacelle) {
+    add(state_, n_state_, "platform.x", 3);
+    add(rates_, n_rate_, "platform.x_dot", 3);
+  }
   // Local names of the inputs: x_p1_x, xd_p1_x, xdd_p1_x, d_s1, R_01, ...
   auto locals = [](const LayoutEntry& e, const char* prefix_s, int k) {
     static const char* axes[] = {"x", "y", "z"};
     const std::string owner = e.name.substr(0, e.name.find('.'));
     const std::string what = e.name.substr(e.name.find('.') + 1);
     if (owner == "platform") {
-      std::string base = what == "R" ? "R" : what;
+      std::string base = what == "R" ? "R" : what == "x" ? "x_nacelle" : what;
       if (what == "R") return std::string(prefix_s) + "R_" + std::to_string(k / 3) + std::to_string(k % 3);
       return std::string(prefix_s) + base + "_" + axes[k];
     }
@@ -58,7 +62,10 @@ Layout::Layout(const Model& m) {
       const std::string owner = e.name.substr(0, e.name.find('.'));
       static const char* axes[] = {"x", "y", "z"};
       std::string rate_local, acc_local;
-      if (owner == "platform") {
+      if (e.name == "platform.x_dot") {
+        rate_local = std::string("xd_nacelle_") + axes[k];
+        acc_local = std::string("xdd_nacelle_") + axes[k];
+      } else if (owner == "platform") {
         const bool lin = e.name == "platform.v";
         rate_local = std::string(lin ? "v_" : "omega_") + axes[k];
         acc_local = std::string(lin ? "a_" : "alpha_") + axes[k];
@@ -81,16 +88,21 @@ Layout::Layout(const Model& m) {
     inputs_.push_back({gamma_.back(), InputArray::gamma, static_cast<int>(k), "Gamma_" + actuators_[k].ident});
   }
   static const char* axes[] = {"x", "y", "z"};
-  const int n_xdd = m.platform.kind == PlatformKind::spatial ? 6 : 3;
+  // xdd: a (E's for a point platform), then alpha (spatial) or x_ddot (nacelle)
+  const PlatformKind kind = m.platform.kind;
+  const int n_xdd = kind == PlatformKind::spatial || kind == PlatformKind::nacelle ? 6 : 3;
   for (int k = 0; k < n_xdd; ++k) {
-    xdd_names_.push_back(std::string(k < 3 ? (m.platform.kind == PlatformKind::point ? "a_E_" : "a_") : "alpha_") +
-                         axes[k % 3]);
+    const char* what = k < 3 ? (kind == PlatformKind::point ? "a_E_" : "a_")
+                             : kind == PlatformKind::nacelle ? "x_ddot_" : "alpha_";
+    xdd_names_.push_back(what + std::string(axes[k % 3]));
     xdd_.emplace_back("xdd[" + std::to_string(k) + "]");
     inputs_.push_back({xdd_.back(), InputArray::xdd, k, xdd_names_.back()});
   }
-  const int n_wrench = m.platform.kind == PlatformKind::point ? 3 : 6;
+  // wrench: force (at E or p), then the moment about p (3) or about the nacelle axis (1)
+  const int n_wrench = kind == PlatformKind::point ? 3 : kind == PlatformKind::nacelle ? 4 : 6;
   for (int k = 0; k < n_wrench; ++k) {
-    wrench_names_.push_back(std::string(k < 3 ? "f_ext_" : "m_ext_") + axes[k % 3]);
+    wrench_names_.push_back(k == 3 && kind == PlatformKind::nacelle ? std::string("m_ext_axis")
+                                                                   : std::string(k < 3 ? "f_ext_" : "m_ext_") + axes[k % 3]);
     wrench_.emplace_back("wrench[" + std::to_string(k) + "]");
     inputs_.push_back({wrench_.back(), InputArray::wrench, k, wrench_names_.back()});
   }

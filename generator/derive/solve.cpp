@@ -4,6 +4,9 @@
 // minimum-norm Gamma = -A^T (A A^T)^-1 b for redundant actuation (k > r).
 // Before any division by det, a guard returns platform_singular when the
 // column-normalised A (A A^T if redundant) has |det| below the threshold.
+#include <array>
+#include <map>
+
 #include <fmt/format.h>
 
 #include "derive/derivation.hpp"
@@ -43,6 +46,59 @@ std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& 
   return x;
 }
 
+// x = M^-1 rhs for a 4x4 M through its adjugate: the 2x2 minors of rows
+// (0, 1) and of rows (2, 3) are shared by the 16 cofactors (Laplace), the
+// determinant is row 0 against its cofactors, one division by it. Guarded
+// like cramer().
+std::vector<ex> adjugate4(StageProgram& P, const Matrix& M, const std::vector<ex>& rhs, const ex& scale2,
+                          const std::string& name) {
+  std::map<std::array<int, 4>, ex> minor2;
+  auto minor = [&](int ra, int rb, int ca, int cb) {
+    const std::array<int, 4> key{ra, rb, ca, cb};
+    auto it = minor2.find(key);
+    if (it != minor2.end()) return it->second;
+    const ex v = P.intern(fmt::format("m2_{}_{}{}_{}{}", name, ra, rb, ca, cb),
+                          M[ra][ca] * M[rb][cb] - M[ra][cb] * M[rb][ca]);
+    return minor2[key] = v;
+  };
+  // C_ik: expand the 3x3 minor along the row of i's pair, with the other pair's 2x2 minors.
+  Matrix C(4, std::vector<ex>(4));
+  for (int i = 0; i < 4; ++i) {
+    const int e = i ^ 1;                   // the other row of i's pair
+    const int ra = i < 2 ? 2 : 0, rb = ra + 1;  // the other pair
+    for (int k = 0; k < 4; ++k) {
+      std::vector<int> cols;
+      for (int c = 0; c < 4; ++c)
+        if (c != k) cols.push_back(c);
+      // rows of the minor in order: e's position among {0..3} \ {i} decides the sign of the expansion
+      const int e_pos = e < i ? e : e - 1;
+      ex sum = 0;
+      for (int j = 0; j < 3; ++j) {
+        std::vector<int> rest;
+        for (int jj = 0; jj < 3; ++jj)
+          if (jj != j) rest.push_back(cols[jj]);
+        const ex term = M[e][cols[j]] * minor(ra, rb, rest[0], rest[1]);
+        sum += ((e_pos + j) % 2 ? -1 : 1) * term;
+      }
+      // the other pair's rows keep their order below or above e: no extra sign
+      C[i][k] = P.intern(fmt::format("C_{}_{}{}", name, i, k), ((i + k) % 2 ? -1 : 1) * sum);
+    }
+  }
+  ex det_sum = 0;
+  for (int k = 0; k < 4; ++k) det_sum += M[0][k] * C[0][k];
+  const ex det = P.intern("det_" + name, det_sum);
+  const double thr2 = platform_singular_threshold * platform_singular_threshold;
+  P.add_guard(2, det * det, thr2 * scale2, "|det " + name + "| (unit columns) < 1e-9");
+  const ex inv = P.intern("inv_det_" + name, 1 / det);
+  std::vector<ex> x(4);
+  for (int k = 0; k < 4; ++k) {
+    ex s = 0;
+    for (int i = 0; i < 4; ++i) s += C[i][k] * rhs[i];
+    x[k] = s * inv;
+  }
+  return x;
+}
+
 }  // namespace
 
 namespace {
@@ -69,6 +125,17 @@ ex unit_column_scale2(StageProgram& P, const Matrix& M, const std::string& prefi
 void solve_forward(Derivation& d) {
   StageProgram& P = d.program;
   const size_t r = d.rows.size();
+  if (d.model.platform.kind == PlatformKind::nacelle) {
+    // (a, theta_ddot) in closed form, then x_ddot = theta_ddot t - theta_dot^2 x_h.
+    const std::vector<ex> x = adjugate4(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M");
+    const PlatformState& pf = d.platform;
+    d.solution.clear();
+    for (int i = 0; i < 3; ++i) d.solution.push_back(P.intern("xdd_" + P.effort_names()[i], x[i]));
+    const ex theta_dd = P.intern("xdd_theta_ddot", x[3]);
+    const Vec3 xdd = P.intern("xdd_x_ddot", theta_dd * pf.t - (pf.theta_d * pf.theta_d) * pf.xh);
+    for (int c = 0; c < 3; ++c) d.solution.push_back(xdd[c]);
+    return;
+  }
   if (r > 3) {
     d.lu_solve = true;  // the kernel's LU writes xdd (r = n_xdd = 6)
     return;

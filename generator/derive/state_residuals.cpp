@@ -65,13 +65,24 @@ void derive_state_residuals(Derivation& d) {
       add(d, leg + ".closure_dot", in_plane(tip_v[l] - tip_v[0]));
       continue;
     }
-    const Vec3 r = m.platform.kind == PlatformKind::spatial ? mul(pf.R, m.legs[l].attach) : m.legs[l].attach;
+    Vec3 r = m.platform.kind == PlatformKind::spatial ? mul(pf.R, m.legs[l].attach) : m.legs[l].attach;
+    Vec3 v_tip = pf.v + cross(pf.omega, r);
+    if (m.platform.kind == PlatformKind::nacelle) {
+      // the tip J_sigma + b, J_sigma = p + sigma (L/2) x, moving at v + sigma (L/2) x_dot
+      const ex half = m.legs[l].part * m.platform.nacelle.length / 2;
+      r = r + half * pf.x;
+      v_tip = pf.v + half * pf.xd;
+    }
     const int o = d.layout.state_offset("platform.p");
     Vec3 p;
     for (int k = 0; k < 3; ++k) p[k] = (m.planar() && k == m.plane_axis) ? ex(0) : ex(d.layout.s(o + k));
-    Vec3 v_tip = pf.v + cross(pf.omega, r);
     add(d, leg + ".closure", in_plane(p + r - tip[l]));
     add(d, leg + ".closure_dot", in_plane(v_tip - tip_v[l]));
+  }
+  if (m.platform.kind == PlatformKind::nacelle) {
+    add(d, "platform.x.unit", dot(pf.x, pf.x) - 1);
+    add(d, "platform.x.axis", dot(pf.x, pf.z));
+    add(d, "platform.x_dot", dot(pf.x, pf.xd));
   }
   if (m.platform.kind == PlatformKind::spatial) {
     for (int i = 0; i < 3; ++i)

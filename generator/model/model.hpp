@@ -24,7 +24,7 @@ struct SourcePos {
 
 enum class ElementType { bar, telescopic };
 enum class JointKind { revolute, universal, spherical, fixed };
-enum class PlatformKind { point, translating, spatial };
+enum class PlatformKind { point, translating, spatial, nacelle };
 enum class Mobility { joint, d };
 
 struct Friction {
@@ -77,17 +77,43 @@ struct Tip {
 struct Leg {
   std::string name;
   Vec3 base{0, 0, 0};
-  Vec3 attach{0, 0, 0};  // platform frame (spatial) or world offset (translating)
+  Vec3 attach{0, 0, 0};  // platform frame (spatial) or world offset (translating, nacelle)
+  int part = 0;          // nacelle: the part the leg ends on, -1 left or +1 right
   Tip tip;
   std::vector<Element> elements;
   SourcePos pos;
+};
+
+// The articulated nacelle (H4 family, docs/robot-file.md): two translating
+// parts joined by parallel links that turn about the fixed axis z.
+struct NacellePart {
+  ex mass = 0;
+  Vec3 com{0, 0, 0};  // offset from the part's joint of the first link (no effect: the part translates)
+};
+
+struct NacelleLink {
+  Vec3 offset{0, 0, 0};  // world offset of the link's midpoint from p (first link: 0)
+  ex mass = 0;
+  ex inertia = 0;        // about z through the midpoint
+  SourcePos pos;
+};
+
+struct Nacelle {
+  Vec3 axis{0, 0, 1};  // z, unit
+  ex length = 0;       // L, joint to joint on every link
+  NacellePart left, right;
+  std::vector<NacelleLink> links;
+  ex tool_inertia = 0;  // about z through p, spinning at ratio * theta_dot
+  ex tool_ratio = 1;
 };
 
 struct Platform {
   PlatformKind kind = PlatformKind::point;
   ex mass = 0;
   Mat3 inertia{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{0, 0, 0}};  // central, platform frame
-  Friction joint;  // point platform: revolute about n between the legs' last elements
+  Friction joint;  // point platform: revolute about n between the legs' last elements;
+                   // nacelle: every link revolute
+  Nacelle nacelle;
   SourcePos pos;
 };
 
@@ -100,6 +126,7 @@ struct Parameter {
 struct Home {
   std::array<double, 3> p{0, 0, 0};
   std::array<std::array<double, 3>, 3> R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  std::array<double, 3> x{1, 0, 0};  // nacelle: the links' direction, unit and perpendicular to the axis
   // Working mode per leg, +1 or -1 (home: branches): a revolute leg's rate
   // element turns to the left (+1) or right of the line from its joint to the
   // tip, seen along the joint axis; a slider takes its shorter (+1) or longer

@@ -283,14 +283,18 @@ class Reader {
   }
 
   void read_platform(Model& m, const YAML::Node& n) {
-    const Map map(*this, n, "platform", {"kind", "mass", "inertia", "joint"});
+    const Map map(*this, n, "platform", {"kind", "mass", "inertia", "joint", "axis", "length", "parts", "links", "tool"});
     Platform& p = m.platform;
     p.pos = pos_of(n);
     const std::string kind = scalar(map.required("kind"), "platform kind");
     if (kind == "point") p.kind = PlatformKind::point;
     else if (kind == "translating") p.kind = PlatformKind::translating;
     else if (kind == "spatial") p.kind = PlatformKind::spatial;
-    else fail(map.get("kind"), "unknown platform kind '" + kind + "' (point, translating or spatial)");
+    else if (kind == "nacelle") p.kind = PlatformKind::nacelle;
+    else fail(map.get("kind"), "unknown platform kind '" + kind + "' (point, translating, spatial or nacelle)");
+    if (p.kind == PlatformKind::nacelle) return read_nacelle(m, map);
+    for (const char* key : {"axis", "length", "parts", "links", "tool"})
+      if (map.has(key)) fail(map.key_node(key), std::string(key) + ": is for a nacelle platform (kind: nacelle)");
     if (map.has("mass")) p.mass = positive_expr(map.get("mass"), "platform mass", true);
     if (map.has("inertia")) {
       if (p.kind == PlatformKind::point) fail(map.get("inertia"), "a point platform has no inertia");
@@ -303,25 +307,87 @@ class Reader {
     }
   }
 
+  // kind: nacelle: two translating parts, parallel links about one axis, a tool.
+  void read_nacelle(Model& m, const Map& map) {
+    Platform& p = m.platform;
+    Nacelle& nc = p.nacelle;
+    if (m.planar()) fail(map.get("kind"), "a nacelle moves in space: remove plane:");
+    for (const char* key : {"mass", "inertia"})
+      if (map.has(key))
+        fail(map.key_node(key), std::string("a nacelle has no ") + key +
+                                    " of its own: give its parts' and links' masses (parts:, links:)");
+    nc.axis = unit_vec3(map.required("axis"), "nacelle axis");
+    nc.length = positive_expr(map.required("length"), "nacelle length", false);
+    const YAML::Node parts = map.required("parts");
+    const Map pm(*this, parts, "nacelle parts", {"left", "right"});
+    for (const char* side : {"left", "right"}) {
+      const YAML::Node pn = pm.required(side);
+      const Map part(*this, pn, std::string("nacelle part ") + side, {"mass", "com"});
+      NacellePart& np = std::string(side) == "left" ? nc.left : nc.right;
+      np.mass = positive_expr(part.required("mass"), std::string("nacelle part ") + side + " mass", true);
+      if (part.has("com")) np.com = vec3(part.get("com"), std::string("nacelle part ") + side + " com");
+    }
+    const YAML::Node links = map.required("links");
+    if (!links.IsSequence() || links.size() == 0)
+      fail(links, "a nacelle needs at least one link: links: [{mass: ..., inertia: ...}, ...]");
+    for (size_t j = 0; j < links.size(); ++j) {
+      const Map lm(*this, links[j], "nacelle link", {"offset", "mass", "inertia"});
+      NacelleLink link;
+      link.pos = pos_of(links[j]);
+      if (lm.has("offset")) {
+        link.offset = vec3(lm.get("offset"), "nacelle link offset");
+        if (j == 0)
+          for (const auto& c : link.offset)
+            if (!c.is_zero()) fail(lm.get("offset"), "the first link's midpoint is p: its offset is 0");
+      } else if (j > 0) {
+        fail(links[j], "a second link needs offset: (its midpoint from p, world frame)");
+      }
+      if (lm.has("mass")) link.mass = positive_expr(lm.get("mass"), "nacelle link mass", true);
+      if (lm.has("inertia")) link.inertia = positive_expr(lm.get("inertia"), "nacelle link inertia", true);
+      nc.links.push_back(link);
+    }
+    if (map.has("tool")) {
+      const Map t(*this, map.get("tool"), "nacelle tool", {"inertia", "ratio"});
+      nc.tool_inertia = positive_expr(t.required("inertia"), "tool inertia", true);
+      if (t.has("ratio")) {
+        nc.tool_ratio = expr(t.get("ratio"), "tool ratio");
+        if (at_defaults(nc.tool_ratio) == 0) fail(t.get("ratio"), "tool ratio must not be zero");
+      }
+    }
+    if (map.has("joint")) {
+      const Map j(*this, map.get("joint"), "nacelle joint", {"viscous", "coulomb"});
+      p.joint = friction(j, "nacelle joint");
+    }
+  }
+
   void read_legs(Model& m, const YAML::Node& n) {
     if (!n.IsSequence() || n.size() == 0) fail(n, "legs must be a non-empty list");
     std::set<std::string> leg_names, element_names;
     for (const auto& ln : n) {
-      const Map map(*this, ln, "leg", {"name", "base", "attach", "tip", "elements"});
+      const Map map(*this, ln, "leg", {"name", "base", "part", "attach", "tip", "elements"});
       Leg leg;
       leg.pos = pos_of(ln);
       leg.name = identifier(map.required("name"), "leg name");
       if (!leg_names.insert(leg.name).second) fail(map.get("name"), "duplicate leg name '" + leg.name + "'");
       leg.base = vec3(map.required("base"), "leg " + leg.name + " base");
       point_in_plane(m, map.get("base"), leg.base, "the base point of leg " + leg.name);
+      if (map.has("part")) {
+        if (m.platform.kind != PlatformKind::nacelle) fail(map.key_node("part"), "part: is for a leg of a nacelle platform");
+        const std::string part = scalar(map.get("part"), "leg part");
+        if (part == "left") leg.part = -1;
+        else if (part == "right") leg.part = 1;
+        else fail(map.get("part"), "unknown nacelle part '" + part + "' (left or right)");
+      } else if (m.platform.kind == PlatformKind::nacelle) {
+        fail(ln, "leg " + leg.name + " of a nacelle needs part: left or right (the part its tip joins)");
+      }
       if (map.has("attach")) {
-        if (m.platform.kind == PlatformKind::point) fail(map.get("attach"), "attach: needs a translating or spatial platform");
+        if (m.platform.kind == PlatformKind::point) fail(map.get("attach"), "attach: needs a translating, spatial or nacelle platform");
         leg.attach = vec3(map.get("attach"), "leg " + leg.name + " attach");
         point_in_plane(m, map.get("attach"), leg.attach, "the attach point of leg " + leg.name);
       }
       bool tip_axis = false;
       if (map.has("tip")) {
-        if (m.platform.kind == PlatformKind::point) fail(map.get("tip"), "tip: needs a translating or spatial platform");
+        if (m.platform.kind == PlatformKind::point) fail(map.get("tip"), "tip: needs a translating, spatial or nacelle platform");
         const Map t(*this, map.get("tip"), "tip", {"kind", "axis", "viscous", "coulomb"});
         const std::string kind = scalar(t.required("kind"), "tip kind");
         if (kind == "revolute") leg.tip.kind = JointKind::revolute;
@@ -475,7 +541,7 @@ class Reader {
   }
 
   void read_home(Model& m, const YAML::Node& n) {
-    const Map map(*this, n, "home", {"p", "R", "branches"});
+    const Map map(*this, n, "home", {"p", "R", "x", "branches"});
     auto number = [&](const YAML::Node& c) { return at_defaults(expr(c, "home")); };
     const YAML::Node p = map.required("p");
     if (!p.IsSequence() || p.size() != 3) fail(p, "home p must be a list of 3 numbers");
@@ -491,6 +557,25 @@ class Reader {
         if (!r[i].IsSequence() || r[i].size() != 3) fail(r[i], "home R rows must have 3 numbers");
         for (int k = 0; k < 3; ++k) m.home.R[i][k] = number(r[i][k]);
       }
+    }
+    if (map.has("x")) {
+      if (m.platform.kind != PlatformKind::nacelle) fail(map.key_node("x"), "home x needs a nacelle platform");
+      const YAML::Node x = map.get("x");
+      if (!x.IsSequence() || x.size() != 3) fail(x, "home x must be a list of 3 numbers");
+      for (int k = 0; k < 3; ++k) m.home.x[k] = number(x[k]);
+    }
+    if (m.platform.kind == PlatformKind::nacelle) {
+      // x unit (normalised quietly to 1e-6, as a direction) and perpendicular to the axis
+      const auto& x = m.home.x;
+      const double norm = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+      const YAML::Node where = map.has("x") ? map.get("x") : n;
+      if (norm == 0) fail(where, "home x must not be zero");
+      if (std::fabs(norm - 1) > 1e-6) warn(where, "home x is not a unit vector; it is normalised");
+      for (auto& c : m.home.x) c /= norm;
+      double along = 0;
+      for (int k = 0; k < 3; ++k) along += m.home.x[k] * at_defaults(m.platform.nacelle.axis[k]);
+      if (std::fabs(along) > 1e-9)
+        fail(where, fmt::format("home x must be perpendicular to the nacelle axis (x . axis = {:g})", along));
     }
     if (map.has("branches")) {
       const YAML::Node b = map.get("branches");

@@ -538,3 +538,116 @@ TEST_CASE("the view option picks the drawing's view (--view)") {
   const Plotted own = plot_of(biglide_text(), options);
   CHECK(own.svg.find(">front view (x-z), in the robot&apos;s plane</text>") != std::string::npos);
 }
+
+TEST_CASE("a nacelle is drawn with its two parts, its links and its tool; its arms point outward") {
+  for (const char* robot : {"h4", "quattro"}) {
+    INFO(robot);
+    const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
+    const Generated g = generate(m, {}, "x");
+    const std::string svg = plot_svg(*g.derivation, g.slp("idm"));
+    const XmlCheck x = check_xml(svg);
+    INFO(x.why);
+    REQUIRE(x.ok);
+    const int links = static_cast<int>(m.platform.nacelle.links.size());
+    CHECK(links == (std::string(robot) == "h4" ? 1 : 2));
+    // two views (top, front); in each: two parts, the links, their joints, one tool; no rigid-platform polygon
+    CHECK(count(x, "polygon", "nacelle-part") == 2 * 2);
+    CHECK(count(x, "line", "nacelle-link") == links * 2);
+    CHECK(count(x, "circle", "nacelle-joint") == 2 * links * 2);
+    CHECK(count(x, "line", "tool") == 2);
+    CHECK(count(x, "polygon", "platform") == 0);
+    CHECK(count(x, "polyline", "leg") == 4 * 2);
+    CHECK(svg.find(">tool</text>") != std::string::npos);
+    CHECK(svg.find("about (0.000, 0.000, 1.000)") != std::string::npos);
+    // the top view: the first link runs from J_left to J_right through p, along x_home (45 degrees)
+    const auto link = of_class(x, "line", "nacelle-link")[0];
+    const double x1 = num(link, "x1"), y1 = num(link, "y1"), x2 = num(link, "x2"), y2 = num(link, "y2");
+    CHECK(x2 - x1 == Approx(-(y2 - y1)).margin(0.02));  // y up on the page: 45 degrees
+    CHECK(x2 > x1);                                      // J_right to the right (x_home = (1, 1, 0)/sqrt 2)
+    const auto tool = of_class(x, "line", "tool")[0];
+    CHECK(num(tool, "x1") == Approx((x1 + x2) / 2).margin(0.02));  // from p
+    CHECK(num(tool, "y1") == Approx((y1 + y2) / 2).margin(0.02));
+    // perpendicular to the link at home
+    const double tx = num(tool, "x2") - num(tool, "x1"), ty = num(tool, "y2") - num(tool, "y1");
+    CHECK(std::fabs(tx * (x2 - x1) + ty * (y2 - y1)) < 1e-2 * std::hypot(tx, ty) * std::hypot(x2 - x1, y2 - y1));
+    // each part's polygon holds its leg tips: left (legs 3, 4) left of and below right (legs 1, 2)
+    const auto parts = of_class(x, "polygon", "nacelle-part");
+    auto mean = [&](const XmlElement& e) {
+      std::array<double, 2> c{0, 0};
+      const auto pts = points_of(e);
+      for (const auto& q : pts) c[0] += q[0] / pts.size(), c[1] += q[1] / pts.size();
+      return c;
+    };
+    const auto left = mean(parts[0]), right = mean(parts[1]);
+    CHECK(left[0] < right[0]);
+    CHECK(left[1] > right[1]);
+    // arms outward: every elbow farther from the centre than its base, in the top view
+    const double cx = (x1 + x2) / 2, cy = (y1 + y2) / 2;
+    const auto legs = of_class(x, "polyline", "leg");
+    for (size_t l = 0; l < 4; ++l) {
+      const auto pts = points_of(legs[l]);
+      REQUIRE(pts.size() == 3);
+      CHECK(std::hypot(pts[1][0] - cx, pts[1][1] - cy) > std::hypot(pts[0][0] - cx, pts[0][1] - cy) + 50);
+      // the nacelle in the middle: the tip nearer the centre than the base
+      CHECK(std::hypot(pts[2][0] - cx, pts[2][1] - cy) < std::hypot(pts[0][0] - cx, pts[0][1] - cy) - 20);
+    }
+    // the front view: the nacelle (z = -0.7) below the bases (z = 0)
+    const auto front_link = of_class(x, "line", "nacelle-link")[links];
+    CHECK(num(front_link, "y1") > points_of(legs[4]).front()[1] + 100);
+  }
+}
+
+TEST_CASE("a nacelle's test trajectory turns x about the axis, unit and perpendicular to it, with consistent rates") {
+  for (const char* robot : {"h4", "quattro"}) {
+    INFO(robot);
+    const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
+    const Generated g = generate(m, {}, "x");
+    const Derivation& d = *g.derivation;
+    const TestTrajectory traj = sample_trajectory(d, g.slp("idm"));
+    CHECK(traj.rotation_axis == Point3{0, 0, 1});
+    // the turn moves the tips by about the radius: radius / farthest tip from p
+    CHECK(traj.rotation_amplitude == Approx(nacelle_turn_amplitude(m, traj.radius)));
+    CHECK(traj.rotation_amplitude > 0.05);
+    CHECK(traj.rotation_amplitude <= 0.5);
+    for (const auto& s : traj.samples) CHECK(s.status == 0);
+    const int op = d.layout.state_offset("platform.p"), ox = d.layout.state_offset("platform.x");
+    const int ov = d.layout.rate_offset("platform.v");
+    const int oxd = d.layout.rate_offset("platform.x_dot");
+    const double h = 1e-5;
+    for (double t : {0.0, 0.1, 0.25, 0.6, 0.9}) {
+      INFO(t);
+      NumericInputs in, minus, plus;
+      REQUIRE(trajectory_state(d, traj, t, in));
+      REQUIRE(trajectory_state(d, traj, t - h, minus));
+      REQUIRE(trajectory_state(d, traj, t + h, plus));
+      const Point3 x{in.s[ox], in.s[ox + 1], in.s[ox + 2]};
+      CHECK(x[0] * x[0] + x[1] * x[1] + x[2] * x[2] == Approx(1).epsilon(1e-12));
+      CHECK(std::fabs(x[2]) < 1e-12);
+      // x at angle theta = A sin(2 pi t / T) from x_home about z
+      const double theta = std::atan2(m.home.x[0] * x[1] - m.home.x[1] * x[0], m.home.x[0] * x[0] + m.home.x[1] * x[1]);
+      CHECK(theta == Approx(traj.rotation_amplitude * std::sin(2 * 3.14159265358979323846 * t / traj.period)).margin(1e-12));
+      // rates and accelerations: the derivatives of the positions
+      for (int k = 0; k < 3; ++k) {
+        CHECK(in.sd[oxd + k] == Approx((plus.s[ox + k] - minus.s[ox + k]) / (2 * h)).margin(1e-6));
+        CHECK(in.sdd[oxd + k] == Approx((plus.sd[oxd + k] - minus.sd[oxd + k]) / (2 * h)).margin(1e-5));
+        CHECK(in.sd[ov + k] == Approx((plus.s[op + k] - minus.s[op + k]) / (2 * h)).margin(1e-6));
+      }
+      // consistent: check_state's residuals (closures, x unit, x . axis, x . x_dot) vanish
+      const Interpretation r = interpret(g.slp("check_state"), d.layout, in);
+      for (double v : r.gamma) CHECK(std::abs(v) < 1e-6);
+      // the tool turns with the links, k times as far (quattro: k = 4)
+      const RobotGeometry geo = robot_geometry(d, in);
+      const double k = to_double(m.platform.nacelle.tool_ratio);
+      const Point3 dir{geo.tool_end[0] - geo.p[0], geo.tool_end[1] - geo.p[1], geo.tool_end[2] - geo.p[2]};
+      const Point3 home_dir{-m.home.x[1], m.home.x[0], 0};  // z x x_home
+      CHECK(std::atan2(home_dir[0] * dir[1] - home_dir[1] * dir[0], home_dir[0] * dir[0] + home_dir[1] * dir[1]) ==
+            Approx(std::remainder(k * theta, 2 * 3.14159265358979323846)).margin(1e-9));
+      REQUIRE(geo.links.size() == m.platform.nacelle.links.size());
+      const double L = to_double(m.platform.nacelle.length);
+      for (int c = 0; c < 3; ++c) {
+        CHECK(geo.links[0][0][c] == Approx(geo.p[c] - L / 2 * x[c]).margin(1e-12));
+        CHECK(geo.links[0][1][c] == Approx(geo.p[c] + L / 2 * x[c]).margin(1e-12));
+      }
+    }
+  }
+}

@@ -204,23 +204,35 @@ void draw_view(Svg& svg, const View& view, const Derivation& d, const RobotGeome
         svg.line(a[0], a[1], b[0], b[1],
                  "class=\"fixed-element\" stroke=\"#bbbbbb\" stroke-width=\"7\" stroke-linecap=\"round\"");
       }
-  // the platform
-  if (g.platform != PlatformKind::point && g.tips.size() >= 2) {
-    // tips in angular order about their centroid in the robot's plane (top view otherwise)
+  // the platform: a polygon through its points in angular order about their
+  // centroid in the robot's plane (top view otherwise)
+  auto platform_polygon = [&](const std::vector<Point3>& points, const std::string& cls) {
     int a0 = 0, a1 = 1;
     if (d.model.planar()) a0 = (d.model.plane_axis + 1) % 3, a1 = (d.model.plane_axis + 2) % 3;
     double c0 = 0, c1 = 0;
-    for (const auto& t : g.tips) c0 += t[a0], c1 += t[a1];
-    c0 /= g.tips.size(), c1 /= g.tips.size();
-    std::vector<size_t> order(g.tips.size());
+    for (const auto& t : points) c0 += t[a0], c1 += t[a1];
+    c0 /= points.size(), c1 /= points.size();
+    std::vector<size_t> order(points.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) {
-      return std::atan2(g.tips[i][a1] - c1, g.tips[i][a0] - c0) < std::atan2(g.tips[j][a1] - c1, g.tips[j][a0] - c0);
+      return std::atan2(points[i][a1] - c1, points[i][a0] - c0) < std::atan2(points[j][a1] - c1, points[j][a0] - c0);
     });
     std::vector<std::array<double, 2>> poly;
-    for (size_t i : order) poly.push_back(view.px(g.tips[i]));
-    svg.polygon(poly, "class=\"platform\" fill=\"#cfe0f3\" fill-opacity=\"0.7\" stroke=\"#1f4e79\" "
+    for (size_t i : order) poly.push_back(view.px(points[i]));
+    svg.polygon(poly, "class=\"" + cls + "\" fill=\"#cfe0f3\" fill-opacity=\"0.7\" stroke=\"#1f4e79\" "
                       "stroke-width=\"1.5\" stroke-linejoin=\"round\"");
+  };
+  if (g.platform == PlatformKind::nacelle) {
+    // its two parts (each through its link joints and its legs' tips), then its links
+    for (const auto& part : g.parts)
+      if (!part.empty()) platform_polygon(part, "nacelle-part");
+    for (const auto& link : g.links) {
+      const auto a = view.px(link[0]), b = view.px(link[1]);
+      svg.line(a[0], a[1], b[0], b[1],
+               "class=\"nacelle-link\" stroke=\"#1f4e79\" stroke-width=\"4\" stroke-linecap=\"round\"");
+    }
+  } else if (g.platform != PlatformKind::point && g.tips.size() >= 2) {
+    platform_polygon(g.tips, "platform");
   }
   // legs
   for (size_t l = 0; l < g.legs.size(); ++l) {
@@ -251,6 +263,22 @@ void draw_view(Svg& svg, const View& view, const Derivation& d, const RobotGeome
                    fmt::format("class=\"actuated-joint\" fill=\"{}\" stroke=\"#333333\" stroke-width=\"1\"",
                                colour(leg.segments[j].actuator)));
       }
+  // a nacelle's link joints and its tool, an arrow from p
+  if (g.platform == PlatformKind::nacelle) {
+    for (const auto& link : g.links)
+      for (const auto& J : link) {
+        const auto a = view.px(J);
+        svg.circle(a[0], a[1], 3.2, "class=\"nacelle-joint\" fill=\"#ffffff\" stroke=\"#1f4e79\" stroke-width=\"1.2\"");
+      }
+    const auto a = view.px(g.p), b = view.px(g.tool_end);
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    svg.line(a[0], a[1], b[0], b[1], "class=\"tool\" stroke=\"#c05800\" stroke-width=\"2\" stroke-linecap=\"round\"");
+    if (len > 6) {  // the arrowhead, unless the tool is seen end-on
+      const double ux = (b[0] - a[0]) / len, uy = (b[1] - a[1]) / len;
+      svg.polygon({b, {b[0] - 6 * ux - 3 * uy, b[1] - 6 * uy + 3 * ux}, {b[0] - 6 * ux + 3 * uy, b[1] - 6 * uy - 3 * ux}},
+                  "class=\"tool-head\" fill=\"#c05800\"");
+    }
+  }
   // base points, and the leg names once per place (bases can coincide in a view)
   std::vector<std::pair<std::array<double, 2>, std::string>> labels;
   for (const auto& leg : g.legs) {
@@ -410,6 +438,8 @@ std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTraj
     std::vector<Point3> pts;
     for (const auto& leg : g.legs) pts.insert(pts.end(), leg.points.begin(), leg.points.end());
     pts.push_back(g.p);
+    for (const auto& link : g.links) pts.insert(pts.end(), link.begin(), link.end());
+    if (g.platform == PlatformKind::nacelle) pts.push_back(g.tool_end);
     for (const auto& s : traj.samples) pts.push_back(s.p);
     double scale = 1e300;
     for (auto& v : views) {
@@ -448,6 +478,14 @@ std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTraj
     x += 110;
     svg.line(x - 8, y - 4, x + 8, y - 4, "stroke=\"#6a8caf\" stroke-width=\"1\" stroke-dasharray=\"3 2\"");
     svg.text(x + 12, y - 0.5, "test path", "");
+    if (m.platform.kind == PlatformKind::nacelle) {
+      x += 90;
+      svg.line(x - 8, y - 4, x + 8, y - 4, "stroke=\"#1f4e79\" stroke-width=\"4\" stroke-linecap=\"round\"");
+      svg.text(x + 12, y - 0.5, "nacelle link", "");
+      x += 100;
+      svg.line(x - 8, y - 4, x + 8, y - 4, "stroke=\"#c05800\" stroke-width=\"2\"");
+      svg.text(x + 12, y - 0.5, "tool", "");
+    }
     svg.out += "</g>\n";
   }
 

@@ -14,6 +14,15 @@ constexpr double pi = 3.14159265358979323846;
 
 Point3 add(Point3 a, Point3 b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 Point3 scale(double s, Point3 a) { return {s * a[0], s * a[1], s * a[2]}; }
+double dot(Point3 a, Point3 b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Point3 cross(Point3 a, Point3 b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+Point3 unit(Point3 a) {
+  const double n = std::sqrt(dot(a, a));
+  return n > 0 ? scale(1 / n, a) : a;
+}
+Point3 times(const Rot3& R, Point3 a) { return {dot(R[0], a), dot(R[1], a), dot(R[2], a)}; }
 
 Point3 read3(const std::vector<double>& a, int o) { return {a[o], a[o + 1], a[o + 2]}; }
 
@@ -63,7 +72,36 @@ RobotGeometry robot_geometry(const Derivation& d, const NumericInputs& in) {
   } else {
     g.p = read3(in.s, d.layout.state_offset("platform.p"));
   }
+  if (m.platform.kind == PlatformKind::nacelle) {
+    const Nacelle& nc = m.platform.nacelle;
+    const Point3 z = unit(num(nc.axis)), x = read3(in.s, d.layout.state_offset("platform.x"));
+    const double half = num(nc.length) / 2;
+    const Point3 J[2] = {add(g.p, scale(-half, x)), add(g.p, scale(half, x))};
+    for (const NacelleLink& link : nc.links) {
+      const Point3 o = num(link.offset);
+      g.links.push_back({add(J[0], o), add(J[1], o)});
+      g.parts[0].push_back(g.links.back()[0]);
+      g.parts[1].push_back(g.links.back()[1]);
+    }
+    for (size_t l = 0; l < m.legs.size(); ++l) g.parts[m.legs[l].part > 0 ? 1 : 0].push_back(g.tips[l]);
+    // the tool: z x x_home turned by k theta, theta the links' turn from home
+    const Point3 xh = m.home.x, th = cross(z, xh);
+    const double theta = std::atan2(dot(z, cross(xh, x)), dot(xh, x)), k = num(nc.tool_ratio);
+    const Point3 dir = add(scale(std::cos(k * theta), th), scale(-std::sin(k * theta), xh));
+    g.tool_end = add(g.p, scale(0.75 * 2 * half, dir));
+  }
   return g;
+}
+
+double nacelle_turn_amplitude(const Model& m, double radius) {
+  const AtDefaults num(m);
+  const double half = num(m.platform.nacelle.length) / 2;
+  double rho = 0;
+  for (const Leg& leg : m.legs) {
+    const Point3 b = add(num(leg.attach), scale(leg.part * half, m.home.x));
+    rho = std::max(rho, std::sqrt(dot(b, b)));
+  }
+  return rho > 0 ? std::min(0.5, radius / rho) : 0.5;
 }
 
 PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, double t) {
@@ -80,6 +118,12 @@ PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, dou
   mo.R = rotated(traj.rotation_axis, A * s, m.home.R);
   mo.omega = scale(A * w * c, traj.rotation_axis);
   mo.alpha = scale(-A * w * w * s, traj.rotation_axis);
+  // a nacelle: x = R x_home turns at theta_dot = A w cos about z
+  const double theta_dot = A * w * c, theta_ddot = -A * w * w * s;
+  mo.x = times(mo.R, m.home.x);
+  const Point3 t_dir = cross(traj.rotation_axis, mo.x);
+  mo.x_dot = scale(theta_dot, t_dir);
+  mo.x_ddot = add(scale(theta_ddot, t_dir), scale(-theta_dot * theta_dot, mo.x));
   return mo;
 }
 
@@ -103,6 +147,10 @@ bool trajectory_state(const Derivation& d, const TestTrajectory& traj, double t,
     } else if (e.name == "platform.R") {
       const int o = layout.rate_offset("platform.omega");
       for (int k = 0; k < 3; ++k) in.sd[o + k] = mo.omega[k], in.sdd[o + k] = mo.alpha[k];
+    } else if (e.name == "platform.x") {
+      // a nacelle: static_state_at put x = R x_home; its rates are analytic too
+      const int o = layout.rate_offset("platform.x_dot");
+      for (int k = 0; k < 3; ++k) in.sd[o + k] = mo.x_dot[k], in.sdd[o + k] = mo.x_ddot[k];
     } else if (const LayoutEntry* r = find_entry(layout.rates(), e.name + "_dot")) {
       // central differences of the inverse kinematics (O(h^2))
       for (int k = 0; k < e.size && k < r->size; ++k) {
@@ -156,6 +204,10 @@ TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n, dou
   }
   if (m.platform.kind == PlatformKind::spatial) traj.rotation_amplitude = 0.05;
   traj.radius = radius > 0 && std::isfinite(radius) ? radius : default_test_radius(d);
+  if (m.platform.kind == PlatformKind::nacelle) {
+    traj.rotation_axis = unit(AtDefaults(m)(m.platform.nacelle.axis));
+    traj.rotation_amplitude = nacelle_turn_amplitude(m, traj.radius);
+  }
   const size_t n_act = d.layout.actuators().size();
   for (int i = 0; i <= n; ++i) {
     TrajectorySample smp;

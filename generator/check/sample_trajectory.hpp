@@ -5,7 +5,9 @@
 // once around a circle centred at home, in the robot's plane (plane: robots;
 // its two in-plane axes in increasing index order) or in the x-y plane; a
 // spatial platform also turns to and fro about a fixed axis (n for plane:
-// robots). The circle's default radius is default_test_radius below.
+// robots), a nacelle about its own axis z (x = R x_home, R that turn; see
+// nacelle_turn_amplitude). The circle's default radius is
+// default_test_radius below.
 // Positions come from the legs' inverse kinematics (static_state_at); the
 // elements' rates and accelerations are central finite differences of those
 // positions in time, the platform's are analytic. The IDM program is
@@ -40,9 +42,17 @@ struct RobotGeometry {
   };
   std::vector<LegPolyline> legs;
   PlatformKind platform = PlatformKind::point;
-  Point3 p{0, 0, 0};        // E (point platform) or the platform's centre of mass
+  Point3 p{0, 0, 0};        // E (point platform), the platform's centre of mass, or a nacelle's p
   std::vector<Point3> tips; // each leg's tip point (its last joint point)
   Point3 gravity{0, 0, 0};
+  // A nacelle: each link's joints (J_left + o_j, J_right + o_j); each part's
+  // points (left, right): its joints of the links, then the tips of the legs
+  // that end on it; and the tool, a marker from p to tool_end that turns
+  // with the links (at the tool's ratio k): perpendicular to x (z x x) at
+  // home, turned by k theta about z, theta the links' turn from home.
+  std::vector<std::array<Point3, 2>> links;
+  std::array<std::vector<Point3>, 2> parts;
+  Point3 tool_end{0, 0, 0};
 };
 
 // Joint points of every leg for a state `in` (its s; default parameters).
@@ -61,15 +71,18 @@ struct TestTrajectory {
   double period = 1.0;            // s
   double radius = 0;              // m, of the circle of the reference point
   int axis_u = 0, axis_v = 1;     // the circle's plane: p = home + r (cos e_u + sin e_v)
-  double rotation_amplitude = 0;  // rad; spatial platforms only
-  Point3 rotation_axis{0, 0, 1};  // world frame, unit
+  double rotation_amplitude = 0;  // rad; spatial and nacelle platforms only
+  Point3 rotation_axis{0, 0, 1};  // world frame, unit (a nacelle's axis z)
   std::vector<TrajectorySample> samples;  // t = k period / n, k = 0..n (closed)
 };
 
-// Platform pose at time t: p, v, a and R, omega, alpha (world frame).
+// Platform pose at time t: p, v, a and R, omega, alpha (world frame); for a
+// nacelle also x = R x_home and its rates x_dot = theta_dot (z x x) and
+// x_ddot = theta_ddot (z x x) - theta_dot^2 x (R a turn by theta about z).
 struct PlatformMotion {
   Point3 p, v, a, omega, alpha;
   Rot3 R;
+  Point3 x, x_dot, x_ddot;
 };
 PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, double t);
 
@@ -82,6 +95,12 @@ PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, dou
 // the last element (proximal bars, a slider's stroke from where its rail
 // starts) do not enter. 10 mm when the legs do not close at home.
 double default_test_radius(const Derivation& d);
+
+// A nacelle's turn amplitude for a test circle of `radius`: radius / rho,
+// rho the farthest leg tip from p at home (|b + sigma (L/2) x_home|), so
+// that the turn moves the tips by about the radius too and each distal
+// element swings by about 0.05 rad more; at most 0.5 rad (29 degrees).
+double nacelle_turn_amplitude(const Model& m, double radius);
 
 // Requires home: (std::logic_error otherwise). n intervals, n + 1 samples;
 // radius in m, or 0 (or anything not positive and finite) for

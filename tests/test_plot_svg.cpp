@@ -637,13 +637,13 @@ TEST_CASE("a nacelle's test trajectory turns x about the axis, unit and perpendi
       for (double v : r.gamma) CHECK(std::abs(v) < 1e-6);
       // the tool turns with the links, k times as far (quattro: k = 4)
       const RobotGeometry geo = robot_geometry(d, in);
-      const double k = to_double(m.platform.nacelle.tool_ratio);
+      const double k = AtDefaults(m)(m.platform.nacelle.tool_ratio);
       const Point3 dir{geo.tool_end[0] - geo.p[0], geo.tool_end[1] - geo.p[1], geo.tool_end[2] - geo.p[2]};
       const Point3 home_dir{-m.home.x[1], m.home.x[0], 0};  // z x x_home
       CHECK(std::atan2(home_dir[0] * dir[1] - home_dir[1] * dir[0], home_dir[0] * dir[0] + home_dir[1] * dir[1]) ==
             Approx(std::remainder(k * theta, 2 * 3.14159265358979323846)).margin(1e-9));
       REQUIRE(geo.links.size() == m.platform.nacelle.links.size());
-      const double L = to_double(m.platform.nacelle.length);
+      const double L = AtDefaults(m)(m.platform.nacelle.length);
       for (int c = 0; c < 3; ++c) {
         CHECK(geo.links[0][0][c] == Approx(geo.p[c] - L / 2 * x[c]).margin(1e-12));
         CHECK(geo.links[0][1][c] == Approx(geo.p[c] + L / 2 * x[c]).margin(1e-12));

@@ -90,7 +90,7 @@ TEST_CASE("malformed files are located and explained") {
   CHECK(error_of(replaced(minimal, "{mobility: joint}}\n      - {name: a1", "{mobility: d}}\n      - {name: a1")) ==
         "robot.yaml:9:105: element p1 has a constant length: mobility d needs a telescopic element");
   CHECK(error_of(replaced(minimal, "kind: point", "kind: pointy")) ==
-        "robot.yaml:4:18: unknown platform kind 'pointy' (point, translating or spatial)");
+        "robot.yaml:4:18: unknown platform kind 'pointy' (point, translating, spatial or nacelle)");
   CHECK(error_of(replaced(minimal, "{l: 0.5}", "{Pi: 0.5}")) == "robot.yaml:3:14: parameter name 'Pi' is reserved");
   CHECK(error_of(replaced(minimal, "{l: 0.5}", "{l: 0.5, l: 1}")) == "robot.yaml:3:22: duplicate parameter 'l'");
   CHECK(error_of(replaced(minimal, "{l: 0.5}", "{l: abc}")) == "robot.yaml:3:17: parameter 'l' must be a numeric literal");
@@ -195,4 +195,118 @@ TEST_CASE("a unit vector written to 6 decimals is normalised without a warning")
                   &warnings);
   REQUIRE(warnings.size() == 1);
   CHECK(warnings[0] == "robot.yaml:8:72: warning: joint axis is not a unit vector; it is normalised");
+}
+
+TEST_CASE("a nacelle is read into its parts, links, tool and home x") {
+  const Model m = read_robot_text(robot_text("quattro"), "quattro.yaml");
+  CHECK(m.platform.kind == PlatformKind::nacelle);
+  const Nacelle& nc = m.platform.nacelle;
+  CHECK(to_double(nc.axis[2]) == 1.0);
+  CHECK(to_double(nc.length.subs(GiNaC::exmap{{m.parameters[3].symbol, exact_from_double(0.12)}})) == 0.12);
+  REQUIRE(nc.links.size() == 2);
+  CHECK(to_double(nc.links[0].offset[1]) == 0.0);
+  CHECK(to_double(nc.links[1].offset[1]) == 0.05);
+  CHECK(m.legs[0].part == 1);   // right
+  CHECK(m.legs[2].part == -1);  // left
+  CHECK(m.home.x[0] == Approx(std::sqrt(0.5)));
+  CHECK(m.home.x[1] == Approx(std::sqrt(0.5)));
+  // a single link without offset, no tool: the defaults
+  const Model h4 = read_robot_text(replaced(robot_text("h4"), "  tool: {inertia: It}\n", ""), "h4.yaml");
+  CHECK(h4.platform.nacelle.links.size() == 1);
+  CHECK(h4.platform.nacelle.tool_inertia.is_zero());
+  CHECK(to_double(h4.platform.nacelle.tool_ratio) == 1.0);
+}
+
+TEST_CASE("nacelle mistakes are located and explained") {
+  const std::string h4 = robot_text("h4");
+  const std::string quattro = robot_text("quattro");
+  CHECK(error_of(h4) == "no error");
+  CHECK(error_of(quattro) == "no error");
+  // a leg of a nacelle ends on one part, left or right
+  CHECK(error_of(replaced(h4, "    part: right\n", "")) ==
+        "robot.yaml:28:5: leg leg1 of a nacelle needs part: left or right (the part its tip joins)");
+  CHECK(error_of(replaced(h4, "part: right", "part: middle")) ==
+        "robot.yaml:30:11: unknown nacelle part 'middle' (left or right)");
+  CHECK(error_of(replaced(h4, "part: right", "part: [right]")) == "robot.yaml:30:11: leg part must be a scalar");
+  // the axis: a constant non-zero direction
+  CHECK(error_of(replaced(h4, "axis: [0, 0, 1]\n  length", "axis: [0, 0, 0]\n  length")) ==
+        "robot.yaml:17:9: nacelle axis must not be zero");
+  CHECK(error_of(replaced(h4, "axis: [0, 0, 1]\n  length", "axis: [0, 0, Ln]\n  length")) ==
+        "robot.yaml:17:9: nacelle axis must be a constant vector (no parameters)");
+  CHECK(error_of(replaced(h4, "  axis: [0, 0, 1]\n", "")) == "robot.yaml:16:3: platform: missing required key 'axis'");
+  // home x: unit (normalised), perpendicular to the axis, only for a nacelle
+  const std::string x_home = "x: [0.707106781186548, 0.707106781186548, 0]";
+  CHECK(error_of(replaced(h4, x_home, "x: [0.6, 0, 0.8]")) ==
+        "robot.yaml:26:29: home x must be perpendicular to the nacelle axis (x . axis = 0.8)");
+  CHECK(error_of(replaced(h4, x_home, "x: [0, 0, 0]")) == "robot.yaml:26:29: home x must not be zero");
+  CHECK(error_of(replaced(h4, x_home, "x: [1, 0]")) == "robot.yaml:26:29: home x must be a list of 3 numbers");
+  // without x (default [1, 0, 0]) on a nacelle turning about x: at home:
+  CHECK(error_of(replaced(replaced(h4, x_home + ", ", ""), "axis: [0, 0, 1]\n  length", "axis: [1, 0, 0]\n  length")) ==
+        "robot.yaml:26:7: home x (default [1, 0, 0]) must be perpendicular to the nacelle axis (x . axis = 1)");
+  // mass: and inertia: belong to the parts and the links
+  CHECK(error_of(replaced(h4, "  kind: nacelle\n", "  kind: nacelle\n  mass: 1\n")) ==
+        "robot.yaml:17:3: a nacelle has no mass of its own: give its parts' and links' masses (parts:, links:)");
+  CHECK(error_of(replaced(h4, "  kind: nacelle\n", "  kind: nacelle\n  inertia: [[1, 0, 0], [0, 1, 0], [0, 0, 1]]\n")) ==
+        "robot.yaml:17:3: a nacelle has no inertia of its own: give its links' inertias and the tool's (links:, tool:)");
+  // links: at least one; every link after the first has an offset; the first one's is 0
+  CHECK(error_of(replaced(h4, "  links:\n    - {mass: mc, inertia: mc*Ln^2/12}\n", "")) ==
+        "robot.yaml:16:3: platform: missing required key 'links'");
+  CHECK(error_of(replaced(h4, "  links:\n    - {mass: mc, inertia: mc*Ln^2/12}\n", "  links: []\n")) ==
+        "robot.yaml:22:10: a nacelle needs at least one link: links: [{mass: ..., inertia: ...}, ...]");
+  CHECK(error_of(replaced(quattro, "{offset: [0, 0.05, 0], mass: mc2", "{mass: mc2")) ==
+        "robot.yaml:19:7: nacelle link 2 needs offset: (its midpoint's offset from p, world frame; only the first "
+        "link's midpoint is p)");
+  CHECK(error_of(replaced(quattro, "- {mass: mc, inertia", "- {offset: [0, 0.01, 0], mass: mc, inertia")) ==
+        "robot.yaml:18:16: the first link's midpoint is p: its offset is 0");
+  CHECK(error_of(replaced(h4, "- {mass: mc, inertia", "- {mas: mc, inertia")) ==
+        "robot.yaml:23:8: unknown key 'mas' in nacelle link (did you mean 'mass'?)");
+  // the parts, the tool
+  CHECK(error_of(replaced(h4, "    right: {mass: mpart}\n", "")) ==
+        "robot.yaml:20:5: nacelle parts: missing required key 'right'");
+  CHECK(error_of(replaced(h4, "tool: {inertia: It}", "tool: {inertia: It, ratio: 0}")) ==
+        "robot.yaml:24:30: tool ratio must not be zero");
+  CHECK(error_of(replaced(h4, "length: Ln", "length: 0")) == "robot.yaml:18:11: nacelle length must be positive (it is 0.000000)");
+  // a nacelle moves in space
+  CHECK(error_of(replaced(h4, "gravity: [0, 0, -g0]\n", "gravity: [0, 0, -g0]\nplane: [0, 0, 1]\n")) ==
+        "robot.yaml:17:9: a nacelle moves in space: remove plane:");
+}
+
+TEST_CASE("a nacelle's non-unit axis and home x are normalised with a warning") {
+  const std::string h4 = robot_text("h4");
+  std::vector<std::string> warnings;
+  const Model m = read_robot_text(replaced(h4, "axis: [0, 0, 1]\n  length", "axis: [0, 0, 2]\n  length"), "robot.yaml",
+                                  &warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "robot.yaml:17:9: warning: nacelle axis is not a unit vector; it is normalised");
+  CHECK(to_double(m.platform.nacelle.axis[2]) == 1.0);
+  warnings.clear();
+  const Model mx = read_robot_text(replaced(h4, "x: [0.707106781186548, 0.707106781186548, 0]", "x: [2, 2, 0]"),
+                                   "robot.yaml", &warnings);
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "robot.yaml:26:29: warning: home x is not a unit vector; it is normalised");
+  CHECK(mx.home.x[0] == Approx(std::sqrt(0.5)));
+  // six decimals pass quietly
+  warnings.clear();
+  read_robot_text(replaced(h4, "x: [0.707106781186548, 0.707106781186548, 0]", "x: [0.707107, 0.707107, 0]"),
+                  "robot.yaml", &warnings);
+  CHECK(warnings.empty());
+}
+
+TEST_CASE("nacelle keys on another platform kind, and other kinds' keys on a nacelle, are errors") {
+  const std::string delta = robot_text("delta");
+  for (const char* key : {"axis: [0, 0, 1]", "length: 0.1", "parts: {}", "links: []", "tool: {inertia: 0}"}) {
+    INFO(key);
+    const std::string name = std::string(key).substr(0, std::string(key).find(':'));
+    CHECK(error_of(replaced(delta, "{kind: translating, mass: mP}",
+                            std::string("{kind: translating, mass: mP, ") + key + "}")) ==
+          "robot.yaml:11:41: " + name + ": is for a nacelle platform (kind: nacelle)");
+  }
+  CHECK(error_of(replaced(delta, "    base: [0.20, 0, 0]\n", "    base: [0.20, 0, 0]\n    part: left\n")) ==
+        "robot.yaml:16:5: part: is for a leg of a nacelle platform");
+  CHECK(error_of(replaced(delta, "home: {p: [0, 0, -0.45], ", "home: {p: [0, 0, -0.45], x: [1, 0, 0], ")) ==
+        "robot.yaml:12:26: home x needs a nacelle platform");
+  // and a nacelle has no home R
+  CHECK(error_of(replaced(robot_text("h4"), "home: {p: [0, 0, -0.70], ",
+                          "home: {p: [0, 0, -0.70], R: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], ")) ==
+        "robot.yaml:26:29: home R needs a spatial platform");
 }

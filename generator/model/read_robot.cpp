@@ -312,10 +312,11 @@ class Reader {
     Platform& p = m.platform;
     Nacelle& nc = p.nacelle;
     if (m.planar()) fail(map.get("kind"), "a nacelle moves in space: remove plane:");
-    for (const char* key : {"mass", "inertia"})
-      if (map.has(key))
-        fail(map.key_node(key), std::string("a nacelle has no ") + key +
-                                    " of its own: give its parts' and links' masses (parts:, links:)");
+    if (map.has("mass"))
+      fail(map.key_node("mass"), "a nacelle has no mass of its own: give its parts' and links' masses (parts:, links:)");
+    if (map.has("inertia"))
+      fail(map.key_node("inertia"),
+           "a nacelle has no inertia of its own: give its links' inertias and the tool's (links:, tool:)");
     nc.axis = unit_vec3(map.required("axis"), "nacelle axis");
     nc.length = positive_expr(map.required("length"), "nacelle length", false);
     const YAML::Node parts = map.required("parts");
@@ -340,7 +341,8 @@ class Reader {
           for (const auto& c : link.offset)
             if (!c.is_zero()) fail(lm.get("offset"), "the first link's midpoint is p: its offset is 0");
       } else if (j > 0) {
-        fail(links[j], "a second link needs offset: (its midpoint from p, world frame)");
+        fail(links[j], fmt::format("nacelle link {} needs offset: (its midpoint's offset from p, world frame; only "
+                                   "the first link's midpoint is p)", j + 1));
       }
       if (lm.has("mass")) link.mass = positive_expr(lm.get("mass"), "nacelle link mass", true);
       if (lm.has("inertia")) link.inertia = positive_expr(lm.get("inertia"), "nacelle link inertia", true);
@@ -565,7 +567,7 @@ class Reader {
       for (int k = 0; k < 3; ++k) m.home.x[k] = number(x[k]);
     }
     if (m.platform.kind == PlatformKind::nacelle) {
-      // x unit (normalised quietly to 1e-6, as a direction) and perpendicular to the axis
+      // x unit (normalised; a warning when off by more than 1e-6, as for a direction) and perpendicular to the axis
       const auto& x = m.home.x;
       const double norm = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
       const YAML::Node where = map.has("x") ? map.get("x") : n;
@@ -575,7 +577,8 @@ class Reader {
       double along = 0;
       for (int k = 0; k < 3; ++k) along += m.home.x[k] * at_defaults(m.platform.nacelle.axis[k]);
       if (std::fabs(along) > 1e-9)
-        fail(where, fmt::format("home x must be perpendicular to the nacelle axis (x . axis = {:g})", along));
+        fail(where, fmt::format("home x{} must be perpendicular to the nacelle axis (x . axis = {:g})",
+                                map.has("x") ? "" : " (default [1, 0, 0])", along));
     }
     if (map.has("branches")) {
       const YAML::Node b = map.get("branches");

@@ -52,7 +52,7 @@ legs:
 }  // namespace
 
 TEST_CASE("every bundled robot closes and has full rank at home and near it") {
-  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart"}) {
+  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart", "h4", "quattro"}) {
     INFO(robot);
     const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
     const Generated g = generate(m, {}, "x");
@@ -178,4 +178,34 @@ TEST_CASE("the near-home poses scale with the robot, and a failure there says ho
         "robot.yaml:8:5: leg leg1 does not close at a pose near home, 0.0105 m from it (the near-home poses are "
         "seeded: each in-plane coordinate of p within 0.014 m of home, 2% of the shortest leg (0.7 m at home)): "
         "its last element is too short to reach the tip; move home: further inside the workspace");
+}
+
+TEST_CASE("a nacelle's home that its legs cannot reach, or where a leg is singular, is an error at that leg") {
+  const std::string h4 = robot_text("h4");
+  CHECK(home_error(h4) == "no error");
+  // the nacelle 1.5 m below the base: out of every leg's reach (lp + la = 1.1 m)
+  CHECK(home_error(replaced(h4, "home: {p: [0, 0, -0.70]", "home: {p: [0, 0, -1.5]")) ==
+        "robot.yaml:28:5: leg leg1 does not close at the home pose: it cannot reach its tip (the tip is out of "
+        "its workspace)");
+  // p moved towards legs 1 and 2 (right part): they reach their tips, leg3's (left part, at
+  // J_left + b = p - (L/2) x + b) is 0.82 m from the circle of its elbow, la = 0.8
+  CHECK(home_error(replaced(h4, "home: {p: [0, 0, -0.70]", "home: {p: [0.45, 0.45, -0.8]")) ==
+        "robot.yaml:50:5: leg leg3 does not close at the home pose: it cannot reach its tip (the tip is out of "
+        "its workspace)");
+  // leg1 (right part) stretched straight down at home: x = [1, 0, 0], L = 0.125, b = [0.0625, 0, 0] put its
+  // tip p + b + (L/2) x at [0.25, 0, -1], right below its base [0.25, 0, 0], at lp + la = 0.25 + 0.75
+  std::string singular = replaced(h4, "Ln: 0.12", "Ln: 0.125");
+  singular = replaced(singular, "x: [0.707106781186548, 0.707106781186548, 0]", "x: [1, 0, 0]");
+  singular = replaced(singular, "home: {p: [0, 0, -0.70]", "home: {p: [0.125, 0, -1]");
+  singular = replaced(singular, "base: [0.275, 0, 0]", "base: [0.25, 0, 0]");
+  singular = replaced(singular, "attach: [0.06, 0, 0]", "attach: [0.0625, 0, 0]");
+  singular = replaced(singular, "name: p1, type: bar, length: lp", "name: p1, type: bar, length: 0.25");
+  singular = replaced(singular, "name: a1, type: bar, length: la", "name: a1, type: bar, length: 0.75");
+  CHECK(home_error(singular) == "robot.yaml:28:5: leg leg1 is singular at the home pose (|x_a1 . y_p1| < 1e-9)");
+  // a home at the edge of leg1's workspace: home closes, a pose near it (p moved, x turned about the axis) does not
+  CHECK(home_error(replaced(h4, "home: {p: [0, 0, -0.70]", "home: {p: [0, 0, -1.0805]")) ==
+        "robot.yaml:28:5: leg leg1 does not close at a pose near home, 0.0241 m and 1.23 degrees from it (the "
+        "near-home poses are seeded: each coordinate of p within 0.022 m of home, 2% of the shortest leg (1.1 m at "
+        "home), x turned about the axis by up to 2.86 degrees): it cannot reach its tip (the tip is out of its "
+        "workspace); move home: further inside the workspace");
 }

@@ -43,9 +43,10 @@ bool static_state_at(const Derivation& d, const std::array<double, 3>& p,
 // How far the near-home poses go, scaled to the robot: each in-plane
 // coordinate of p moves by up to `step`, near_home_fraction of the shortest
 // leg's length at home (the sum of its elements' lengths d), and a spatial
-// platform turns by up to `turn` radians, so that its attach points move by
-// up to about `step` too, never more than near_home_max_turn. The poses are
-// drawn from a fixed seed: the same robot file checks the same poses.
+// platform (a nacelle: about its axis) turns by up to `turn` radians, so
+// that its attach points (a nacelle's leg tips) move by up to about `step`
+// too, never more than near_home_max_turn. The poses are drawn from a fixed
+// seed: the same robot file checks the same poses.
 // (The generated kernel depends only on the home pose itself: the LU's
 // static pivot order is taken there, never at the near-home poses.)
 inline constexpr double near_home_fraction = 0.02;
@@ -53,7 +54,7 @@ inline constexpr double near_home_max_turn = 0.05;  // rad, about 2.9 degrees
 struct NearHome {
   double leg_length = 0;  // m, the shortest leg's at home
   double step = 0;        // m
-  double turn = 0;        // rad; 0 unless the platform is spatial
+  double turn = 0;        // rad; 0 unless the platform is spatial or a nacelle (which turns about its axis)
 };
 NearHome near_home(const Derivation& d, const NumericInputs& home);
 

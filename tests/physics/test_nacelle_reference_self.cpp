@@ -11,7 +11,7 @@
 //  4. At rest its Γ is the statics of the potential energy: Γ = J_fd⁻ᵀ ∇_X V_fd,
 //     i.e. Γ_i = ∂V/∂q_i by central differences.
 //  5. Its wrench obeys virtual work: J_fdᵀ (Γ_W − Γ_0) = −W.
-#include "nacelle_model.hpp"
+#include "nacelle_checks.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -25,63 +25,6 @@ using namespace kedyn_physics::nacelle;
 
 #define NACELLE_DESCS H4Desc, QuattroDesc
 
-namespace {
-
-bool trajectory_regular(const Desc& d, const Lissajous4& L, double min_cond = 0.015) {
-  for (int k = 0; k < 200; ++k) {
-    State st;
-    if (!L.state(d, L.period() * k / 200.0, st) || st.min_cond() < min_cond) return false;
-  }
-  return true;
-}
-
-template <class D>
-std::vector<Desc> param_sets(std::mt19937& rng, const Lissajous4& L) {
-  const D d{};
-  std::vector<Desc> v = {d, d.without_friction(), d.without_friction().without_rotor()};
-  while (v.size() < 5) {
-    const Desc q = perturbed(rng, d, 0.25);
-    if (trajectory_regular(q, L)) v.push_back(q);
-  }
-  return v;
-}
-
-struct Power {
-  double max_rel = 0.0, max_term = 0.0;
-  int samples = 0, failed = 0;
-};
-
-// Γ·q̇ + W·Ẋ − dE/dt − P_friction along L; idm(st, gamma) -> status.
-template <class Idm>
-Power power_balance(const Desc& d, const Lissajous4& L, const Idm& idm, const double* w, int n = 60) {
-  Power pw;
-  const double h = 1e-3;
-  for (int k = 0; k < n; ++k) {
-    const double t = L.period() * (k + 0.5) / n;
-    State st;
-    if (!L.state(d, t, st)) { ++pw.failed; continue; }
-    double g[4];
-    if (idm(st, g) != 0) { ++pw.failed; continue; }
-    const double dE = central_diff8(
-        [&](double tt) {
-          State y;
-          L.state(d, tt, y);
-          const Energies e = energies(d, y);
-          return e.T + e.V;
-        },
-        t, h);
-    const double Pin = input_power(g, st) + (w ? wrench_power(w, st) : 0.0);
-    const double Pd = dissipated_power(d, st);
-    const double term = std::max({std::abs(Pin), std::abs(dE), Pd});
-    const double res = std::abs(Pin - dE - Pd);
-    pw.max_rel = (res == res) ? std::max(pw.max_rel, res / term) : HUGE_VAL;
-    pw.max_term = std::max(pw.max_term, term);
-    ++pw.samples;
-  }
-  return pw;
-}
-
-}  // namespace
 
 TEMPLATE_TEST_CASE("nacelle oracle: IK rates and accelerations are the time derivatives of its positions",
                    "[physics][nacelle][oracle][kinematics]", NACELLE_DESCS) {
@@ -159,7 +102,7 @@ TEMPLATE_TEST_CASE("nacelle oracle: Kane's Gamma obeys the power balance", "[phy
                    NACELLE_DESCS) {
   std::mt19937 rng(4402u);
   Lissajous4 L;
-  const auto sets = param_sets<TestType>(rng, L);
+  const auto sets = param_sets(rng, TestType{}, L);
   double worst = 0.0, worst_w = 0.0;
   for (const Desc& d : sets) {
     for (double speed : {1.0, 2.0}) {

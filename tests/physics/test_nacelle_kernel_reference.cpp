@@ -1,0 +1,99 @@
+// The generated nacelle kernels (h4, quattro: one row each) against the
+// independent oracle (nacelle_model.hpp: Kane's equations in the pose
+// coordinates (p, ψ)) on seeded random consistent states near home, moving
+// and at rest, for the robot file's parameters, friction off, the rotors off,
+// and perturbed parameter sets (every parameter scaled by 0.7 .. 1.3); C ABI
+// (params array, NULL = defaults) equal to the C++ entry point to the bit.
+#include "nacelle_kernel_access.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+using namespace kedyn_physics::nacelle;
+
+namespace {
+constexpr double tol = 1e-9;  // relative, ‖Γ_kernel − Γ_oracle‖∞ / ‖Γ_oracle‖∞
+}
+
+TEMPLATE_TEST_CASE("nacelle kernel idm against the oracle on random consistent states",
+                   "[physics][nacelle][reference]", KEDYN_NACELLE_ROBOTS) {
+  using K = TestType;
+  std::mt19937 rng(5501u);
+  const Desc d0 = K::desc();
+  std::vector<std::pair<const char*, Desc>> sets = {{"file parameters", d0},
+                                                    {"friction off", d0.without_friction()},
+                                                    {"rotors off", d0.without_rotor()},
+                                                    {"perturbed 1", perturbed(rng, d0)},
+                                                    {"perturbed 2", perturbed(rng, d0)},
+                                                    {"perturbed 3, friction off", perturbed(rng, d0).without_friction()}};
+  double worst_all = 0.0;
+  int abi_differ = 0, n_all = 0;
+  for (const auto& [label, d] : sets) {
+    double worst = 0.0, worst_rest = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      const bool moving = k % 5 != 0;
+      State st;
+      REQUIRE(random_state(rng, d, st, moving ? 1.0 : 0.0, moving ? 10.0 : 0.0));
+      double gk[4], gc[4], gr[4];
+      REQUIRE(K::idm(st, d, gk) == 0);
+      REQUIRE(K::idm_c(st, d, gc) == 0);
+      REQUIRE(reference_idm_state(st, d, gr) == 0);
+      for (int i = 0; i < 4; ++i)
+        if (!(gk[i] == gc[i])) ++abi_differ;
+      (moving ? worst : worst_rest) = std::max(moving ? worst : worst_rest, rel_dev(gk, gr, 4));
+      ++n_all;
+    }
+    std::printf("[nacelle %s] kernel vs oracle, %-28s max rel dev moving %.3e, at rest %.3e\n", K::name, label,
+                worst, worst_rest);
+    worst_all = std::max({worst_all, worst, worst_rest});
+  }
+  // NULL parameters are the defaults.
+  {
+    State st;
+    REQUIRE(random_state(rng, d0, st));
+    double g1[4], g2[4];
+    REQUIRE(K::idm(st, d0, g1) == 0);
+    REQUIRE(K::idm_raw_c(st.s.data(), st.sd.data(), st.sdd.data(), nullptr, g2) == 0);
+    for (int i = 0; i < 4; ++i) CHECK(g1[i] == g2[i]);
+  }
+  std::printf("[nacelle %s] kernel vs oracle: %d states, max rel dev %.3e; C ABI differs on %d entries\n", K::name,
+              n_all, worst_all, abi_differ);
+  CHECK(worst_all <= tol);
+  CHECK(abi_differ == 0);
+}
+
+TEMPLATE_TEST_CASE("nacelle kernel: each parameter moves Gamma as the oracle says",
+                   "[physics][nacelle][reference][params]", KEDYN_NACELLE_ROBOTS) {
+  // Every parameter alone doubled (lengths: +10 %): the kernel follows the oracle (a parameter
+  // the kernel read wrongly or ignored would show here), on moving states.
+  using K = TestType;
+  std::mt19937 rng(5502u);
+  const Desc d0 = K::desc();
+  const int np = d0.n_params();
+  double worst = 0.0, min_effect = HUGE_VAL;
+  for (int j = 0; j < np; ++j) {
+    Desc d = d0;
+    double* q[32];
+    d.param_ptrs(q);
+    *q[j] *= (j >= 1 && j <= 3) ? 1.1 : 2.0;  // lp, la, Ln: keep the workspace near home reachable
+    for (int k = 0; k < 20; ++k) {
+      State st;
+      REQUIRE(random_state(rng, d, st));
+      double gk[4], gr[4], g0[4];
+      REQUIRE(K::idm(st, d, gk) == 0);
+      REQUIRE(reference_idm_state(st, d, gr) == 0);
+      REQUIRE(reference_idm_state(st, d0, g0) == 0);  // the same state (geometry may differ: only a measure)
+      worst = std::max(worst, rel_dev(gk, gr, 4));
+      if (k == 0) min_effect = std::min(min_effect, rel_dev(g0, gr, 4));
+    }
+  }
+  std::printf("[nacelle %s] %d parameters doubled one at a time: kernel vs oracle max rel dev %.3e "
+              "(smallest effect of a doubling on Gamma %.3e)\n",
+              K::name, np, worst, min_effect);
+  CHECK(worst <= tol);
+}

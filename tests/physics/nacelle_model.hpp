@@ -18,7 +18,7 @@
 //     written into the kernel's arrays;
 //   * kinetic and potential energy and the friction power from the bodies'
 //     positions and velocities (angles, cos/sin, rod end points);
-//   * reference_idm(): Kane's equations in the minimal task coordinates
+//   * reference_idm() (reference_balance() without the solve): Kane's equations in the minimal task coordinates
 //     X = (p, ψ): J_qᵀ Γ = Σ_bodies [G_bᵀ m (S̈ − g) + H_bᵀ (I ω̇ + ω × I ω)]
 //     + friction − W, with the partial velocities G_b = ∂Ṡ/∂Ẋ,
 //     H_b = ∂ω/∂Ẋ and J_q = ∂q/∂Ẋ (q̇ = J_q Ẋ), solved by a 4×4 LU;
@@ -397,8 +397,10 @@ inline double wrench_power(const double* w, const State& st) {
 // points: r = la x_a, ṙ = Ḃ − Ȧ, r̈ = B̈ − Ä, ω_a = r × ṙ / la², ω̇_a = r × r̈ / la².
 // wrench: (f at p, moment about z) applied by the environment, or nullptr.
 // Returns 0, 1 (some |x_a·y_p| < threshold) or 2 (platform measure < threshold).
-inline int reference_idm(const double* s, const double* sd, const double* sdd, const Desc& d, double* gamma,
-                         const double* wrench = nullptr) noexcept {
+// reference_balance() gives J_q and the right-hand side Q of J_qᵀ Γ = Q (no
+// solve; also at a platform singularity), reference_idm() solves it.
+inline int reference_balance(const double* s, const double* sd, const double* sdd, const Desc& d, Mat4& Jq, Vec4& Q,
+                             const double* wrench = nullptr) noexcept {
   const Vec3 g(0.0, 0.0, -d.g0);
   const Vec3 ez = Vec3::UnitZ();
   const double h = 0.5 * d.Ln;
@@ -410,8 +412,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
   const double psid = ez.dot(x.cross(load3(sd, off_x)));
   const double psidd = ez.dot(x.cross(load3(sdd, off_x)));
 
-  Mat4 Jq;         // q̇ = Jq Ẋ
-  Vec4 Q = Vec4::Zero();  // J_qᵀ Γ
+  Q = Vec4::Zero();  // J_qᵀ Γ; Jq: q̇ = Jq Ẋ
   Vec3 xa_all[n_legs];
   Vec3 yp_all[n_legs], Add_all[n_legs], xp_all[n_legs];
   double qd_all[n_legs], qdd_all[n_legs];
@@ -421,10 +422,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
     const Vec3 xa = load3(s, off_rod(i)).normalized();
     const Vec3 yp = z.cross(xp);
     const double kap = xa.dot(yp);
-    if (!(std::abs(kap) >= threshold * yp.norm())) {
-      for (int k = 0; k < n_actuators; ++k) gamma[k] = 0.0;
-      return 1;
-    }
+    if (!(std::abs(kap) >= threshold * yp.norm())) return 1;
     const double sg = d.part[i];
     Vec4 row;
     row << xa, sg * h * t.dot(xa);
@@ -436,10 +434,7 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
     qdd_all[i] = z.dot(xp.cross(load3(sdd, off_arm(i))));
     Add_all[i] = d.lp * (qdd_all[i] * yp - qd_all[i] * qd_all[i] * xp);
   }
-  if (!(platform_measure(d, xa_all, t) >= threshold)) {
-    for (int k = 0; k < n_actuators; ++k) gamma[k] = 0.0;
-    return 2;
-  }
+  const int status = platform_measure(d, xa_all, t) >= threshold ? 0 : 2;
 
   for (int i = 0; i < n_legs; ++i) {
     const Vec3 z = d.axis(i);
@@ -490,6 +485,18 @@ inline int reference_idm(const double* s, const double* sd, const double* sdd, c
   if (wrench != nullptr) {
     Q.head<3>() -= Vec3(wrench[0], wrench[1], wrench[2]);
     Q(3) -= wrench[3];
+  }
+  return status;
+}
+
+inline int reference_idm(const double* s, const double* sd, const double* sdd, const Desc& d, double* gamma,
+                         const double* wrench = nullptr) noexcept {
+  Mat4 Jq;
+  Vec4 Q;
+  const int status = reference_balance(s, sd, sdd, d, Jq, Q, wrench);
+  if (status != 0) {
+    for (int k = 0; k < n_actuators; ++k) gamma[k] = 0.0;
+    return status;
   }
   const Vec4 G = Jq.transpose().partialPivLu().solve(Q);
   for (int k = 0; k < n_actuators; ++k) gamma[k] = G(k);

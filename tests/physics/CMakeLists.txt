@@ -55,8 +55,9 @@ foreach(fragment ${kedyn_physics_fragments})
 endforeach()
 
 # The external wrench and the Jacobian of every bundled robot: one table-driven
-# suite over per-robot traits (wrench_robots.hpp), linking the five kernels.
-set(kedyn_physics_wrench_kernels kedyn_five_bar kedyn_rrr3 kedyn_delta kedyn_orthoglide kedyn_gough_stewart)
+# suite over per-robot traits (wrench_robots.hpp), linking the seven kernels.
+set(kedyn_physics_wrench_kernels kedyn_five_bar kedyn_rrr3 kedyn_delta kedyn_orthoglide kedyn_gough_stewart
+    kedyn_h4 kedyn_quattro)
 set(kedyn_physics_wrench_ok TRUE)
 foreach(kernel ${kedyn_physics_wrench_kernels})
   if(NOT TARGET ${kernel})

@@ -82,6 +82,19 @@ static_assert(QuattroKernel::n_state == n_state && QuattroKernel::n_rate == n_ra
 static_assert(H4Kernel::n_params == 15 && QuattroKernel::n_params == 17, "parameter counts");
 
 }  // namespace nacelle
+
+// Per-robot namespaces in the other robots' style (kernel_params,
+// reference_idm), for tables that name the oracle by the robot's name
+// (wrench_robots.hpp).
+namespace h4 {
+inline kedyn::h4::Params kernel_params(const nacelle::Desc& d) { return nacelle::H4Kernel::kparams(d); }
+using nacelle::reference_idm;
+}  // namespace h4
+namespace quattro {
+inline kedyn::quattro::Params kernel_params(const nacelle::Desc& d) { return nacelle::QuattroKernel::kparams(d); }
+using nacelle::reference_idm;
+}  // namespace quattro
+
 }  // namespace kedyn_physics
 
 #define KEDYN_NACELLE_ROBOTS kedyn_physics::nacelle::H4Kernel, kedyn_physics::nacelle::QuattroKernel

@@ -32,7 +32,8 @@
 using namespace kedyn_physics::wrench;
 using kedyn_physics::common::uniform;
 
-#define KEDYN_WRENCH_ROBOTS FiveBarRobot, RRR3Robot, DeltaRobot, OrthoglideRobot, GoughStewartRobot
+#define KEDYN_WRENCH_ROBOTS \
+  FiveBarRobot, RRR3Robot, DeltaRobot, OrthoglideRobot, GoughStewartRobot, H4Robot, QuattroRobot
 
 namespace {
 

@@ -38,6 +38,7 @@
 #include "delta_kernel_access.hpp"
 #include "gough_stewart_kernel_access.hpp"
 #include "kernel_access.hpp"  // five-bar
+#include "nacelle_kernel_access.hpp"  // h4, quattro
 #include "orthoglide_kernel_access.hpp"
 #include "rrr3_kernel_access.hpp"
 
@@ -343,6 +344,61 @@ struct GoughStewartRobot {
   static double force_scale(const Params& p) { return p.g0 * (p.mP + 6.0 * (p.mcyl + p.mrod)); }
   static double moment_scale(const Params& p) { return 0.3 * force_scale(p); }  // 0.3 m lever
   static void make_leg_singular(State&, int) {}
+};
+
+// ---------------------------------------------------------------------------
+// Nacelle robots (h4, quattro): wrench (f at p, moment about the nacelle axis
+// z), power f·v + m θ̇; Ẋ = (v, θ̇), θ̇ = (z × x)·ẋ; q_i the angle of p_i about
+// its (normalised) joint axis. One oracle (nacelle_model.hpp) for both.
+// ---------------------------------------------------------------------------
+template <class D>
+struct NacelleRobotBase {
+  using Params = D;
+  using State = nacelle::State;
+  static constexpr int n_legs = 4;
+  static constexpr bool has_leg_singularity = true;
+  static constexpr std::array<int, 4> retained = {0, 1, 2, 3};
+  static constexpr std::array<int, 0> ignored = {};
+
+  static std::vector<Params> param_sets(std::mt19937& rng) {
+    const Params d{};
+    return {d, Params(d.without_friction().without_rotor()), Params(nacelle::perturbed(rng, d)),
+            Params(nacelle::perturbed(rng, d))};
+  }
+  static bool draw(std::mt19937& rng, const Params& p, State& st, bool moving) {
+    return nacelle::random_state(rng, p, st, moving ? 1.0 : 0.0, moving ? 10.0 : 0.0);
+  }
+  static bool at_rest(const State& st, const Params& p, State& out) {
+    return nacelle::pose_state(p, st.m.p, st.m.psi, out);
+  }
+  static double step(int) { return 1e-4; }
+  // k < 3: p + dx e_k; k = 3: the nacelle turned by dx about z.
+  static bool perturbed(const State& st, const Params& p, int k, double dx, State& out) {
+    return nacelle::moved_pose(p, st, k, dx, out);
+  }
+  static double joint_delta(const State& from, const State& to, int i) {
+    return signed_angle(vec_at(from.s, nacelle::off_arm(i)), vec_at(to.s, nacelle::off_arm(i)),
+                        Params{}.axis(i));
+  }
+  static void platform_acc(const State& st, double* xdd) {
+    for (int c = 0; c < 6; ++c) xdd[c] = st.sdd[nacelle::off_p + c];
+  }
+  static double force_scale(const Params& p) { return p.g0 * p.total_mass(); }
+  static double moment_scale(const Params& p) { return 0.1 * force_scale(p); }  // 0.1 m lever
+  // The stretched arm: x_a = x_p (x_a ⟂ y_p, κ = 0).
+  static void make_leg_singular(State& st, int leg) {
+    set_vec(st.s, nacelle::off_rod(leg), vec_at(st.s, nacelle::off_arm(leg)));
+  }
+};
+
+struct H4Robot : NacelleRobotBase<nacelle::H4Desc> {
+  static constexpr const char* name = "h4";
+  KEDYN_WRENCH_KERNEL(h4)
+};
+
+struct QuattroRobot : NacelleRobotBase<nacelle::QuattroDesc> {
+  static constexpr const char* name = "quattro";
+  KEDYN_WRENCH_KERNEL(quattro)
 };
 
 #undef KEDYN_WRENCH_KERNEL

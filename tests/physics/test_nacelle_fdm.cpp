@@ -158,3 +158,31 @@ TEMPLATE_TEST_CASE("nacelle fdm: a simulation keeps T + V - W constant", "[physi
     CHECK(worst < 1e-9 * std::max(t_max, w_max));
   }
 }
+
+// Hidden (not run by default; run with `test_nacelle_fdm "[generator-bug]"`):
+// reproduces a generator bug reported from this branch. The emitted fdm tests
+// det(M)² >= 1e-18 · Π‖column‖², which holds as 0 >= 0 when a column of M is
+// zero (no inertia in some direction), and then divides by det(M) = 0: status
+// ok with NaN, where the kernel's header promises platform_singular and zeros
+// (and SPEC §5: no NaN leaves a kernel with ok). Not nacelle-specific: the
+// Delta's fdm does the same with mp = ma = mP = Irot = 0.
+TEMPLATE_TEST_CASE("nacelle fdm: no inertia in some direction gives platform_singular and zeros",
+                   "[.][physics][nacelle][fdm][generator-bug]", KEDYN_NACELLE_ROBOTS) {
+  using K = TestType;
+  std::mt19937 rng(9903u);
+  Desc d = K::desc();
+  State st;
+  REQUIRE(random_state(rng, d, st));
+  for (int only_tool = 0; only_tool < 2; ++only_tool) {
+    Desc z = d;
+    z.mp = z.ma = z.mpart = z.mc = z.mc2 = z.Irot = 0.0;
+    z.It = only_tool ? 1e-4 : 0.0;  // M = 0, or M = diag(0, 0, 0, k² It)
+    const double g[4] = {1.0, 2.0, 3.0, 4.0};
+    double xdd[6];
+    const int status = K::fdm(st.s.data(), st.sd.data(), g, K::kparams(z), xdd);
+    INFO((only_tool ? "only the tool's inertia" : "no inertia at all") << ": status " << status << ", xdd[0] "
+                                                                       << xdd[0]);
+    CHECK(status == 2);
+    for (double x : xdd) CHECK(x == 0.0);
+  }
+}

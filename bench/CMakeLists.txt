@@ -4,7 +4,7 @@
 # No optimisation flag of its own: the bench and the kernel libraries are
 # compiled with the same flags (those of CMAKE_BUILD_TYPE; Release in
 # scripts/bench.sh), so kernel and reference are compared like for like.
-set(KEDYN_BENCH_ROBOTS five_bar rrr3 delta orthoglide gough_stewart)
+set(KEDYN_BENCH_ROBOTS five_bar rrr3 delta orthoglide gough_stewart h4 quattro)
 add_executable(bench_kernels bench_kernels.cpp)
 target_link_libraries(bench_kernels PRIVATE benchmark::benchmark Eigen3::Eigen)
 foreach(robot ${KEDYN_BENCH_ROBOTS})

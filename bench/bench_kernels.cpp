@@ -36,9 +36,14 @@
 #include "gough_stewart_baked_idm.hpp"
 #include "gough_stewart_idm.hpp"
 #include "gough_stewart_model.hpp"
+#include "h4_baked_idm.hpp"
+#include "h4_idm.hpp"
+#include "nacelle_kernel_access.hpp"
 #include "orthoglide_baked_idm.hpp"
 #include "orthoglide_idm.hpp"
 #include "orthoglide_model.hpp"
+#include "quattro_baked_idm.hpp"
+#include "quattro_idm.hpp"
 #include "rrr3_baked_idm.hpp"
 #include "rrr3_idm.hpp"
 #include "rrr3_model.hpp"
@@ -50,6 +55,17 @@ namespace {
 constexpr int n_states = 64;  // a power of two: the cycle index is i & (n_states - 1)
 constexpr std::uint32_t seed = 2026u;
 constexpr double tolerance = 1e-9;
+
+// The run-time and the --bake kernel of a robot, with one signature.
+#define KEDYN_BENCH_KERNELS(ROBOT)                                                                      \
+  static int kernel(const double* s, const double* sd, const double* sdd, const KernelParams& p,        \
+                    double* g) noexcept {                                                               \
+    return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, p, g));                                       \
+  }                                                                                                     \
+  static int baked(const double* s, const double* sd, const double* sdd, double* g) noexcept {         \
+    static constexpr kedyn::ROBOT##_baked::Params bp{};                                                 \
+    return static_cast<int>(kedyn::ROBOT##_baked::idm(s, sd, sdd, bp, g));                              \
+  }
 
 // One robot: its oracle types, how to draw a consistent state, and the three
 // evaluations with one signature. KEDYN_BENCH_ROBOT fills in the parts that
@@ -70,14 +86,7 @@ constexpr double tolerance = 1e-9;
     kedyn_physics::ROBOT::assign_params(kp, p);                                                         \
     return kp;                                                                                          \
   }                                                                                                     \
-  static int kernel(const double* s, const double* sd, const double* sdd, const KernelParams& p,        \
-                    double* g) noexcept {                                                               \
-    return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, p, g));                                       \
-  }                                                                                                     \
-  static int baked(const double* s, const double* sd, const double* sdd, double* g) noexcept {         \
-    static constexpr kedyn::ROBOT##_baked::Params bp{};                                                 \
-    return static_cast<int>(kedyn::ROBOT##_baked::idm(s, sd, sdd, bp, g));                              \
-  }                                                                                                     \
+  KEDYN_BENCH_KERNELS(ROBOT)                                                                            \
   KEDYN_BENCH_NOINLINE static int reference(const double* s, const double* sd, const double* sdd,     \
                                             const RefParams& p, double* g) noexcept {                   \
     return kedyn_physics::ROBOT::reference_idm(s, sd, sdd, p, g);                                       \
@@ -103,6 +112,30 @@ struct GoughStewart {
     return kedyn_physics::gough_stewart::random_state(rng, st);
   }
 };
+
+// The nacelle robots: one oracle (tests/physics/nacelle_model.hpp, Kane's
+// equations in the pose coordinates with a 4x4 Eigen LU) for both, its
+// description's defaults being each robot file's.
+#define KEDYN_BENCH_NACELLE(NAME, ROBOT, DESC)                                                              \
+  struct NAME {                                                                                             \
+    static constexpr const char* name = #ROBOT;                                                            \
+    static constexpr int na = kedyn::ROBOT::n_actuators;                                                   \
+    using State = kedyn_physics::nacelle::State;                                                           \
+    using RefParams = kedyn_physics::nacelle::DESC;                                                        \
+    using KernelParams = kedyn::ROBOT::Params;                                                             \
+    static_assert(kedyn::ROBOT::n_state == kedyn_physics::nacelle::n_state, "state size");                \
+    static KernelParams kernel_params(const RefParams& p) { return kedyn_physics::ROBOT::kernel_params(p); } \
+    KEDYN_BENCH_KERNELS(ROBOT)                                                                             \
+    KEDYN_BENCH_NOINLINE static int reference(const double* s, const double* sd, const double* sdd,      \
+                                              const RefParams& p, double* g) noexcept {                    \
+      return kedyn_physics::nacelle::reference_idm(s, sd, sdd, p, g);                                      \
+    }                                                                                                      \
+    static bool random(std::mt19937& rng, const RefParams& p, State& st) {                                 \
+      return kedyn_physics::nacelle::random_state(rng, p, st);                                             \
+    }                                                                                                      \
+  };
+KEDYN_BENCH_NACELLE(H4, h4, H4Desc)
+KEDYN_BENCH_NACELLE(Quattro, quattro, QuattroDesc)
 
 // The states and parameters of one robot, built once.
 template <class R>
@@ -254,6 +287,8 @@ std::vector<Case> cases() {
   add_robot<Delta>(c);
   add_robot<Orthoglide>(c);
   add_robot<GoughStewart>(c);
+  add_robot<H4>(c);
+  add_robot<Quattro>(c);
   return c;
 }
 
@@ -263,6 +298,8 @@ void check_all(bool verbose) {
   check_robot<Delta>(verbose);
   check_robot<Orthoglide>(verbose);
   check_robot<GoughStewart>(verbose);
+  check_robot<H4>(verbose);
+  check_robot<Quattro>(verbose);
 }
 
 }  // namespace

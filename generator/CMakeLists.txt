@@ -17,12 +17,15 @@ add_library(kedyn_generator STATIC
   derive/state_residuals.cpp
   derive/accelerations.cpp
   derive/jacobian.cpp
+  derive/from_pose.cpp
   derive/derivation.cpp
   derive/evaluate.cpp
   slp/interpret.cpp
   slp/slp.cpp
   slp/lower.cpp
   slp/lu_solve.cpp
+  slp/cpp_literal.cpp
+  numeric/static_state.cpp
   opt/dead_code.cpp
   opt/static_pivot_lu.cpp
   report/op_count.cpp

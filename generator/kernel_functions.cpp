@@ -39,6 +39,15 @@ const std::vector<KernelFunctionSpec>& kernel_function_specs() {
        "// A is J^T (virtual power: A Gamma + b = 0 is J^T Gamma = -b), so J loses\n"
        "// rank at a platform singularity. leg_singular as in idm, then every J\n"
        "// entry is 0.\n"},
+      {"from_pose", Direction::from_pose, {}, false, true, {"pose", "twist", "accel", "p", "s", "sd", "sdd"},
+       "// Planner front end: the element states s[n_state], sd[n_rate], sdd[n_rate]\n"
+       "// of a platform pose[n_pose], twist[n_twist] and accel[n_twist] (the\n"
+       "// platform's own entries of s, sd, sdd; a point platform's E and its\n"
+       "// derivatives): each leg's inverse kinematics in closed form, in the working\n"
+       "// mode of home: branches, then the rates and accelerations by projection.\n"
+       "// unreachable when a leg cannot reach the pose, leg_singular as in idm; on a\n"
+       "// non-ok status s, sd and sdd are 0.\n",
+       3},
   };
   return specs;
 }
@@ -51,6 +60,8 @@ std::string array_size(const std::string& arg) {
   if (arg == "xdd") return "n_xdd";
   if (arg == "wrench") return "n_wrench";
   if (arg == "J") return "n_actuators * n_dof";
+  if (arg == "pose") return "n_pose";
+  if (arg == "twist" || arg == "accel") return "n_twist";
   throw std::logic_error("array_size: unknown argument " + arg);
 }
 

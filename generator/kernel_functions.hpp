@@ -20,9 +20,10 @@ struct KernelFunctionSpec {
   bool residuals = false;            // check_state: the derivation's residual program
   bool returns_status = true;        // Status (C: int), else void
   // Array arguments in order; "p" is the Params (C ABI: the params array),
-  // the last one is the output. Input arrays are const double*.
+  // the last n_outputs are the outputs. Input arrays are const double*.
   std::vector<std::string> args;
   std::string doc;                   // the header's comment, "// " lines
+  size_t n_outputs = 1;
 };
 
 // A function of one generated kernel: its derivation, its program after all

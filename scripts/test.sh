@@ -15,7 +15,7 @@ cmake --build build -j"$jobs"
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DKEDYN_SANITIZE=ON >/dev/null
 cmake --build build-sanitize -j"$jobs"
-(cd build-sanitize && ctest -j"$jobs" --output-on-failure -R "physics|test_reader|test_slp|test_invalid_input|kernel compiles|cli|example")
+(cd build-sanitize && ctest -j"$jobs" --output-on-failure -R "physics|test_reader|test_slp|test_invalid_input|test_from_pose|test_no_alloc|kernel compiles|cli|example")
 # A bounded fuzzing run of the robot-file reader and the derivation (libFuzzer).
 scripts/fuzz.sh 60
 echo "kedyn: all tests passed"

@@ -58,15 +58,26 @@ add_test(NAME "C consumer: gcc -std=c11, no libstdc++"
          COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DSRC=${CMAKE_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/c_consumer_work -P ${CMAKE_CURRENT_SOURCE_DIR}/c_consumer.cmake)
 
+# Kernel tests over every bundled robot (tests/kernel_table.hpp): each links
+# every kernel and the generator library (for the robot files' home: poses).
+function(kedyn_kernel_table_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE kedyn_generator Catch2::Catch2)
+  foreach(robot_file ${KEDYN_ROBOT_FILES})
+    get_filename_component(robot ${robot_file} NAME_WE)
+    target_link_libraries(${name} PRIVATE kedyn_${robot})
+  endforeach()
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
+  target_compile_definitions(${name} PRIVATE KEDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+endfunction()
 # Non-finite inputs: invalid_input and zeros from every function of every robot.
-add_executable(test_invalid_input test_invalid_input.cpp)
-target_link_libraries(test_invalid_input PRIVATE Catch2::Catch2)
-foreach(robot_file ${KEDYN_ROBOT_FILES})
-  get_filename_component(robot ${robot_file} NAME_WE)
-  target_link_libraries(test_invalid_input PRIVATE kedyn_${robot})
-endforeach()
-target_compile_options(test_invalid_input PRIVATE -Wall -Wextra)
-catch_discover_tests(test_invalid_input TEST_PREFIX "test_invalid_input: ")
+kedyn_kernel_table_test(test_invalid_input)
+# from_pose: closed legs, derivatives, working modes, reach.
+kedyn_kernel_table_test(test_from_pose)
+# No function of any kernel allocates.
+kedyn_kernel_table_test(test_no_alloc)
 
 # find_package(kedyn) + kedyn_generate() in a downstream C++ project and in a
 # project(x C) one.

@@ -34,9 +34,12 @@ Pose pose_at(const Model& m, double t) {
   const double s[3] = {0.012 * std::sin(1.3 * t), 0.009 * std::sin(0.7 * t + 0.4), 0.011 * std::cos(1.1 * t)};
   for (int k = 0; k < 3; ++k)
     if (!m.planar() || k != m.plane_axis) q.p[k] += s[k];
-  if (m.platform.kind == PlatformKind::spatial) {
+  if (m.platform.kind == PlatformKind::spatial || m.platform.kind == PlatformKind::nacelle) {
     V axis{0.3, -0.5, 0.8};
     if (m.planar()) axis = {0, 0, 0}, axis[m.plane_axis] = 1;
+    // a nacelle turns about its axis: x = R x_home
+    if (m.platform.kind == PlatformKind::nacelle)
+      for (int k = 0; k < 3; ++k) axis[k] = kedyn::to_double(m.platform.nacelle.axis[k]);
     const double n = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
     for (double& a : axis) a /= n;
     const double angle = 0.06 * std::sin(0.9 * t), c = std::cos(angle), sn = std::sin(angle);
@@ -67,7 +70,7 @@ std::vector<double> ddt(const F& f, double t, double h = 1e-3) {
 }  // namespace
 
 TEST_CASE("motion constraints of every robot match finite differences of its closures") {
-  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart"}) {
+  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart", "h4", "quattro"}) {
     INFO(robot);
     const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
     const Generated g = generate(m, {}, "x");
@@ -89,6 +92,11 @@ TEST_CASE("motion constraints of every robot match finite differences of its clo
           b = {q.R[0][0] * b[0] + q.R[0][1] * b[1] + q.R[0][2] * b[2], q.R[1][0] * b[0] + q.R[1][1] * b[1] + q.R[1][2] * b[2],
                q.R[2][0] * b[0] + q.R[2][1] * b[1] + q.R[2][2] * b[2]};
         if (m.platform.kind == PlatformKind::point) b = {0, 0, 0};
+        if (m.platform.kind == PlatformKind::nacelle) {  // from the part's joint J = p + part (L/2) R x_home
+          const double half = leg.part * AtDefaults(m)(m.platform.nacelle.length) / 2;
+          for (int k = 0; k < 3; ++k)
+            b[k] += half * (q.R[k][0] * m.home.x[0] + q.R[k][1] * m.home.x[1] + q.R[k][2] * m.home.x[2]);
+        }
         for (int k = 0; k < 3; ++k) out.push_back(q.p[k] + b[k]);
       }
       return out;

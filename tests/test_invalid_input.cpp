@@ -14,27 +14,24 @@
 #include <cstdio>
 #include <type_traits>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "delta_idm.hpp"
-#include "five_bar_idm.hpp"
-#include "gough_stewart_idm.hpp"
-#include "orthoglide_idm.hpp"
-#include "rrr3_idm.hpp"
+#include "kernel_table.hpp"
 
 namespace {
 
-enum Arg { S, SD, SDD, GAMMA, XDD, WRENCH, PARAMS, n_args };
+enum Arg { S, SD, SDD, GAMMA, XDD, WRENCH, PARAMS, POSE, TWIST, ACCEL, n_args };
 
 // One kernel function through the C ABI: args[a] points at the arrays, out is written.
 struct Function {
   std::string name;
   std::vector<Arg> reads;
   int n_out;
-  int (*call)(const std::vector<double>* in, double* out);
+  std::function<int(const std::vector<double>* in, double* out)> call;
 };
 
 struct Robot {
@@ -43,60 +40,49 @@ struct Robot {
   std::vector<Function> functions;
 };
 
-#define KEDYN_ROBOT(R, NAME)                                                                                        \
-  Robot{#R,                                                                                                        \
-        {KEDYN_##NAME##_N_STATE, KEDYN_##NAME##_N_RATE, KEDYN_##NAME##_N_RATE, KEDYN_##NAME##_N_ACTUATORS,         \
-         KEDYN_##NAME##_N_XDD, KEDYN_##NAME##_N_WRENCH, KEDYN_##NAME##_N_PARAMS},                                  \
-        {{"idm", {S, SD, SDD, PARAMS}, KEDYN_##NAME##_N_ACTUATORS,                                                 \
-          [](const std::vector<double>* a, double* o) {                                                           \
-            return kedyn_##R##_idm(a[S].data(), a[SD].data(), a[SDD].data(), a[PARAMS].data(), o);                \
-          }},                                                                                                      \
-         {"fdm", {S, SD, GAMMA, PARAMS}, KEDYN_##NAME##_N_XDD,                                                     \
-          [](const std::vector<double>* a, double* o) {                                                           \
-            return kedyn_##R##_fdm(a[S].data(), a[SD].data(), a[GAMMA].data(), a[PARAMS].data(), o);              \
-          }},                                                                                                      \
-         {"accelerations", {S, SD, XDD, PARAMS}, KEDYN_##NAME##_N_RATE,                                            \
-          [](const std::vector<double>* a, double* o) {                                                           \
-            return kedyn_##R##_accelerations(a[S].data(), a[SD].data(), a[XDD].data(), a[PARAMS].data(), o);      \
-          }},                                                                                                      \
-         {"idm_wrench", {S, SD, SDD, WRENCH, PARAMS}, KEDYN_##NAME##_N_ACTUATORS,                                  \
-          [](const std::vector<double>* a, double* o) {                                                           \
-            return kedyn_##R##_idm_wrench(a[S].data(), a[SD].data(), a[SDD].data(), a[PARAMS].data(),             \
-                                          a[WRENCH].data(), o);                                                    \
-          }},                                                                                                      \
-         {"fdm_wrench", {S, SD, GAMMA, WRENCH, PARAMS}, KEDYN_##NAME##_N_XDD,                                      \
-          [](const std::vector<double>* a, double* o) {                                                           \
-            return kedyn_##R##_fdm_wrench(a[S].data(), a[SD].data(), a[GAMMA].data(), a[PARAMS].data(),           \
-                                          a[WRENCH].data(), o);                                                    \
-          }},                                                                                                      \
-         {"jacobian", {S, PARAMS}, KEDYN_##NAME##_N_ACTUATORS * KEDYN_##NAME##_N_DOF,                              \
-          [](const std::vector<double>* a, double* o) {                                                           \
-            return kedyn_##R##_jacobian(a[S].data(), a[PARAMS].data(), o);                                        \
-          }}}}
-
-// The parameters' defaults, as the C ABI's array.
-template <class P>
-std::vector<double> defaults(int n) {
-  static_assert(std::is_standard_layout<P>::value, "Params is a plain struct of doubles");
-  const P p{};
-  std::vector<double> a(static_cast<size_t>(n));
-  if (n > 0) std::memcpy(a.data(), &p, sizeof(double) * a.size());
-  return a;
+Robot robot_of(const KernelAbi& k) {
+  Robot r{k.name, {k.n_state, k.n_rate, k.n_rate, k.n_actuators, k.n_xdd, k.n_wrench, k.n_params, k.n_pose,
+                   k.n_twist, k.n_twist}, {}};
+  using V = const std::vector<double>*;
+  r.functions = {
+      {"idm", {S, SD, SDD, PARAMS}, k.n_actuators,
+       [k](V a, double* o) { return k.idm(a[S].data(), a[SD].data(), a[SDD].data(), a[PARAMS].data(), o); }},
+      {"fdm", {S, SD, GAMMA, PARAMS}, k.n_xdd,
+       [k](V a, double* o) { return k.fdm(a[S].data(), a[SD].data(), a[GAMMA].data(), a[PARAMS].data(), o); }},
+      {"accelerations", {S, SD, XDD, PARAMS}, k.n_rate,
+       [k](V a, double* o) { return k.accelerations(a[S].data(), a[SD].data(), a[XDD].data(), a[PARAMS].data(), o); }},
+      {"idm_wrench", {S, SD, SDD, WRENCH, PARAMS}, k.n_actuators,
+       [k](V a, double* o) {
+         return k.idm_wrench(a[S].data(), a[SD].data(), a[SDD].data(), a[PARAMS].data(), a[WRENCH].data(), o);
+       }},
+      {"fdm_wrench", {S, SD, GAMMA, WRENCH, PARAMS}, k.n_xdd,
+       [k](V a, double* o) {
+         return k.fdm_wrench(a[S].data(), a[SD].data(), a[GAMMA].data(), a[PARAMS].data(), a[WRENCH].data(), o);
+       }},
+      {"jacobian", {S, PARAMS}, k.n_actuators * k.n_dof,
+       [k](V a, double* o) { return k.jacobian(a[S].data(), a[PARAMS].data(), o); }},
+      // from_pose's three outputs s, sd, sdd, contiguous in o
+      {"from_pose", {POSE, TWIST, ACCEL, PARAMS}, k.n_state + 2 * k.n_rate,
+       [k](V a, double* o) {
+         return k.from_pose(a[POSE].data(), a[TWIST].data(), a[ACCEL].data(), a[PARAMS].data(), o, o + k.n_state,
+                            o + k.n_state + k.n_rate);
+       }}};
+  return r;
 }
 
 const std::vector<Robot>& robots() {
-  static const std::vector<Robot> r = {KEDYN_ROBOT(five_bar, FIVE_BAR), KEDYN_ROBOT(rrr3, RRR3),
-                                       KEDYN_ROBOT(delta, DELTA), KEDYN_ROBOT(orthoglide, ORTHOGLIDE),
-                                       KEDYN_ROBOT(gough_stewart, GOUGH_STEWART)};
+  static const std::vector<Robot> r = [] {
+    std::vector<Robot> out;
+    for (const KernelAbi& k : kernels()) out.push_back(robot_of(k));
+    return out;
+  }();
   return r;
 }
 
 std::vector<double> params_of(const std::string& robot) {
-  if (robot == "five_bar") return defaults<kedyn::five_bar::Params>(KEDYN_FIVE_BAR_N_PARAMS);
-  if (robot == "rrr3") return defaults<kedyn::rrr3::Params>(KEDYN_RRR3_N_PARAMS);
-  if (robot == "delta") return defaults<kedyn::delta::Params>(KEDYN_DELTA_N_PARAMS);
-  if (robot == "orthoglide") return defaults<kedyn::orthoglide::Params>(KEDYN_ORTHOGLIDE_N_PARAMS);
-  return defaults<kedyn::gough_stewart::Params>(KEDYN_GOUGH_STEWART_N_PARAMS);
+  for (const KernelAbi& k : kernels())
+    if (k.name == robot) return k.params;
+  return {};
 }
 
 bool all_finite(const std::vector<double>& v) {
@@ -116,12 +102,12 @@ TEST_CASE("a non-finite input gives invalid_input and zeros, or has no effect wh
     int invalid = 0, unread = 0, baselines = 0;
     for (int trial = 0; trial < 3; ++trial) {
       std::vector<double> in[n_args];
-      for (int a = 0; a < PARAMS; ++a) {
+      for (int a = 0; a < n_args; ++a) {
+        if (a == PARAMS) continue;
         in[a].resize(static_cast<size_t>(robot.size[a]));
         for (double& v : in[a]) v = u(rng);
       }
       in[PARAMS] = params_of(robot.name);
-      if (in[PARAMS].empty()) in[PARAMS].push_back(0.0);  // a valid pointer for n_params = 0
       for (const Function& f : robot.functions) {
         std::vector<double> base(static_cast<size_t>(f.n_out)), out(base.size());
         const int base_status = f.call(in, base.data());

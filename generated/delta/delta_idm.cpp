@@ -9,6 +9,8 @@
 // coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
 #include "delta_idm.hpp"
 
+#include <cmath>
+
 namespace kedyn::delta {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
@@ -950,7 +952,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t168 = M_fy_a_z * M_fz_a_x - M_fy_a_x * M_fz_a_z;
   const double t169 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t170 = M_fx_a_x * t167 - M_fx_a_y * t168 + M_fx_a_z * t169;
-  if (!(t170 * t170 >= 1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t170 * t170 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double t171 = 1.0 / t170;
   const double t172 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t173 = b_fy * M_fz_a_z - M_fy_a_z * b_fz;
@@ -1923,7 +1925,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t168 = M_fy_a_z * M_fz_a_x - M_fy_a_x * M_fz_a_z;
   const double t169 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t170 = M_fx_a_x * t167 - M_fx_a_y * t168 + M_fx_a_z * t169;
-  if (!(t170 * t170 >= 1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t170 * t170 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double t171 = 1.0 / t170;
   const double t172 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t173 = b_fy * M_fz_a_z - M_fy_a_z * b_fz;
@@ -1997,6 +1999,246 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   J[6] = J_p3_tau_v_x;  // d p3.tau / d v_x
   J[7] = J_p3_tau_v_y;  // d p3.tau / d v_y
   J[8] = J_p3_tau_v_z;  // d p3.tau / d v_z
+  return Status::ok;
+}
+
+Status from_pose(const double* pose, const double* twist, const double* accel, const Params& p, double* s,
+                 double* sd, double* sdd) noexcept {
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double v_x = twist[0];
+  const double v_y = twist[1];
+  const double v_z = twist[2];
+  const double a_x = accel[0];
+  const double a_y = accel[1];
+  const double a_z = accel[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = p_x + p_y + p_z + (v_x + v_y + v_z) + (a_x + a_y + a_z + (p.lp + p.la));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::invalid_input)));
+  // --- inverse kinematics of every leg in closed form (home: branches), then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double w_ik_leg1_x = tip_leg1_x - 0.2;
+  const double t0 = p_z * p_z;
+  const double t1 = w_ik_leg1_x * w_ik_leg1_x;
+  const double wp2_ik_leg1 = t0 + t1;
+  if (!(wp2_ik_leg1 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg1: its tip is on the axis of p1
+  const double t2 = p.la * p.la;
+  const double t3 = p.lp * p.lp;
+  const double c_ik_leg1 = (t1 + (t0 + p_y * p_y) - t2 + t3) * 0.5 / p.lp;
+  const double disc_ik_leg1 = wp2_ik_leg1 - c_ik_leg1 * c_ik_leg1;
+  if (!(disc_ik_leg1 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg1: the tip is out of its workspace
+  const double t4 = std::sqrt(disc_ik_leg1);
+  const double inv_wp2_ik_leg1 = 1.0 / wp2_ik_leg1;
+  const double x_p1_x = inv_wp2_ik_leg1 * (w_ik_leg1_x * c_ik_leg1 - p_z * t4);
+  const double x_p1_z = inv_wp2_ik_leg1 * (p_z * c_ik_leg1 + w_ik_leg1_x * t4);
+  const double t5 = p.lp * x_p1_x;
+  const double t6 = (t5 - w_ik_leg1_x) / p.la;
+  const double x_a1_x = -t6;
+  const double x_a1_y = p_y / p.la;
+  const double t7 = p.lp * x_p1_z;
+  const double x_a1_z = (p_z - t7) / p.la;
+  const double w_ik_leg2_x = tip_leg2_x + 0.1;
+  const double w_ik_leg2_y = tip_leg2_y - 0.173205080756888;
+  const double t8 = w_ik_leg2_x * 0.2499999999999993;
+  const double w_perp_ik_leg2_x = t8 - w_ik_leg2_y * 0.4330127018922195;
+  const double t9 = w_ik_leg2_x * 0.4330127018922195;
+  const double w_perp_ik_leg2_y = w_ik_leg2_y * 0.75 - t9;
+  const double wp2_ik_leg2 = t0 + w_perp_ik_leg2_y * w_perp_ik_leg2_y + w_perp_ik_leg2_x * w_perp_ik_leg2_x;
+  if (!(wp2_ik_leg2 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg2: its tip is on the axis of p2
+  const double t10 = w_ik_leg2_x * w_ik_leg2_x;
+  const double c_ik_leg2 = 0.5 * (t3 + (t0 + (t10 + w_ik_leg2_y * w_ik_leg2_y) - t2)) / p.lp;
+  const double disc_ik_leg2 = wp2_ik_leg2 - c_ik_leg2 * c_ik_leg2;
+  if (!(disc_ik_leg2 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg2: the tip is out of its workspace
+  const double t11 = std::sqrt(disc_ik_leg2);
+  const double inv_wp2_ik_leg2 = 1.0 / wp2_ik_leg2;
+  const double t12 = p_z * t11;
+  const double t13 = inv_wp2_ik_leg2 * (t12 + w_perp_ik_leg2_x * c_ik_leg2 * 2.0);
+  const double x_p2_x = 0.5 * t13;
+  const double x_p2_y = w_perp_ik_leg2_y * (c_ik_leg2 * inv_wp2_ik_leg2) - inv_wp2_ik_leg2 * t12 * 0.866025403784439;
+  const double x_p2_z = inv_wp2_ik_leg2 * (t11 * (w_perp_ik_leg2_y * 3900231685776983.0 - w_perp_ik_leg2_x * 2251799813685248.0) + p_z * c_ik_leg2 * 4503599627370496.0) * 2.220446049250313e-16;
+  const double t14 = p.lp * x_p2_x;
+  const double t15 = (t14 - w_ik_leg2_x) / p.la;
+  const double x_a2_x = -t15;
+  const double t16 = p.lp * x_p2_y;
+  const double t17 = (t16 - w_ik_leg2_y) / p.la;
+  const double x_a2_y = -t17;
+  const double t18 = p.lp * x_p2_z;
+  const double x_a2_z = (p_z - t18) / p.la;
+  const double w_ik_leg3_y = tip_leg3_y + 0.173205080756888;
+  const double w_perp_ik_leg3_x = t8 + 0.4330127018922195 * w_ik_leg3_y;
+  const double w_perp_ik_leg3_y = t9 + 0.75 * w_ik_leg3_y;
+  const double wp2_ik_leg3 = t0 + w_perp_ik_leg3_y * w_perp_ik_leg3_y + w_perp_ik_leg3_x * w_perp_ik_leg3_x;
+  if (!(wp2_ik_leg3 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg3: its tip is on the axis of p3
+  const double c_ik_leg3 = 0.5 * (t3 + (t0 + (t10 + w_ik_leg3_y * w_ik_leg3_y) - t2)) / p.lp;
+  const double disc_ik_leg3 = wp2_ik_leg3 - c_ik_leg3 * c_ik_leg3;
+  if (!(disc_ik_leg3 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg3: the tip is out of its workspace
+  const double t19 = std::sqrt(disc_ik_leg3);
+  const double inv_wp2_ik_leg3 = 1.0 / wp2_ik_leg3;
+  const double t20 = p_z * t19;
+  const double t21 = inv_wp2_ik_leg3 * (t20 + 2.0 * (w_perp_ik_leg3_x * c_ik_leg3));
+  const double x_p3_x = 0.5 * t21;
+  const double x_p3_y = w_perp_ik_leg3_y * (c_ik_leg3 * inv_wp2_ik_leg3) + 0.866025403784439 * (inv_wp2_ik_leg3 * t20);
+  const double x_p3_z = 2.220446049250313e-16 * (inv_wp2_ik_leg3 * (4503599627370496.0 * (p_z * c_ik_leg3) - t19 * (3900231685776983.0 * w_perp_ik_leg3_y + 2251799813685248.0 * w_perp_ik_leg3_x)));
+  const double t22 = p.lp * x_p3_x;
+  const double x_a3_x = (w_ik_leg2_x - t22) / p.la;
+  const double t23 = p.lp * x_p3_y;
+  const double x_a3_y = (w_ik_leg3_y - t23) / p.la;
+  const double t24 = p.lp * x_p3_z;
+  const double x_a3_z = (p_z - t24) / p.la;
+  const double y_p2_z = t13 * 0.25 - 0.866025403784439 * x_p2_y;
+  const double y_p3_z = 0.866025403784439 * x_p3_y + t21 * 0.25;
+  const double t25 = x_p1_x * x_a1_z + x_p1_z * t6;
+  const double t26 = p.lp * t25;
+  if (!(t25 * t25 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_a2_z * y_p2_z + 0.5 * (x_p2_z * t15) - 0.866025403784439 * (x_p2_z * t17);
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_a3_z * y_p3_z - (0.866025403784439 * (x_p3_z * x_a3_y) + 0.5 * (x_p3_z * x_a3_x));
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_a3 . y_p3| < 1e-9
+  const double t27 = (x_a1_z * v_z + x_a1_y * v_y - t6 * v_x) / t26;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double xd_a1_x = inv_d_a1 * (v_x + t7 * t27);
+  const double xd_a1_y = v_y * inv_d_a1;
+  const double xd_a1_z = inv_d_a1 * (v_z - t5 * t27);
+  const double t28 = x_p1_z * t27;
+  const double xd_p1_x = -t28;
+  const double xd_p1_z = x_p1_x * t27;
+  const double u_leg2 = (x_a2_z * v_z - t15 * v_x - t17 * v_y) / kappa_leg2;
+  const double t29 = 2.0 * v_x;
+  const double t30 = t18 * u_leg2;
+  const double xd_a2_x = 0.5 * (inv_d_a1 * (t29 + t30));
+  const double xd_a2_y = xd_a1_y - 0.866025403784439 * (inv_d_a1 * t30);
+  const double t31 = p.lp * y_p2_z;
+  const double t32 = inv_d_a1 * (u_leg2 * t31 - v_z);
+  const double xd_a2_z = -t32;
+  const double t33 = x_p2_z * u_leg2;
+  const double t34 = 0.5 * t33;
+  const double xd_p2_x = -t34;
+  const double xd_p2_y = 0.866025403784439 * t33;
+  const double xd_p2_z = y_p2_z * u_leg2;
+  const double u_leg3 = (x_a3_z * v_z + x_a3_y * v_y + x_a3_x * v_x) / kappa_leg3;
+  const double t35 = t24 * u_leg3;
+  const double xd_a3_x = 0.5 * (inv_d_a1 * (t29 + t35));
+  const double xd_a3_y = xd_a1_y + 0.866025403784439 * (inv_d_a1 * t35);
+  const double t36 = p.lp * y_p3_z;
+  const double t37 = inv_d_a1 * (u_leg3 * t36 - v_z);
+  const double xd_a3_z = -t37;
+  const double t38 = x_p3_z * u_leg3;
+  const double t39 = 0.5 * t38;
+  const double xd_p3_x = -t39;
+  const double t40 = 0.866025403784439 * t38;
+  const double xd_p3_y = -t40;
+  const double xd_p3_z = y_p3_z * u_leg3;
+  const double xd2_p1 = t28 * t28 + xd_p1_z * xd_p1_z;
+  const double a_rel_leg1_x = a_x + t5 * xd2_p1;
+  const double a_rel_leg1_z = t7 * xd2_p1 + a_z;
+  const double xd2_a1 = xd_a1_y * xd_a1_y + xd_a1_z * xd_a1_z + xd_a1_x * xd_a1_x;
+  const double t41 = 1.0 / t26 * (x_a1_z * a_rel_leg1_z + p.la * xd2_a1 - t6 * a_rel_leg1_x + x_a1_y * a_y);
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x + t7 * t41);
+  const double xdd_a1_y = inv_d_a1 * a_y;
+  const double xdd_a1_z = inv_d_a1 * (a_rel_leg1_z - t5 * t41);
+  const double xdd_p1_x = -(x_p1_z * t41 + x_p1_x * xd2_p1);
+  const double xdd_p1_z = x_p1_x * t41 - x_p1_z * xd2_p1;
+  const double xd2_p2 = xd_p2_y * xd_p2_y + t34 * t34 + xd_p2_z * xd_p2_z;
+  const double a_rel_leg2_x = a_x + t14 * xd2_p2;
+  const double a_rel_leg2_y = a_y + t16 * xd2_p2;
+  const double a_rel_leg2_z = a_z + t18 * xd2_p2;
+  const double xd2_a2 = xd_a2_y * xd_a2_y + xd_a2_x * xd_a2_x + t32 * t32;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_z * a_rel_leg2_z - (t15 * a_rel_leg2_x + t17 * a_rel_leg2_y) + p.la * xd2_a2);
+  const double t42 = t18 * udd_leg2;
+  const double xdd_a2_x = 0.5 * (inv_d_a1 * (t42 + 2.0 * a_rel_leg2_x));
+  const double xdd_a2_y = inv_d_a1 * a_rel_leg2_y - 0.866025403784439 * (inv_d_a1 * t42);
+  const double xdd_a2_z = inv_d_a1 * (a_rel_leg2_z - t31 * udd_leg2);
+  const double t43 = x_p2_z * udd_leg2;
+  const double xdd_p2_x = -(0.5 * t43 + x_p2_x * xd2_p2);
+  const double xdd_p2_y = 0.866025403784439 * t43 - x_p2_y * xd2_p2;
+  const double xdd_p2_z = y_p2_z * udd_leg2 - x_p2_z * xd2_p2;
+  const double xd2_p3 = xd_p3_z * xd_p3_z + t39 * t39 + t40 * t40;
+  const double a_rel_leg3_x = a_x + t22 * xd2_p3;
+  const double a_rel_leg3_y = a_y + t23 * xd2_p3;
+  const double a_rel_leg3_z = a_z + t24 * xd2_p3;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_y * xd_a3_y + t37 * t37;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (x_a3_z * a_rel_leg3_z + p.la * xd2_a3 + x_a3_y * a_rel_leg3_y + x_a3_x * a_rel_leg3_x);
+  const double t44 = t24 * udd_leg3;
+  const double xdd_a3_x = 0.5 * (inv_d_a1 * (t44 + 2.0 * a_rel_leg3_x));
+  const double xdd_a3_y = inv_d_a1 * a_rel_leg3_y + 0.866025403784439 * (inv_d_a1 * t44);
+  const double xdd_a3_z = inv_d_a1 * (a_rel_leg3_z - t36 * udd_leg3);
+  const double t45 = x_p3_z * udd_leg3;
+  const double xdd_p3_x = -(0.5 * t45 + x_p3_x * xd2_p3);
+  const double xdd_p3_y = -(x_p3_y * xd2_p3 + 0.866025403784439 * t45);
+  const double xdd_p3_z = y_p3_z * udd_leg3 - x_p3_z * xd2_p3;
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = 0.0;  // p1.x[1]
+  s[2] = x_p1_z;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = x_a1_z;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = x_p2_z;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = x_a2_z;  // a2.x[2]
+  s[12] = x_p3_x;  // p3.x[0]
+  s[13] = x_p3_y;  // p3.x[1]
+  s[14] = x_p3_z;  // p3.x[2]
+  s[15] = x_a3_x;  // a3.x[0]
+  s[16] = x_a3_y;  // a3.x[1]
+  s[17] = x_a3_z;  // a3.x[2]
+  s[18] = p_x;  // platform.p[0]
+  s[19] = p_y;  // platform.p[1]
+  s[20] = p_z;  // platform.p[2]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = 0.0;  // p1.x_dot[1]
+  sd[2] = xd_p1_z;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = xd_a1_z;  // a1.x_dot[2]
+  sd[6] = xd_p2_x;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = xd_p2_z;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = xd_a2_z;  // a2.x_dot[2]
+  sd[12] = xd_p3_x;  // p3.x_dot[0]
+  sd[13] = xd_p3_y;  // p3.x_dot[1]
+  sd[14] = xd_p3_z;  // p3.x_dot[2]
+  sd[15] = xd_a3_x;  // a3.x_dot[0]
+  sd[16] = xd_a3_y;  // a3.x_dot[1]
+  sd[17] = xd_a3_z;  // a3.x_dot[2]
+  sd[18] = v_x;  // platform.v[0]
+  sd[19] = v_y;  // platform.v[1]
+  sd[20] = v_z;  // platform.v[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = 0.0;  // p1.x_ddot[1]
+  sdd[2] = xdd_p1_z;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = xdd_a1_z;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = xdd_p2_z;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = xdd_a2_z;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = xdd_p3_z;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = xdd_a3_z;  // a3.x_ddot[2]
+  sdd[18] = a_x;  // platform.a[0]
+  sdd[19] = a_y;  // platform.a[1]
+  sdd[20] = a_z;  // platform.a[2]
   return Status::ok;
 }
 
@@ -2125,5 +2367,23 @@ extern "C" int kedyn_delta_jacobian(const double* s, const double* params, doubl
     p.fs = params[9];
   }
   return static_cast<int>(kedyn::delta::jacobian(s, p, J));
+}
+
+extern "C" int kedyn_delta_from_pose(const double* pose, const double* twist, const double* accel,
+                                     const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::delta::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fs = params[9];
+  }
+  return static_cast<int>(kedyn::delta::from_pose(pose, twist, accel, p, s, sd, sdd));
 }
 

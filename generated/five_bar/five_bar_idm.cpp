@@ -9,6 +9,8 @@
 // coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
 #include "five_bar_idm.hpp"
 
+#include <cmath>
+
 namespace kedyn::five_bar {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
@@ -378,7 +380,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double norm2_M_a_E_x = t53 * t53 + M_fy_a_E_x * M_fy_a_E_x;
   const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t54 * t54;
   const double det_M = t54 * M_fy_a_E_x - t53 * M_fy_a_E_y;
-  if (!(det_M * det_M >= 1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t54 * b_fy));
   const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t53 * b_fy);
@@ -784,7 +786,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double norm2_M_a_E_x = t53 * t53 + M_fy_a_E_x * M_fy_a_E_x;
   const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t54 * t54;
   const double det_M = t54 * M_fy_a_E_x - t53 * M_fy_a_E_y;
-  if (!(det_M * det_M >= 1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t54 * b_fy));
   const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t53 * b_fy);
@@ -827,6 +829,131 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   J[1] = J_p1_tau_E_dot_y;  // d p1.tau / d E_dot_y
   J[2] = J_p2_tau_E_dot_x;  // d p2.tau / d E_dot_x
   J[3] = J_p2_tau_E_dot_y;  // d p2.tau / d E_dot_y
+  return Status::ok;
+}
+
+Status from_pose(const double* pose, const double* twist, const double* accel, const Params& p, double* s,
+                 double* sd, double* sdd) noexcept {
+  // --- inputs ---
+  const double E_x = pose[0];
+  const double E_y = pose[1];
+  const double E_dot_x = twist[0];
+  const double E_dot_y = twist[1];
+  const double E_ddot_x = accel[0];
+  const double E_ddot_y = accel[1];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = E_x + E_y + (E_dot_x + E_dot_y) + (E_ddot_x + E_ddot_y + (p.lp + p.la));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::invalid_input)));
+  // --- inverse kinematics of every leg in closed form (home: branches), then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double w_ik_leg1_x = E_x + 0.1;
+  const double t0 = E_y * E_y;
+  const double wp2_ik_leg1 = t0 + w_ik_leg1_x * w_ik_leg1_x;
+  if (!(wp2_ik_leg1 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg1: its tip is on the axis of p1
+  const double t1 = p.la * p.la;
+  const double t2 = p.lp * p.lp;
+  const double c_ik_leg1 = (wp2_ik_leg1 - t1 + t2) * 0.5 / p.lp;
+  const double disc_ik_leg1 = wp2_ik_leg1 - c_ik_leg1 * c_ik_leg1;
+  if (!(disc_ik_leg1 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg1: the tip is out of its workspace
+  const double root_ik_leg1 = std::sqrt(disc_ik_leg1);
+  const double inv_wp2_ik_leg1 = 1.0 / wp2_ik_leg1;
+  const double t3 = inv_wp2_ik_leg1 * (E_y * root_ik_leg1 - w_ik_leg1_x * c_ik_leg1);
+  const double x_p1_x = -t3;
+  const double x_p1_y = inv_wp2_ik_leg1 * (E_y * c_ik_leg1 + w_ik_leg1_x * root_ik_leg1);
+  const double t4 = p.lp * t3;
+  const double x_a1_x = (w_ik_leg1_x + t4) / p.la;
+  const double t5 = p.lp * x_p1_y;
+  const double x_a1_y = (E_y - t5) / p.la;
+  const double w_ik_leg2_x = E_x - 0.1;
+  const double wp2_ik_leg2 = t0 + w_ik_leg2_x * w_ik_leg2_x;
+  if (!(wp2_ik_leg2 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg2: its tip is on the axis of p2
+  const double c_ik_leg2 = 0.5 * (t2 + (wp2_ik_leg2 - t1)) / p.lp;
+  const double disc_ik_leg2 = wp2_ik_leg2 - c_ik_leg2 * c_ik_leg2;
+  if (!(disc_ik_leg2 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg2: the tip is out of its workspace
+  const double t6 = std::sqrt(disc_ik_leg2);
+  const double inv_wp2_ik_leg2 = 1.0 / wp2_ik_leg2;
+  const double x_p2_x = inv_wp2_ik_leg2 * (E_y * t6 + w_ik_leg2_x * c_ik_leg2);
+  const double x_p2_y = inv_wp2_ik_leg2 * (E_y * c_ik_leg2 - w_ik_leg2_x * t6);
+  const double t7 = p.lp * x_p2_x;
+  const double t8 = (t7 - w_ik_leg2_x) / p.la;
+  const double x_a2_x = -t8;
+  const double t9 = p.lp * x_p2_y;
+  const double x_a2_y = (E_y - t9) / p.la;
+  const double t10 = x_p1_y * x_a1_x + t3 * x_a1_y;
+  const double t11 = p.lp * t10;
+  if (!(t10 * t10 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y + x_p2_y * t8;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double t12 = (x_a1_y * E_dot_y + x_a1_x * E_dot_x) / t11;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double xd_a1_x = inv_d_a1 * (E_dot_x - t5 * t12);
+  const double t13 = inv_d_a1 * (t4 * t12 - E_dot_y);
+  const double xd_a1_y = -t13;
+  const double xd_p1_x = x_p1_y * t12;
+  const double xd_p1_y = t3 * t12;
+  const double u_leg2 = (x_a2_y * E_dot_y - t8 * E_dot_x) / kappa_leg2;
+  const double xd_a2_x = inv_d_a1 * (E_dot_x + t9 * u_leg2);
+  const double t14 = inv_d_a1 * (t7 * u_leg2 - E_dot_y);
+  const double xd_a2_y = -t14;
+  const double t15 = x_p2_y * u_leg2;
+  const double xd_p2_x = -t15;
+  const double xd_p2_y = x_p2_x * u_leg2;
+  const double xd2_p1 = xd_p1_x * xd_p1_x + xd_p1_y * xd_p1_y;
+  const double a_rel_leg1_x = E_ddot_x - t4 * xd2_p1;
+  const double a_rel_leg1_y = E_ddot_y + t5 * xd2_p1;
+  const double xd2_a1 = t13 * t13 + xd_a1_x * xd_a1_x;
+  const double t16 = 1.0 / t11 * (x_a1_y * a_rel_leg1_y + p.la * xd2_a1 + x_a1_x * a_rel_leg1_x);
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x - t5 * t16);
+  const double xdd_a1_y = -(inv_d_a1 * (t4 * t16 - a_rel_leg1_y));
+  const double xdd_p1_x = x_p1_y * t16 + t3 * xd2_p1;
+  const double xdd_p1_y = t3 * t16 - x_p1_y * xd2_p1;
+  const double xd2_p2 = xd_p2_y * xd_p2_y + t15 * t15;
+  const double a_rel_leg2_x = E_ddot_x + t7 * xd2_p2;
+  const double a_rel_leg2_y = E_ddot_y + t9 * xd2_p2;
+  const double xd2_a2 = t14 * t14 + xd_a2_x * xd_a2_x;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_y * a_rel_leg2_y - t8 * a_rel_leg2_x + p.la * xd2_a2);
+  const double xdd_a2_x = inv_d_a1 * (a_rel_leg2_x + t9 * udd_leg2);
+  const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y - t7 * udd_leg2);
+  const double xdd_p2_x = -(x_p2_x * xd2_p2 + x_p2_y * udd_leg2);
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = x_p1_y;  // p1.x[1]
+  s[2] = 0.0;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = 0.0;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = 0.0;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = 0.0;  // a2.x[2]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = xd_p1_y;  // p1.x_dot[1]
+  sd[2] = 0.0;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = 0.0;  // a1.x_dot[2]
+  sd[6] = xd_p2_x;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = 0.0;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = 0.0;  // a2.x_dot[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = 0.0;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = 0.0;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = 0.0;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = 0.0;  // a2.x_ddot[2]
   return Status::ok;
 }
 
@@ -955,5 +1082,23 @@ extern "C" int kedyn_five_bar_jacobian(const double* s, const double* params, do
     p.fp = params[9];
   }
   return static_cast<int>(kedyn::five_bar::jacobian(s, p, J));
+}
+
+extern "C" int kedyn_five_bar_from_pose(const double* pose, const double* twist, const double* accel,
+                                        const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::five_bar::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mE = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fp = params[9];
+  }
+  return static_cast<int>(kedyn::five_bar::from_pose(pose, twist, accel, p, s, sd, sdd));
 }
 

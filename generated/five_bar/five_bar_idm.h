@@ -26,6 +26,8 @@
 #define KEDYN_FIVE_BAR_N_XDD 3
 #define KEDYN_FIVE_BAR_N_WRENCH 3
 #define KEDYN_FIVE_BAR_N_DOF 2
+#define KEDYN_FIVE_BAR_N_POSE 3
+#define KEDYN_FIVE_BAR_N_TWIST 3
 
 /* Offsets into s (state). */
 #define KEDYN_FIVE_BAR_S_P1_X 0 /* size 3 */
@@ -59,6 +61,9 @@ int kedyn_five_bar_idm_wrench(const double* s, const double* sd, const double* s
 int kedyn_five_bar_fdm_wrench(const double* s, const double* sd, const double* gamma, const double* params,
                               const double* wrench, double* xdd) KEDYN_FIVE_BAR_NOEXCEPT;
 int kedyn_five_bar_jacobian(const double* s, const double* params, double* J) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_from_pose(const double* pose, const double* twist, const double* accel,
+                             const double* params, double* s, double* sd,
+                             double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
 
 #ifdef __cplusplus
 }

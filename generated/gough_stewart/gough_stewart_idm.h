@@ -26,6 +26,8 @@
 #define KEDYN_GOUGH_STEWART_N_XDD 6
 #define KEDYN_GOUGH_STEWART_N_WRENCH 6
 #define KEDYN_GOUGH_STEWART_N_DOF 6
+#define KEDYN_GOUGH_STEWART_N_POSE 12
+#define KEDYN_GOUGH_STEWART_N_TWIST 6
 
 /* Offsets into s (state). */
 #define KEDYN_GOUGH_STEWART_S_S1_X 0 /* size 3 */
@@ -81,6 +83,9 @@ int kedyn_gough_stewart_fdm_wrench(const double* s, const double* sd, const doub
                                    double* xdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
 int kedyn_gough_stewart_jacobian(const double* s, const double* params,
                                  double* J) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_from_pose(const double* pose, const double* twist, const double* accel,
+                                  const double* params, double* s, double* sd,
+                                  double* sdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
 
 #ifdef __cplusplus
 }

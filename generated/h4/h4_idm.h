@@ -26,6 +26,8 @@
 #define KEDYN_H4_N_XDD 6
 #define KEDYN_H4_N_WRENCH 4
 #define KEDYN_H4_N_DOF 4
+#define KEDYN_H4_N_POSE 6
+#define KEDYN_H4_N_TWIST 6
 
 /* Offsets into s (state). */
 #define KEDYN_H4_S_P1_X 0 /* size 3 */
@@ -71,6 +73,8 @@ int kedyn_h4_idm_wrench(const double* s, const double* sd, const double* sdd, co
 int kedyn_h4_fdm_wrench(const double* s, const double* sd, const double* gamma, const double* params,
                         const double* wrench, double* xdd) KEDYN_H4_NOEXCEPT;
 int kedyn_h4_jacobian(const double* s, const double* params, double* J) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_from_pose(const double* pose, const double* twist, const double* accel, const double* params,
+                       double* s, double* sd, double* sdd) KEDYN_H4_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -9,6 +9,8 @@
 // coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
 #include "orthoglide_idm.hpp"
 
+#include <cmath>
+
 namespace kedyn::orthoglide {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
@@ -529,7 +531,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t79 = M_fy_a_z * M_fz_a_x + M_fy_a_x * t77;
   const double t80 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t81 = M_fx_a_x * t78 - M_fx_a_y * t79 + M_fx_a_z * t80;
-  if (!(t81 * t81 >= 1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t81 * t81 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double t82 = 1.0 / t81;
   const double t83 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t84 = b_fy * t77 + M_fy_a_z * b_fz;
@@ -1049,7 +1051,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t79 = M_fy_a_z * M_fz_a_x + M_fy_a_x * t77;
   const double t80 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t81 = M_fx_a_x * t78 - M_fx_a_y * t79 + M_fx_a_z * t80;
-  if (!(t81 * t81 >= 1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t81 * t81 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double t82 = 1.0 / t81;
   const double t83 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t84 = b_fy * t77 + M_fy_a_z * b_fz;
@@ -1105,6 +1107,137 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   J[6] = J_s3_force_v_x;  // d s3.force / d v_x
   J[7] = J_s3_force_v_y;  // d s3.force / d v_y
   J[8] = J_s3_force_v_z;  // d s3.force / d v_z
+  return Status::ok;
+}
+
+Status from_pose(const double* pose, const double* twist, const double* accel, const Params& p, double* s,
+                 double* sd, double* sdd) noexcept {
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double v_x = twist[0];
+  const double v_y = twist[1];
+  const double v_z = twist[2];
+  const double a_x = accel[0];
+  const double a_y = accel[1];
+  const double a_z = accel[2];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = p_x + p_y + p_z + (v_x + v_y) + (v_z + a_x + a_y + (a_z + p.L));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::invalid_input)));
+  // --- inverse kinematics of every leg in closed form (home: branches), then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double tip_leg1_x = p_x - 0.03;
+  const double tip_leg2_y = p_y - 0.03;
+  const double tip_leg3_z = 0.03 + p_z;
+  const double w_ik_leg1_x = tip_leg1_x + 0.8;
+  const double t0 = p_z * p_z;
+  const double t1 = p_y * p_y;
+  const double t2 = p.L * p.L;
+  const double disc_ik_leg1 = t2 - (t0 + t1);
+  if (!(disc_ik_leg1 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg1: its last element b1 cannot reach the tip
+  const double d_s1 = w_ik_leg1_x - std::sqrt(disc_ik_leg1);
+  const double x_b1_x = (w_ik_leg1_x - d_s1) / p.L;
+  const double x_b1_y = p_y / p.L;
+  const double x_b1_z = p_z / p.L;
+  const double w_ik_leg2_y = tip_leg2_y + 0.8;
+  const double t3 = p_x * p_x;
+  const double disc_ik_leg2 = t2 - (t0 + t3);
+  if (!(disc_ik_leg2 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg2: its last element b2 cannot reach the tip
+  const double d_s2 = w_ik_leg2_y - std::sqrt(disc_ik_leg2);
+  const double x_b2_x = p_x / p.L;
+  const double x_b2_y = (w_ik_leg2_y - d_s2) / p.L;
+  const double w_ik_leg3_z = tip_leg3_z - 0.8;
+  const double disc_ik_leg3 = t2 - (t1 + t3);
+  if (!(disc_ik_leg3 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg3: its last element b3 cannot reach the tip
+  const double t4 = w_ik_leg3_z + std::sqrt(disc_ik_leg3);
+  const double d_s3 = -t4;
+  const double x_b3_z = (w_ik_leg3_z - t4) / p.L;
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_b3 . x_s3| < 1e-9
+  const double t5 = x_b1_y * v_y;
+  const double t6 = x_b1_z * v_z;
+  const double u_leg1 = (t5 + x_b1_x * v_x + t6) / x_b1_x;
+  const double inv_d_b1 = 1.0 / p.L;
+  const double t7 = inv_d_b1 * (u_leg1 - v_x);
+  const double xd_b1_x = -t7;
+  const double xd_b1_y = v_y * inv_d_b1;
+  const double xd_b1_z = v_z * inv_d_b1;
+  const double t8 = x_b2_x * v_x;
+  const double u_leg2 = (t6 + (t8 + x_b2_y * v_y)) / x_b2_y;
+  const double xd_b2_x = v_x * inv_d_b1;
+  const double t9 = inv_d_b1 * (u_leg2 - v_y);
+  const double xd_b2_y = -t9;
+  const double t10 = (t5 + t8 + x_b3_z * v_z) / x_b3_z;
+  const double u_leg3 = -t10;
+  const double xd_b3_z = inv_d_b1 * (v_z - t10);
+  const double t11 = xd_b1_y * xd_b1_y;
+  const double t12 = xd_b1_z * xd_b1_z;
+  const double xd2_b1 = t11 + t7 * t7 + t12;
+  const double inv_kappa_leg1 = 1.0 / x_b1_x;
+  const double t13 = x_b1_z * a_z;
+  const double t14 = x_b1_y * a_y;
+  const double udd_leg1 = inv_kappa_leg1 * (t13 + t14 + x_b1_x * a_x + p.L * xd2_b1);
+  const double xdd_b1_x = -(inv_d_b1 * (udd_leg1 - a_x));
+  const double xdd_b1_y = inv_d_b1 * a_y;
+  const double xdd_b1_z = inv_d_b1 * a_z;
+  const double t15 = xd_b2_x * xd_b2_x;
+  const double xd2_b2 = t12 + (t9 * t9 + t15);
+  const double inv_kappa_leg2 = 1.0 / x_b2_y;
+  const double t16 = x_b2_x * a_x;
+  const double udd_leg2 = inv_kappa_leg2 * (t13 + x_b2_y * a_y + t16 + p.L * xd2_b2);
+  const double xdd_b2_x = inv_d_b1 * a_x;
+  const double xdd_b2_y = -(inv_d_b1 * (udd_leg2 - a_y));
+  const double xd2_b3 = t11 + t15 + xd_b3_z * xd_b3_z;
+  const double t17 = 1.0 / x_b3_z * (t16 + (t14 + x_b3_z * a_z + p.L * xd2_b3));
+  const double udd_leg3 = -t17;
+  const double xdd_b3_z = inv_d_b1 * (a_z - t17);
+  // --- outputs ---
+  s[0] = d_s1;  // s1.d
+  s[1] = x_b1_x;  // b1.x[0]
+  s[2] = x_b1_y;  // b1.x[1]
+  s[3] = x_b1_z;  // b1.x[2]
+  s[4] = d_s2;  // s2.d
+  s[5] = x_b2_x;  // b2.x[0]
+  s[6] = x_b2_y;  // b2.x[1]
+  s[7] = x_b1_z;  // b2.x[2]
+  s[8] = d_s3;  // s3.d
+  s[9] = x_b2_x;  // b3.x[0]
+  s[10] = x_b1_y;  // b3.x[1]
+  s[11] = x_b3_z;  // b3.x[2]
+  s[12] = p_x;  // platform.p[0]
+  s[13] = p_y;  // platform.p[1]
+  s[14] = p_z;  // platform.p[2]
+  sd[0] = u_leg1;  // s1.d_dot
+  sd[1] = xd_b1_x;  // b1.x_dot[0]
+  sd[2] = xd_b1_y;  // b1.x_dot[1]
+  sd[3] = xd_b1_z;  // b1.x_dot[2]
+  sd[4] = u_leg2;  // s2.d_dot
+  sd[5] = xd_b2_x;  // b2.x_dot[0]
+  sd[6] = xd_b2_y;  // b2.x_dot[1]
+  sd[7] = xd_b1_z;  // b2.x_dot[2]
+  sd[8] = u_leg3;  // s3.d_dot
+  sd[9] = xd_b2_x;  // b3.x_dot[0]
+  sd[10] = xd_b1_y;  // b3.x_dot[1]
+  sd[11] = xd_b3_z;  // b3.x_dot[2]
+  sd[12] = v_x;  // platform.v[0]
+  sd[13] = v_y;  // platform.v[1]
+  sd[14] = v_z;  // platform.v[2]
+  sdd[0] = udd_leg1;  // s1.d_ddot
+  sdd[1] = xdd_b1_x;  // b1.x_ddot[0]
+  sdd[2] = xdd_b1_y;  // b1.x_ddot[1]
+  sdd[3] = xdd_b1_z;  // b1.x_ddot[2]
+  sdd[4] = udd_leg2;  // s2.d_ddot
+  sdd[5] = xdd_b2_x;  // b2.x_ddot[0]
+  sdd[6] = xdd_b2_y;  // b2.x_ddot[1]
+  sdd[7] = xdd_b1_z;  // b2.x_ddot[2]
+  sdd[8] = udd_leg3;  // s3.d_ddot
+  sdd[9] = xdd_b2_x;  // b3.x_ddot[0]
+  sdd[10] = xdd_b1_y;  // b3.x_ddot[1]
+  sdd[11] = xdd_b3_z;  // b3.x_ddot[2]
+  sdd[12] = a_x;  // platform.a[0]
+  sdd[13] = a_y;  // platform.a[1]
+  sdd[14] = a_z;  // platform.a[2]
   return Status::ok;
 }
 
@@ -1227,5 +1360,22 @@ extern "C" int kedyn_orthoglide_jacobian(const double* s, const double* params, 
     p.fu = params[8];
   }
   return static_cast<int>(kedyn::orthoglide::jacobian(s, p, J));
+}
+
+extern "C" int kedyn_orthoglide_from_pose(const double* pose, const double* twist, const double* accel,
+                                          const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::orthoglide::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.L = params[1];
+    p.mc = params[2];
+    p.mb = params[3];
+    p.mP = params[4];
+    p.mrot = params[5];
+    p.fv = params[6];
+    p.fc = params[7];
+    p.fu = params[8];
+  }
+  return static_cast<int>(kedyn::orthoglide::from_pose(pose, twist, accel, p, s, sd, sdd));
 }
 

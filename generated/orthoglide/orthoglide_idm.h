@@ -26,6 +26,8 @@
 #define KEDYN_ORTHOGLIDE_N_XDD 3
 #define KEDYN_ORTHOGLIDE_N_WRENCH 6
 #define KEDYN_ORTHOGLIDE_N_DOF 3
+#define KEDYN_ORTHOGLIDE_N_POSE 3
+#define KEDYN_ORTHOGLIDE_N_TWIST 3
 
 /* Offsets into s (state). */
 #define KEDYN_ORTHOGLIDE_S_S1_D 0 /* size 1 */
@@ -65,6 +67,9 @@ int kedyn_orthoglide_idm_wrench(const double* s, const double* sd, const double*
 int kedyn_orthoglide_fdm_wrench(const double* s, const double* sd, const double* gamma, const double* params,
                                 const double* wrench, double* xdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
 int kedyn_orthoglide_jacobian(const double* s, const double* params, double* J) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_from_pose(const double* pose, const double* twist, const double* accel,
+                               const double* params, double* s, double* sd,
+                               double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -26,6 +26,8 @@
 #define KEDYN_QUATTRO_N_XDD 6
 #define KEDYN_QUATTRO_N_WRENCH 4
 #define KEDYN_QUATTRO_N_DOF 4
+#define KEDYN_QUATTRO_N_POSE 6
+#define KEDYN_QUATTRO_N_TWIST 6
 
 /* Offsets into s (state). */
 #define KEDYN_QUATTRO_S_P1_X 0 /* size 3 */
@@ -71,6 +73,8 @@ int kedyn_quattro_idm_wrench(const double* s, const double* sd, const double* sd
 int kedyn_quattro_fdm_wrench(const double* s, const double* sd, const double* gamma, const double* params,
                              const double* wrench, double* xdd) KEDYN_QUATTRO_NOEXCEPT;
 int kedyn_quattro_jacobian(const double* s, const double* params, double* J) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_from_pose(const double* pose, const double* twist, const double* accel,
+                            const double* params, double* s, double* sd, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -9,6 +9,8 @@
 // coefficient of xdd's a_x in NAME, so M collects them (M xdd + b = 0).
 #include "rrr3_idm.hpp"
 
+#include <cmath>
+
 namespace kedyn::rrr3 {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
@@ -707,7 +709,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t128 = M_fy_a_x * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_x;
   const double t129 = M_fy_a_y * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_y;
   const double t130 = M_fx_alpha_z * t127 - t126 * t128 + t125 * t129;
-  if (!(t130 * t130 >= 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t130 * t130 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double t131 = 1.0 / t130;
   const double t132 = b_fy * M_tz_a_y - M_fy_a_y * b_tz;
   const double t133 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
@@ -1454,7 +1456,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t127 = M_fy_a_x * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_x;
   const double t128 = M_fy_a_y * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_y;
   const double t129 = M_fx_alpha_z * t126 - t125 * t127 + t124 * t128;
-  if (!(t129 * t129 >= 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z)))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t129 * t129 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
   const double t130 = 1.0 / t129;
   const double t131 = b_fy * M_tz_a_y - M_fy_a_y * b_tz;
   const double t132 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
@@ -1534,6 +1536,246 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   J[6] = J_p3_tau_v_x;  // d p3.tau / d v_x
   J[7] = J_p3_tau_v_y;  // d p3.tau / d v_y
   J[8] = J_p3_tau_omega_z;  // d p3.tau / d omega_z
+  return Status::ok;
+}
+
+Status from_pose(const double* pose, const double* twist, const double* accel, const Params& p, double* s,
+                 double* sd, double* sdd) noexcept {
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double v_x = twist[0];
+  const double v_y = twist[1];
+  const double omega_z = twist[5];
+  const double a_x = accel[0];
+  const double a_y = accel[1];
+  const double alpha_z = accel[5];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = p_x + p_y + (R_00 + R_01) + (R_10 + R_11 + v_x) + (v_y + omega_z + (a_x + a_y) +
+      (alpha_z + p.lp + p.la));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::invalid_input)));
+  // --- inverse kinematics of every leg in closed form (home: branches), then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double t0 = R_01 * 0.025;
+  const double t1 = R_00 * 0.0433012701892219;
+  const double t2 = t0 + t1;
+  const double t3 = 0.025 * R_11;
+  const double t4 = 0.0433012701892219 * R_10;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t1 - t0;
+  const double r_leg3_y = t4 - t3;
+  const double tip_leg1_x = p_x + R_01 * 0.05;
+  const double tip_leg1_y = p_y + R_11 * 0.05;
+  const double v_tip_leg1_x = v_x - 0.05 * (R_11 * omega_z);
+  const double v_tip_leg1_y = 0.05 * (R_01 * omega_z) + v_y;
+  const double tip_leg2_x = p_x - t2;
+  const double tip_leg2_y = p_y - t5;
+  const double v_tip_leg2_x = v_x + t5 * omega_z;
+  const double v_tip_leg2_y = v_y - t2 * omega_z;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double v_tip_leg3_x = v_x - r_leg3_y * omega_z;
+  const double v_tip_leg3_y = v_y + r_leg3_x * omega_z;
+  const double w_ik_leg1_y = tip_leg1_y - 0.3;
+  const double t6 = tip_leg1_x * tip_leg1_x;
+  const double t7 = w_ik_leg1_y * w_ik_leg1_y;
+  const double wp2_ik_leg1 = t6 + t7;
+  if (!(wp2_ik_leg1 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg1: its tip is on the axis of p1
+  const double t8 = p.la * p.la;
+  const double t9 = p.lp * p.lp;
+  const double c_ik_leg1 = (t7 + (t6 - t8) + t9) * 0.5 / p.lp;
+  const double disc_ik_leg1 = wp2_ik_leg1 - c_ik_leg1 * c_ik_leg1;
+  if (!(disc_ik_leg1 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg1: the tip is out of its workspace
+  const double root_ik_leg1 = std::sqrt(disc_ik_leg1);
+  const double inv_wp2_ik_leg1 = 1.0 / wp2_ik_leg1;
+  const double x_p1_x = inv_wp2_ik_leg1 * (tip_leg1_x * c_ik_leg1 - w_ik_leg1_y * root_ik_leg1);
+  const double x_p1_y = inv_wp2_ik_leg1 * (w_ik_leg1_y * c_ik_leg1 + tip_leg1_x * root_ik_leg1);
+  const double t10 = p.lp * x_p1_x;
+  const double t11 = (t10 - tip_leg1_x) / p.la;
+  const double x_a1_x = -t11;
+  const double t12 = p.lp * x_p1_y;
+  const double t13 = (t12 - w_ik_leg1_y) / p.la;
+  const double x_a1_y = -t13;
+  const double w_ik_leg2_x = tip_leg2_x + 0.259807621135332;
+  const double w_ik_leg2_y = tip_leg2_y + 0.15;
+  const double wp2_ik_leg2 = w_ik_leg2_x * w_ik_leg2_x + w_ik_leg2_y * w_ik_leg2_y;
+  if (!(wp2_ik_leg2 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg2: its tip is on the axis of p2
+  const double c_ik_leg2 = 0.5 * (t9 + (wp2_ik_leg2 - t8)) / p.lp;
+  const double disc_ik_leg2 = wp2_ik_leg2 - c_ik_leg2 * c_ik_leg2;
+  if (!(disc_ik_leg2 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg2: the tip is out of its workspace
+  const double root_ik_leg2 = std::sqrt(disc_ik_leg2);
+  const double inv_wp2_ik_leg2 = 1.0 / wp2_ik_leg2;
+  const double t14 = inv_wp2_ik_leg2 * (w_ik_leg2_y * root_ik_leg2 - w_ik_leg2_x * c_ik_leg2);
+  const double x_p2_x = -t14;
+  const double x_p2_y = inv_wp2_ik_leg2 * (w_ik_leg2_x * root_ik_leg2 + w_ik_leg2_y * c_ik_leg2);
+  const double t15 = p.lp * t14;
+  const double x_a2_x = (w_ik_leg2_x + t15) / p.la;
+  const double t16 = p.lp * x_p2_y;
+  const double t17 = (t16 - w_ik_leg2_y) / p.la;
+  const double x_a2_y = -t17;
+  const double w_ik_leg3_x = tip_leg3_x - 0.259807621135332;
+  const double w_ik_leg3_y = tip_leg3_y + 0.15;
+  const double wp2_ik_leg3 = w_ik_leg3_y * w_ik_leg3_y + w_ik_leg3_x * w_ik_leg3_x;
+  if (!(wp2_ik_leg3 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg3: its tip is on the axis of p3
+  const double c_ik_leg3 = 0.5 * (t9 + (wp2_ik_leg3 - t8)) / p.lp;
+  const double disc_ik_leg3 = wp2_ik_leg3 - c_ik_leg3 * c_ik_leg3;
+  if (!(disc_ik_leg3 >= 0.0)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg3: the tip is out of its workspace
+  const double root_ik_leg3 = std::sqrt(disc_ik_leg3);
+  const double inv_wp2_ik_leg3 = 1.0 / wp2_ik_leg3;
+  const double x_p3_x = inv_wp2_ik_leg3 * (w_ik_leg3_x * c_ik_leg3 - w_ik_leg3_y * root_ik_leg3);
+  const double x_p3_y = inv_wp2_ik_leg3 * (w_ik_leg3_y * c_ik_leg3 + w_ik_leg3_x * root_ik_leg3);
+  const double t18 = p.lp * x_p3_x;
+  const double x_a3_x = (w_ik_leg3_x - t18) / p.la;
+  const double t19 = p.lp * x_p3_y;
+  const double x_a3_y = (w_ik_leg3_y - t19) / p.la;
+  const double kappa_hat_leg1 = x_p1_y * t11 - x_p1_x * t13;
+  const double kappa_leg1 = p.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = t14 * t17 - x_p2_y * x_a2_x;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_a3 . y_p3| < 1e-9
+  const double t20 = (v_tip_leg1_y * t13 + v_tip_leg1_x * t11) / kappa_leg1;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double xd_a1_x = inv_d_a1 * (v_tip_leg1_x - t12 * t20);
+  const double xd_a1_y = inv_d_a1 * (v_tip_leg1_y + t10 * t20);
+  const double xd_p1_x = x_p1_y * t20;
+  const double t21 = x_p1_x * t20;
+  const double xd_p1_y = -t21;
+  const double u_leg2 = (v_tip_leg2_x * x_a2_x - v_tip_leg2_y * t17) / kappa_leg2;
+  const double xd_a2_x = inv_d_a1 * (v_tip_leg2_x + t16 * u_leg2);
+  const double xd_a2_y = inv_d_a1 * (v_tip_leg2_y + t15 * u_leg2);
+  const double t22 = x_p2_y * u_leg2;
+  const double xd_p2_x = -t22;
+  const double t23 = t14 * u_leg2;
+  const double xd_p2_y = -t23;
+  const double u_leg3 = (v_tip_leg3_y * x_a3_y + v_tip_leg3_x * x_a3_x) / kappa_leg3;
+  const double xd_a3_x = inv_d_a1 * (v_tip_leg3_x + t19 * u_leg3);
+  const double t24 = inv_d_a1 * (t18 * u_leg3 - v_tip_leg3_y);
+  const double xd_a3_y = -t24;
+  const double t25 = x_p3_y * u_leg3;
+  const double xd_p3_x = -t25;
+  const double xd_p3_y = x_p3_x * u_leg3;
+  const double t26 = omega_z * omega_z;
+  const double acc_tip_leg1_x = a_x - (0.05 * (R_11 * alpha_z) + 0.05 * (R_01 * t26));
+  const double acc_tip_leg1_y = 0.05 * (R_01 * alpha_z) + a_y - 0.05 * (R_11 * t26);
+  const double xd2_p1 = xd_p1_x * xd_p1_x + t21 * t21;
+  const double a_rel_leg1_x = acc_tip_leg1_x + t10 * xd2_p1;
+  const double a_rel_leg1_y = acc_tip_leg1_y + t12 * xd2_p1;
+  const double xd2_a1 = xd_a1_y * xd_a1_y + xd_a1_x * xd_a1_x;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (p.la * xd2_a1 - t13 * a_rel_leg1_y - t11 * a_rel_leg1_x);
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x + t12 * udd_leg1);
+  const double xdd_a1_y = -(inv_d_a1 * (t10 * udd_leg1 - a_rel_leg1_y));
+  const double xdd_p1_x = -(x_p1_y * udd_leg1 + x_p1_x * xd2_p1);
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double acc_tip_leg2_x = a_x + (t2 * t26 + t5 * alpha_z);
+  const double acc_tip_leg2_y = a_y - (t2 * alpha_z - t5 * t26);
+  const double xd2_p2 = t23 * t23 + t22 * t22;
+  const double a_rel_leg2_x = acc_tip_leg2_x - t15 * xd2_p2;
+  const double a_rel_leg2_y = acc_tip_leg2_y + t16 * xd2_p2;
+  const double xd2_a2 = xd_a2_y * xd_a2_y + xd_a2_x * xd_a2_x;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x - t17 * a_rel_leg2_y + p.la * xd2_a2);
+  const double xdd_a2_x = inv_d_a1 * (a_rel_leg2_x + t16 * udd_leg2);
+  const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y + t15 * udd_leg2);
+  const double xdd_p2_x = t14 * xd2_p2 - x_p2_y * udd_leg2;
+  const double xdd_p2_y = -(t14 * udd_leg2 + x_p2_y * xd2_p2);
+  const double acc_tip_leg3_y = r_leg3_x * alpha_z - (r_leg3_y * t26 - a_y);
+  const double xd2_p3 = t25 * t25 + xd_p3_y * xd_p3_y;
+  const double a_rel_leg3_x = t18 * xd2_p3 - (r_leg3_x * t26 - a_x + r_leg3_y * alpha_z);
+  const double a_rel_leg3_y = acc_tip_leg3_y + t19 * xd2_p3;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + t24 * t24;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (p.la * xd2_a3 + x_a3_y * a_rel_leg3_y + x_a3_x * a_rel_leg3_x);
+  const double xdd_a3_x = inv_d_a1 * (a_rel_leg3_x + t19 * udd_leg3);
+  const double xdd_a3_y = -(inv_d_a1 * (t18 * udd_leg3 - a_rel_leg3_y));
+  const double xdd_p3_x = -(x_p3_y * udd_leg3 + x_p3_x * xd2_p3);
+  const double xdd_p3_y = x_p3_x * udd_leg3 - x_p3_y * xd2_p3;
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = x_p1_y;  // p1.x[1]
+  s[2] = 0.0;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = 0.0;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = 0.0;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = 0.0;  // a2.x[2]
+  s[12] = x_p3_x;  // p3.x[0]
+  s[13] = x_p3_y;  // p3.x[1]
+  s[14] = 0.0;  // p3.x[2]
+  s[15] = x_a3_x;  // a3.x[0]
+  s[16] = x_a3_y;  // a3.x[1]
+  s[17] = 0.0;  // a3.x[2]
+  s[18] = p_x;  // platform.p[0]
+  s[19] = p_y;  // platform.p[1]
+  s[20] = 0.0;  // platform.p[2]
+  s[21] = R_00;  // platform.R[0]
+  s[22] = R_01;  // platform.R[1]
+  s[23] = 0.0;  // platform.R[2]
+  s[24] = R_10;  // platform.R[3]
+  s[25] = R_11;  // platform.R[4]
+  s[26] = 0.0;  // platform.R[5]
+  s[27] = 0.0;  // platform.R[6]
+  s[28] = 0.0;  // platform.R[7]
+  s[29] = 1.0;  // platform.R[8]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = xd_p1_y;  // p1.x_dot[1]
+  sd[2] = 0.0;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = 0.0;  // a1.x_dot[2]
+  sd[6] = xd_p2_x;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = 0.0;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = 0.0;  // a2.x_dot[2]
+  sd[12] = xd_p3_x;  // p3.x_dot[0]
+  sd[13] = xd_p3_y;  // p3.x_dot[1]
+  sd[14] = 0.0;  // p3.x_dot[2]
+  sd[15] = xd_a3_x;  // a3.x_dot[0]
+  sd[16] = xd_a3_y;  // a3.x_dot[1]
+  sd[17] = 0.0;  // a3.x_dot[2]
+  sd[18] = v_x;  // platform.v[0]
+  sd[19] = v_y;  // platform.v[1]
+  sd[20] = 0.0;  // platform.v[2]
+  sd[21] = 0.0;  // platform.omega[0]
+  sd[22] = 0.0;  // platform.omega[1]
+  sd[23] = omega_z;  // platform.omega[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = 0.0;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = 0.0;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = 0.0;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = 0.0;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = 0.0;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = 0.0;  // a3.x_ddot[2]
+  sdd[18] = a_x;  // platform.a[0]
+  sdd[19] = a_y;  // platform.a[1]
+  sdd[20] = 0.0;  // platform.a[2]
+  sdd[21] = 0.0;  // platform.alpha[0]
+  sdd[22] = 0.0;  // platform.alpha[1]
+  sdd[23] = alpha_z;  // platform.alpha[2]
   return Status::ok;
 }
 
@@ -1676,5 +1918,25 @@ extern "C" int kedyn_rrr3_jacobian(const double* s, const double* params, double
     p.ft = params[11];
   }
   return static_cast<int>(kedyn::rrr3::jacobian(s, p, J));
+}
+
+extern "C" int kedyn_rrr3_from_pose(const double* pose, const double* twist, const double* accel,
+                                    const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::rrr3::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.IP = params[6];
+    p.Irot = params[7];
+    p.fv = params[8];
+    p.fc = params[9];
+    p.fe = params[10];
+    p.ft = params[11];
+  }
+  return static_cast<int>(kedyn::rrr3::from_pose(pose, twist, accel, p, s, sd, sdd));
 }
 

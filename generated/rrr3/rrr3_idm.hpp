@@ -59,8 +59,8 @@ enum class Status : int {
   ok = 0,
   leg_singular = 1,
   platform_singular = 2,
-  not_converged = 3,  // reserved for the front ends
-  unreachable = 4,    // reserved for the front ends
+  not_converged = 3,  // reserved for the encoder front end (from_joints)
+  unreachable = 4,    // from_pose: a leg cannot reach the pose
   invalid_input = 5,
 };
 
@@ -111,6 +111,11 @@ inline constexpr int n_wrench = 6;
 // Platform rates X_dot, the columns of the Jacobian: v_x, v_y, omega_z.
 inline constexpr int n_dof = 3;
 
+// from_pose's inputs: pose p_x, p_y, p_z, R_00, R_01, R_02, R_10, R_11, R_12, R_20, R_21, R_22;
+// twist v_x, v_y, v_z, omega_x, omega_y, omega_z; accel like twist (a_x, a_y, a_z, alpha_x, alpha_y, alpha_z).
+inline constexpr int n_pose = 12;
+inline constexpr int n_twist = 6;
+
 // Inverse dynamic model: s[n_state], sd[n_rate], sdd[n_rate] in,
 // gamma[n_actuators] out.
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
@@ -153,5 +158,15 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
 // rank at a platform singularity. leg_singular as in idm, then every J
 // entry is 0.
 Status jacobian(const double* s, const Params& p, double* J) noexcept;
+
+// Planner front end: the element states s[n_state], sd[n_rate], sdd[n_rate]
+// of a platform pose[n_pose], twist[n_twist] and accel[n_twist] (the
+// platform's own entries of s, sd, sdd; a point platform's E and its
+// derivatives): each leg's inverse kinematics in closed form, in the working
+// mode of home: branches, then the rates and accelerations by projection.
+// unreachable when a leg cannot reach the pose, leg_singular as in idm; on a
+// non-ok status s, sd and sdd are 0.
+Status from_pose(const double* pose, const double* twist, const double* accel, const Params& p, double* s,
+                 double* sd, double* sdd) noexcept;
 
 }  // namespace kedyn::rrr3

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "derive/derivation.hpp"
+#include "numeric/static_state.hpp"
 #include "slp/interpret.hpp"
 #include "slp/slp.hpp"
 
@@ -19,26 +20,6 @@ namespace kedyn {
 struct HomeCheck {
   int poses = 0;  // poses checked (home first)
 };
-
-// The model's expressions at the parameters' default values.
-struct AtDefaults {
-  explicit AtDefaults(const Model& m);
-  GiNaC::exmap defaults;
-  double operator()(const ex& e) const;
-  std::array<double, 3> operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
-};
-
-// Q R, Q the rotation by `angle` about the unit `axis` (Rodrigues; the
-// generator may use trigonometry, kernels never do).
-std::array<std::array<double, 3>, 3> rotated(const std::array<double, 3>& axis, double angle,
-                                             const std::array<std::array<double, 3>, 3>& R);
-
-// A consistent static state (zero rates) for a platform pose (E for a point
-// platform), default parameters; false with `why` and the leg's index when a
-// leg cannot reach its tip.
-bool static_state_at(const Derivation& d, const std::array<double, 3>& p,
-                     const std::array<std::array<double, 3>, 3>& R, NumericInputs& in, std::string& why,
-                     int& failed_leg);
 
 // How far the near-home poses go, scaled to the robot: each in-plane
 // coordinate of p moves by up to `step`, near_home_fraction of the shortest

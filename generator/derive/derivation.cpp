@@ -20,6 +20,17 @@ std::string twist_name(const Model& m, int r) {
   return what + std::string(axis[r % 3]);
 }
 
+void add_leg_records(Derivation& d) {
+  int first = 0;
+  for (const auto& leg : d.model.legs) {
+    LegState ls;
+    ls.first = first;
+    ls.last = first + static_cast<int>(leg.elements.size()) - 1;
+    first = ls.last + 1;
+    d.legs.push_back(ls);
+  }
+}
+
 std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOptions options) {
   auto d = std::make_unique<Derivation>(m, direction, options);
   d->rows = retained_rows(m);
@@ -39,6 +50,10 @@ std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOp
       names.push_back(d->layout.xdd_name(r));
     }
     d->program.set_efforts(xdd, names);
+  }
+  if (direction == Direction::from_pose) {
+    derive_from_pose(*d);
+    return d;
   }
   derive_kinematics(*d);
   derive_constraints(*d);

@@ -79,7 +79,8 @@ struct PlatformState {
 //                  equations are affine in xdd, M xdd + b(Gamma) = 0
 //   accelerations  sdd from xdd (second-order kinematics)
 //   jacobian       J with q_dot = J X_dot, from s alone
-enum class Direction { inverse, forward, accelerations, jacobian };
+//   from_pose      (s, sd, sdd) from the platform's pose, twist and accel
+enum class Direction { inverse, forward, accelerations, jacobian, from_pose };
 
 // What else a derivation takes in: the environment's wrench on the platform
 // (idm_wrench, fdm_wrench).
@@ -129,6 +130,9 @@ std::vector<int> retained_rows(const Model& m);
 // Name of twist component r: E_dot_x (point platform), v_x, ..., omega_z.
 std::string twist_name(const Model& m, int r);
 
+// d.legs: each leg's first and last element in d.elements (file order).
+void add_leg_records(Derivation& d);
+
 void derive_kinematics(Derivation& d);              // velocities; accelerations too when inverse
 void derive_constraints(Derivation& d);
 void derive_element_accelerations(Derivation& d);  // forward, accelerations: sdd from xdd
@@ -138,6 +142,7 @@ void derive_dynamic_coordinates(Derivation& d);
 void derive_solve(Derivation& d);
 void derive_state_residuals(Derivation& d);  // needs derive_kinematics
 void derive_jacobian(Derivation& d);         // needs derive_constraints
+void derive_from_pose(Derivation& d);        // the whole of from_pose
 
 // All stages in order. Throws RobotFileError for robots that do not fit.
 std::unique_ptr<Derivation> derive(const Model& m, Direction direction = Direction::inverse,

@@ -163,14 +163,7 @@ void derive_kinematics(Derivation& d) {
     element_inputs(d, es);
     d.elements.push_back(std::move(es));
   }
-  int first = 0;
-  for (const auto& leg : m.legs) {
-    LegState ls;
-    ls.first = first;
-    ls.last = first + static_cast<int>(leg.elements.size()) - 1;
-    first = ls.last + 1;
-    d.legs.push_back(ls);
-  }
+  add_leg_records(d);
 
   for (auto& es : d.elements) {
     const std::string& name = es.element->name;

@@ -106,6 +106,44 @@ Layout::Layout(const Model& m) {
     wrench_.emplace_back("wrench[" + std::to_string(k) + "]");
     inputs_.push_back({wrench_.back(), InputArray::wrench, k, wrench_names_.back()});
   }
+  add_pose_inputs(m);
+}
+
+// from_pose's arrays: the platform's own entries of s and sd (a point
+// platform: E, E_dot), and accel laid out like the twist.
+void Layout::add_pose_inputs(const Model& m) {
+  static const char* axes[] = {"x", "y", "z"};
+  std::vector<std::string> pose_names, twist_names, accel_names;
+  auto vec = [&](std::vector<std::string>& to, const std::string& prefix) {
+    for (const char* a : axes) to.push_back(prefix + a);
+  };
+  switch (m.platform.kind) {
+    case PlatformKind::point:
+      vec(pose_names, "E_"), vec(twist_names, "E_dot_"), vec(accel_names, "E_ddot_");
+      break;
+    case PlatformKind::translating:
+      vec(pose_names, "p_"), vec(twist_names, "v_"), vec(accel_names, "a_");
+      break;
+    case PlatformKind::spatial:
+      vec(pose_names, "p_"), vec(twist_names, "v_"), vec(accel_names, "a_");
+      for (int k = 0; k < 9; ++k) pose_names.push_back("R_" + std::to_string(k / 3) + std::to_string(k % 3));
+      vec(twist_names, "omega_"), vec(accel_names, "alpha_");
+      break;
+    case PlatformKind::nacelle:
+      vec(pose_names, "p_"), vec(twist_names, "v_"), vec(accel_names, "a_");
+      vec(pose_names, "x_nacelle_"), vec(twist_names, "xd_nacelle_"), vec(accel_names, "xdd_nacelle_");
+      break;
+  }
+  for (size_t k = 0; k < pose_names.size(); ++k) {
+    pose_.emplace_back("pose[" + std::to_string(k) + "]");
+    inputs_.push_back({pose_.back(), InputArray::pose, static_cast<int>(k), pose_names[k]});
+  }
+  for (size_t k = 0; k < twist_names.size(); ++k) {
+    twist_.emplace_back("twist[" + std::to_string(k) + "]");
+    inputs_.push_back({twist_.back(), InputArray::twist, static_cast<int>(k), twist_names[k]});
+    accel_.emplace_back("accel[" + std::to_string(k) + "]");
+    inputs_.push_back({accel_.back(), InputArray::accel, static_cast<int>(k), accel_names[k]});
+  }
 }
 
 int Layout::state_offset(const std::string& name) const {

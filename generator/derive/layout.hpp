@@ -20,7 +20,7 @@ struct LayoutEntry {
 // s, sd, sdd and param feed the idm; gamma (actuator efforts) feeds the fdm,
 // xdd (platform acceleration) feeds accelerations(), wrench (the
 // environment's wrench on the platform) idm_wrench and fdm_wrench.
-enum class InputArray { s, sd, sdd, param, gamma, xdd, wrench };
+enum class InputArray { s, sd, sdd, param, gamma, xdd, wrench, pose, twist, accel };
 
 struct Input {
   GiNaC::symbol symbol;
@@ -64,15 +64,23 @@ class Layout {
   int n_wrench() const { return static_cast<int>(wrench_.size()); }
   GiNaC::symbol wrench(int index) const { return wrench_[index]; }
   const std::string& wrench_name(int index) const { return wrench_names_[index]; }  // f_ext_x, ..., m_ext_z
+  // from_pose's inputs: the platform's pose (its entries of s; a point
+  // platform's E), twist (its entries of sd; E_dot) and accel (like xdd).
+  int n_pose() const { return static_cast<int>(pose_.size()); }
+  int n_twist() const { return static_cast<int>(twist_.size()); }
+  GiNaC::symbol pose(int index) const { return pose_[index]; }
+  GiNaC::symbol twist(int index) const { return twist_[index]; }
+  GiNaC::symbol accel(int index) const { return accel_[index]; }
   int state_offset(const std::string& name) const;
   int rate_offset(const std::string& name) const;
 
  private:
   void add(std::vector<LayoutEntry>& table, int& n, const std::string& name, int size);
+  void add_pose_inputs(const Model& m);
   std::vector<LayoutEntry> state_, rates_;
   std::vector<ActuatorInfo> actuators_;
   int n_state_ = 0, n_rate_ = 0;
-  std::vector<GiNaC::symbol> s_, sd_, sdd_, gamma_, xdd_, wrench_;
+  std::vector<GiNaC::symbol> s_, sd_, sdd_, gamma_, xdd_, wrench_, pose_, twist_, accel_;
   std::vector<std::string> xdd_names_, wrench_names_;
   std::vector<Input> inputs_;
 };

@@ -5,6 +5,7 @@
 // Before any division by det, a guard returns platform_singular when the
 // column-normalised A (A A^T if redundant) has |det| below the threshold.
 #include <array>
+#include <limits>
 #include <map>
 
 #include <fmt/format.h>
@@ -18,6 +19,12 @@ namespace {
 
 using Matrix = std::vector<std::vector<ex>>;
 
+// The guard det^2 >= thr^2 prod |m_c|^2 holds as 0 >= 0 when a column is
+// zero (an fdm with no inertia in some direction): the smallest normal
+// double on the right makes det = 0 fail it too, and no physical det^2 is
+// that small.
+const ex zero_column_floor = GiNaC::numeric(std::numeric_limits<double>::min());
+
 ex determinant(const Matrix& a) {
   const size_t n = a.size();
   if (n == 1) return a[0][0];
@@ -28,14 +35,14 @@ ex determinant(const Matrix& a) {
 }
 
 // x = M^-1 rhs by Cramer's rule, M square (n <= 3), with one division by
-// det, preceded by the platform guard det^2 < thr^2 scale2 unless scale2 = 0
-// (the caller guards otherwise).
+// det, preceded by the platform guard det^2 < thr^2 scale2 + floor unless
+// scale2 = 0 (the caller guards otherwise).
 std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& rhs, const ex& scale2,
-                       const std::string& name) {
+                       const std::string& name, const ex& floor = 0) {
   const size_t n = M.size();
   const ex det = P.intern("det_" + name, determinant(M));
   const double thr2 = platform_singular_threshold * platform_singular_threshold;
-  if (!scale2.is_zero()) P.add_guard(2, det * det, thr2 * scale2, "|det " + name + "| (unit columns) < 1e-9");
+  if (!scale2.is_zero()) P.add_guard(2, det * det, thr2 * scale2 + floor, "|det " + name + "| (unit columns) < 1e-9");
   const ex inv = P.intern("inv_det_" + name, 1 / det);
   std::vector<ex> x(n);
   for (size_t k = 0; k < n; ++k) {
@@ -88,7 +95,7 @@ std::vector<ex> adjugate4(StageProgram& P, const Matrix& M, const std::vector<ex
   for (int k = 0; k < 4; ++k) det_sum += M[0][k] * C[0][k];
   const ex det = P.intern("det_" + name, det_sum);
   const double thr2 = platform_singular_threshold * platform_singular_threshold;
-  P.add_guard(2, det * det, thr2 * scale2, "|det " + name + "| (unit columns) < 1e-9");
+  P.add_guard(2, det * det, thr2 * scale2 + zero_column_floor, "|det " + name + "| (unit columns) < 1e-9");
   const ex inv = P.intern("inv_det_" + name, 1 / det);
   std::vector<ex> x(4);
   for (int k = 0; k < 4; ++k) {
@@ -140,7 +147,7 @@ void solve_forward(Derivation& d) {
     d.lu_solve = true;  // the kernel's LU writes xdd (r = n_xdd = 6)
     return;
   }
-  const std::vector<ex> x = cramer(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M");
+  const std::vector<ex> x = cramer(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M", zero_column_floor);
   d.solution.assign(d.layout.n_xdd(), 0);
   for (size_t i = 0; i < r; ++i)
     d.solution[d.rows[i]] = P.intern("xdd_" + P.effort_names()[i], x[i]);

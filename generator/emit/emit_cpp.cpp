@@ -7,6 +7,7 @@
 #include <map>
 
 #include "emit/templates.inc"
+#include "slp/cpp_literal.hpp"
 #include "slp/lu_solve.hpp"
 
 #ifndef KEDYN_VERSION
@@ -21,6 +22,13 @@ std::string identifier_of(const std::string& layout_name) {
   std::replace(s.begin(), s.end(), '.', '_');
   return s;
 }
+
+// An output array of a kernel function: its name, its size as a C++
+// expression of the header's constants, and how many outputs it takes.
+struct OutputArray {
+  std::string name, size;
+  int count = 0;
+};
 
 class Printer {
  public:
@@ -51,11 +59,14 @@ class Printer {
     }
   }
 
-  // The function body; `out_array` receives the outputs (gamma, residual,
-  // xdd, sdd), `n_out` names their count; `params` are the function's
-  // array parameters, each cast to void when the body does not read it.
-  std::string body(const std::string& out_array, const std::string& n_out, const std::vector<std::string>& labels,
+  // The function body; `outs` receive the outputs in order (gamma,
+  // residual, xdd, sdd, J; from_pose's s, sd, sdd), each with its size;
+  // `params` are the function's array parameters, each cast to void when the
+  // body does not read it.
+  std::string body(const std::vector<OutputArray>& outs, const std::vector<std::string>& labels,
                    const std::vector<std::string>& params) {
+    outs_ = outs;
+    const std::string& out_array = outs.front().name;
     std::string out;
     std::map<std::string, bool> used;
     // Inputs as named locals, in layout order.
@@ -74,18 +85,17 @@ class Printer {
       if (!used[param]) out += "  (void)" + param + ";\n";
     if (!inputs_.empty()) out += "  // --- inputs ---\n";
     for (const auto& [k, line] : inputs_) out += line;
-    if (p_.finite_inputs) out += finite_check(out_array, n_out);
+    if (p_.finite_inputs) out += finite_check();
 
     int stage = -1;
     size_t g = 0;
     for (size_t i = 0; i <= p_.nodes.size(); ++i) {
-      if (p_.lu.fast() && p_.lu.check_before == static_cast<int>(i)) out += fallback(out_array, n_out);
+      if (p_.lu.fast() && p_.lu.check_before == static_cast<int>(i)) out += fallback(out_array);
       for (; g < p_.guards.size() && p_.guards[g].before_node == static_cast<int>(i); ++g) {
         const GuardStmt& gs = p_.guards[g];
         // !(a >= b) rather than a < b: a NaN input fails the check too
-        out += fmt::format("  if (!({} >= {})) return kd_fail({}, {}, Status::{});  // {}\n", expr(gs.lhs, 2),
-                           expr(gs.rhs, 2), out_array, n_out, gs.status == 1 ? "leg_singular" : "platform_singular",
-                           gs.description);
+        out += fmt::format("  if (!({} >= {})) return {};  // {}\n", expr(gs.lhs, 2), expr(gs.rhs, 2),
+                           fail(status_name(gs.status)), gs.description);
       }
       if (i == p_.nodes.size()) break;
       const Node& n = p_.nodes[i];
@@ -103,18 +113,38 @@ class Printer {
     if (p_.lu.n > 0 && !p_.lu.fast()) {
       out += forward() ? "  // --- solve xdd = -M^-1 b: LU with partial pivoting ---\n"
                        : "  // --- solve Gamma = -A^-1 b: LU with partial pivoting (eq. 59) ---\n";
-      out += pivoted_lu(out_array, n_out, "  ");
+      out += pivoted_lu(out_array, "  ");
     }
     if (!p_.outputs.empty()) out += "  // --- outputs ---\n";
-    for (size_t k = 0; k < p_.outputs.size(); ++k)
-      out += fmt::format("  {}[{}] = {};  // {}\n", out_array, k, expr(p_.outputs[k], 0), labels[k]);
+    size_t k = 0;
+    for (const OutputArray& o : outs)
+      for (int i = 0; i < o.count && k < p_.outputs.size(); ++i, ++k)
+        out += fmt::format("  {}[{}] = {};  // {}\n", o.name, i, expr(p_.outputs[k], 0), labels[k]);
     return out;
+  }
+
+  // "return" of a non-ok status: every output array zeroed.
+  std::string fail(const std::string& status) const {
+    std::string call = "Status::" + status;
+    for (auto o = outs_.rbegin(); o != outs_.rend(); ++o) call = fmt::format("kd_fail({}, {}, {})", o->name, o->size, call);
+    return call;
+  }
+
+  static const char* status_name(int status) {
+    switch (status) {
+      case 1: return "leg_singular";
+      case 2: return "platform_singular";
+      case 3: return "not_converged";
+      case 4: return "unreachable";
+      case 5: return "invalid_input";
+    }
+    return "ok";
   }
 
   // invalid_input unless every input read is finite: a NaN or an infinity
   // makes their sum non-finite (so does a sum that overflows, ~1e308).
   // Summed as a balanced tree, so the check adds little latency.
-  std::string finite_check(const std::string& out_array, const std::string& n_out) const {
+  std::string finite_check() const {
     // layout order, the parameters last
     std::vector<std::pair<long, std::string>> keyed;
     for (size_t i = 0; i < p_.nodes.size(); ++i)
@@ -143,8 +173,7 @@ class Printer {
     }
     wrapped += line + ";\n";
     return "  // --- every input finite, else invalid_input ---\n" + wrapped +
-           fmt::format("  if (!(input_sum - input_sum == 0.0)) return kd_fail({}, {}, Status::invalid_input);\n",
-                       out_array, n_out);
+           fmt::format("  if (!(input_sum - input_sum == 0.0)) return {};\n", fail("invalid_input"));
   }
 
   // a + b + (c + d) ...: a balanced tree, left-associative where unparenthesised.
@@ -156,7 +185,7 @@ class Printer {
   }
 
   // The pivoted LU of A and b, writing out_array.
-  std::string pivoted_lu(const std::string& out_array, const std::string& n_out, const std::string& indent) const {
+  std::string pivoted_lu(const std::string& out_array, const std::string& indent) const {
     const int n = p_.lu.n;
     std::string out = fmt::format("{}double A[{}][{}] = {{\n", indent, n, n);
     for (int r = 0; r < n; ++r) {
@@ -168,14 +197,13 @@ class Printer {
     std::string rhs;
     for (int r = 0; r < n; ++r) rhs += (r ? ", " : "") + expr(p_.lu.b[r], 0);
     out += fmt::format("{}double b[{}] = {{{}}};\n", indent, n, rhs);
-    out += fmt::format("{0}if (!kd_lu_solve(A, b, {1})) return kd_fail({1}, {2}, Status::platform_singular);\n", indent,
-                       out_array, n_out);
+    out += fmt::format("{}if (!kd_lu_solve(A, b, {})) return {};\n", indent, out_array, fail("platform_singular"));
     return out;
   }
 
   // The fast path's check: every multiplier of the fixed row order bounded,
   // else the pivoted LU (a NaN fails the check too).
-  std::string fallback(const std::string& out_array, const std::string& n_out) const {
+  std::string fallback(const std::string& out_array) const {
     std::string cond;
     for (size_t k = 0; k < p_.lu.multipliers.size(); ++k)
       cond += fmt::format("{}(std::fabs({}) <= {})", k ? (k % 4 ? " & " : " &\n        ") : "",
@@ -185,7 +213,7 @@ class Printer {
         "  //     then LU with partial pivoting ---\n",
         cpp_double(lu_multiplier_bound));
     out += "  if (!(" + cond + ")) {\n";
-    out += pivoted_lu(out_array, n_out, "    ");
+    out += pivoted_lu(out_array, "    ");
     out += "    return Status::ok;\n  }\n";
     return out;
   }
@@ -227,6 +255,9 @@ class Printer {
       case InputArray::gamma: return "gamma";
       case InputArray::xdd: return "xdd";
       case InputArray::wrench: return "wrench";
+      case InputArray::pose: return "pose";
+      case InputArray::twist: return "twist";
+      case InputArray::accel: return "accel";
       case InputArray::param: return "p";
     }
     return "";
@@ -267,15 +298,10 @@ class Printer {
   std::vector<int> uses_;
   std::vector<std::string> name_;
   std::vector<std::pair<int, std::string>> inputs_;
+  std::vector<OutputArray> outs_;
 };
 
 }  // namespace
-
-std::string cpp_double(double v) {
-  std::string s = fmt::format("{}", v);
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
-}
 
 std::string generator_version() { return std::string("kedyn ") + KEDYN_VERSION; }
 
@@ -321,29 +347,32 @@ std::vector<std::string> declared_args(const KernelFunctionSpec& f, bool c_abi) 
   for (size_t i = 0; i < f.args.size(); ++i) {
     const std::string& a = f.args[i];
     if (a == "p") out.push_back(c_abi ? "const double* params" : "const Params& p");
-    else out.push_back((i + 1 == f.args.size() ? "double* " : "const double* ") + a);
+    else out.push_back((i + f.n_outputs >= f.args.size() ? "double* " : "const double* ") + a);
   }
   return out;
 }
 
-// The label of every output entry, for the emitted comments.
-std::vector<std::string> output_labels(const KernelFunction& f) {
-  const Derivation& d = *f.derivation;
-  const std::string& out = f.spec->args.back();
+// The label of every entry of output array `out`, for the emitted comments.
+std::vector<std::string> output_labels(const Derivation& d, const std::string& out) {
   std::vector<std::string> labels;
+  auto entries = [&](const std::vector<LayoutEntry>& table, bool acceleration) {
+    for (const auto& e : table) {
+      // p1.x_dot -> p1.x_ddot, platform.v -> platform.a, platform.omega -> platform.alpha
+      const std::string name = !acceleration            ? e.name
+                               : e.name == "platform.v"     ? "platform.a"
+                               : e.name == "platform.omega" ? "platform.alpha"
+                                                            : e.name.substr(0, e.name.size() - 4) + "_ddot";
+      for (int c = 0; c < e.size; ++c) labels.push_back(e.size == 1 ? name : fmt::format("{}[{}]", name, c));
+    }
+  };
   if (out == "gamma")
     for (const auto& a : d.layout.actuators()) labels.push_back(a.name);
   if (out == "residual") labels = d.residual_names;
   if (out == "xdd")
     for (int i = 0; i < d.layout.n_xdd(); ++i) labels.push_back("platform " + d.layout.xdd_name(i));
-  if (out == "sdd")
-    for (const auto& e : d.layout.rates()) {
-      // p1.x_dot -> p1.x_ddot, platform.v -> platform.a, platform.omega -> platform.alpha
-      const std::string acc = e.name == "platform.v"       ? "platform.a"
-                              : e.name == "platform.omega" ? "platform.alpha"
-                                                           : e.name.substr(0, e.name.size() - 4) + "_ddot";
-      for (int c = 0; c < e.size; ++c) labels.push_back(e.size == 1 ? acc : fmt::format("{}[{}]", acc, c));
-    }
+  if (out == "s") entries(d.layout.state(), false);
+  if (out == "sd") entries(d.layout.rates(), false);
+  if (out == "sdd") entries(d.layout.rates(), true);
   if (out == "J")
     for (const auto& a : d.layout.actuators())
       for (int r : d.rows) labels.push_back("d " + a.name + " / d " + twist_name(d.model, r));
@@ -382,15 +411,27 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
   std::string declarations, definitions, c_abi, prototypes;
   for (const KernelFunction& f : functions) {
     const KernelFunctionSpec& spec = *f.spec;
-    const std::string& out = spec.args.back();
     const std::string ret = spec.returns_status ? "Status" : "void";
-    printers.emplace_back(*f.derivation, f.program, spec.residuals ? "residuals of the measured state" : nullptr);
-    const std::vector<std::string> inputs(spec.args.begin(), spec.args.end() - 1);
+    const char* banner = spec.residuals ? "residuals of the measured state"
+                         : spec.direction == Direction::from_pose
+                             ? "inverse kinematics of every leg in closed form (home: branches), then the rates "
+                               "and accelerations by projection on x_n (eq. 37-46, 33)"
+                             : nullptr;
+    printers.emplace_back(*f.derivation, f.program, banner);
+    const auto first_out = spec.args.end() - spec.n_outputs;
+    const std::vector<std::string> inputs(spec.args.begin(), first_out);
+    std::vector<OutputArray> outs;
+    std::vector<std::string> labels;
+    for (auto a = first_out; a != spec.args.end(); ++a) {
+      const std::vector<std::string> l = output_labels(*f.derivation, *a);
+      labels.insert(labels.end(), l.begin(), l.end());
+      outs.push_back({*a, array_size(*a), static_cast<int>(l.size())});
+    }
     std::string body;
     if (f.program.outputs.empty() && f.program.lu.n == 0) {
       for (const auto& a : spec.args) body += "  (void)" + a + ";\n";
     } else {
-      body = printers.back().body(out, array_size(out), output_labels(f), inputs);
+      body = printers.back().body(outs, labels, inputs);
     }
     if (spec.returns_status) body += "  return Status::ok;\n";
     declarations += spec.doc + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept;") + "\n\n";
@@ -447,6 +488,12 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
   for (int i = 0; i < d.layout.n_xdd(); ++i) xdd_names.push_back(d.layout.xdd_name(i));
   for (int i = 0; i < d.layout.n_wrench(); ++i) wrench_names.push_back(d.layout.wrench_name(i));
   for (int r : d.rows) dof_names.push_back(twist_name(m, r));
+  std::vector<std::string> pose_names, twist_names, accel_names;
+  for (const auto& in : d.layout.inputs()) {
+    if (in.array == InputArray::pose) pose_names.push_back(in.local);
+    if (in.array == InputArray::twist) twist_names.push_back(in.local);
+    if (in.array == InputArray::accel) accel_names.push_back(in.local);
+  }
   std::string residual_list;
   for (size_t i = 0; i < d.residual_names.size(); ++i)
     residual_list += fmt::format("//   [{}] {}\n", i, d.residual_names[i]);
@@ -454,7 +501,8 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       {"N_STATE", d.layout.n_state()},          {"N_RATE", d.layout.n_rate()},
       {"N_ACTUATORS", actuator_names.size()},   {"N_PARAMS", n_params},
       {"N_RESIDUALS", d.residuals.size()},      {"N_XDD", xdd_names.size()},
-      {"N_WRENCH", wrench_names.size()},        {"N_DOF", dof_names.size()}};
+      {"N_WRENCH", wrench_names.size()},        {"N_DOF", dof_names.size()},
+      {"N_POSE", pose_names.size()},            {"N_TWIST", twist_names.size()}};
   std::string size_macros;
   for (const auto& [what, n] : sizes) size_macros += fmt::format("#define KEDYN_{}_{} {}\n", NAME, what, n);
 
@@ -472,7 +520,9 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       fmt::arg("n_xdd", xdd_names.size()), fmt::arg("xdd_list", comma_list(xdd_names)),
       fmt::arg("n_wrench", wrench_names.size()), fmt::arg("wrench_list", comma_list(wrench_names)),
       fmt::arg("n_dof", dof_names.size()), fmt::arg("dof_list", comma_list(dof_names)),
-      fmt::arg("declarations", declarations));
+      fmt::arg("n_pose", pose_names.size()), fmt::arg("pose_list", comma_list(pose_names)),
+      fmt::arg("n_twist", twist_names.size()), fmt::arg("twist_list", comma_list(twist_names)),
+      fmt::arg("accel_list", comma_list(accel_names)), fmt::arg("declarations", declarations));
   k.source = fmt::format(fmt::runtime(templates::kernel_cpp_in), fmt::arg("generator", generator_version()),
                          fmt::arg("source", o.source), fmt::arg("name", o.name), fmt::arg("includes", includes),
                          fmt::arg("helpers", helpers), fmt::arg("definitions", definitions), fmt::arg("c_abi", c_abi));

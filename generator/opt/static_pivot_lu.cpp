@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "check/home_check.hpp"
+#include "numeric/static_state.hpp"
 #include "slp/interpret.hpp"
 #include "slp/lu_solve.hpp"
 

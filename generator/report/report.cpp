@@ -78,6 +78,10 @@ std::string report_json(const std::vector<KernelFunction>& functions, const Emit
     s += fmt::format("{}\n      {}: {}", i ? "," : "", json_string(stage_name(static_cast<Stage>(i))),
                      json_counts(ops.stages[i]));
   s += "\n    }\n  },\n";
+  // The front ends under their own keys too (docs/report.md).
+  for (size_t i = 1; i < functions.size(); ++i)
+    if (functions[i].spec->direction == Direction::from_pose)
+      s += fmt::format("  \"ops_{}\": {},\n", functions[i].spec->name, json_counts(functions[i].ops.total));
   s += "  \"functions\": {";
   for (size_t i = 1; i < functions.size(); ++i)
     s += fmt::format("{}\n    {}: {}", i > 1 ? "," : "", json_string(functions[i].spec->name),

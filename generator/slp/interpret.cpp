@@ -17,6 +17,9 @@ const std::vector<double>& NumericInputs::array(InputArray a) const {
     case InputArray::gamma: return gamma;
     case InputArray::xdd: return xdd;
     case InputArray::wrench: return wrench;
+    case InputArray::pose: return pose;
+    case InputArray::twist: return twist;
+    case InputArray::accel: return accel;
   }
   return params;
 }

@@ -14,11 +14,12 @@ struct NumericInputs {
   std::vector<double> s, sd, sdd, params;  // params in file order
   std::vector<double> gamma, xdd;          // fdm and accelerations() inputs
   std::vector<double> wrench;              // idm_wrench and fdm_wrench
+  std::vector<double> pose, twist, accel;  // from_pose
   const std::vector<double>& array(InputArray a) const;
 };
 
 struct Interpretation {
-  int status = 0;              // 0 ok, 1 leg_singular, 2 platform_singular, 5 invalid_input
+  int status = 0;              // 0 ok, 1 leg_singular, 2 platform_singular, 4 unreachable, 5 invalid_input
   std::vector<double> values;  // per node (NaN after a failed guard is possible, never reported)
   std::vector<double> gamma;
 };

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <utility>
 
-#include "emit/emit_cpp.hpp"
+#include "slp/cpp_literal.hpp"
 
 namespace kedyn {
 

@@ -1,5 +1,5 @@
 # Independent physics checks of the generated nacelle kernels (robots/h4.yaml,
-# robots/quattro.yaml; SPEC §9). Included by tests/physics/CMakeLists.txt
+# robots/quattro.yaml; docs/robot-file.md, "The nacelle"). Included by tests/physics/CMakeLists.txt
 # (kedyn_physics_test is defined there). One oracle (nacelle_model.hpp,
 # parameterised by a robot description) shares no code with the generator;
 # every test file is table-driven, one row per nacelle robot.

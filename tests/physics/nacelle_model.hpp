@@ -1,4 +1,4 @@
-// Independent physics model of the nacelle robots (SPEC §9; robots/h4.yaml,
+// Independent physics model of the nacelle robots (docs/robot-file.md, "The nacelle"; robots/h4.yaml,
 // robots/quattro.yaml): four Delta-like legs (actuated revolute arm p_i,
 // forearm rod a_i with spherical ends) on an articulated nacelle of two
 // translating parts joined by one (H4) or two parallel (Quattro) links that
@@ -30,7 +30,7 @@
 // ẍ, a, ẍ_nacelle). Γ = torques of p1..p4 about their normalised joint axes
 // z_i (right-hand rule). Arm angle q_i: x_p = cos q u_i + sin q w_i with
 // u_i = z_i × e_z (radially outwards), w_i = z_i × u_i (= −e_z); q > 0 lowers
-// the arm. Branch b_i = sign(z_i·((B − P) × x_p)) (SPEC §4, "Home");
+// the arm. Branch b_i = sign(z_i·((B − P) × x_p)) (docs/robot-file.md, "home");
 // −1 is the Delta's "arms outward" (q = atan2(cb, ca) − acos(K/r)).
 // Nacelle twist Ẋ = (v, θ̇), θ̇ = ψ̇ = z·(x × ẋ); wrench W = (f at p, moment
 // about z), power W·Ẋ.

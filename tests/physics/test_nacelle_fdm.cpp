@@ -159,15 +159,11 @@ TEMPLATE_TEST_CASE("nacelle fdm: a simulation keeps T + V - W constant", "[physi
   }
 }
 
-// Hidden (not run by default; run with `test_nacelle_fdm "[generator-bug]"`):
-// reproduces a generator bug reported from this branch. The emitted fdm tests
-// det(M)² >= 1e-18 · Π‖column‖², which holds as 0 >= 0 when a column of M is
-// zero (no inertia in some direction), and then divides by det(M) = 0: status
-// ok with NaN, where the kernel's header promises platform_singular and zeros
-// (and SPEC §5: no NaN leaves a kernel with ok). Not nacelle-specific: the
-// Delta's fdm does the same with mp = ma = mP = Irot = 0.
+// No inertia in some direction: a zero column of M, where the guard
+// det(M)^2 >= 1e-18 prod |column|^2 would hold as 0 >= 0 without the
+// floor the generator adds to its right-hand side (then status ok with NaN).
 TEMPLATE_TEST_CASE("nacelle fdm: no inertia in some direction gives platform_singular and zeros",
-                   "[.][physics][nacelle][fdm][generator-bug]", KEDYN_NACELLE_ROBOTS) {
+                   "[physics][nacelle][fdm]", KEDYN_NACELLE_ROBOTS) {
   using K = TestType;
   std::mt19937 rng(9903u);
   Desc d = K::desc();

@@ -100,8 +100,8 @@ TEMPLATE_TEST_CASE("nacelle kernel: each parameter moves Gamma as the oracle say
 
 TEMPLATE_TEST_CASE("nacelle kernel: unread entries have no effect; a NaN in a read one is invalid_input",
                    "[physics][nacelle][reference][inputs]", KEDYN_NACELLE_ROBOTS) {
-  // SPEC §9: the kernel must not depend on the component of x, ẋ, ẍ along z
-  // (zero in a consistent state). SPEC §5: an entry the kernel does not read
+  // docs/kernel-api.md: the kernel must not depend on the component of x, ẋ, ẍ along z
+  // (zero in a consistent state); docs/kernel-api.md, "Status": an entry the kernel does not read
   // has no effect; a non-finite entry it reads gives invalid_input (5) and
   // zeros. idm needs neither the nacelle's position p nor its velocity v (the
   // method works with directions, element rates and accelerations): those

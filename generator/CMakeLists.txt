@@ -24,13 +24,13 @@ add_library(kedyn_generator STATIC
   slp/slp.cpp
   slp/lower.cpp
   slp/lu_solve.cpp
-  slp/cpp_literal.cpp
   numeric/static_state.cpp
   opt/dead_code.cpp
   opt/static_pivot_lu.cpp
   report/op_count.cpp
   report/report.cpp
   emit/emit_cpp.cpp
+  emit/lu_source.cpp
   check/home_check.cpp
   check/sample_trajectory.cpp
   check/plot_svg.cpp

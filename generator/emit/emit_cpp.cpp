@@ -7,8 +7,7 @@
 #include <map>
 
 #include "emit/templates.inc"
-#include "slp/cpp_literal.hpp"
-#include "slp/lu_solve.hpp"
+#include "emit/lu_source.hpp"
 
 #ifndef KEDYN_VERSION
 #define KEDYN_VERSION "0.0.0"
@@ -302,6 +301,12 @@ class Printer {
 };
 
 }  // namespace
+
+std::string cpp_double(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
 
 std::string generator_version() { return std::string("kedyn ") + KEDYN_VERSION; }
 

@@ -27,6 +27,8 @@ struct EmittedKernel {
 // The kernel's files from its functions (kernel_function_specs() order).
 EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitOptions& o);
 
+// "2.0", "0.15", "1e-18": shortest round-trip form, always a double literal.
+std::string cpp_double(double v);
 std::string generator_version();
 std::string generate_command_options(const EmitOptions& o);
 

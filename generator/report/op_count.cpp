@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "slp/lu_solve.hpp"
+#include "emit/lu_source.hpp"
 
 namespace kedyn {
 

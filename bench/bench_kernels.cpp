@@ -4,7 +4,9 @@
 //   (a) ROBOT/kernel     kernel with run-time parameters (kedyn_ROBOT),
 //   (b) ROBOT/baked      the --bake kernel (kedyn_ROBOT_baked),
 //   (c) ROBOT/reference  the hand-written fixed-size Eigen reference,
-//   (d) five_bar/encoders  five-bar fed by encoders (forward kinematics + kernel).
+//   (d) five_bar/encoders  five-bar fed by encoders (forward kinematics + kernel),
+//   (e) ROBOT/planner  the planner path: from_pose (the platform's pose, twist
+//       and acceleration to s, sd, sdd), then the kernel.
 // Per robot, 64 random consistent states are built once, before any timing,
 // and cycled; every case of a robot reads the same states, and the run-time
 // kernel gets the reference's parameter values (which are the robot file's,
@@ -56,8 +58,17 @@ constexpr int n_states = 64;  // a power of two: the cycle index is i & (n_state
 constexpr std::uint32_t seed = 2026u;
 constexpr double tolerance = 1e-9;
 
-// The run-time and the --bake kernel of a robot, with one signature.
+// The run-time and the --bake kernel of a robot, with one signature, and the
+// planner path: from_pose then idm (run-time parameters).
 #define KEDYN_BENCH_KERNELS(ROBOT)                                                                      \
+  static constexpr int n_pose = kedyn::ROBOT::n_pose, n_twist = kedyn::ROBOT::n_twist;                 \
+  static int planner(const double* pose, const double* twist, const double* accel, const KernelParams& p, \
+                     double* g) noexcept {                                                              \
+    double s[kedyn::ROBOT::n_state], sd[kedyn::ROBOT::n_rate], sdd[kedyn::ROBOT::n_rate];               \
+    const kedyn::ROBOT::Status st = kedyn::ROBOT::from_pose(pose, twist, accel, p, s, sd, sdd);         \
+    if (st != kedyn::ROBOT::Status::ok) return static_cast<int>(st);                                    \
+    return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, p, g));                                       \
+  }                                                                                                     \
   static int kernel(const double* s, const double* sd, const double* sdd, const KernelParams& p,        \
                     double* g) noexcept {                                                               \
     return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, p, g));                                       \
@@ -137,10 +148,32 @@ struct GoughStewart {
 KEDYN_BENCH_NACELLE(H4, h4, H4Desc)
 KEDYN_BENCH_NACELLE(Quattro, quattro, QuattroDesc)
 
+// The planner path's inputs of a state: the platform's pose, twist and
+// acceleration, its own entries of s, sd, sdd (they come last), or a point
+// platform's E and its derivatives (the five-bar's oracle carries them).
+struct PlannerInputs {
+  std::vector<double> pose, twist, accel;
+};
+template <class R, class State>
+PlannerInputs planner_inputs(const State& st) {
+  PlannerInputs in;
+  if constexpr (std::is_same<R, FiveBar>::value) {
+    in.pose = {st.E.x(), st.E.y(), 0.0};
+    in.twist = {st.Ed.x(), st.Ed.y(), 0.0};
+    in.accel = {st.Edd.x(), st.Edd.y(), 0.0};
+  } else {
+    in.pose.assign(st.s.end() - R::n_pose, st.s.end());
+    in.twist.assign(st.sd.end() - R::n_twist, st.sd.end());
+    in.accel.assign(st.sdd.end() - R::n_twist, st.sdd.end());
+  }
+  return in;
+}
+
 // The states and parameters of one robot, built once.
 template <class R>
 struct Samples {
   std::vector<typename R::State> states;
+  std::vector<PlannerInputs> planner;               // the same states as the planner sees them
   typename R::RefParams params{};                   // the oracle's defaults = the robot file's
   typename R::KernelParams kp = R::kernel_params(params);  // the same values, in the kernel's struct
   Samples() {
@@ -151,6 +184,7 @@ struct Samples {
         std::fprintf(stderr, "bench_kernels: %s: no consistent random state\n", R::name);
         std::abort();
       }
+      planner.push_back(planner_inputs<R>(st));
     }
   }
 };
@@ -160,7 +194,7 @@ const Samples<R>& samples() {
   return s;
 }
 
-enum class Kind { kernel, baked, reference, encoders };
+enum class Kind { kernel, baked, reference, encoders, planner };
 
 // One evaluation of case (R, K) on state i of the cycle.
 template <class R, Kind K>
@@ -172,6 +206,9 @@ inline int evaluate(const Samples<R>& S, int i, double* g) {
     return R::baked(st.s.data(), st.sd.data(), st.sdd.data(), g);
   } else if constexpr (K == Kind::reference) {
     return R::reference(st.s.data(), st.sd.data(), st.sdd.data(), S.params, g);
+  } else if constexpr (K == Kind::planner) {
+    const PlannerInputs& in = S.planner[i & (n_states - 1)];
+    return R::planner(in.pose.data(), in.twist.data(), in.accel.data(), S.kp, g);
   } else {
     static_assert(std::is_same<R, FiveBar>::value, "encoders: five-bar only");
     double s[12], sd[12], sdd[12];
@@ -233,6 +270,7 @@ double check_case(const Samples<R>& S, Kind k, const char* label) {
       case Kind::encoders:
         if constexpr (std::is_same<R, FiveBar>::value) ks = evaluate<R, Kind::encoders>(S, i, g);
         break;
+      case Kind::planner: ks = evaluate<R, Kind::planner>(S, i, g); break;
     }
     const double dev = rel_dev<R::na>(g, ref);
     if (rs != 0 || ks != 0 || !(dev <= tolerance)) {
@@ -255,11 +293,12 @@ void check_robot(bool verbose) {
   }
   const double dk = check_case(S, Kind::kernel, "kernel");
   const double db = check_case(S, Kind::baked, "baked");
+  const double dp = check_case(S, Kind::planner, "planner");
   double de = -1.0;
   if constexpr (std::is_same<R, FiveBar>::value) de = check_case(S, Kind::encoders, "encoders");
   if (verbose) {
-    std::fprintf(stderr, "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e", R::name,
-                 n_states, dk, db);
+    std::fprintf(stderr, "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e, planner %.2e",
+                 R::name, n_states, dk, db, dp);
     if (de >= 0.0) std::fprintf(stderr, ", encoders %.2e", de);
     std::fprintf(stderr, "\n");
   }
@@ -277,6 +316,7 @@ void add_robot(std::vector<Case>& c) {
   c.push_back({r + "/kernel", run_benchmark<R, Kind::kernel>, run_calls<R, Kind::kernel>});
   c.push_back({r + "/baked", run_benchmark<R, Kind::baked>, run_calls<R, Kind::baked>});
   c.push_back({r + "/reference", run_benchmark<R, Kind::reference>, run_calls<R, Kind::reference>});
+  c.push_back({r + "/planner", run_benchmark<R, Kind::planner>, run_calls<R, Kind::planner>});
 }
 
 std::vector<Case> cases() {

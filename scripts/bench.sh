@@ -83,6 +83,15 @@ ops_of() {  # KERNEL_NAME (five_bar, five_bar_baked, ...)
   fi
   echo "${a:--}"
 }
+# from_pose's arithmetic operations (the report's ops_from_pose), for the planner path.
+from_pose_ops_of() {  # KERNEL_NAME
+  local f=$BUILD_DIR/generated/$1/$1.report.json
+  [ -f "$f" ] || f=generated/$1/$1.report.json
+  [ -f "$f" ] || { echo 0; return; }
+  sed -n 's/.*"ops_from_pose": *{\(.*\)}.*/\1/p' "$f" | head -n1 |
+    awk -F', *' '{ s = 0; for (i = 1; i <= NF; ++i) { split($i, kv, /": */); k = kv[1]; gsub(/[" ]/, "", k);
+                   if (k == "add" || k == "mul" || k == "div" || k == "sqrt") s += kv[2] } print s }'
+}
 : >"$work/ops.txt"
 for c in $("$bench" --benchmark_list_tests=true); do
   robot=${c%%/*}
@@ -90,6 +99,7 @@ for c in $("$bench" --benchmark_list_tests=true); do
     kernel) echo "$c $(ops_of "$robot")" ;;
     baked) echo "$c $(ops_of "${robot}_baked")" ;;
     encoders) echo "$c $(ops_of "$robot")+FK" ;;
+    planner) echo "$c $(( $(from_pose_ops_of "$robot") + $(ops_of "$robot") ))" ;;
     *) echo "$c -" ;;
   esac >>"$work/ops.txt"
 done

@@ -66,6 +66,8 @@ foreach(kernel ${kedyn_physics_wrench_kernels})
 endforeach()
 if(kedyn_physics_wrench_ok)
   kedyn_physics_test(test_wrench_jacobian ${kedyn_physics_wrench_kernels})
+  # from_pose against every oracle's state, over the same traits.
+  kedyn_physics_test(test_from_pose_oracle ${kedyn_physics_wrench_kernels})
 else()
   message(STATUS "tests/physics: not every bundled kernel target is defined; test_wrench_jacobian is not built")
 endif()

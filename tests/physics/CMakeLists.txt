@@ -58,7 +58,7 @@ kedyn_physics_test(test_five_bar_reference_self)
 
 # The generated kernel against the oracle.
 if(TARGET kedyn_five_bar)
-  kedyn_physics_test(test_five_bar_kernel_reference kedyn_five_bar)
+  kedyn_physics_test(test_five_bar_kernel_specific kedyn_five_bar)
   kedyn_physics_test(test_five_bar_static kedyn_five_bar)
   kedyn_physics_test(test_five_bar_no_alloc kedyn_five_bar)
   kedyn_physics_test(test_five_bar_fdm kedyn_five_bar)
@@ -87,6 +87,7 @@ if(kedyn_physics_wrench_ok)
   kedyn_physics_test(test_wrench_jacobian ${kedyn_physics_wrench_kernels})
   # The shared checks, one row per robot (robot_table.hpp).
   kedyn_physics_table_test(test_power_balance)
+  kedyn_physics_table_test(test_kernel_reference)
 else()
   message(STATUS "tests/physics: not every bundled kernel target is defined; the table-driven suites are not built")
 endif()

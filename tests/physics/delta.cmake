@@ -7,7 +7,7 @@ kedyn_physics_test(test_delta_reference_self)
 
 # The generated kernel against the oracle.
 if(TARGET kedyn_delta)
-  kedyn_physics_test(test_delta_kernel_reference kedyn_delta)
+  kedyn_physics_test(test_delta_kernel_specific kedyn_delta)
   kedyn_physics_test(test_delta_static kedyn_delta)
   kedyn_physics_test(test_delta_singular kedyn_delta)
   kedyn_physics_test(test_delta_singular_path kedyn_delta)

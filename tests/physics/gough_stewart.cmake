@@ -9,7 +9,7 @@ kedyn_physics_test(test_gough_stewart_reference_virtual_work)
 
 # The generated kernel against the oracle.
 if(TARGET kedyn_gough_stewart)
-  kedyn_physics_test(test_gough_stewart_kernel_reference kedyn_gough_stewart)
+  kedyn_physics_test(test_gough_stewart_kernel_specific kedyn_gough_stewart)
   kedyn_physics_test(test_gough_stewart_static kedyn_gough_stewart)
   kedyn_physics_test(test_gough_stewart_singular kedyn_gough_stewart)
   kedyn_physics_test(test_gough_stewart_singular_path kedyn_gough_stewart)

@@ -7,7 +7,7 @@ kedyn_physics_test(test_orthoglide_reference_self)
 
 # The generated kernel against the oracle.
 if(TARGET kedyn_orthoglide)
-  kedyn_physics_test(test_orthoglide_kernel_reference kedyn_orthoglide)
+  kedyn_physics_test(test_orthoglide_kernel_specific kedyn_orthoglide)
   kedyn_physics_test(test_orthoglide_static kedyn_orthoglide)
   kedyn_physics_test(test_orthoglide_singular_path kedyn_orthoglide)
   kedyn_physics_test(test_orthoglide_no_alloc kedyn_orthoglide)

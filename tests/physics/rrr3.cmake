@@ -7,7 +7,7 @@ kedyn_physics_test(test_rrr3_reference_self)
 
 # The generated kernel against the oracle.
 if(TARGET kedyn_rrr3)
-  kedyn_physics_test(test_rrr3_kernel_reference kedyn_rrr3)
+  kedyn_physics_test(test_rrr3_kernel_specific kedyn_rrr3)
   kedyn_physics_test(test_rrr3_static kedyn_rrr3)
   kedyn_physics_test(test_rrr3_plane kedyn_rrr3)
   kedyn_physics_test(test_rrr3_singular_path kedyn_rrr3)

@@ -1,6 +1,8 @@
-// The generated 3-RRR kernel (C++ API and C ABI) against the hand-written
-// reference of the same method, on random consistent states; plus the API
-// shape of docs/kernel-api.md (sizes, layout offsets, Params fields and order, statuses).
+// What is specific to the generated 3-RRR kernel: the API shape of
+// docs/kernel-api.md (sizes, layout offsets, Params fields and order,
+// statuses), each parameter alone switched off, the power tests' trajectories
+// and the singular states. The shared kernel-vs-reference comparison is
+// table-driven (test_kernel_reference.cpp).
 #include "rrr3_checks.hpp"
 #include "rrr3_kernel_access.hpp"
 
@@ -115,40 +117,6 @@ TEST_CASE("rrr3 kernel Params: defaults and field order of the robot file", "[ph
   CHECK(offsetof(kk::Params, ft) == 11 * sizeof(double));
 }
 
-TEST_CASE("rrr3 kernel vs reference: default parameters", "[physics][rrr3][kernel]") {
-  std::mt19937 rng(12345u);
-  Deviation d;
-  compare_on_random_states(rng, RRR3Params{}, 300, true, d);
-  report("defaults", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_null < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
-}
-
-TEST_CASE("rrr3 kernel vs reference: randomly perturbed parameters", "[physics][rrr3][kernel]") {
-  std::mt19937 rng(777u);
-  Deviation d;
-  for (int set = 0; set < 10; ++set) compare_on_random_states(rng, perturbed_params(rng, 0.3), 30, false, d);
-  report("perturbed params (10 sets)", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
-}
-
-TEST_CASE("rrr3 kernel vs reference: random zero-friction parameters", "[physics][rrr3][kernel]") {
-  std::mt19937 rng(4242u);
-  Deviation d;
-  for (int set = 0; set < 10; ++set)
-    compare_on_random_states(rng, perturbed_params(rng, 0.3).without_friction(), 30, false, d);
-  report("zero friction (10 sets)", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-}
-
 TEST_CASE("rrr3 kernel vs reference: each parameter alone switched off", "[physics][rrr3][kernel]") {
   // Zeroing one parameter at a time isolates the term it scales (a wrong
   // term cancelling against another would show here).
@@ -173,18 +141,6 @@ TEST_CASE("rrr3 kernel vs reference: each parameter alone switched off", "[physi
   }
   report("one parameter zeroed (10 x 20)", d);
   CHECK(d.cpp < 1e-10);
-}
-
-TEST_CASE("rrr3 kernel vs reference: large rates and accelerations", "[physics][rrr3][kernel]") {
-  std::mt19937 rng(31337u);
-  Deviation d;
-  compare_on_random_states(rng, RRR3Params{}, 200, true, d, 5.0, 200.0);
-  report("|v|<=5 m/s, |a|<=200 m/s^2", d);
-  CHECK(d.states == 200);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_null < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
 }
 
 TEST_CASE("rrr3 kernel vs reference: along the trajectories of the power tests", "[physics][rrr3][kernel]") {

@@ -1,6 +1,7 @@
-// The generated kernel (C++ API and C ABI) against the hand-written
-// reference of the same method, on random consistent states; plus the API
-// shape of docs/kernel-api.md (sizes, Params fields and order, statuses, plane rule).
+// What is specific to the generated five-bar kernel: the API shape of
+// docs/kernel-api.md (sizes, Params fields and order, statuses, plane rule)
+// and its singular states. The shared kernel-vs-reference comparison is
+// table-driven (test_kernel_reference.cpp).
 #include "kernel_access.hpp"
 #include "physics_checks.hpp"
 
@@ -30,48 +31,6 @@ static_assert(noexcept(kk::idm(nullptr, nullptr, nullptr, std::declval<const kk:
 static_assert(std::is_same<decltype(kedyn_five_bar_idm(nullptr, nullptr, nullptr, nullptr, nullptr)), int>::value,
               "C ABI returns int");
 
-namespace {
-
-struct Deviation {
-  double cpp = 0.0, c_array = 0.0, c_null = -1.0, c_vs_cpp = 0.0;  // c_null < 0: not measured
-  int states = 0;
-};
-
-// Kernel vs reference on n random states of parameter set p.
-void compare_on_random_states(std::mt19937& rng, const FiveBarParams& p, int n, bool defaults,
-                              Deviation& dev) {
-  const kk::Params kp = kernel_params(p);
-  double pa[n_params];
-  p.to_array(pa);
-  for (int k = 0; k < n; ++k) {
-    FiveBarState st;
-    REQUIRE(random_state(rng, p, st));
-    double ref[2], g_cpp[2], g_c[2];
-    REQUIRE(reference_idm_state(st, p, ref) == 0);
-    const kk::Status status = kk::idm(st.s.data(), st.sd.data(), st.sdd.data(), kp, g_cpp);
-    REQUIRE(status == kk::Status::ok);
-    REQUIRE(kedyn_five_bar_idm(st.s.data(), st.sd.data(), st.sdd.data(), pa, g_c) == 0);
-    dev.cpp = std::max(dev.cpp, rel_dev2(g_cpp, ref));
-    dev.c_array = std::max(dev.c_array, rel_dev2(g_c, ref));
-    dev.c_vs_cpp = std::max(dev.c_vs_cpp, rel_dev2(g_c, g_cpp));
-    if (defaults) {
-      double g_null[2];
-      REQUIRE(kedyn_five_bar_idm(st.s.data(), st.sd.data(), st.sdd.data(), nullptr, g_null) == 0);
-      dev.c_null = std::max(std::max(dev.c_null, 0.0), rel_dev2(g_null, ref));
-    }
-    ++dev.states;
-  }
-}
-
-void report(const char* label, const Deviation& d) {
-  char cnull[32] = "n/a";
-  if (d.c_null >= 0.0) std::snprintf(cnull, sizeof cnull, "%.3e", d.c_null);
-  std::printf("[kernel-vs-ref] %-34s states=%d max rel dev vs reference: idm %.3e, C(params) %.3e, C(NULL) %s; C vs idm %.3e\n",
-              label, d.states, d.cpp, d.c_array, cnull, d.c_vs_cpp);
-}
-
-}  // namespace
-
 TEST_CASE("kernel Params: defaults and field order of the robot file", "[physics][five_bar][api]") {
   const kk::Params kp{};
   const FiveBarParams ref{};
@@ -96,65 +55,6 @@ TEST_CASE("kernel Params: defaults and field order of the robot file", "[physics
   CHECK(offsetof(kk::Params, Irot) < offsetof(kk::Params, fv));
   CHECK(offsetof(kk::Params, fv) < offsetof(kk::Params, fc));
   CHECK(offsetof(kk::Params, fc) < offsetof(kk::Params, fp));
-}
-
-TEST_CASE("kernel vs reference: default parameters", "[physics][five_bar][kernel]") {
-  std::mt19937 rng(12345u);
-  Deviation d;
-  compare_on_random_states(rng, FiveBarParams{}, 300, true, d);
-  report("defaults", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_null < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
-}
-
-TEST_CASE("kernel vs reference: randomly perturbed parameters", "[physics][five_bar][kernel]") {
-  std::mt19937 rng(777u);
-  Deviation d;
-  for (int set = 0; set < 10; ++set) compare_on_random_states(rng, perturbed_params(rng, 0.3), 30, false, d);
-  report("perturbed params (10 sets)", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
-}
-
-TEST_CASE("kernel vs reference: random zero-friction parameters", "[physics][five_bar][kernel]") {
-  std::mt19937 rng(4242u);
-  Deviation d;
-  for (int set = 0; set < 10; ++set)
-    compare_on_random_states(rng, perturbed_params(rng, 0.3).without_friction(), 30, false, d);
-  report("zero friction (10 sets)", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-}
-
-TEST_CASE("kernel vs reference: large rates and accelerations", "[physics][five_bar][kernel]") {
-  std::mt19937 rng(31337u);
-  Deviation d;
-  const FiveBarParams p{};
-  for (int k = 0; k < 200; ++k) {
-    FiveBarState st;
-    REQUIRE(random_state(rng, p, st, 5.0, 200.0));
-    double ref[2], g[2], gc[2], gn[2];
-    REQUIRE(reference_idm_state(st, p, ref) == 0);
-    REQUIRE(kernel_idm(st, p, g) == 0);
-    REQUIRE(kernel_idm_c(st, p, gc) == 0);
-    REQUIRE(kedyn_five_bar_idm(st.s.data(), st.sd.data(), st.sdd.data(), nullptr, gn) == 0);
-    d.cpp = std::max(d.cpp, rel_dev2(g, ref));
-    d.c_array = std::max(d.c_array, rel_dev2(gc, ref));
-    d.c_null = std::max(std::max(d.c_null, 0.0), rel_dev2(gn, ref));
-    d.c_vs_cpp = std::max(d.c_vs_cpp, rel_dev2(gc, g));
-    ++d.states;
-  }
-  report("|Ed|<=5 m/s, |Edd|<=200 m/s^2", d);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_null < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
 }
 
 TEST_CASE("kernel does not read the out-of-plane components (plane: z)", "[physics][five_bar][api]") {

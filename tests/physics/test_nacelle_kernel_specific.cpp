@@ -1,9 +1,8 @@
-// The generated nacelle kernels (h4, quattro: one row each) against the
-// independent oracle (nacelle_model.hpp: Kane's equations in the pose
-// coordinates (p, ψ)) on seeded random consistent states near home, moving
-// and at rest, for the robot file's parameters, friction off, the rotors off,
-// and perturbed parameter sets (every parameter scaled by 0.7 .. 1.3); C ABI
-// (params array, NULL = defaults) equal to the C++ entry point to the bit.
+// What is specific to the generated nacelle kernels (h4, quattro: one row
+// each) against the independent oracle (nacelle_model.hpp): each parameter
+// doubled alone moves Γ as the oracle says; unread entries have no effect and
+// a NaN in a read one is invalid_input. The shared kernel-vs-reference
+// comparison is table-driven (test_kernel_reference.cpp).
 #include "nacelle_kernel_access.hpp"
 
 #include <catch2/catch.hpp>
@@ -18,53 +17,6 @@ using namespace kedyn_physics::nacelle;
 
 namespace {
 constexpr double tol = 1e-9;  // relative, ‖Γ_kernel − Γ_oracle‖∞ / ‖Γ_oracle‖∞
-}
-
-TEMPLATE_TEST_CASE("nacelle kernel idm against the oracle on random consistent states",
-                   "[physics][nacelle][reference]", KEDYN_NACELLE_ROBOTS) {
-  using K = TestType;
-  std::mt19937 rng(5501u);
-  const Desc d0 = K::desc();
-  std::vector<std::pair<const char*, Desc>> sets = {{"file parameters", d0},
-                                                    {"friction off", d0.without_friction()},
-                                                    {"rotors off", d0.without_rotor()},
-                                                    {"perturbed 1", perturbed(rng, d0)},
-                                                    {"perturbed 2", perturbed(rng, d0)},
-                                                    {"perturbed 3, friction off", perturbed(rng, d0).without_friction()}};
-  double worst_all = 0.0;
-  int abi_differ = 0, n_all = 0;
-  for (const auto& [label, d] : sets) {
-    double worst = 0.0, worst_rest = 0.0;
-    for (int k = 0; k < 200; ++k) {
-      const bool moving = k % 5 != 0;
-      State st;
-      REQUIRE(random_state(rng, d, st, moving ? 1.0 : 0.0, moving ? 10.0 : 0.0));
-      double gk[4], gc[4], gr[4];
-      REQUIRE(K::idm(st, d, gk) == 0);
-      REQUIRE(K::idm_c(st, d, gc) == 0);
-      REQUIRE(reference_idm_state(st, d, gr) == 0);
-      for (int i = 0; i < 4; ++i)
-        if (!(gk[i] == gc[i])) ++abi_differ;
-      (moving ? worst : worst_rest) = std::max(moving ? worst : worst_rest, rel_dev(gk, gr, 4));
-      ++n_all;
-    }
-    std::printf("[nacelle %s] kernel vs oracle, %-28s max rel dev moving %.3e, at rest %.3e\n", K::name, label,
-                worst, worst_rest);
-    worst_all = std::max({worst_all, worst, worst_rest});
-  }
-  // NULL parameters are the defaults.
-  {
-    State st;
-    REQUIRE(random_state(rng, d0, st));
-    double g1[4], g2[4];
-    REQUIRE(K::idm(st, d0, g1) == 0);
-    REQUIRE(K::idm_raw_c(st.s.data(), st.sd.data(), st.sdd.data(), nullptr, g2) == 0);
-    for (int i = 0; i < 4; ++i) CHECK(g1[i] == g2[i]);
-  }
-  std::printf("[nacelle %s] kernel vs oracle: %d states, max rel dev %.3e; C ABI differs on %d entries\n", K::name,
-              n_all, worst_all, abi_differ);
-  CHECK(worst_all <= tol);
-  CHECK(abi_differ == 0);
 }
 
 TEMPLATE_TEST_CASE("nacelle kernel: each parameter moves Gamma as the oracle says",

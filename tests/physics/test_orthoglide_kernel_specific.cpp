@@ -1,7 +1,8 @@
-// The generated Orthoglide kernel (C++ API and C ABI) against the
-// hand-written reference of the same method, on random consistent states;
-// plus the API shape of docs/kernel-api.md (sizes, layout offsets, Params fields and
-// order, statuses).
+// What is specific to the generated Orthoglide kernel: the API shape of
+// docs/kernel-api.md (sizes, layout offsets, Params fields and order,
+// statuses), each parameter alone switched off, the power tests' trajectories
+// and the singular states. The shared kernel-vs-reference comparison is
+// table-driven (test_kernel_reference.cpp).
 #include "orthoglide_checks.hpp"
 #include "orthoglide_kernel_access.hpp"
 
@@ -112,40 +113,6 @@ TEST_CASE("orthoglide kernel Params: defaults and field order of the robot file"
   CHECK(offsetof(kk::Params, fu) == 8 * sizeof(double));
 }
 
-TEST_CASE("orthoglide kernel vs reference: default parameters", "[physics][orthoglide][kernel]") {
-  std::mt19937 rng(12345u);
-  Deviation d;
-  compare_on_random_states(rng, OrthoglideParams{}, 300, true, d);
-  report("defaults", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_null < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
-}
-
-TEST_CASE("orthoglide kernel vs reference: randomly perturbed parameters", "[physics][orthoglide][kernel]") {
-  std::mt19937 rng(777u);
-  Deviation d;
-  for (int set = 0; set < 10; ++set) compare_on_random_states(rng, perturbed_params(rng, 0.3), 30, false, d);
-  report("perturbed params (10 sets)", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
-}
-
-TEST_CASE("orthoglide kernel vs reference: random zero-friction parameters", "[physics][orthoglide][kernel]") {
-  std::mt19937 rng(4242u);
-  Deviation d;
-  for (int set = 0; set < 10; ++set)
-    compare_on_random_states(rng, perturbed_params(rng, 0.3).without_friction(), 30, false, d);
-  report("zero friction (10 sets)", d);
-  CHECK(d.states == 300);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-}
-
 TEST_CASE("orthoglide kernel vs reference: each parameter alone switched off", "[physics][orthoglide][kernel]") {
   std::mt19937 rng(606u);
   Deviation d;
@@ -168,18 +135,6 @@ TEST_CASE("orthoglide kernel vs reference: each parameter alone switched off", "
   }
   report("one parameter zeroed (8 x 20)", d);
   CHECK(d.cpp < 1e-10);
-}
-
-TEST_CASE("orthoglide kernel vs reference: large rates and accelerations", "[physics][orthoglide][kernel]") {
-  std::mt19937 rng(31337u);
-  Deviation d;
-  compare_on_random_states(rng, OrthoglideParams{}, 200, true, d, 5.0, 200.0);
-  report("|v|<=5 m/s, |a|<=200 m/s^2", d);
-  CHECK(d.states == 200);
-  CHECK(d.cpp < 1e-10);
-  CHECK(d.c_array < 1e-10);
-  CHECK(d.c_null < 1e-10);
-  CHECK(d.c_vs_cpp < 1e-12);
 }
 
 TEST_CASE("orthoglide kernel vs reference: along the trajectories of the power tests",

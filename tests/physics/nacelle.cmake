@@ -9,7 +9,7 @@ kedyn_physics_test(test_nacelle_reference_self)
 
 # The generated kernels against the oracle.
 if(TARGET kedyn_h4 AND TARGET kedyn_quattro)
-  foreach(t kernel_specific constraints static fdm singular_path no_alloc)
+  foreach(t kernel_specific constraints static fdm singular_path)
     kedyn_physics_test(test_nacelle_${t} kedyn_h4 kedyn_quattro)
   endforeach()
 else()

@@ -1,7 +1,7 @@
 // Closed-form special cases of the generated Delta kernel:
 //  * at rest (ṡ = s̈ = 0) Γ equals the virtual-work gravity torque
 //    Γ = −Σ m_j J_Sjᵀ g (friction present but inactive: sign(0) = 0);
-//  * at rest without gravity, Γ = 0;
+//  (at rest without gravity, Γ = 0: test_static.cpp, one row per robot);
 //  * one body (only the platform mass): Γ = −Jᵀ mP g at rest and
 //    Γ = Jᵀ mP (a − g) in motion without friction, J: q̇ ↦ v.
 #include "delta_checks.hpp"
@@ -43,21 +43,6 @@ TEST_CASE("delta kernel at rest equals the virtual-work gravity torque", "[physi
   // Three-fold symmetric robot at the symmetric pose: equal torques.
   CHECK(std::abs(gh[0] - gh[1]) < 1e-13 * std::abs(gh[0]));
   CHECK(std::abs(gh[0] - gh[2]) < 1e-13 * std::abs(gh[0]));
-}
-
-TEST_CASE("delta kernel at rest without gravity gives zero torque", "[physics][delta][static]") {
-  std::mt19937 rng(3u);
-  DeltaParams p{};
-  p.g0 = 0.0;
-  double worst = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    DeltaState st;
-    REQUIRE(random_state(rng, p, st, 0.0, 0.0));
-    double g[3];
-    REQUIRE(kernel_idm(st, p, g) == 0);
-    worst = std::max({worst, std::abs(g[0]), std::abs(g[1]), std::abs(g[2])});
-  }
-  CHECK(worst == 0.0);
 }
 
 TEST_CASE("delta kernel, single body (only mP): Γ = −Jᵀ mP g, and Jᵀ mP (a − g) in motion",

@@ -45,21 +45,6 @@ TEST_CASE("kernel at rest equals the virtual-work gravity torque", "[physics][fi
   CHECK(std::abs(gh[0] + gh[1]) < 1e-14);  // symmetric pose of a symmetric robot
 }
 
-TEST_CASE("kernel at rest without gravity gives zero torque", "[physics][five_bar][static]") {
-  std::mt19937 rng(3u);
-  FiveBarParams p{};
-  p.g0 = 0.0;
-  double worst = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    FiveBarState st;
-    REQUIRE(random_state(rng, p, st, 0.0, 0.0));
-    double g[2];
-    REQUIRE(kernel_idm(st, p, g) == 0);
-    worst = std::max({worst, std::abs(g[0]), std::abs(g[1])});
-  }
-  CHECK(worst == 0.0);
-}
-
 TEST_CASE("kernel, single body (only mE): Γ = −J_Eᵀ mE g, and J_Eᵀ mE (Ë − g) in motion",
           "[physics][five_bar][single_body]") {
   std::mt19937 rng(1414u);

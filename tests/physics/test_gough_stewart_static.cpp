@@ -1,7 +1,7 @@
 // Closed-form special cases of the generated Gough–Stewart kernel:
 //  * at rest (ṡ = s̈ = 0) Γ equals the virtual-work strut forces
 //    Kᵀ Γ = −Σ m Jᵀ g (friction present but inactive: sign(0) = 0);
-//  * at rest without gravity, Γ = 0;
+//  (at rest without gravity, Γ = 0: test_static.cpp, one row per robot);
 //  * one body (massless struts, no rotor): Kᵀ Γ = (−mP g, 0) at rest and,
 //    without friction, Kᵀ Γ = (mP (a − g), I_w α + ω × I_w ω) in motion,
 //    I_w = R I Rᵀ with the full (non-diagonal) platform inertia;
@@ -51,21 +51,6 @@ TEST_CASE("gough_stewart kernel at rest equals the virtual-work strut forces", "
   CHECK(std::abs(gh[5] - gh[2]) < 1e-13 * std::abs(gh[0]));
   CHECK(std::abs(gh[4] - gh[3]) < 1e-13 * std::abs(gh[0]));
   for (int k = 1; k < 6; ++k) CHECK(std::abs(gh[k] - gh[0]) < 1e-10 * std::abs(gh[0]));
-}
-
-TEST_CASE("gough_stewart kernel at rest without gravity gives zero force", "[physics][gough_stewart][static]") {
-  std::mt19937 rng(3u);
-  GoughStewartParams p{};
-  p.g0 = 0.0;
-  double worst = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    GoughStewartState st;
-    REQUIRE(random_state(rng, st, 0.0, 0.0, 0.0, 0.0));
-    double g[6];
-    REQUIRE(kernel_idm(st, p, g) == 0);
-    for (double v : g) worst = std::max(worst, std::abs(v));
-  }
-  CHECK(worst == 0.0);
 }
 
 TEST_CASE("gough_stewart kernel, single body (platform only): Newton–Euler through Kᵀ",

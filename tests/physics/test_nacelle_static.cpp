@@ -6,8 +6,8 @@
 // J_fd = ∂q/∂X both by 8th-order central differences of the oracle's inverse
 // kinematics. At rest (ṡ = s̈ = 0) with friction on (inactive: sign(0) = 0),
 // perturbed parameters, and one-body cases (only the parts, only the links,
-// only the forearms have mass); without gravity Γ = 0; at home the four
-// torques are equal.
+// only the forearms have mass); at home the four torques are equal. (Without
+// gravity Γ = 0: test_static.cpp, one row per robot.)
 #include "nacelle_kernel_access.hpp"
 
 #include <catch2/catch.hpp>
@@ -72,20 +72,3 @@ TEMPLATE_TEST_CASE("nacelle kernel at rest equals the potential-energy statics",
   CHECK(gh[0] < 0.0);  // the arms are held up against gravity: q > 0 lowers them
 }
 
-TEMPLATE_TEST_CASE("nacelle kernel at rest without gravity gives zero torque", "[physics][nacelle][static]",
-                   KEDYN_NACELLE_ROBOTS) {
-  using K = TestType;
-  std::mt19937 rng(8802u);
-  Desc d = K::desc();
-  d.g0 = 0.0;
-  double worst = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    State st;
-    REQUIRE(random_state(rng, d, st, 0.0, 0.0));
-    double g[4];
-    REQUIRE(K::idm(st, d, g) == 0);
-    for (double x : g) worst = std::max(worst, std::abs(x));
-  }
-  std::printf("[nacelle %s static] no gravity, at rest: max |Gamma| %.3e\n", K::name, worst);
-  CHECK(worst == 0.0);
-}

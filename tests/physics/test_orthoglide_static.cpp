@@ -48,21 +48,6 @@ TEST_CASE("orthoglide kernel at rest equals the virtual-work static force", "[ph
   CHECK(std::abs(gh[2] - closed3) <= 1e-12 * std::abs(closed3));
 }
 
-TEST_CASE("orthoglide kernel at rest without gravity gives zero force", "[physics][orthoglide][static]") {
-  std::mt19937 rng(3u);
-  OrthoglideParams p{};
-  p.g0 = 0.0;
-  double worst = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    OrthoglideState st;
-    REQUIRE(random_state(rng, p, st, 0.0, 0.0));
-    double g[3];
-    REQUIRE(kernel_idm(st, p, g) == 0);
-    worst = std::max({worst, std::abs(g[0]), std::abs(g[1]), std::abs(g[2])});
-  }
-  CHECK(worst == 0.0);
-}
-
 TEST_CASE("orthoglide kernel, single body (only the platform): Γ = J⁻ᵀ mP (a − g)",
           "[physics][orthoglide][single_body]") {
   std::mt19937 rng(1414u);

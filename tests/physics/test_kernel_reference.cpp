@@ -33,7 +33,7 @@ double rel_dev(const double* a, const double* b, int n) {
 }
 
 struct Deviation {
-  double cpp = 0.0, c_null = 0.0;
+  double cpp = 0.0, c_null = -1.0;  // c_null < 0: not measured
   int states = 0, abi_differ = 0, failed = 0;
 };
 
@@ -54,7 +54,7 @@ void compare(const typename R::State& st, const typename R::Params& p, bool with
       ++d.failed;
       return;
     }
-    d.c_null = std::max(d.c_null, rel_dev(gn, ref, n));
+    d.c_null = std::max({d.c_null, 0.0, rel_dev(gn, ref, n)});
   }
   ++d.states;
 }
@@ -76,9 +76,11 @@ void compare_random(std::mt19937& rng, const typename R::Params& p, int n, bool 
 
 template <class R>
 void check_dev(const char* label, const Deviation& d, int expected) {
-  std::printf("[kernel-vs-ref] %-14s %-28s states=%d max rel dev idm %.3e, C(NULL) %.3e; C ABI differs on %d "
+  char cnull[32] = "n/a";
+  if (d.c_null >= 0.0) std::snprintf(cnull, sizeof cnull, "%.3e", d.c_null);
+  std::printf("[kernel-vs-ref] %-14s %-28s states=%d max rel dev idm %.3e, C(NULL) %s; C ABI differs on %d "
               "entries (bound %.0e)\n",
-              R::name, label, d.states, d.cpp, d.c_null, d.abi_differ, R::ref_tol);
+              R::name, label, d.states, d.cpp, cnull, d.abi_differ, R::ref_tol);
   INFO(R::name << ": " << label);
   CHECK(d.failed == 0);
   CHECK(d.states == expected);

@@ -349,18 +349,13 @@ struct NacelleRow : Base {
 
   static constexpr double ref_tol = 1e-9;
   static constexpr int ref_alloc_calls = 10000;
-  // A perturbed set (factors in [0.7, 1.3]) whose random states near home
-  // stay reachable (the oracle's draw succeeds on a probe of 40 states).
+  // A perturbed set (factors in [0.7, 1.3]) for which the motions near home
+  // stay regular (nacelle::trajectory_regular along the power tests' path):
+  // the oracle's random states near home are then reachable.
   static Params perturb(std::mt19937& r) {
     for (;;) {
       const Params q(nacelle::perturbed(r, Params{}, 0.3));
-      std::mt19937 probe(r());
-      bool ok = true;
-      for (int k = 0; k < 40 && ok; ++k) {
-        State st;
-        ok = nacelle::random_state(probe, q, st);
-      }
-      if (ok) return q;
+      if (nacelle::trajectory_regular(q, nacelle::Lissajous4{}, 0.05)) return q;
     }
   }
   static bool draw_fast(std::mt19937& r, const Params& p, State& st) { return nacelle::random_state(r, p, st, 5.0, 200.0); }

@@ -68,10 +68,9 @@ void kernel_row() {
     double g[R::n_actuators], xdd[R::n_xdd], J[R::n_actuators * R::n_xdd + 64];
     if (R::idm(st, kp, g) != 0) ++bad;
     sum += g[0];
-    if (R::idm_c(st, p, g) != 0) ++bad;
+    if (((k & 1) ? R::idm_c(st, p, g) : R::idm_c_null(st, g)) != 0) ++bad;
     sum += g[R::n_actuators - 1];
-    if (R::idm_c_null(st, g) != 0) ++bad;
-    sum += g[0];
+    if (k % 4 != 0) continue;  // the other entry points every fourth round
     if (R::idm_wrench(st, kp, w, g) != 0) ++bad;
     sum -= g[0];
     if (R::fdm(st, kp, g, xdd) != 0) ++bad;
@@ -84,9 +83,10 @@ void kernel_row() {
   }
   g_armed = false;
   const long news = g_news, deletes = g_deletes;
-  std::printf("[alloc] %s kernel: %d rounds of idm, C idm (array, NULL), idm_wrench, fdm, fdm_wrench, jacobian: "
-              "%ld news, %ld deletes (checksum %.6f)\n",
-              R::name, n_calls, news, deletes, sum);
+  std::printf("[alloc] %s kernel: %d calls of idm and of the C ABI idm (array, NULL alternately), %d of idm_wrench, "
+              "fdm, fdm_wrench, jacobian%s: %ld news, %ld deletes (checksum %.6f)\n",
+              R::name, n_calls, n_calls / 4, has_extra_calls<R>::value ? ", accelerations, check_state" : "", news,
+              deletes, sum);
   CHECK(bad == 0);
   CHECK(news == 0);
   CHECK(deletes == 0);

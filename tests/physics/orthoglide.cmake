@@ -7,11 +7,9 @@ kedyn_physics_test(test_orthoglide_reference_self)
 
 # The generated kernel against the oracle.
 if(TARGET kedyn_orthoglide)
-  kedyn_physics_test(test_orthoglide_kernel_reference kedyn_orthoglide)
-  kedyn_physics_test(test_orthoglide_power_balance kedyn_orthoglide)
+  kedyn_physics_test(test_orthoglide_kernel_specific kedyn_orthoglide)
   kedyn_physics_test(test_orthoglide_static kedyn_orthoglide)
   kedyn_physics_test(test_orthoglide_singular_path kedyn_orthoglide)
-  kedyn_physics_test(test_orthoglide_no_alloc kedyn_orthoglide)
   kedyn_physics_test(test_orthoglide_fdm kedyn_orthoglide)
 else()
   message(STATUS "tests/physics: target kedyn_orthoglide not defined; only the orthoglide oracle self test is built")

@@ -66,3 +66,18 @@ option(KEDYN_BUILD_EXAMPLES "Build the examples (examples/)" ON)
 if(KEDYN_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
+
+# scripts/test.sh runs part of the suite again under ASan and UBSan (its
+# `ctest -R` list); this target builds only what that part runs.
+if(KEDYN_BUILD_TESTS)
+  add_custom_target(kedyn_sanitized_tests)
+  add_dependencies(kedyn_sanitized_tests kedyn test_reader test_slp test_invalid_input test_from_pose test_from_joints
+                  test_no_alloc)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/tests/physics/CMakeLists.txt)
+    get_property(kedyn_physics_targets DIRECTORY tests/physics PROPERTY BUILDSYSTEM_TARGETS)
+    add_dependencies(kedyn_sanitized_tests ${kedyn_physics_targets})
+  endif()
+  if(TARGET computed_torque_five_bar)
+    add_dependencies(kedyn_sanitized_tests computed_torque_five_bar)
+  endif()
+endif()

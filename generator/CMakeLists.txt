@@ -18,6 +18,7 @@ add_library(kedyn_generator STATIC
   derive/accelerations.cpp
   derive/jacobian.cpp
   derive/from_pose.cpp
+  derive/from_joints.cpp
   derive/derivation.cpp
   derive/evaluate.cpp
   slp/interpret.cpp
@@ -31,6 +32,7 @@ add_library(kedyn_generator STATIC
   report/report.cpp
   emit/emit_cpp.cpp
   emit/lu_source.cpp
+  emit/from_joints_source.cpp
   check/home_check.cpp
   check/sample_trajectory.cpp
   check/plot_svg.cpp

@@ -24,6 +24,13 @@ struct KernelFunctionSpec {
   std::vector<std::string> args;
   std::string doc;                   // the header's comment, "// " lines
   size_t n_outputs = 1;
+  // An internal step (static in the kernel's source, no C ABI) or a
+  // function whose body calls such steps (emit/from_joints_source.cpp)
+  // instead of one derived program.
+  bool internal = false;
+  bool composite = false;
+  // Functions a robot may lack together (FrontEndUnavailable): all or none.
+  std::string group;
 };
 
 // A function of one generated kernel: its derivation, its program after all
@@ -33,6 +40,7 @@ struct KernelFunction {
   const Derivation* derivation = nullptr;
   Slp program;
   OpReport ops;
+  OpCount per_iteration;  // a composite's loop body (from_joints: one Newton step)
 };
 
 // In emission order; the first is the idm, whose derivation defines the layout.

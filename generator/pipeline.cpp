@@ -1,8 +1,10 @@
 #include "pipeline.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "emit/from_joints_source.hpp"
 #include "model/error.hpp"
 #include "opt/dead_code.hpp"
 #include "opt/static_pivot_lu.hpp"
@@ -50,13 +52,41 @@ const KernelFunction& Generated::function(const std::string& name) const {
 Generated generate(const Model& model, const GenerateOptions& options, const std::string& source) {
   Generated g;
   const LowerOptions lower_options{options.cse, options.bake};
+  std::vector<std::string> omitted_groups;
+  auto omitted = [&](const std::string& group) {
+    return !group.empty() && std::find(omitted_groups.begin(), omitted_groups.end(), group) != omitted_groups.end();
+  };
   for (const KernelFunctionSpec& spec : kernel_function_specs()) {
-    const Derivation& d = derivation_for(g, model, spec);
-    Slp program = optimise(d, spec.residuals ? lower_state_residuals(d, lower_options) : lower(d, lower_options));
-    // A NaN or an infinity among the inputs never leaves a function that has a status to say so.
-    program.finite_inputs = spec.returns_status;
+    if (omitted(spec.group)) continue;
+    const Derivation* d = nullptr;
+    try {
+      d = &derivation_for(g, model, spec);
+    } catch (const FrontEndUnavailable& e) {
+      // the group's functions come and go together
+      omitted_groups.push_back(spec.group);
+      g.omitted.push_back(spec.group + ": " + e.what());
+      auto first = std::remove_if(g.functions.begin(), g.functions.end(),
+                                  [&](const KernelFunction& f) { return f.spec->group == spec.group; });
+      g.functions.erase(first, g.functions.end());
+      continue;
+    }
+    if (spec.composite) {
+      // from_joints: its steps, already in g.functions, make up its count
+      std::vector<OpCount> steps;
+      for (const auto& f : g.functions)
+        if (f.spec->internal && f.spec->group == spec.group) steps.push_back(f.ops.total);
+      const FromJointsOps ops = from_joints_ops(from_joints_shape(*d, options.bake), steps);
+      KernelFunction f{&spec, d, Slp{}, {}, ops.per_iteration};
+      f.ops.total = ops.total;
+      g.functions.push_back(std::move(f));
+      continue;
+    }
+    Slp program = optimise(*d, spec.residuals ? lower_state_residuals(*d, lower_options) : lower(*d, lower_options));
+    // A NaN or an infinity among the inputs never leaves a function that has a status to say so
+    // (internal steps: their caller checks its inputs).
+    program.finite_inputs = spec.returns_status && !spec.internal;
     const OpReport ops = count_ops(program);
-    g.functions.push_back({&spec, &d, std::move(program), ops});
+    g.functions.push_back({&spec, d, std::move(program), ops, {}});
   }
   g.derivation = g.derivations.front().get();
   g.emit = {options.name.empty() ? model.robot : options.name, source, options.bake, options.cse};

@@ -32,6 +32,8 @@ struct Generated {
   EmittedKernel kernel;
   std::string report_json;
   std::string report_md;
+  // Functions left out, and why ("from_joints: leg l3 has no actuator on ...").
+  std::vector<std::string> omitted;
 
   const KernelFunction& function(const std::string& name) const;
   const Slp& slp(const std::string& name) const { return function(name).program; }

@@ -76,6 +76,8 @@ endfunction()
 kedyn_kernel_table_test(test_invalid_input)
 # from_pose: closed legs, derivatives, working modes, reach.
 kedyn_kernel_table_test(test_from_pose)
+# from_joints: inverts from_pose, bounded Newton, statuses on bad readings.
+kedyn_kernel_table_test(test_from_joints)
 # No function of any kernel allocates.
 kedyn_kernel_table_test(test_no_alloc)
 

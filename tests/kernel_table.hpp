@@ -29,7 +29,20 @@ struct KernelAbi {
   int (*fdm_wrench)(const double*, const double*, const double*, const double*, const double*, double*);
   int (*jacobian)(const double*, const double*, double*);
   int (*from_pose)(const double*, const double*, const double*, const double*, double*, double*, double*);
+  int (*from_joints)(const double*, const double*, const double*, const double*, double*, double*, double*);
+  // The C++ from_joints that also tells how many Newton iterations it took.
+  int (*from_joints_counted)(const double*, const double*, const double*, const double*, double*, double*, double*,
+                             int*);
 };
+
+// The C++ API's from_joints(..., int& iterations) behind a C-like pointer.
+template <class P, class F>
+int call_counted(F f, const double* q, const double* qd, const double* qdd, const double* params, double* s,
+                 double* sd, double* sdd, int* iterations) {
+  P p{};
+  if (sizeof(P) > 1) std::memcpy(static_cast<void*>(&p), params, sizeof(P));
+  return static_cast<int>(f(q, qd, qdd, p, s, sd, sdd, *iterations));
+}
 
 // The parameters' defaults, as the C ABI's array.
 template <class P>
@@ -48,7 +61,14 @@ std::vector<double> kernel_defaults(int n) {
         KEDYN_##NAME##_N_TWIST, KEDYN_##NAME##_N_RESIDUALS,                                                         \
         kernel_defaults<kedyn::R::Params>(KEDYN_##NAME##_N_PARAMS), kedyn_##R##_idm, kedyn_##R##_check_state,      \
         kedyn_##R##_fdm, kedyn_##R##_accelerations, kedyn_##R##_idm_wrench, kedyn_##R##_fdm_wrench,                 \
-        kedyn_##R##_jacobian, kedyn_##R##_from_pose                                                                 \
+        kedyn_##R##_jacobian, kedyn_##R##_from_pose, kedyn_##R##_from_joints,                                       \
+        [](const double* q, const double* qd, const double* qdd, const double* params, double* s, double* sd,       \
+           double* sdd, int* it) {                                                                                  \
+          using Signature = kedyn::R::Status (*)(const double*, const double*, const double*,                       \
+                                                 const kedyn::R::Params&, double*, double*, double*, int&) noexcept; \
+          return call_counted<kedyn::R::Params>(static_cast<Signature>(kedyn::R::from_joints), q, qd, qdd, params,  \
+                                                s, sd, sdd, it);                                                    \
+        }                                                                                                           \
   }
 
 inline const std::vector<KernelAbi>& kernels() {

@@ -17,109 +17,14 @@
 
 #include "check/home_check.hpp"
 #include "kernel_table.hpp"
+#include "platform_motion.hpp"
 #include "model/exact.hpp"
 #include "model/read_robot.hpp"
 #include "pipeline.hpp"
 #include "test_support.hpp"
 
 using namespace kedyn;
-
-namespace {
-
-using V = std::array<double, 3>;
-using M = std::array<V, 3>;
-
-struct Motion {
-  std::vector<double> pose, twist, accel;
-};
-
-M rotation(const V& e, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  const M K{{{0, -e[2], e[1]}, {e[2], 0, -e[0]}, {-e[1], e[0], 0}}};
-  M Q;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) Q[i][j] = (i == j ? c : 0) + (1 - c) * e[i] * e[j] + s * K[i][j];
-  return Q;
-}
-V apply(const M& Q, const V& v) {
-  return {Q[0][0] * v[0] + Q[0][1] * v[1] + Q[0][2] * v[2], Q[1][0] * v[0] + Q[1][1] * v[1] + Q[1][2] * v[2],
-          Q[2][0] * v[0] + Q[2][1] * v[1] + Q[2][2] * v[2]};
-}
-V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
-
-// A smooth motion near home: ~1 cm of translation, a few degrees of turn.
-Motion motion_at(const Model& m, double t) {
-  Motion q;
-  const double w[3] = {1.3, 0.7, 1.1}, ph[3] = {0, 0.4, 1.2}, amp[3] = {0.012, 0.009, 0.011};
-  V p = m.home.p, v{0, 0, 0}, a{0, 0, 0};
-  for (int k = 0; k < 3; ++k) {
-    if (m.planar() && k == m.plane_axis) continue;
-    p[k] += amp[k] * std::sin(w[k] * t + ph[k]);
-    v[k] = amp[k] * w[k] * std::cos(w[k] * t + ph[k]);
-    a[k] = -amp[k] * w[k] * w[k] * std::sin(w[k] * t + ph[k]);
-  }
-  q.pose.assign(p.begin(), p.end());
-  q.twist.assign(v.begin(), v.end());
-  q.accel.assign(a.begin(), a.end());
-  // the turn: angle th(t) about the unit e
-  const double th = 0.06 * std::sin(0.9 * t), thd = 0.054 * std::cos(0.9 * t), thdd = -0.0486 * std::sin(0.9 * t);
-  V e{0.3, -0.5, 0.8};
-  if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
-  if (m.platform.kind == PlatformKind::nacelle)
-    for (int k = 0; k < 3; ++k) e[k] = to_double(m.platform.nacelle.axis[k]);
-  const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-  for (double& c : e) c /= n;
-  const M Q = rotation(e, th);
-  if (m.platform.kind == PlatformKind::spatial) {
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        q.pose.push_back(Q[i][0] * m.home.R[0][j] + Q[i][1] * m.home.R[1][j] + Q[i][2] * m.home.R[2][j]);
-    for (int k = 0; k < 3; ++k) q.twist.push_back(thd * e[k]);
-    for (int k = 0; k < 3; ++k) q.accel.push_back(thdd * e[k]);
-  }
-  if (m.platform.kind == PlatformKind::nacelle) {
-    const V x = apply(Q, m.home.x), t_dir = cross(e, x);
-    for (int k = 0; k < 3; ++k) q.pose.push_back(x[k]);
-    for (int k = 0; k < 3; ++k) q.twist.push_back(thd * t_dir[k]);
-    for (int k = 0; k < 3; ++k) q.accel.push_back(thdd * t_dir[k] - thd * thd * x[k]);
-  }
-  return q;
-}
-
-struct States {
-  int status;
-  std::vector<double> s, sd, sdd;
-};
-
-States from_pose(const KernelAbi& k, const Motion& q) {
-  States r{0, std::vector<double>(k.n_state, 7.0), std::vector<double>(k.n_rate, 7.0),
-           std::vector<double>(k.n_rate, 7.0)};
-  r.status = k.from_pose(q.pose.data(), q.twist.data(), q.accel.data(), k.params.data(), r.s.data(), r.sd.data(),
-                         r.sdd.data());
-  return r;
-}
-
-// d/dt at t, 8th-order central differences of f(t) (a vector).
-template <class F>
-std::vector<double> ddt(const F& f, double t, double h = 1e-3) {
-  static const double c[] = {4.0 / 5, -1.0 / 5, 4.0 / 105, -1.0 / 280};
-  std::vector<double> out(f(t).size(), 0.0);
-  for (int i = 1; i <= 4; ++i) {
-    const auto plus = f(t + i * h), minus = f(t - i * h);
-    for (size_t j = 0; j < out.size(); ++j) out[j] += c[i - 1] * (plus[j] - minus[j]) / h;
-  }
-  return out;
-}
-
-double max_abs_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  double m = 0;
-  for (size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
-
-Model model_of(const std::string& robot) { return read_robot_text(robot_text(robot), robot + ".yaml"); }
-
-}  // namespace
+using namespace platform_motion;
 
 TEST_CASE("from_pose: closed legs, rates and accelerations are the derivatives of the state", "[from_pose]") {
   for (const KernelAbi& k : kernels()) {

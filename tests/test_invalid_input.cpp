@@ -1,7 +1,8 @@
 // No NaN or infinity ever leaves a kernel function with ok, and none in its
 // inputs is swallowed: for every bundled robot and every function with a
 // status, a NaN, +inf or -inf in any one entry of any input array (state,
-// rates, accelerations, efforts, platform acceleration, wrench, parameters)
+// rates, accelerations, efforts, platform acceleration, wrench, parameters,
+// joint coordinates and from_joints' guess)
 // gives invalid_input with every output zero, unless the function does not
 // read that entry (an out-of-plane component): then the result is the same,
 // bit for bit, as without it. Random finite inputs give finite outputs.
@@ -24,7 +25,7 @@
 
 namespace {
 
-enum Arg { S, SD, SDD, GAMMA, XDD, WRENCH, PARAMS, POSE, TWIST, ACCEL, n_args };
+enum Arg { S, SD, SDD, GAMMA, XDD, WRENCH, PARAMS, POSE, TWIST, ACCEL, Q, QD, QDD, n_args };
 
 // One kernel function through the C ABI: args[a] points at the arrays, out is written.
 struct Function {
@@ -42,7 +43,7 @@ struct Robot {
 
 Robot robot_of(const KernelAbi& k) {
   Robot r{k.name, {k.n_state, k.n_rate, k.n_rate, k.n_actuators, k.n_xdd, k.n_wrench, k.n_params, k.n_pose,
-                   k.n_twist, k.n_twist}, {}};
+                   k.n_twist, k.n_twist, k.n_actuators, k.n_actuators, k.n_actuators}, {}};
   using V = const std::vector<double>*;
   r.functions = {
       {"idm", {S, SD, SDD, PARAMS}, k.n_actuators,
@@ -66,6 +67,13 @@ Robot robot_of(const KernelAbi& k) {
        [k](V a, double* o) {
          return k.from_pose(a[POSE].data(), a[TWIST].data(), a[ACCEL].data(), a[PARAMS].data(), o, o + k.n_state,
                             o + k.n_state + k.n_rate);
+       }},
+      // from_joints: s in (the guess) and out, then sd, sdd, contiguous in o
+      {"from_joints", {Q, QD, QDD, PARAMS, S}, k.n_state + 2 * k.n_rate,
+       [k](V a, double* o) {
+         std::copy(a[S].begin(), a[S].end(), o);
+         return k.from_joints(a[Q].data(), a[QD].data(), a[QDD].data(), a[PARAMS].data(), o, o + k.n_state,
+                              o + k.n_state + k.n_rate);
        }}};
   return r;
 }

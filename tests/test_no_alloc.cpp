@@ -2,7 +2,8 @@
 // operator new/delete is replaced by a counting version (alloc_counter.hpp),
 // and every function of every kernel, through the C ABI, is called on states
 // along a motion near home (built by the kernel's own from_pose beforehand,
-// from the pose the robot file's home: gives) and must count zero.
+// from the pose the robot file's home: gives; from_joints from the next
+// sample's state) and must count zero.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
@@ -13,17 +14,20 @@
 #include "alloc_counter.hpp"
 #include "kernel_table.hpp"
 #include "model/read_robot.hpp"
+#include "platform_motion.hpp"
 #include "test_support.hpp"
 
 namespace {
 
 struct Sample {
   std::vector<double> pose, twist, accel, s, sd, sdd;
+  platform_motion::Joints q;  // the joint coordinates of (s, sd, sdd)
 };
 
 // Poses on a small circle about home, with rates; states from from_pose.
 std::vector<Sample> samples(const KernelAbi& k) {
   const kedyn::Model m = kedyn::read_robot_text(robot_text(k.name), k.name + ".yaml");
+  const auto readings = platform_motion::joint_readings(m);
   std::vector<Sample> out;
   for (int i = 0; i < 16; ++i) {
     Sample smp;
@@ -46,6 +50,7 @@ std::vector<Sample> samples(const KernelAbi& k) {
     smp.sdd.resize(static_cast<size_t>(k.n_rate));
     REQUIRE(k.from_pose(smp.pose.data(), smp.twist.data(), smp.accel.data(), k.params.data(), smp.s.data(),
                         smp.sd.data(), smp.sdd.data()) == 0);
+    smp.q = platform_motion::joints_of(readings, {0, smp.s, smp.sd, smp.sdd});
     out.push_back(smp);
   }
   return out;
@@ -86,11 +91,15 @@ TEST_CASE("no kernel function allocates", "[alloc]") {
       k.check_state(x.s.data(), x.sd.data(), k.params.data(), o);
       not_ok += k.from_pose(x.pose.data(), x.twist.data(), x.accel.data(), k.params.data(), o, o + k.n_state,
                             o + k.n_state + k.n_rate) != 0;
+      const Sample& next = smp[static_cast<size_t>(call + 1) % smp.size()];
+      std::copy(next.s.begin(), next.s.end(), o);  // the guess: a state some mm away
+      not_ok += k.from_joints(x.q.q.data(), x.q.qd.data(), x.q.qdd.data(), k.params.data(), o, o + k.n_state,
+                              o + k.n_state + k.n_rate) != 0;
       sum += gamma[0] + xdd[0] + o[0];
     }
     g_armed = false;
     const long news = g_news, deletes = g_deletes;
-    std::printf("[no_alloc] %s: 500 rounds of 8 functions, %ld news, %ld deletes\n", k.name.c_str(), news, deletes);
+    std::printf("[no_alloc] %s: 500 rounds of 9 functions, %ld news, %ld deletes\n", k.name.c_str(), news, deletes);
     CHECK(not_ok == 0);
     CHECK(news == 0);
     CHECK(deletes == 0);

@@ -15,10 +15,61 @@ namespace kedyn::delta {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
 inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+// x = -A^-1 b by LU with partial pivoting, fixed size (the loops unroll).
+// Returns false, x untouched, when A with unit-norm columns has |det| < threshold.
+template <int n>
+inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n], double* x) noexcept {
+  double scale2 = 1.0;  // prod_c |a_c|^2
+  for (int c = 0; c < n; ++c) {
+    double s = A[0][c] * A[0][c];
+    for (int r = 1; r < n; ++r) s += A[r][c] * A[r][c];
+    scale2 *= s;
+  }
+  double det = 1.0;
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int r = k + 1; r < n; ++r)
+      if (std::fabs(A[r][k]) > std::fabs(A[p][k])) p = r;
+    if (p != k) {
+      for (int c = k; c < n; ++c) {
+        const double t = A[k][c];
+        A[k][c] = A[p][c];
+        A[p][c] = t;
+      }
+      const double t = b[k];
+      b[k] = b[p];
+      b[p] = t;
+    }
+    if (A[k][k] == 0.0) return false;
+    det *= A[k][k];
+    const double inv = 1.0 / A[k][k];
+    A[k][k] = inv;
+    for (int r = k + 1; r < n; ++r) {
+      const double l = A[r][k] * inv;
+      for (int c = k + 1; c < n; ++c) A[r][c] -= l * A[k][c];
+      b[r] -= l * b[k];
+    }
+  }
+  if (!(det * det >= 1e-18 * scale2)) return false;
+  double y[n];
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
+    y[i] = s * A[i][i];
+  }
+  for (int i = 0; i < n; ++i) x[i] = -y[i];
+  return true;
+}
 // A non-ok status writes zeros, never NaN or Inf.
 inline Status kd_fail(double* out, int n, Status status) noexcept {
   for (int k = 0; k < n; ++k) out[k] = 0.0;
   return status;
+}
+// from_joints' joint points: P, P_dot, P_ddot of each leg.
+constexpr int kd_n_joint_points = 27;
+// from_joints' non-ok return: s, sd and sdd zeroed.
+inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
+  return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
 }
 }  // namespace
 
@@ -2242,6 +2293,587 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   return Status::ok;
 }
 
+static Status fj_joint_points(const double* q, const double* qd, const double* qdd, const Params& p,
+                              double* joint_points) noexcept {
+  // --- inputs ---
+  const double q_p1 = q[0];
+  const double q_p2 = q[1];
+  const double q_p3 = q[2];
+  const double qd_p1 = qd[0];
+  const double qd_p2 = qd[1];
+  const double qd_p3 = qd[2];
+  const double qdd_p1 = qdd[0];
+  const double qdd_p2 = qdd[1];
+  const double qdd_p3 = qdd[2];
+  // --- joint points P of the joint coordinates q: a revolute's x = cos q zero + sin q (z x zero) ---
+  const double cos_q_p1 = std::cos(q_p1);
+  const double sin_q_p1 = std::sin(q_p1);
+  const double x_p1_x = cos_q_p1 * 0.9999384972913129 - sin_q_p1 * 0.011090610208215779;
+  const double t0 = cos_q_p1 * 0.011090610208215779 + sin_q_p1 * 0.9999384972913129;
+  const double t1 = x_p1_x * p.lp;
+  const double P_leg1_x = t1 + 0.2;
+  const double t2 = t0 * p.lp;
+  const double P_leg1_z = -t2;
+  const double Pd_leg1_x = -(t2 * qd_p1);
+  const double Pd_leg1_z = -(t1 * qd_p1);
+  const double t3 = p.lp * (qd_p1 * qd_p1);
+  const double Pdd_leg1_x = -(x_p1_x * t3 + t2 * qdd_p1);
+  const double Pdd_leg1_z = t0 * t3 - t1 * qdd_p1;
+  const double cos_q_p2 = std::cos(q_p2);
+  const double sin_q_p2 = std::sin(q_p2);
+  const double x_p2_x = sin_q_p2 * 0.005545305104108306 - cos_q_p2 * 0.49996924864565656;
+  const double x_p2_y = cos_q_p2 * 0.8659721408763147 - sin_q_p2 * 0.009604750183786613;
+  const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
+  const double t4 = p.lp * x_p2_x;
+  const double P_leg2_x = t4 - 0.1;
+  const double t5 = p.lp * x_p2_y;
+  const double P_leg2_y = t5 + 0.173205080756888;
+  const double t6 = p.lp * (sin_q_p2 * 0.9999384972913138 + cos_q_p2 * 0.011090610208216611);
+  const double P_leg2_z = -t6;
+  const double t7 = t6 * qd_p2;
+  const double Pd_leg2_x = 0.5 * t7;
+  const double Pd_leg2_y = -(0.866025403784439 * t7);
+  const double t8 = p.lp * y_p2_z;
+  const double Pd_leg2_z = qd_p2 * t8;
+  const double t9 = t6 * qdd_p2;
+  const double t10 = qd_p2 * qd_p2;
+  const double Pdd_leg2_x = 0.5 * t9 - t4 * t10;
+  const double Pdd_leg2_y = -(t5 * t10 + 0.866025403784439 * t9);
+  const double Pdd_leg2_z = t6 * t10 + t8 * qdd_p2;
+  const double cos_q_p3 = std::cos(q_p3);
+  const double sin_q_p3 = std::sin(q_p3);
+  const double x_p3_x = 0.005545305104108306 * sin_q_p3 - 0.49996924864565656 * cos_q_p3;
+  const double x_p3_y = 0.009604750183786613 * sin_q_p3 - 0.8659721408763147 * cos_q_p3;
+  const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
+  const double t11 = p.lp * x_p3_x;
+  const double P_leg3_x = t11 - 0.1;
+  const double t12 = p.lp * x_p3_y;
+  const double P_leg3_y = t12 - 0.173205080756888;
+  const double t13 = p.lp * (0.011090610208216611 * cos_q_p3 + 0.9999384972913138 * sin_q_p3);
+  const double P_leg3_z = -t13;
+  const double t14 = t13 * qd_p3;
+  const double Pd_leg3_x = 0.5 * t14;
+  const double Pd_leg3_y = 0.866025403784439 * t14;
+  const double t15 = p.lp * y_p3_z;
+  const double Pd_leg3_z = qd_p3 * t15;
+  const double t16 = qd_p3 * qd_p3;
+  const double t17 = t13 * qdd_p3;
+  const double Pdd_leg3_x = 0.5 * t17 - t11 * t16;
+  const double Pdd_leg3_y = 0.866025403784439 * t17 - t12 * t16;
+  const double Pdd_leg3_z = t13 * t16 + t15 * qdd_p3;
+  // --- outputs ---
+  joint_points[0] = P_leg1_x;  // leg leg1 P_x
+  joint_points[1] = 0.0;  // leg leg1 P_y
+  joint_points[2] = P_leg1_z;  // leg leg1 P_z
+  joint_points[3] = Pd_leg1_x;  // leg leg1 P_dot_x
+  joint_points[4] = 0.0;  // leg leg1 P_dot_y
+  joint_points[5] = Pd_leg1_z;  // leg leg1 P_dot_z
+  joint_points[6] = Pdd_leg1_x;  // leg leg1 P_ddot_x
+  joint_points[7] = 0.0;  // leg leg1 P_ddot_y
+  joint_points[8] = Pdd_leg1_z;  // leg leg1 P_ddot_z
+  joint_points[9] = P_leg2_x;  // leg leg2 P_x
+  joint_points[10] = P_leg2_y;  // leg leg2 P_y
+  joint_points[11] = P_leg2_z;  // leg leg2 P_z
+  joint_points[12] = Pd_leg2_x;  // leg leg2 P_dot_x
+  joint_points[13] = Pd_leg2_y;  // leg leg2 P_dot_y
+  joint_points[14] = Pd_leg2_z;  // leg leg2 P_dot_z
+  joint_points[15] = Pdd_leg2_x;  // leg leg2 P_ddot_x
+  joint_points[16] = Pdd_leg2_y;  // leg leg2 P_ddot_y
+  joint_points[17] = Pdd_leg2_z;  // leg leg2 P_ddot_z
+  joint_points[18] = P_leg3_x;  // leg leg3 P_x
+  joint_points[19] = P_leg3_y;  // leg leg3 P_y
+  joint_points[20] = P_leg3_z;  // leg leg3 P_z
+  joint_points[21] = Pd_leg3_x;  // leg leg3 P_dot_x
+  joint_points[22] = Pd_leg3_y;  // leg leg3 P_dot_y
+  joint_points[23] = Pd_leg3_z;  // leg leg3 P_dot_z
+  joint_points[24] = Pdd_leg3_x;  // leg leg3 P_ddot_x
+  joint_points[25] = Pdd_leg3_y;  // leg leg3 P_ddot_y
+  joint_points[26] = Pdd_leg3_z;  // leg leg3 P_ddot_z
+  return Status::ok;
+}
+
+static void fj_guess(const double* s, const Params& p, double* guess) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = s[18];
+  const double p_y = s[19];
+  const double p_z = s[20];
+  // --- outputs ---
+  guess[0] = p_x;  // p_x
+  guess[1] = p_y;  // p_y
+  guess[2] = p_z;  // p_z
+}
+
+static void fj_closure(const double* pose, const double* q, const double* joint_points, const Params& p,
+                       double* K, double* rho) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  // --- closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg2_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double rho_leg1 = inv_l2_leg1 * (w_leg1_z * w_leg1_z + w_leg1_x * w_leg1_x + w_leg1_y * w_leg1_y) * 0.5 - 0.5;
+  const double K_leg1_v_x = w_leg1_x * inv_l2_leg1;
+  const double K_leg1_v_y = w_leg1_y * inv_l2_leg1;
+  const double K_leg1_v_z = w_leg1_z * inv_l2_leg1;
+  const double rho_leg2 = 0.5 * (inv_l2_leg1 * (w_leg2_z * w_leg2_z + w_leg2_y * w_leg2_y + w_leg2_x * w_leg2_x)) - 0.5;
+  const double K_leg2_v_x = w_leg2_x * inv_l2_leg1;
+  const double K_leg2_v_y = w_leg2_y * inv_l2_leg1;
+  const double K_leg2_v_z = w_leg2_z * inv_l2_leg1;
+  const double rho_leg3 = 0.5 * (inv_l2_leg1 * (w_leg3_z * w_leg3_z + w_leg3_x * w_leg3_x + w_leg3_y * w_leg3_y)) - 0.5;
+  const double K_leg3_v_x = w_leg3_x * inv_l2_leg1;
+  const double K_leg3_v_y = w_leg3_y * inv_l2_leg1;
+  const double K_leg3_v_z = w_leg3_z * inv_l2_leg1;
+  // --- outputs ---
+  K[0] = K_leg1_v_x;  // closure of p1 / d v_x
+  K[1] = K_leg1_v_y;  // closure of p1 / d v_y
+  K[2] = K_leg1_v_z;  // closure of p1 / d v_z
+  K[3] = K_leg2_v_x;  // closure of p2 / d v_x
+  K[4] = K_leg2_v_y;  // closure of p2 / d v_y
+  K[5] = K_leg2_v_z;  // closure of p2 / d v_z
+  K[6] = K_leg3_v_x;  // closure of p3 / d v_x
+  K[7] = K_leg3_v_y;  // closure of p3 / d v_y
+  K[8] = K_leg3_v_z;  // closure of p3 / d v_z
+  rho[0] = rho_leg1;  // closure of p1
+  rho[1] = rho_leg2;  // closure of p2
+  rho[2] = rho_leg3;  // closure of p3
+}
+
+static void fj_update(const double* pose, const double* delta, const Params& p, double* pose_next) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double delta_v_x = delta[0];
+  const double delta_v_y = delta[1];
+  const double delta_v_z = delta[2];
+  // --- outputs ---
+  pose_next[0] = p_x + delta_v_x;  // p_x
+  pose_next[1] = p_y + delta_v_y;  // p_y
+  pose_next[2] = p_z + delta_v_z;  // p_z
+}
+
+static void fj_velocity(const double* pose, const double* q, const double* qd, const double* joint_points,
+                        const Params& p, double* b) noexcept {
+  (void)q;
+  (void)qd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  // --- velocity equations K X_dot + b = 0 ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg2_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double b_v_leg1 = -(inv_l2_leg1 * (w_leg1_x * Pd_leg1_x + w_leg1_y * Pd_leg1_y + w_leg1_z * Pd_leg1_z));
+  const double b_v_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pd_leg2_y + w_leg2_z * Pd_leg2_z + w_leg2_x * Pd_leg2_x));
+  const double b_v_leg3 = -(inv_l2_leg1 * (w_leg3_z * Pd_leg3_z + w_leg3_x * Pd_leg3_x + w_leg3_y * Pd_leg3_y));
+  // --- outputs ---
+  b[0] = b_v_leg1;  // closure of p1
+  b[1] = b_v_leg2;  // closure of p2
+  b[2] = b_v_leg3;  // closure of p3
+}
+
+static void fj_acceleration(const double* pose, const double* q, const double* qd, const double* qdd,
+                            const double* joint_points, const double* xdot, const Params& p,
+                            double* b) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double Pdd_leg1_x = joint_points[6];
+  const double Pdd_leg1_y = joint_points[7];
+  const double Pdd_leg1_z = joint_points[8];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double Pdd_leg2_x = joint_points[15];
+  const double Pdd_leg2_y = joint_points[16];
+  const double Pdd_leg2_z = joint_points[17];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double Pdd_leg3_x = joint_points[24];
+  const double Pdd_leg3_y = joint_points[25];
+  const double Pdd_leg3_z = joint_points[26];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  // --- acceleration equations K X_ddot + b = 0 ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg2_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double w_dot_leg1_x = X_dot_v_x - Pd_leg1_x;
+  const double w_dot_leg1_y = X_dot_v_y - Pd_leg1_y;
+  const double w_dot_leg1_z = X_dot_v_z - Pd_leg1_z;
+  const double b_a_leg1 = inv_l2_leg1 * (w_dot_leg1_z * w_dot_leg1_z + w_dot_leg1_x * w_dot_leg1_x - w_leg1_y * Pdd_leg1_y - w_leg1_z * Pdd_leg1_z - w_leg1_x * Pdd_leg1_x + w_dot_leg1_y * w_dot_leg1_y);
+  const double w_dot_leg2_x = X_dot_v_x - Pd_leg2_x;
+  const double w_dot_leg2_y = X_dot_v_y - Pd_leg2_y;
+  const double w_dot_leg2_z = X_dot_v_z - Pd_leg2_z;
+  const double b_a_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pdd_leg2_y + w_leg2_x * Pdd_leg2_x - w_dot_leg2_x * w_dot_leg2_x - w_dot_leg2_y * w_dot_leg2_y - w_dot_leg2_z * w_dot_leg2_z + w_leg2_z * Pdd_leg2_z));
+  const double w_dot_leg3_x = X_dot_v_x - Pd_leg3_x;
+  const double w_dot_leg3_y = X_dot_v_y - Pd_leg3_y;
+  const double w_dot_leg3_z = X_dot_v_z - Pd_leg3_z;
+  const double b_a_leg3 = inv_l2_leg1 * (w_dot_leg3_x * w_dot_leg3_x - w_leg3_z * Pdd_leg3_z - w_leg3_y * Pdd_leg3_y + w_dot_leg3_z * w_dot_leg3_z + w_dot_leg3_y * w_dot_leg3_y - w_leg3_x * Pdd_leg3_x);
+  // --- outputs ---
+  b[0] = b_a_leg1;  // closure of p1
+  b[1] = b_a_leg2;  // closure of p2
+  b[2] = b_a_leg3;  // closure of p3
+}
+
+static Status fj_finish(const double* pose, const double* q, const double* joint_points, const double* xdot,
+                        const double* xddot, const Params& p, double* s, double* sd, double* sdd) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  const double X_ddot_v_x = xddot[0];
+  const double X_ddot_v_y = xddot[1];
+  const double X_ddot_v_z = xddot[2];
+  // --- every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double t0 = (3602879701896397.0 - P_leg1_x * 1.8014398509481984e+16) * 5.551115123125783e-17 / p.lp;
+  const double x_p1_x = -t0;
+  const double x_p1_y = P_leg1_y / p.lp;
+  const double x_p1_z = P_leg1_z / p.lp;
+  const double t1 = (P_leg1_x - tip_leg1_x) / p.la;
+  const double x_a1_x = -t1;
+  const double x_a1_y = (p_y - P_leg1_y) / p.la;
+  const double x_a1_z = (p_z - P_leg1_z) / p.la;
+  const double x_p2_x = (3602879701896397.0 + P_leg2_x * 3.602879701896397e+16) * 2.7755575615628914e-17 / p.lp;
+  const double x_p2_y = (P_leg2_y * 9007199254740992.0 - 1560092674310795.0) * 1.1102230246251565e-16 / p.lp;
+  const double x_p2_z = P_leg2_z / p.lp;
+  const double t2 = (P_leg2_x - tip_leg2_x) / p.la;
+  const double x_a2_x = -t2;
+  const double t3 = (P_leg2_y - tip_leg2_y) / p.la;
+  const double x_a2_y = -t3;
+  const double x_a2_z = (p_z - P_leg2_z) / p.la;
+  const double x_p3_x = 2.7755575615628914e-17 * (3602879701896397.0 + 3.602879701896397e+16 * P_leg3_x) / p.lp;
+  const double x_p3_y = 1.1102230246251565e-16 * (1560092674310795.0 + 9007199254740992.0 * P_leg3_y) / p.lp;
+  const double x_p3_z = P_leg3_z / p.lp;
+  const double t4 = (P_leg3_x - tip_leg2_x) / p.la;
+  const double x_a3_x = -t4;
+  const double t5 = (P_leg3_y - tip_leg3_y) / p.la;
+  const double x_a3_y = -t5;
+  const double x_a3_z = (p_z - P_leg3_z) / p.la;
+  const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
+  const double y_p3_z = x_p3_y * 0.866025403784439 + x_p3_x * 0.5;
+  const double kappa_hat_leg1 = t0 * x_a1_z - x_p1_z * t1;
+  const double kappa_leg1 = p.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_a2_z * y_p2_z + 0.5 * (x_p2_z * t2) - 0.866025403784439 * (x_p2_z * t3);
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = 0.866025403784439 * (x_p3_z * t5) + 0.5 * (x_p3_z * t4) + x_a3_z * y_p3_z;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_a3 . y_p3| < 1e-9
+  const double u_leg1 = (x_a1_y * X_dot_v_y - t1 * X_dot_v_x + x_a1_z * X_dot_v_z) / kappa_leg1;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t6 = p.lp * x_p1_z;
+  const double t7 = inv_d_a1 * (u_leg1 * t6 - X_dot_v_x);
+  const double xd_a1_x = -t7;
+  const double xd_a1_y = X_dot_v_y * inv_d_a1;
+  const double t8 = p.lp * t0;
+  const double xd_a1_z = inv_d_a1 * (X_dot_v_z - u_leg1 * t8);
+  const double xd_p1_x = x_p1_z * u_leg1;
+  const double xd_p1_z = t0 * u_leg1;
+  const double u_leg2 = (x_a2_z * X_dot_v_z - (t3 * X_dot_v_y + t2 * X_dot_v_x)) / kappa_leg2;
+  const double t9 = X_dot_v_x * 2.0;
+  const double t10 = p.lp * x_p2_z;
+  const double t11 = u_leg2 * t10;
+  const double xd_a2_x = 0.5 * (inv_d_a1 * (t9 + t11));
+  const double xd_a2_y = xd_a1_y - 0.866025403784439 * (inv_d_a1 * t11);
+  const double t12 = p.lp * y_p2_z;
+  const double t13 = inv_d_a1 * (u_leg2 * t12 - X_dot_v_z);
+  const double xd_a2_z = -t13;
+  const double t14 = x_p2_z * u_leg2;
+  const double t15 = 0.5 * t14;
+  const double xd_p2_x = -t15;
+  const double xd_p2_y = 0.866025403784439 * t14;
+  const double xd_p2_z = y_p2_z * u_leg2;
+  const double u_leg3 = (x_a3_z * X_dot_v_z - (t4 * X_dot_v_x + t5 * X_dot_v_y)) / kappa_leg3;
+  const double t16 = p.lp * x_p3_z;
+  const double t17 = u_leg3 * t16;
+  const double xd_a3_x = 0.5 * (inv_d_a1 * (t9 + t17));
+  const double xd_a3_y = xd_a1_y + 0.866025403784439 * (inv_d_a1 * t17);
+  const double t18 = p.lp * y_p3_z;
+  const double t19 = inv_d_a1 * (u_leg3 * t18 - X_dot_v_z);
+  const double xd_a3_z = -t19;
+  const double t20 = x_p3_z * u_leg3;
+  const double t21 = 0.5 * t20;
+  const double xd_p3_x = -t21;
+  const double t22 = 0.866025403784439 * t20;
+  const double xd_p3_y = -t22;
+  const double xd_p3_z = y_p3_z * u_leg3;
+  const double xd2_p1 = xd_p1_x * xd_p1_x + xd_p1_z * xd_p1_z;
+  const double a_rel_leg1_x = X_ddot_v_x - t8 * xd2_p1;
+  const double a_rel_leg1_y = xd2_p1 * (p.lp * x_p1_y) + X_ddot_v_y;
+  const double a_rel_leg1_z = t6 * xd2_p1 + X_ddot_v_z;
+  const double xd2_a1 = xd_a1_y * xd_a1_y + xd_a1_z * xd_a1_z + t7 * t7;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + x_a1_z * a_rel_leg1_z + p.la * xd2_a1 - t1 * a_rel_leg1_x);
+  const double xdd_a1_x = -(inv_d_a1 * (t6 * udd_leg1 - a_rel_leg1_x));
+  const double xdd_a1_y = inv_d_a1 * a_rel_leg1_y;
+  const double xdd_a1_z = inv_d_a1 * (a_rel_leg1_z - t8 * udd_leg1);
+  const double xdd_p1_x = x_p1_z * udd_leg1 + t0 * xd2_p1;
+  const double xdd_p1_y = -(x_p1_y * xd2_p1);
+  const double xdd_p1_z = t0 * udd_leg1 - x_p1_z * xd2_p1;
+  const double xd2_p2 = xd_p2_y * xd_p2_y + t15 * t15 + xd_p2_z * xd_p2_z;
+  const double a_rel_leg2_x = X_ddot_v_x + xd2_p2 * (p.lp * x_p2_x);
+  const double a_rel_leg2_y = X_ddot_v_y + xd2_p2 * (p.lp * x_p2_y);
+  const double a_rel_leg2_z = X_ddot_v_z + t10 * xd2_p2;
+  const double xd2_a2 = xd_a2_y * xd_a2_y + xd_a2_x * xd_a2_x + t13 * t13;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_z * a_rel_leg2_z - (t2 * a_rel_leg2_x + t3 * a_rel_leg2_y) + p.la * xd2_a2);
+  const double t23 = t10 * udd_leg2;
+  const double xdd_a2_x = 0.5 * (inv_d_a1 * (t23 + 2.0 * a_rel_leg2_x));
+  const double xdd_a2_y = inv_d_a1 * a_rel_leg2_y - 0.866025403784439 * (inv_d_a1 * t23);
+  const double xdd_a2_z = inv_d_a1 * (a_rel_leg2_z - t12 * udd_leg2);
+  const double t24 = x_p2_z * udd_leg2;
+  const double xdd_p2_x = -(0.5 * t24 + x_p2_x * xd2_p2);
+  const double xdd_p2_y = 0.866025403784439 * t24 - x_p2_y * xd2_p2;
+  const double xdd_p2_z = y_p2_z * udd_leg2 - x_p2_z * xd2_p2;
+  const double xd2_p3 = xd_p3_z * xd_p3_z + t21 * t21 + t22 * t22;
+  const double a_rel_leg3_x = X_ddot_v_x + xd2_p3 * (p.lp * x_p3_x);
+  const double a_rel_leg3_y = X_ddot_v_y + xd2_p3 * (p.lp * x_p3_y);
+  const double a_rel_leg3_z = X_ddot_v_z + t16 * xd2_p3;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_y * xd_a3_y + t19 * t19;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (x_a3_z * a_rel_leg3_z + p.la * xd2_a3 - t5 * a_rel_leg3_y - t4 * a_rel_leg3_x);
+  const double t25 = t16 * udd_leg3;
+  const double xdd_a3_x = 0.5 * (inv_d_a1 * (t25 + 2.0 * a_rel_leg3_x));
+  const double xdd_a3_y = inv_d_a1 * a_rel_leg3_y + 0.866025403784439 * (inv_d_a1 * t25);
+  const double xdd_a3_z = inv_d_a1 * (a_rel_leg3_z - t18 * udd_leg3);
+  const double t26 = x_p3_z * udd_leg3;
+  const double xdd_p3_x = -(0.5 * t26 + x_p3_x * xd2_p3);
+  const double xdd_p3_y = -(x_p3_y * xd2_p3 + 0.866025403784439 * t26);
+  const double xdd_p3_z = y_p3_z * udd_leg3 - x_p3_z * xd2_p3;
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = x_p1_y;  // p1.x[1]
+  s[2] = x_p1_z;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = x_a1_z;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = x_p2_z;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = x_a2_z;  // a2.x[2]
+  s[12] = x_p3_x;  // p3.x[0]
+  s[13] = x_p3_y;  // p3.x[1]
+  s[14] = x_p3_z;  // p3.x[2]
+  s[15] = x_a3_x;  // a3.x[0]
+  s[16] = x_a3_y;  // a3.x[1]
+  s[17] = x_a3_z;  // a3.x[2]
+  s[18] = p_x;  // platform.p[0]
+  s[19] = p_y;  // platform.p[1]
+  s[20] = p_z;  // platform.p[2]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = 0.0;  // p1.x_dot[1]
+  sd[2] = xd_p1_z;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = xd_a1_z;  // a1.x_dot[2]
+  sd[6] = xd_p2_x;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = xd_p2_z;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = xd_a2_z;  // a2.x_dot[2]
+  sd[12] = xd_p3_x;  // p3.x_dot[0]
+  sd[13] = xd_p3_y;  // p3.x_dot[1]
+  sd[14] = xd_p3_z;  // p3.x_dot[2]
+  sd[15] = xd_a3_x;  // a3.x_dot[0]
+  sd[16] = xd_a3_y;  // a3.x_dot[1]
+  sd[17] = xd_a3_z;  // a3.x_dot[2]
+  sd[18] = X_dot_v_x;  // platform.v[0]
+  sd[19] = X_dot_v_y;  // platform.v[1]
+  sd[20] = X_dot_v_z;  // platform.v[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = xdd_p1_z;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = xdd_a1_z;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = xdd_p2_z;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = xdd_a2_z;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = xdd_p3_z;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = xdd_a3_z;  // a3.x_ddot[2]
+  sdd[18] = X_ddot_v_x;  // platform.a[0]
+  sdd[19] = X_ddot_v_y;  // platform.a[1]
+  sdd[20] = X_ddot_v_z;  // platform.a[2]
+  return Status::ok;
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept {
+  // --- every input finite, else invalid_input ---
+  double input_sum = 0.0;
+  for (int i = 0; i < n_joints; ++i) input_sum += q[i] + qd[i] + qdd[i];
+  input_sum += p.g0 + p.lp + p.la + p.mp + p.ma + p.mP + p.Irot + p.fv + p.fc + p.fs;
+  if (!(input_sum - input_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  // --- each leg's joint point from its joint coordinate (cos, sin of the joint angles) ---
+  double joint_points[kd_n_joint_points];
+  const Status points = fj_joint_points(q, qd, qdd, p, joint_points);
+  if (points != Status::ok) return kd_fail_state(s, sd, sdd, points);
+  // --- Newton on the closures rho_i = (|B_i - P_i|^2 - l_i^2) / (2 l_i^2), from the pose held in s ---
+  double pose[n_pose];
+  fj_guess(s, p, pose);
+  double pose_sum = 0.0;
+  for (int i = 0; i < n_pose; ++i) pose_sum += pose[i];
+  if (!(pose_sum - pose_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  double K[9], rho[3];
+  for (iterations = 0;; ++iterations) {
+    fj_closure(pose, q, joint_points, p, K, rho);
+    double residual = 0.0;
+    for (int i = 0; i < n_joints; ++i)
+      if (!(std::fabs(rho[i]) <= residual)) residual = std::fabs(rho[i]);  // NaN propagates
+    if (residual < from_joints_tolerance) break;
+    if (iterations == from_joints_max_iterations || !(residual < 1e300)) return kd_fail_state(s, sd, sdd, Status::not_converged);
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = rho[i];
+    }
+    double delta[3];
+    if (!kd_lu_solve(A, b, delta)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+    fj_update(pose, delta, p, pose);
+  }
+  // --- rates: K X_dot + b_v = 0, then accelerations: K X_ddot + b_a = 0 (the closures differentiated) ---
+  double b_rates[3], xdot[3], xddot[3];
+  fj_velocity(pose, q, qd, joint_points, p, b_rates);
+  {
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xdot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  fj_acceleration(pose, q, qd, qdd, joint_points, xdot, p, b_rates);
+  {
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xddot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  // --- every element's state at the solution ---
+  return fj_finish(pose, q, joint_points, xdot, xddot, p, s, sd, sdd);
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept {
+  int iterations = 0;
+  return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
+}
+
 }  // namespace kedyn::delta
 
 extern "C" int kedyn_delta_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -2385,5 +3017,23 @@ extern "C" int kedyn_delta_from_pose(const double* pose, const double* twist, co
     p.fs = params[9];
   }
   return static_cast<int>(kedyn::delta::from_pose(pose, twist, accel, p, s, sd, sdd));
+}
+
+extern "C" int kedyn_delta_from_joints(const double* q, const double* qd, const double* qdd,
+                                       const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::delta::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fs = params[9];
+  }
+  return static_cast<int>(kedyn::delta::from_joints(q, qd, qdd, p, s, sd, sdd));
 }
 

@@ -28,6 +28,7 @@
 #define KEDYN_DELTA_N_DOF 3
 #define KEDYN_DELTA_N_POSE 3
 #define KEDYN_DELTA_N_TWIST 3
+#define KEDYN_DELTA_N_JOINTS 3
 
 /* Offsets into s (state). */
 #define KEDYN_DELTA_S_P1_X 0 /* size 3 */
@@ -69,6 +70,8 @@ int kedyn_delta_fdm_wrench(const double* s, const double* sd, const double* gamm
 int kedyn_delta_jacobian(const double* s, const double* params, double* J) KEDYN_DELTA_NOEXCEPT;
 int kedyn_delta_from_pose(const double* pose, const double* twist, const double* accel, const double* params,
                           double* s, double* sd, double* sdd) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
+                            double* s, double* sd, double* sdd) KEDYN_DELTA_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -15,10 +15,61 @@ namespace kedyn::five_bar {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
 inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+// x = -A^-1 b by LU with partial pivoting, fixed size (the loops unroll).
+// Returns false, x untouched, when A with unit-norm columns has |det| < threshold.
+template <int n>
+inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n], double* x) noexcept {
+  double scale2 = 1.0;  // prod_c |a_c|^2
+  for (int c = 0; c < n; ++c) {
+    double s = A[0][c] * A[0][c];
+    for (int r = 1; r < n; ++r) s += A[r][c] * A[r][c];
+    scale2 *= s;
+  }
+  double det = 1.0;
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int r = k + 1; r < n; ++r)
+      if (std::fabs(A[r][k]) > std::fabs(A[p][k])) p = r;
+    if (p != k) {
+      for (int c = k; c < n; ++c) {
+        const double t = A[k][c];
+        A[k][c] = A[p][c];
+        A[p][c] = t;
+      }
+      const double t = b[k];
+      b[k] = b[p];
+      b[p] = t;
+    }
+    if (A[k][k] == 0.0) return false;
+    det *= A[k][k];
+    const double inv = 1.0 / A[k][k];
+    A[k][k] = inv;
+    for (int r = k + 1; r < n; ++r) {
+      const double l = A[r][k] * inv;
+      for (int c = k + 1; c < n; ++c) A[r][c] -= l * A[k][c];
+      b[r] -= l * b[k];
+    }
+  }
+  if (!(det * det >= 1e-18 * scale2)) return false;
+  double y[n];
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
+    y[i] = s * A[i][i];
+  }
+  for (int i = 0; i < n; ++i) x[i] = -y[i];
+  return true;
+}
 // A non-ok status writes zeros, never NaN or Inf.
 inline Status kd_fail(double* out, int n, Status status) noexcept {
   for (int k = 0; k < n; ++k) out[k] = 0.0;
   return status;
+}
+// from_joints' joint points: P, P_dot, P_ddot of each leg.
+constexpr int kd_n_joint_points = 18;
+// from_joints' non-ok return: s, sd and sdd zeroed.
+inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
+  return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
 }
 }  // namespace
 
@@ -957,6 +1008,378 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   return Status::ok;
 }
 
+static Status fj_joint_points(const double* q, const double* qd, const double* qdd, const Params& p,
+                              double* joint_points) noexcept {
+  // --- inputs ---
+  const double q_p1 = q[0];
+  const double q_p2 = q[1];
+  const double qd_p1 = qd[0];
+  const double qd_p2 = qd[1];
+  const double qdd_p1 = qdd[0];
+  const double qdd_p2 = qdd[1];
+  // --- joint points P of the joint coordinates q: a revolute's x = cos q zero + sin q (z x zero) ---
+  const double cos_q_p1 = std::cos(q_p1);
+  const double sin_q_p1 = std::sin(q_p1);
+  const double t0 = cos_q_p1 * 0.42713560725282945 + sin_q_p1 * 0.9041875762344649;
+  const double x_p1_y = cos_q_p1 * 0.9041875762344649 - sin_q_p1 * 0.42713560725282945;
+  const double t1 = t0 * p.lp;
+  const double P_leg1_x = -(t1 + 0.1);
+  const double P_leg1_y = x_p1_y * p.lp;
+  const double Pd_leg1_x = -(P_leg1_y * qd_p1);
+  const double Pd_leg1_y = -(t1 * qd_p1);
+  const double t2 = p.lp * (qd_p1 * qd_p1);
+  const double Pdd_leg1_x = t0 * t2 - P_leg1_y * qdd_p1;
+  const double Pdd_leg1_y = -(x_p1_y * t2 + t1 * qdd_p1);
+  const double cos_q_p2 = std::cos(q_p2);
+  const double sin_q_p2 = std::sin(q_p2);
+  const double x_p2_x = 0.42713560725282945 * cos_q_p2 - 0.9041875762344649 * sin_q_p2;
+  const double x_p2_y = 0.9041875762344649 * cos_q_p2 + 0.42713560725282945 * sin_q_p2;
+  const double t3 = p.lp * x_p2_x;
+  const double P_leg2_x = 0.1 + t3;
+  const double P_leg2_y = p.lp * x_p2_y;
+  const double Pd_leg2_x = -(P_leg2_y * qd_p2);
+  const double Pd_leg2_y = t3 * qd_p2;
+  const double t4 = qd_p2 * qd_p2;
+  const double Pdd_leg2_x = -(P_leg2_y * qdd_p2 + t3 * t4);
+  const double Pdd_leg2_y = t3 * qdd_p2 - P_leg2_y * t4;
+  // --- outputs ---
+  joint_points[0] = P_leg1_x;  // leg leg1 P_x
+  joint_points[1] = P_leg1_y;  // leg leg1 P_y
+  joint_points[2] = 0.0;  // leg leg1 P_z
+  joint_points[3] = Pd_leg1_x;  // leg leg1 P_dot_x
+  joint_points[4] = Pd_leg1_y;  // leg leg1 P_dot_y
+  joint_points[5] = 0.0;  // leg leg1 P_dot_z
+  joint_points[6] = Pdd_leg1_x;  // leg leg1 P_ddot_x
+  joint_points[7] = Pdd_leg1_y;  // leg leg1 P_ddot_y
+  joint_points[8] = 0.0;  // leg leg1 P_ddot_z
+  joint_points[9] = P_leg2_x;  // leg leg2 P_x
+  joint_points[10] = P_leg2_y;  // leg leg2 P_y
+  joint_points[11] = 0.0;  // leg leg2 P_z
+  joint_points[12] = Pd_leg2_x;  // leg leg2 P_dot_x
+  joint_points[13] = Pd_leg2_y;  // leg leg2 P_dot_y
+  joint_points[14] = 0.0;  // leg leg2 P_dot_z
+  joint_points[15] = Pdd_leg2_x;  // leg leg2 P_ddot_x
+  joint_points[16] = Pdd_leg2_y;  // leg leg2 P_ddot_y
+  joint_points[17] = 0.0;  // leg leg2 P_ddot_z
+  return Status::ok;
+}
+
+static void fj_guess(const double* s, const Params& p, double* guess) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_p1_z = s[2];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_a1_z = s[5];
+  // --- outputs ---
+  guess[0] = p.la * x_a1_x + p.lp * x_p1_x - 0.1;  // E_x
+  guess[1] = p.lp * x_p1_y + p.la * x_a1_y;  // E_y
+  guess[2] = p.lp * x_p1_z + p.la * x_a1_z;  // E_z
+}
+
+static void fj_closure(const double* pose, const double* q, const double* joint_points, const Params& p,
+                       double* K, double* rho) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double E_x = pose[0];
+  const double E_y = pose[1];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  // --- closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K ---
+  const double w_leg1_x = E_x - P_leg1_x;
+  const double w_leg1_y = E_y - P_leg1_y;
+  const double w_leg2_x = E_x - P_leg2_x;
+  const double w_leg2_y = E_y - P_leg2_y;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double rho_leg1 = inv_l2_leg1 * (P_leg1_z * P_leg1_z + w_leg1_x * w_leg1_x + w_leg1_y * w_leg1_y) * 0.5 - 0.5;
+  const double K_leg1_E_dot_x = w_leg1_x * inv_l2_leg1;
+  const double K_leg1_E_dot_y = w_leg1_y * inv_l2_leg1;
+  const double rho_leg2 = 0.5 * (inv_l2_leg1 * (P_leg2_z * P_leg2_z + w_leg2_y * w_leg2_y + w_leg2_x * w_leg2_x)) - 0.5;
+  const double K_leg2_E_dot_x = w_leg2_x * inv_l2_leg1;
+  const double K_leg2_E_dot_y = w_leg2_y * inv_l2_leg1;
+  // --- outputs ---
+  K[0] = K_leg1_E_dot_x;  // closure of p1 / d E_dot_x
+  K[1] = K_leg1_E_dot_y;  // closure of p1 / d E_dot_y
+  K[2] = K_leg2_E_dot_x;  // closure of p2 / d E_dot_x
+  K[3] = K_leg2_E_dot_y;  // closure of p2 / d E_dot_y
+  rho[0] = rho_leg1;  // closure of p1
+  rho[1] = rho_leg2;  // closure of p2
+}
+
+static void fj_update(const double* pose, const double* delta, const Params& p, double* pose_next) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double E_x = pose[0];
+  const double E_y = pose[1];
+  const double E_z = pose[2];
+  const double delta_E_dot_x = delta[0];
+  const double delta_E_dot_y = delta[1];
+  // --- outputs ---
+  pose_next[0] = E_x + delta_E_dot_x;  // E_x
+  pose_next[1] = E_y + delta_E_dot_y;  // E_y
+  pose_next[2] = E_z;  // E_z
+}
+
+static void fj_velocity(const double* pose, const double* q, const double* qd, const double* joint_points,
+                        const Params& p, double* b) noexcept {
+  (void)q;
+  (void)qd;
+  // --- inputs ---
+  const double E_x = pose[0];
+  const double E_y = pose[1];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  // --- velocity equations K X_dot + b = 0 ---
+  const double w_leg1_x = E_x - P_leg1_x;
+  const double w_leg1_y = E_y - P_leg1_y;
+  const double w_leg2_x = E_x - P_leg2_x;
+  const double w_leg2_y = E_y - P_leg2_y;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double b_v_leg1 = inv_l2_leg1 * (P_leg1_z * Pd_leg1_z - w_leg1_x * Pd_leg1_x - w_leg1_y * Pd_leg1_y);
+  const double b_v_leg2 = inv_l2_leg1 * (Pd_leg2_z * P_leg2_z - w_leg2_y * Pd_leg2_y - w_leg2_x * Pd_leg2_x);
+  // --- outputs ---
+  b[0] = b_v_leg1;  // closure of p1
+  b[1] = b_v_leg2;  // closure of p2
+}
+
+static void fj_acceleration(const double* pose, const double* q, const double* qd, const double* qdd,
+                            const double* joint_points, const double* xdot, const Params& p,
+                            double* b) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  // --- inputs ---
+  const double E_x = pose[0];
+  const double E_y = pose[1];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double Pdd_leg1_x = joint_points[6];
+  const double Pdd_leg1_y = joint_points[7];
+  const double Pdd_leg1_z = joint_points[8];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double Pdd_leg2_x = joint_points[15];
+  const double Pdd_leg2_y = joint_points[16];
+  const double Pdd_leg2_z = joint_points[17];
+  const double X_dot_E_dot_x = xdot[0];
+  const double X_dot_E_dot_y = xdot[1];
+  // --- acceleration equations K X_ddot + b = 0 ---
+  const double w_leg1_x = E_x - P_leg1_x;
+  const double w_leg1_y = E_y - P_leg1_y;
+  const double w_leg2_x = E_x - P_leg2_x;
+  const double w_leg2_y = E_y - P_leg2_y;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double w_dot_leg1_x = X_dot_E_dot_x - Pd_leg1_x;
+  const double w_dot_leg1_y = X_dot_E_dot_y - Pd_leg1_y;
+  const double b_a_leg1 = inv_l2_leg1 * (Pdd_leg1_z * P_leg1_z + w_dot_leg1_x * w_dot_leg1_x - w_leg1_y * Pdd_leg1_y + Pd_leg1_z * Pd_leg1_z - w_leg1_x * Pdd_leg1_x + w_dot_leg1_y * w_dot_leg1_y);
+  const double w_dot_leg2_x = X_dot_E_dot_x - Pd_leg2_x;
+  const double w_dot_leg2_y = X_dot_E_dot_y - Pd_leg2_y;
+  const double b_a_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pdd_leg2_y + w_leg2_x * Pdd_leg2_x - w_dot_leg2_x * w_dot_leg2_x - w_dot_leg2_y * w_dot_leg2_y - Pdd_leg2_z * P_leg2_z - Pd_leg2_z * Pd_leg2_z));
+  // --- outputs ---
+  b[0] = b_a_leg1;  // closure of p1
+  b[1] = b_a_leg2;  // closure of p2
+}
+
+static Status fj_finish(const double* pose, const double* q, const double* joint_points, const double* xdot,
+                        const double* xddot, const Params& p, double* s, double* sd, double* sdd) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double E_x = pose[0];
+  const double E_y = pose[1];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double X_dot_E_dot_x = xdot[0];
+  const double X_dot_E_dot_y = xdot[1];
+  const double X_ddot_E_dot_x = xddot[0];
+  const double X_ddot_E_dot_y = xddot[1];
+  // --- every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double x_p1_x = (3602879701896397.0 + P_leg1_x * 3.602879701896397e+16) * 2.7755575615628914e-17 / p.lp;
+  const double x_p1_y = P_leg1_y / p.lp;
+  const double x_p1_z = P_leg1_z / p.lp;
+  const double x_a1_x = (E_x - P_leg1_x) / p.la;
+  const double x_a1_y = (E_y - P_leg1_y) / p.la;
+  const double t0 = 2.7755575615628914e-17 * (3602879701896397.0 - 3.602879701896397e+16 * P_leg2_x) / p.lp;
+  const double x_p2_x = -t0;
+  const double x_p2_y = P_leg2_y / p.lp;
+  const double x_p2_z = P_leg2_z / p.lp;
+  const double x_a2_x = (E_x - P_leg2_x) / p.la;
+  const double x_a2_y = (E_y - P_leg2_y) / p.la;
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = p.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double t1 = t0 * x_a2_y + x_p2_y * x_a2_x;
+  const double t2 = p.lp * t1;
+  if (!(t1 * t1 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double u_leg1 = (x_a1_y * X_dot_E_dot_y + x_a1_x * X_dot_E_dot_x) / kappa_leg1;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t3 = p.lp * x_p1_y;
+  const double xd_a1_x = inv_d_a1 * (X_dot_E_dot_x + u_leg1 * t3);
+  const double t4 = p.lp * x_p1_x;
+  const double t5 = inv_d_a1 * (u_leg1 * t4 - X_dot_E_dot_y);
+  const double xd_a1_y = -t5;
+  const double t6 = x_p1_y * u_leg1;
+  const double xd_p1_x = -t6;
+  const double xd_p1_y = x_p1_x * u_leg1;
+  const double t7 = (x_a2_y * X_dot_E_dot_y + x_a2_x * X_dot_E_dot_x) / t2;
+  const double t8 = p.lp * x_p2_y;
+  const double xd_a2_x = inv_d_a1 * (X_dot_E_dot_x - t7 * t8);
+  const double t9 = p.lp * t0;
+  const double t10 = inv_d_a1 * (t7 * t9 - X_dot_E_dot_y);
+  const double xd_a2_y = -t10;
+  const double xd_p2_x = x_p2_y * t7;
+  const double xd_p2_y = t0 * t7;
+  const double xd2_p1 = t6 * t6 + xd_p1_y * xd_p1_y;
+  const double a_rel_leg1_x = X_ddot_E_dot_x + t4 * xd2_p1;
+  const double a_rel_leg1_y = t3 * xd2_p1 + X_ddot_E_dot_y;
+  const double a_rel_leg1_z = xd2_p1 * (p.lp * x_p1_z);
+  const double xd2_a1 = t5 * t5 + xd_a1_x * xd_a1_x;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y - P_leg1_z / p.la * a_rel_leg1_z + p.la * xd2_a1 + x_a1_x * a_rel_leg1_x);
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x + t3 * udd_leg1);
+  const double xdd_a1_y = -(inv_d_a1 * (t4 * udd_leg1 - a_rel_leg1_y));
+  const double xdd_p1_x = -(x_p1_y * udd_leg1 + x_p1_x * xd2_p1);
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double xd2_p2 = xd_p2_y * xd_p2_y + xd_p2_x * xd_p2_x;
+  const double a_rel_leg2_x = X_ddot_E_dot_x - t9 * xd2_p2;
+  const double a_rel_leg2_y = X_ddot_E_dot_y + t8 * xd2_p2;
+  const double a_rel_leg2_z = xd2_p2 * (p.lp * x_p2_z);
+  const double xd2_a2 = t10 * t10 + xd_a2_x * xd_a2_x;
+  const double t11 = 1.0 / t2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y - P_leg2_z / p.la * a_rel_leg2_z + p.la * xd2_a2);
+  const double xdd_a2_x = inv_d_a1 * (a_rel_leg2_x - t8 * t11);
+  const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y - t9 * t11);
+  const double xdd_p2_x = t0 * xd2_p2 + x_p2_y * t11;
+  const double xdd_p2_y = t0 * t11 - x_p2_y * xd2_p2;
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = x_p1_y;  // p1.x[1]
+  s[2] = 0.0;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = 0.0;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = 0.0;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = 0.0;  // a2.x[2]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = xd_p1_y;  // p1.x_dot[1]
+  sd[2] = 0.0;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = 0.0;  // a1.x_dot[2]
+  sd[6] = xd_p2_x;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = 0.0;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = 0.0;  // a2.x_dot[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = 0.0;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = 0.0;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = 0.0;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = 0.0;  // a2.x_ddot[2]
+  return Status::ok;
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept {
+  // --- every input finite, else invalid_input ---
+  double input_sum = 0.0;
+  for (int i = 0; i < n_joints; ++i) input_sum += q[i] + qd[i] + qdd[i];
+  input_sum += p.g0 + p.lp + p.la + p.mp + p.ma + p.mE + p.Irot + p.fv + p.fc + p.fp;
+  if (!(input_sum - input_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  // --- each leg's joint point from its joint coordinate (cos, sin of the joint angles) ---
+  double joint_points[kd_n_joint_points];
+  const Status points = fj_joint_points(q, qd, qdd, p, joint_points);
+  if (points != Status::ok) return kd_fail_state(s, sd, sdd, points);
+  // --- Newton on the closures rho_i = (|B_i - P_i|^2 - l_i^2) / (2 l_i^2), from the pose held in s ---
+  double pose[n_pose];
+  fj_guess(s, p, pose);
+  double pose_sum = 0.0;
+  for (int i = 0; i < n_pose; ++i) pose_sum += pose[i];
+  if (!(pose_sum - pose_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  double K[4], rho[2];
+  for (iterations = 0;; ++iterations) {
+    fj_closure(pose, q, joint_points, p, K, rho);
+    double residual = 0.0;
+    for (int i = 0; i < n_joints; ++i)
+      if (!(std::fabs(rho[i]) <= residual)) residual = std::fabs(rho[i]);  // NaN propagates
+    if (residual < from_joints_tolerance) break;
+    if (iterations == from_joints_max_iterations || !(residual < 1e300)) return kd_fail_state(s, sd, sdd, Status::not_converged);
+    double A[2][2], b[2];
+    for (int i = 0; i < 2; ++i) {
+      for (int c = 0; c < 2; ++c) A[i][c] = K[i * 2 + c];
+      b[i] = rho[i];
+    }
+    double delta[2];
+    if (!kd_lu_solve(A, b, delta)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+    fj_update(pose, delta, p, pose);
+  }
+  // --- rates: K X_dot + b_v = 0, then accelerations: K X_ddot + b_a = 0 (the closures differentiated) ---
+  double b_rates[2], xdot[2], xddot[2];
+  fj_velocity(pose, q, qd, joint_points, p, b_rates);
+  {
+    double A[2][2], b[2];
+    for (int i = 0; i < 2; ++i) {
+      for (int c = 0; c < 2; ++c) A[i][c] = K[i * 2 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xdot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  fj_acceleration(pose, q, qd, qdd, joint_points, xdot, p, b_rates);
+  {
+    double A[2][2], b[2];
+    for (int i = 0; i < 2; ++i) {
+      for (int c = 0; c < 2; ++c) A[i][c] = K[i * 2 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xddot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  // --- every element's state at the solution ---
+  return fj_finish(pose, q, joint_points, xdot, xddot, p, s, sd, sdd);
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept {
+  int iterations = 0;
+  return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
+}
+
 }  // namespace kedyn::five_bar
 
 extern "C" int kedyn_five_bar_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -1100,5 +1523,23 @@ extern "C" int kedyn_five_bar_from_pose(const double* pose, const double* twist,
     p.fp = params[9];
   }
   return static_cast<int>(kedyn::five_bar::from_pose(pose, twist, accel, p, s, sd, sdd));
+}
+
+extern "C" int kedyn_five_bar_from_joints(const double* q, const double* qd, const double* qdd,
+                                          const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::five_bar::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mE = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fp = params[9];
+  }
+  return static_cast<int>(kedyn::five_bar::from_joints(q, qd, qdd, p, s, sd, sdd));
 }
 

@@ -28,6 +28,7 @@
 #define KEDYN_FIVE_BAR_N_DOF 2
 #define KEDYN_FIVE_BAR_N_POSE 3
 #define KEDYN_FIVE_BAR_N_TWIST 3
+#define KEDYN_FIVE_BAR_N_JOINTS 2
 
 /* Offsets into s (state). */
 #define KEDYN_FIVE_BAR_S_P1_X 0 /* size 3 */
@@ -64,6 +65,8 @@ int kedyn_five_bar_jacobian(const double* s, const double* params, double* J) KE
 int kedyn_five_bar_from_pose(const double* pose, const double* twist, const double* accel,
                              const double* params, double* s, double* sd,
                              double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
+                               double* s, double* sd, double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
 
 #ifdef __cplusplus
 }

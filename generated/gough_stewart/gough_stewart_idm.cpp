@@ -65,6 +65,12 @@ inline Status kd_fail(double* out, int n, Status status) noexcept {
   for (int k = 0; k < n; ++k) out[k] = 0.0;
   return status;
 }
+// from_joints' joint points: P, P_dot, P_ddot of each leg.
+constexpr int kd_n_joint_points = 54;
+// from_joints' non-ok return: s, sd and sdd zeroed.
+inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
+  return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
+}
 }  // namespace
 
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept {
@@ -5223,6 +5229,1229 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   return Status::ok;
 }
 
+static Status fj_joint_points(const double* q, const double* qd, const double* qdd, const Params& p,
+                              double* joint_points) noexcept {
+  (void)qd;
+  (void)qdd;
+  (void)p;
+  // --- inputs ---
+  const double q_s1 = q[0];
+  const double q_s2 = q[1];
+  const double q_s3 = q[2];
+  const double q_s4 = q[3];
+  const double q_s5 = q[4];
+  const double q_s6 = q[5];
+  if (!(q_s1 >= 1e-12)) return kd_fail(joint_points, kd_n_joint_points, Status::unreachable);  // leg leg1: its strut length is not positive
+  if (!(q_s2 >= 1e-12)) return kd_fail(joint_points, kd_n_joint_points, Status::unreachable);  // leg leg2: its strut length is not positive
+  if (!(q_s3 >= 1e-12)) return kd_fail(joint_points, kd_n_joint_points, Status::unreachable);  // leg leg3: its strut length is not positive
+  if (!(q_s4 >= 1e-12)) return kd_fail(joint_points, kd_n_joint_points, Status::unreachable);  // leg leg4: its strut length is not positive
+  if (!(q_s5 >= 1e-12)) return kd_fail(joint_points, kd_n_joint_points, Status::unreachable);  // leg leg5: its strut length is not positive
+  if (!(q_s6 >= 1e-12)) return kd_fail(joint_points, kd_n_joint_points, Status::unreachable);  // leg leg6: its strut length is not positive
+  // --- outputs ---
+  joint_points[0] = 0.489073800367;  // leg leg1 P_x
+  joint_points[1] = -0.103955845409;  // leg leg1 P_y
+  joint_points[2] = 0.0;  // leg leg1 P_z
+  joint_points[3] = 0.0;  // leg leg1 P_dot_x
+  joint_points[4] = 0.0;  // leg leg1 P_dot_y
+  joint_points[5] = 0.0;  // leg leg1 P_dot_z
+  joint_points[6] = 0.0;  // leg leg1 P_ddot_x
+  joint_points[7] = 0.0;  // leg leg1 P_ddot_y
+  joint_points[8] = 0.0;  // leg leg1 P_ddot_z
+  joint_points[9] = 0.489073800367;  // leg leg2 P_x
+  joint_points[10] = 0.103955845409;  // leg leg2 P_y
+  joint_points[11] = 0.0;  // leg leg2 P_z
+  joint_points[12] = 0.0;  // leg leg2 P_dot_x
+  joint_points[13] = 0.0;  // leg leg2 P_dot_y
+  joint_points[14] = 0.0;  // leg leg2 P_dot_z
+  joint_points[15] = 0.0;  // leg leg2 P_ddot_x
+  joint_points[16] = 0.0;  // leg leg2 P_ddot_y
+  joint_points[17] = 0.0;  // leg leg2 P_ddot_z
+  joint_points[18] = -0.154508497187;  // leg leg3 P_x
+  joint_points[19] = 0.475528258148;  // leg leg3 P_y
+  joint_points[20] = 0.0;  // leg leg3 P_z
+  joint_points[21] = 0.0;  // leg leg3 P_dot_x
+  joint_points[22] = 0.0;  // leg leg3 P_dot_y
+  joint_points[23] = 0.0;  // leg leg3 P_dot_z
+  joint_points[24] = 0.0;  // leg leg3 P_ddot_x
+  joint_points[25] = 0.0;  // leg leg3 P_ddot_y
+  joint_points[26] = 0.0;  // leg leg3 P_ddot_z
+  joint_points[27] = -0.334565303179;  // leg leg4 P_x
+  joint_points[28] = 0.371572412739;  // leg leg4 P_y
+  joint_points[29] = 0.0;  // leg leg4 P_z
+  joint_points[30] = 0.0;  // leg leg4 P_dot_x
+  joint_points[31] = 0.0;  // leg leg4 P_dot_y
+  joint_points[32] = 0.0;  // leg leg4 P_dot_z
+  joint_points[33] = 0.0;  // leg leg4 P_ddot_x
+  joint_points[34] = 0.0;  // leg leg4 P_ddot_y
+  joint_points[35] = 0.0;  // leg leg4 P_ddot_z
+  joint_points[36] = -0.334565303179;  // leg leg5 P_x
+  joint_points[37] = -0.371572412739;  // leg leg5 P_y
+  joint_points[38] = 0.0;  // leg leg5 P_z
+  joint_points[39] = 0.0;  // leg leg5 P_dot_x
+  joint_points[40] = 0.0;  // leg leg5 P_dot_y
+  joint_points[41] = 0.0;  // leg leg5 P_dot_z
+  joint_points[42] = 0.0;  // leg leg5 P_ddot_x
+  joint_points[43] = 0.0;  // leg leg5 P_ddot_y
+  joint_points[44] = 0.0;  // leg leg5 P_ddot_z
+  joint_points[45] = -0.154508497187;  // leg leg6 P_x
+  joint_points[46] = -0.475528258148;  // leg leg6 P_y
+  joint_points[47] = 0.0;  // leg leg6 P_z
+  joint_points[48] = 0.0;  // leg leg6 P_dot_x
+  joint_points[49] = 0.0;  // leg leg6 P_dot_y
+  joint_points[50] = 0.0;  // leg leg6 P_dot_z
+  joint_points[51] = 0.0;  // leg leg6 P_ddot_x
+  joint_points[52] = 0.0;  // leg leg6 P_ddot_y
+  joint_points[53] = 0.0;  // leg leg6 P_ddot_z
+  return Status::ok;
+}
+
+static void fj_guess(const double* s, const Params& p, double* guess) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = s[24];
+  const double p_y = s[25];
+  const double p_z = s[26];
+  const double R_00 = s[27];
+  const double R_01 = s[28];
+  const double R_02 = s[29];
+  const double R_10 = s[30];
+  const double R_11 = s[31];
+  const double R_12 = s[32];
+  const double R_20 = s[33];
+  const double R_21 = s[34];
+  const double R_22 = s[35];
+  // --- outputs ---
+  guess[0] = p_x;  // p_x
+  guess[1] = p_y;  // p_y
+  guess[2] = p_z;  // p_z
+  guess[3] = R_00;  // R_00
+  guess[4] = R_01;  // R_01
+  guess[5] = R_02;  // R_02
+  guess[6] = R_10;  // R_10
+  guess[7] = R_11;  // R_11
+  guess[8] = R_12;  // R_12
+  guess[9] = R_20;  // R_20
+  guess[10] = R_21;  // R_21
+  guess[11] = R_22;  // R_22
+}
+
+static void fj_closure(const double* pose, const double* q, const double* joint_points, const Params& p,
+                       double* K, double* rho) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double R_20 = pose[9];
+  const double R_21 = pose[10];
+  const double q_s1 = q[0];
+  const double q_s2 = q[1];
+  const double q_s3 = q[2];
+  const double q_s4 = q[3];
+  const double q_s5 = q[4];
+  const double q_s6 = q[5];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  const double P_leg5_x = joint_points[36];
+  const double P_leg5_y = joint_points[37];
+  const double P_leg5_z = joint_points[38];
+  const double P_leg6_x = joint_points[45];
+  const double P_leg6_y = joint_points[46];
+  const double P_leg6_z = joint_points[47];
+  // --- closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K ---
+  const double t0 = R_01 * 0.222943447643;
+  const double t1 = R_00 * 0.200739181908;
+  const double r_leg1_x = t1 - t0;
+  const double t2 = 0.200739181908 * R_10;
+  const double t3 = 0.222943447643 * R_11;
+  const double r_leg1_y = t2 - t3;
+  const double t4 = 0.222943447643 * R_21;
+  const double t5 = 0.200739181908 * R_20;
+  const double r_leg1_z = t5 - t4;
+  const double r_leg2_x = t0 + t1;
+  const double r_leg2_y = t2 + t3;
+  const double r_leg2_z = t4 + t5;
+  const double t6 = R_01 * 0.285316954889;
+  const double t7 = R_00 * 0.0927050983125;
+  const double r_leg3_x = t6 + t7;
+  const double t8 = R_11 * 0.285316954889;
+  const double t9 = R_10 * 0.0927050983125;
+  const double r_leg3_y = t8 + t9;
+  const double t10 = R_20 * 0.0927050983125;
+  const double t11 = R_21 * 0.285316954889;
+  const double r_leg3_z = t10 + t11;
+  const double t12 = R_00 * 0.29344428022;
+  const double t13 = R_01 * 0.0623735072453;
+  const double r_leg4_x = t13 - t12;
+  const double t14 = R_11 * 0.0623735072453;
+  const double t15 = R_10 * 0.29344428022;
+  const double r_leg4_y = t14 - t15;
+  const double t16 = R_21 * 0.0623735072453;
+  const double t17 = R_20 * 0.29344428022;
+  const double r_leg4_z = t16 - t17;
+  const double t18 = t12 + t13;
+  const double t19 = t14 + t15;
+  const double t20 = t16 + t17;
+  const double r_leg6_x = t7 - t6;
+  const double r_leg6_y = t9 - t8;
+  const double r_leg6_z = t10 - t11;
+  const double tip_leg1_x = r_leg1_x + p_x;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double tip_leg1_z = r_leg1_z + p_z;
+  const double tip_leg2_x = r_leg2_x + p_x;
+  const double tip_leg2_y = r_leg2_y + p_y;
+  const double tip_leg2_z = r_leg2_z + p_z;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double tip_leg3_z = r_leg3_z + p_z;
+  const double tip_leg4_x = r_leg4_x + p_x;
+  const double tip_leg4_y = r_leg4_y + p_y;
+  const double tip_leg4_z = r_leg4_z + p_z;
+  const double tip_leg5_x = p_x - t18;
+  const double tip_leg5_y = p_y - t19;
+  const double tip_leg5_z = p_z - t20;
+  const double tip_leg6_x = r_leg6_x + p_x;
+  const double tip_leg6_y = r_leg6_y + p_y;
+  const double tip_leg6_z = r_leg6_z + p_z;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg1_z = tip_leg1_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = tip_leg2_z - P_leg2_z;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = tip_leg3_z - P_leg3_z;
+  const double w_leg4_x = tip_leg4_x - P_leg4_x;
+  const double w_leg4_y = tip_leg4_y - P_leg4_y;
+  const double w_leg4_z = tip_leg4_z - P_leg4_z;
+  const double w_leg5_x = tip_leg5_x - P_leg5_x;
+  const double w_leg5_y = tip_leg5_y - P_leg5_y;
+  const double w_leg5_z = tip_leg5_z - P_leg5_z;
+  const double w_leg6_x = tip_leg6_x - P_leg6_x;
+  const double w_leg6_y = tip_leg6_y - P_leg6_y;
+  const double w_leg6_z = tip_leg6_z - P_leg6_z;
+  const double inv_l2_leg1 = 1.0 / (q_s1 * q_s1);
+  const double rho_leg1 = inv_l2_leg1 * (w_leg1_z * w_leg1_z + w_leg1_x * w_leg1_x + w_leg1_y * w_leg1_y) * 0.5 - 0.5;
+  const double K_leg1_v_x = w_leg1_x * inv_l2_leg1;
+  const double K_leg1_v_y = w_leg1_y * inv_l2_leg1;
+  const double K_leg1_v_z = w_leg1_z * inv_l2_leg1;
+  const double K_leg1_omega_x = -(inv_l2_leg1 * (r_leg1_z * w_leg1_y - r_leg1_y * w_leg1_z));
+  const double K_leg1_omega_y = inv_l2_leg1 * (r_leg1_z * w_leg1_x - r_leg1_x * w_leg1_z);
+  const double K_leg1_omega_z = inv_l2_leg1 * (r_leg1_x * w_leg1_y - r_leg1_y * w_leg1_x);
+  const double inv_l2_leg2 = 1.0 / (q_s2 * q_s2);
+  const double rho_leg2 = 0.5 * (inv_l2_leg2 * (w_leg2_z * w_leg2_z + w_leg2_y * w_leg2_y + w_leg2_x * w_leg2_x)) - 0.5;
+  const double K_leg2_v_x = w_leg2_x * inv_l2_leg2;
+  const double K_leg2_v_y = w_leg2_y * inv_l2_leg2;
+  const double K_leg2_v_z = w_leg2_z * inv_l2_leg2;
+  const double K_leg2_omega_x = -(inv_l2_leg2 * (r_leg2_z * w_leg2_y - r_leg2_y * w_leg2_z));
+  const double K_leg2_omega_y = -(inv_l2_leg2 * (r_leg2_x * w_leg2_z - r_leg2_z * w_leg2_x));
+  const double K_leg2_omega_z = -(inv_l2_leg2 * (r_leg2_y * w_leg2_x - r_leg2_x * w_leg2_y));
+  const double inv_l2_leg3 = 1.0 / (q_s3 * q_s3);
+  const double rho_leg3 = 0.5 * (inv_l2_leg3 * (w_leg3_z * w_leg3_z + w_leg3_x * w_leg3_x + w_leg3_y * w_leg3_y)) - 0.5;
+  const double K_leg3_v_x = w_leg3_x * inv_l2_leg3;
+  const double K_leg3_v_y = w_leg3_y * inv_l2_leg3;
+  const double K_leg3_v_z = w_leg3_z * inv_l2_leg3;
+  const double K_leg3_omega_x = -(inv_l2_leg3 * (r_leg3_z * w_leg3_y - r_leg3_y * w_leg3_z));
+  const double K_leg3_omega_y = -(inv_l2_leg3 * (r_leg3_x * w_leg3_z - r_leg3_z * w_leg3_x));
+  const double K_leg3_omega_z = inv_l2_leg3 * (r_leg3_x * w_leg3_y - r_leg3_y * w_leg3_x);
+  const double inv_l2_leg4 = 1.0 / (q_s4 * q_s4);
+  const double rho_leg4 = 0.5 * (inv_l2_leg4 * (w_leg4_x * w_leg4_x + w_leg4_z * w_leg4_z + w_leg4_y * w_leg4_y)) - 0.5;
+  const double K_leg4_v_x = w_leg4_x * inv_l2_leg4;
+  const double K_leg4_v_y = w_leg4_y * inv_l2_leg4;
+  const double K_leg4_v_z = w_leg4_z * inv_l2_leg4;
+  const double K_leg4_omega_x = inv_l2_leg4 * (r_leg4_y * w_leg4_z - r_leg4_z * w_leg4_y);
+  const double K_leg4_omega_y = inv_l2_leg4 * (r_leg4_z * w_leg4_x - r_leg4_x * w_leg4_z);
+  const double K_leg4_omega_z = -(inv_l2_leg4 * (r_leg4_y * w_leg4_x - r_leg4_x * w_leg4_y));
+  const double inv_l2_leg5 = 1.0 / (q_s5 * q_s5);
+  const double rho_leg5 = 0.5 * (inv_l2_leg5 * (w_leg5_z * w_leg5_z + w_leg5_x * w_leg5_x + w_leg5_y * w_leg5_y)) - 0.5;
+  const double K_leg5_v_x = w_leg5_x * inv_l2_leg5;
+  const double K_leg5_v_y = w_leg5_y * inv_l2_leg5;
+  const double K_leg5_v_z = w_leg5_z * inv_l2_leg5;
+  const double K_leg5_omega_x = inv_l2_leg5 * (t20 * w_leg5_y - t19 * w_leg5_z);
+  const double K_leg5_omega_y = inv_l2_leg5 * (t18 * w_leg5_z - t20 * w_leg5_x);
+  const double K_leg5_omega_z = -(inv_l2_leg5 * (t18 * w_leg5_y - t19 * w_leg5_x));
+  const double inv_l2_leg6 = 1.0 / (q_s6 * q_s6);
+  const double rho_leg6 = 0.5 * (inv_l2_leg6 * (w_leg6_z * w_leg6_z + w_leg6_x * w_leg6_x + w_leg6_y * w_leg6_y)) - 0.5;
+  const double K_leg6_v_x = w_leg6_x * inv_l2_leg6;
+  const double K_leg6_v_y = w_leg6_y * inv_l2_leg6;
+  const double K_leg6_v_z = w_leg6_z * inv_l2_leg6;
+  const double K_leg6_omega_x = -(inv_l2_leg6 * (r_leg6_z * w_leg6_y - r_leg6_y * w_leg6_z));
+  const double K_leg6_omega_y = inv_l2_leg6 * (r_leg6_z * w_leg6_x - r_leg6_x * w_leg6_z);
+  const double K_leg6_omega_z = -(inv_l2_leg6 * (r_leg6_y * w_leg6_x - r_leg6_x * w_leg6_y));
+  // --- outputs ---
+  K[0] = K_leg1_v_x;  // closure of s1 / d v_x
+  K[1] = K_leg1_v_y;  // closure of s1 / d v_y
+  K[2] = K_leg1_v_z;  // closure of s1 / d v_z
+  K[3] = K_leg1_omega_x;  // closure of s1 / d omega_x
+  K[4] = K_leg1_omega_y;  // closure of s1 / d omega_y
+  K[5] = K_leg1_omega_z;  // closure of s1 / d omega_z
+  K[6] = K_leg2_v_x;  // closure of s2 / d v_x
+  K[7] = K_leg2_v_y;  // closure of s2 / d v_y
+  K[8] = K_leg2_v_z;  // closure of s2 / d v_z
+  K[9] = K_leg2_omega_x;  // closure of s2 / d omega_x
+  K[10] = K_leg2_omega_y;  // closure of s2 / d omega_y
+  K[11] = K_leg2_omega_z;  // closure of s2 / d omega_z
+  K[12] = K_leg3_v_x;  // closure of s3 / d v_x
+  K[13] = K_leg3_v_y;  // closure of s3 / d v_y
+  K[14] = K_leg3_v_z;  // closure of s3 / d v_z
+  K[15] = K_leg3_omega_x;  // closure of s3 / d omega_x
+  K[16] = K_leg3_omega_y;  // closure of s3 / d omega_y
+  K[17] = K_leg3_omega_z;  // closure of s3 / d omega_z
+  K[18] = K_leg4_v_x;  // closure of s4 / d v_x
+  K[19] = K_leg4_v_y;  // closure of s4 / d v_y
+  K[20] = K_leg4_v_z;  // closure of s4 / d v_z
+  K[21] = K_leg4_omega_x;  // closure of s4 / d omega_x
+  K[22] = K_leg4_omega_y;  // closure of s4 / d omega_y
+  K[23] = K_leg4_omega_z;  // closure of s4 / d omega_z
+  K[24] = K_leg5_v_x;  // closure of s5 / d v_x
+  K[25] = K_leg5_v_y;  // closure of s5 / d v_y
+  K[26] = K_leg5_v_z;  // closure of s5 / d v_z
+  K[27] = K_leg5_omega_x;  // closure of s5 / d omega_x
+  K[28] = K_leg5_omega_y;  // closure of s5 / d omega_y
+  K[29] = K_leg5_omega_z;  // closure of s5 / d omega_z
+  K[30] = K_leg6_v_x;  // closure of s6 / d v_x
+  K[31] = K_leg6_v_y;  // closure of s6 / d v_y
+  K[32] = K_leg6_v_z;  // closure of s6 / d v_z
+  K[33] = K_leg6_omega_x;  // closure of s6 / d omega_x
+  K[34] = K_leg6_omega_y;  // closure of s6 / d omega_y
+  K[35] = K_leg6_omega_z;  // closure of s6 / d omega_z
+  rho[0] = rho_leg1;  // closure of s1
+  rho[1] = rho_leg2;  // closure of s2
+  rho[2] = rho_leg3;  // closure of s3
+  rho[3] = rho_leg4;  // closure of s4
+  rho[4] = rho_leg5;  // closure of s5
+  rho[5] = rho_leg6;  // closure of s6
+}
+
+static void fj_update(const double* pose, const double* delta, const Params& p, double* pose_next) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_02 = pose[5];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double R_12 = pose[8];
+  const double R_20 = pose[9];
+  const double R_21 = pose[10];
+  const double R_22 = pose[11];
+  const double delta_v_x = delta[0];
+  const double delta_v_y = delta[1];
+  const double delta_v_z = delta[2];
+  const double delta_omega_x = delta[3];
+  const double delta_omega_y = delta[4];
+  const double delta_omega_z = delta[5];
+  // --- Newton update: p + delta_v; R turned by Cayley(delta_omega), x about z ---
+  const double cayley_scale = 8.0 / (delta_omega_z * delta_omega_z + delta_omega_x * delta_omega_x + delta_omega_y * delta_omega_y + 4.0);
+  const double t0 = delta_omega_z * R_00;
+  const double t1 = delta_omega_x * R_20;
+  const double t2 = t0 - t1;
+  const double t3 = delta_omega_x * R_10;
+  const double t4 = delta_omega_y * R_00;
+  const double t5 = t3 - t4;
+  const double t6 = delta_omega_z * R_10;
+  const double t7 = delta_omega_y * R_20;
+  const double R_col0_x = R_00 - cayley_scale * (delta_omega_z * t2 - delta_omega_y * t5 + t6 * 2.0 - 2.0 * t7) * 0.25;
+  const double t8 = t7 - t6;
+  const double R_col0_y = R_10 - 0.25 * (cayley_scale * (t1 * 2.0 + delta_omega_x * t5 - delta_omega_z * t8 - t0 * 2.0));
+  const double R_col0_z = R_20 - 0.25 * (cayley_scale * (t4 * 2.0 - t3 * 2.0 + delta_omega_y * t8 - delta_omega_x * t2));
+  const double t9 = delta_omega_y * R_01;
+  const double t10 = delta_omega_x * R_11;
+  const double t11 = t9 - t10;
+  const double t12 = delta_omega_z * R_11;
+  const double t13 = delta_omega_z * R_01;
+  const double t14 = delta_omega_x * R_21;
+  const double t15 = t13 - t14;
+  const double t16 = delta_omega_y * R_21;
+  const double R_col1_x = R_01 - 0.25 * (cayley_scale * (delta_omega_y * t11 + 2.0 * t12 + delta_omega_z * t15 - 2.0 * t16));
+  const double t17 = t12 - t16;
+  const double R_col1_y = R_11 - 0.25 * (cayley_scale * (delta_omega_z * t17 - delta_omega_x * t11 - 2.0 * t13 + 2.0 * t14));
+  const double R_col1_z = R_21 - 0.25 * (cayley_scale * (2.0 * t9 - delta_omega_x * t15 - delta_omega_y * t17 - 2.0 * t10));
+  const double t18 = delta_omega_z * R_12;
+  const double t19 = delta_omega_y * R_02;
+  const double t20 = delta_omega_x * R_12;
+  const double t21 = t19 - t20;
+  const double t22 = delta_omega_y * R_22;
+  const double t23 = delta_omega_x * R_22;
+  const double t24 = delta_omega_z * R_02;
+  const double t25 = t23 - t24;
+  const double R_col2_x = R_02 - 0.25 * (cayley_scale * (2.0 * t18 + delta_omega_y * t21 - 2.0 * t22 - delta_omega_z * t25));
+  const double t26 = t18 - t22;
+  const double R_col2_y = R_12 - 0.25 * (cayley_scale * (delta_omega_z * t26 - delta_omega_x * t21 + 2.0 * t23 - 2.0 * t24));
+  const double R_col2_z = R_22 - 0.25 * (cayley_scale * (2.0 * t19 + delta_omega_x * t25 - 2.0 * t20 - delta_omega_y * t26));
+  // --- outputs ---
+  pose_next[0] = p_x + delta_v_x;  // p_x
+  pose_next[1] = p_y + delta_v_y;  // p_y
+  pose_next[2] = p_z + delta_v_z;  // p_z
+  pose_next[3] = R_col0_x;  // R_00
+  pose_next[4] = R_col1_x;  // R_01
+  pose_next[5] = R_col2_x;  // R_02
+  pose_next[6] = R_col0_y;  // R_10
+  pose_next[7] = R_col1_y;  // R_11
+  pose_next[8] = R_col2_y;  // R_12
+  pose_next[9] = R_col0_z;  // R_20
+  pose_next[10] = R_col1_z;  // R_21
+  pose_next[11] = R_col2_z;  // R_22
+}
+
+static void fj_velocity(const double* pose, const double* q, const double* qd, const double* joint_points,
+                        const Params& p, double* b) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double R_20 = pose[9];
+  const double R_21 = pose[10];
+  const double q_s1 = q[0];
+  const double q_s2 = q[1];
+  const double q_s3 = q[2];
+  const double q_s4 = q[3];
+  const double q_s5 = q[4];
+  const double q_s6 = q[5];
+  const double qd_s1 = qd[0];
+  const double qd_s2 = qd[1];
+  const double qd_s3 = qd[2];
+  const double qd_s4 = qd[3];
+  const double qd_s5 = qd[4];
+  const double qd_s6 = qd[5];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  const double Pd_leg4_x = joint_points[30];
+  const double Pd_leg4_y = joint_points[31];
+  const double Pd_leg4_z = joint_points[32];
+  const double P_leg5_x = joint_points[36];
+  const double P_leg5_y = joint_points[37];
+  const double P_leg5_z = joint_points[38];
+  const double Pd_leg5_x = joint_points[39];
+  const double Pd_leg5_y = joint_points[40];
+  const double Pd_leg5_z = joint_points[41];
+  const double P_leg6_x = joint_points[45];
+  const double P_leg6_y = joint_points[46];
+  const double P_leg6_z = joint_points[47];
+  const double Pd_leg6_x = joint_points[48];
+  const double Pd_leg6_y = joint_points[49];
+  const double Pd_leg6_z = joint_points[50];
+  // --- velocity equations K X_dot + b = 0 ---
+  const double t0 = R_01 * 0.222943447643;
+  const double t1 = R_00 * 0.200739181908;
+  const double r_leg1_x = t1 - t0;
+  const double t2 = 0.200739181908 * R_10;
+  const double t3 = 0.222943447643 * R_11;
+  const double r_leg1_y = t2 - t3;
+  const double t4 = 0.222943447643 * R_21;
+  const double t5 = 0.200739181908 * R_20;
+  const double r_leg1_z = t5 - t4;
+  const double r_leg2_x = t0 + t1;
+  const double r_leg2_y = t2 + t3;
+  const double r_leg2_z = t4 + t5;
+  const double t6 = R_01 * 0.285316954889;
+  const double t7 = R_00 * 0.0927050983125;
+  const double r_leg3_x = t6 + t7;
+  const double t8 = R_11 * 0.285316954889;
+  const double t9 = R_10 * 0.0927050983125;
+  const double r_leg3_y = t8 + t9;
+  const double t10 = R_20 * 0.0927050983125;
+  const double t11 = R_21 * 0.285316954889;
+  const double r_leg3_z = t10 + t11;
+  const double t12 = R_00 * 0.29344428022;
+  const double t13 = R_01 * 0.0623735072453;
+  const double r_leg4_x = t13 - t12;
+  const double t14 = R_11 * 0.0623735072453;
+  const double t15 = R_10 * 0.29344428022;
+  const double r_leg4_y = t14 - t15;
+  const double t16 = R_21 * 0.0623735072453;
+  const double t17 = R_20 * 0.29344428022;
+  const double r_leg4_z = t16 - t17;
+  const double r_leg6_x = t7 - t6;
+  const double r_leg6_y = t9 - t8;
+  const double r_leg6_z = t10 - t11;
+  const double tip_leg1_x = r_leg1_x + p_x;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double tip_leg1_z = r_leg1_z + p_z;
+  const double tip_leg2_x = r_leg2_x + p_x;
+  const double tip_leg2_y = r_leg2_y + p_y;
+  const double tip_leg2_z = r_leg2_z + p_z;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double tip_leg3_z = r_leg3_z + p_z;
+  const double tip_leg4_x = r_leg4_x + p_x;
+  const double tip_leg4_y = r_leg4_y + p_y;
+  const double tip_leg4_z = r_leg4_z + p_z;
+  const double tip_leg5_x = p_x - (t12 + t13);
+  const double tip_leg5_y = p_y - (t14 + t15);
+  const double tip_leg5_z = p_z - (t16 + t17);
+  const double tip_leg6_x = r_leg6_x + p_x;
+  const double tip_leg6_y = r_leg6_y + p_y;
+  const double tip_leg6_z = r_leg6_z + p_z;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg1_z = tip_leg1_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = tip_leg2_z - P_leg2_z;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = tip_leg3_z - P_leg3_z;
+  const double w_leg4_x = tip_leg4_x - P_leg4_x;
+  const double w_leg4_y = tip_leg4_y - P_leg4_y;
+  const double w_leg4_z = tip_leg4_z - P_leg4_z;
+  const double w_leg5_x = tip_leg5_x - P_leg5_x;
+  const double w_leg5_y = tip_leg5_y - P_leg5_y;
+  const double w_leg5_z = tip_leg5_z - P_leg5_z;
+  const double w_leg6_x = tip_leg6_x - P_leg6_x;
+  const double w_leg6_y = tip_leg6_y - P_leg6_y;
+  const double w_leg6_z = tip_leg6_z - P_leg6_z;
+  const double inv_l2_leg1 = 1.0 / (q_s1 * q_s1);
+  const double b_v_leg1 = -(inv_l2_leg1 * (q_s1 * qd_s1 + w_leg1_x * Pd_leg1_x + w_leg1_y * Pd_leg1_y + w_leg1_z * Pd_leg1_z));
+  const double inv_l2_leg2 = 1.0 / (q_s2 * q_s2);
+  const double b_v_leg2 = -(inv_l2_leg2 * (w_leg2_y * Pd_leg2_y + q_s2 * qd_s2 + w_leg2_z * Pd_leg2_z + w_leg2_x * Pd_leg2_x));
+  const double inv_l2_leg3 = 1.0 / (q_s3 * q_s3);
+  const double b_v_leg3 = -(inv_l2_leg3 * (w_leg3_z * Pd_leg3_z + w_leg3_x * Pd_leg3_x + q_s3 * qd_s3 + w_leg3_y * Pd_leg3_y));
+  const double inv_l2_leg4 = 1.0 / (q_s4 * q_s4);
+  const double b_v_leg4 = -(inv_l2_leg4 * (q_s4 * qd_s4 + w_leg4_z * Pd_leg4_z + w_leg4_x * Pd_leg4_x + w_leg4_y * Pd_leg4_y));
+  const double inv_l2_leg5 = 1.0 / (q_s5 * q_s5);
+  const double b_v_leg5 = -(inv_l2_leg5 * (w_leg5_y * Pd_leg5_y + w_leg5_z * Pd_leg5_z + q_s5 * qd_s5 + w_leg5_x * Pd_leg5_x));
+  const double inv_l2_leg6 = 1.0 / (q_s6 * q_s6);
+  const double b_v_leg6 = -(inv_l2_leg6 * (w_leg6_x * Pd_leg6_x + q_s6 * qd_s6 + w_leg6_y * Pd_leg6_y + w_leg6_z * Pd_leg6_z));
+  // --- outputs ---
+  b[0] = b_v_leg1;  // closure of s1
+  b[1] = b_v_leg2;  // closure of s2
+  b[2] = b_v_leg3;  // closure of s3
+  b[3] = b_v_leg4;  // closure of s4
+  b[4] = b_v_leg5;  // closure of s5
+  b[5] = b_v_leg6;  // closure of s6
+}
+
+static void fj_acceleration(const double* pose, const double* q, const double* qd, const double* qdd,
+                            const double* joint_points, const double* xdot, const Params& p,
+                            double* b) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double R_20 = pose[9];
+  const double R_21 = pose[10];
+  const double q_s1 = q[0];
+  const double q_s2 = q[1];
+  const double q_s3 = q[2];
+  const double q_s4 = q[3];
+  const double q_s5 = q[4];
+  const double q_s6 = q[5];
+  const double qd_s1 = qd[0];
+  const double qd_s2 = qd[1];
+  const double qd_s3 = qd[2];
+  const double qd_s4 = qd[3];
+  const double qd_s5 = qd[4];
+  const double qd_s6 = qd[5];
+  const double qdd_s1 = qdd[0];
+  const double qdd_s2 = qdd[1];
+  const double qdd_s3 = qdd[2];
+  const double qdd_s4 = qdd[3];
+  const double qdd_s5 = qdd[4];
+  const double qdd_s6 = qdd[5];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double Pdd_leg1_x = joint_points[6];
+  const double Pdd_leg1_y = joint_points[7];
+  const double Pdd_leg1_z = joint_points[8];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double Pdd_leg2_x = joint_points[15];
+  const double Pdd_leg2_y = joint_points[16];
+  const double Pdd_leg2_z = joint_points[17];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double Pdd_leg3_x = joint_points[24];
+  const double Pdd_leg3_y = joint_points[25];
+  const double Pdd_leg3_z = joint_points[26];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  const double Pd_leg4_x = joint_points[30];
+  const double Pd_leg4_y = joint_points[31];
+  const double Pd_leg4_z = joint_points[32];
+  const double Pdd_leg4_x = joint_points[33];
+  const double Pdd_leg4_y = joint_points[34];
+  const double Pdd_leg4_z = joint_points[35];
+  const double P_leg5_x = joint_points[36];
+  const double P_leg5_y = joint_points[37];
+  const double P_leg5_z = joint_points[38];
+  const double Pd_leg5_x = joint_points[39];
+  const double Pd_leg5_y = joint_points[40];
+  const double Pd_leg5_z = joint_points[41];
+  const double Pdd_leg5_x = joint_points[42];
+  const double Pdd_leg5_y = joint_points[43];
+  const double Pdd_leg5_z = joint_points[44];
+  const double P_leg6_x = joint_points[45];
+  const double P_leg6_y = joint_points[46];
+  const double P_leg6_z = joint_points[47];
+  const double Pd_leg6_x = joint_points[48];
+  const double Pd_leg6_y = joint_points[49];
+  const double Pd_leg6_z = joint_points[50];
+  const double Pdd_leg6_x = joint_points[51];
+  const double Pdd_leg6_y = joint_points[52];
+  const double Pdd_leg6_z = joint_points[53];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  const double X_dot_omega_x = xdot[3];
+  const double X_dot_omega_y = xdot[4];
+  const double X_dot_omega_z = xdot[5];
+  // --- acceleration equations K X_ddot + b = 0 ---
+  const double t0 = R_01 * 0.222943447643;
+  const double t1 = R_00 * 0.200739181908;
+  const double r_leg1_x = t1 - t0;
+  const double t2 = 0.200739181908 * R_10;
+  const double t3 = 0.222943447643 * R_11;
+  const double r_leg1_y = t2 - t3;
+  const double t4 = 0.222943447643 * R_21;
+  const double t5 = 0.200739181908 * R_20;
+  const double r_leg1_z = t5 - t4;
+  const double r_leg2_x = t0 + t1;
+  const double r_leg2_y = t2 + t3;
+  const double r_leg2_z = t4 + t5;
+  const double t6 = R_01 * 0.285316954889;
+  const double t7 = R_00 * 0.0927050983125;
+  const double r_leg3_x = t6 + t7;
+  const double t8 = R_11 * 0.285316954889;
+  const double t9 = R_10 * 0.0927050983125;
+  const double r_leg3_y = t8 + t9;
+  const double t10 = R_20 * 0.0927050983125;
+  const double t11 = R_21 * 0.285316954889;
+  const double r_leg3_z = t10 + t11;
+  const double t12 = R_00 * 0.29344428022;
+  const double t13 = R_01 * 0.0623735072453;
+  const double r_leg4_x = t13 - t12;
+  const double t14 = R_11 * 0.0623735072453;
+  const double t15 = R_10 * 0.29344428022;
+  const double r_leg4_y = t14 - t15;
+  const double t16 = R_21 * 0.0623735072453;
+  const double t17 = R_20 * 0.29344428022;
+  const double r_leg4_z = t16 - t17;
+  const double t18 = t12 + t13;
+  const double t19 = t14 + t15;
+  const double t20 = t16 + t17;
+  const double r_leg6_x = t7 - t6;
+  const double r_leg6_y = t9 - t8;
+  const double r_leg6_z = t10 - t11;
+  const double tip_leg1_x = r_leg1_x + p_x;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double tip_leg1_z = r_leg1_z + p_z;
+  const double tip_leg2_x = r_leg2_x + p_x;
+  const double tip_leg2_y = r_leg2_y + p_y;
+  const double tip_leg2_z = r_leg2_z + p_z;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double tip_leg3_z = r_leg3_z + p_z;
+  const double tip_leg4_x = r_leg4_x + p_x;
+  const double tip_leg4_y = r_leg4_y + p_y;
+  const double tip_leg4_z = r_leg4_z + p_z;
+  const double tip_leg5_x = p_x - t18;
+  const double tip_leg5_y = p_y - t19;
+  const double tip_leg5_z = p_z - t20;
+  const double tip_leg6_x = r_leg6_x + p_x;
+  const double tip_leg6_y = r_leg6_y + p_y;
+  const double tip_leg6_z = r_leg6_z + p_z;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg1_z = tip_leg1_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = tip_leg2_z - P_leg2_z;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = tip_leg3_z - P_leg3_z;
+  const double w_leg4_x = tip_leg4_x - P_leg4_x;
+  const double w_leg4_y = tip_leg4_y - P_leg4_y;
+  const double w_leg4_z = tip_leg4_z - P_leg4_z;
+  const double w_leg5_x = tip_leg5_x - P_leg5_x;
+  const double w_leg5_y = tip_leg5_y - P_leg5_y;
+  const double w_leg5_z = tip_leg5_z - P_leg5_z;
+  const double w_leg6_x = tip_leg6_x - P_leg6_x;
+  const double w_leg6_y = tip_leg6_y - P_leg6_y;
+  const double w_leg6_z = tip_leg6_z - P_leg6_z;
+  const double inv_l2_leg1 = 1.0 / (q_s1 * q_s1);
+  const double t21 = r_leg1_y * X_dot_omega_z;
+  const double t22 = r_leg1_z * X_dot_omega_y;
+  const double w_dot_leg1_x = X_dot_v_x - (t21 + Pd_leg1_x - t22);
+  const double t23 = r_leg1_z * X_dot_omega_x - r_leg1_x * X_dot_omega_z;
+  const double w_dot_leg1_y = X_dot_v_y - (t23 + Pd_leg1_y);
+  const double t24 = r_leg1_y * X_dot_omega_x;
+  const double t25 = r_leg1_x * X_dot_omega_y;
+  const double w_dot_leg1_z = X_dot_v_z - (Pd_leg1_z - t24 + t25);
+  const double t26 = t24 - t25;
+  const double t27 = t21 - t22;
+  const double b_a_leg1 = inv_l2_leg1 * (w_leg1_x * (X_dot_omega_z * t23 + X_dot_omega_y * t26 - Pdd_leg1_x) + w_dot_leg1_z * w_dot_leg1_z - qd_s1 * qd_s1 + w_dot_leg1_x * w_dot_leg1_x - w_leg1_z * (X_dot_omega_x * t23 - X_dot_omega_y * t27 + Pdd_leg1_z) - w_leg1_y * (X_dot_omega_z * t27 + Pdd_leg1_y + X_dot_omega_x * t26) - q_s1 * qdd_s1 + w_dot_leg1_y * w_dot_leg1_y);
+  const double inv_l2_leg2 = 1.0 / (q_s2 * q_s2);
+  const double t28 = r_leg2_z * X_dot_omega_y - r_leg2_y * X_dot_omega_z;
+  const double w_dot_leg2_x = X_dot_v_x + (t28 - Pd_leg2_x);
+  const double t29 = r_leg2_z * X_dot_omega_x - r_leg2_x * X_dot_omega_z;
+  const double w_dot_leg2_y = X_dot_v_y - (t29 + Pd_leg2_y);
+  const double t30 = r_leg2_y * X_dot_omega_x - r_leg2_x * X_dot_omega_y;
+  const double w_dot_leg2_z = X_dot_v_z + (t30 - Pd_leg2_z);
+  const double b_a_leg2 = -(inv_l2_leg2 * (q_s2 * qdd_s2 - w_dot_leg2_x * w_dot_leg2_x - w_dot_leg2_y * w_dot_leg2_y + w_leg2_z * (X_dot_omega_x * t29 + X_dot_omega_y * t28 + Pdd_leg2_z) - w_leg2_x * (X_dot_omega_y * t30 + X_dot_omega_z * t29 - Pdd_leg2_x) + w_leg2_y * (X_dot_omega_x * t30 - X_dot_omega_z * t28 + Pdd_leg2_y) + qd_s2 * qd_s2 - w_dot_leg2_z * w_dot_leg2_z));
+  const double inv_l2_leg3 = 1.0 / (q_s3 * q_s3);
+  const double t31 = r_leg3_y * X_dot_omega_z - r_leg3_z * X_dot_omega_y;
+  const double w_dot_leg3_x = X_dot_v_x - (t31 + Pd_leg3_x);
+  const double t32 = r_leg3_z * X_dot_omega_x;
+  const double t33 = r_leg3_x * X_dot_omega_z;
+  const double w_dot_leg3_y = X_dot_v_y - (Pd_leg3_y + t32 - t33);
+  const double t34 = r_leg3_x * X_dot_omega_y - r_leg3_y * X_dot_omega_x;
+  const double w_dot_leg3_z = X_dot_v_z - (t34 + Pd_leg3_z);
+  const double t35 = t32 - t33;
+  const double b_a_leg3 = inv_l2_leg3 * (w_dot_leg3_x * w_dot_leg3_x - w_leg3_y * (X_dot_omega_z * t31 + Pdd_leg3_y - X_dot_omega_x * t34) + w_leg3_x * (X_dot_omega_z * t35 - X_dot_omega_y * t34 - Pdd_leg3_x) - q_s3 * qdd_s3 - w_leg3_z * (X_dot_omega_x * t35 - X_dot_omega_y * t31 + Pdd_leg3_z) - qd_s3 * qd_s3 + w_dot_leg3_z * w_dot_leg3_z + w_dot_leg3_y * w_dot_leg3_y);
+  const double inv_l2_leg4 = 1.0 / (q_s4 * q_s4);
+  const double t36 = r_leg4_z * X_dot_omega_y;
+  const double t37 = r_leg4_y * X_dot_omega_z;
+  const double w_dot_leg4_x = X_dot_v_x - (Pd_leg4_x - t36 + t37);
+  const double t38 = r_leg4_x * X_dot_omega_z;
+  const double t39 = r_leg4_z * X_dot_omega_x;
+  const double w_dot_leg4_y = X_dot_v_y + (t38 - Pd_leg4_y - t39);
+  const double t40 = r_leg4_y * X_dot_omega_x;
+  const double t41 = r_leg4_x * X_dot_omega_y;
+  const double w_dot_leg4_z = X_dot_v_z + (t40 - Pd_leg4_z - t41);
+  const double t42 = t38 - t39;
+  const double t43 = t36 - t37;
+  const double t44 = t40 - t41;
+  const double b_a_leg4 = -(inv_l2_leg4 * (w_leg4_z * (Pdd_leg4_z - X_dot_omega_x * t42 + X_dot_omega_y * t43) - w_leg4_x * (X_dot_omega_y * t44 - X_dot_omega_z * t42 - Pdd_leg4_x) - w_leg4_y * (X_dot_omega_z * t43 - X_dot_omega_x * t44 - Pdd_leg4_y) + q_s4 * qdd_s4 - w_dot_leg4_x * w_dot_leg4_x + qd_s4 * qd_s4 - w_dot_leg4_y * w_dot_leg4_y - w_dot_leg4_z * w_dot_leg4_z));
+  const double inv_l2_leg5 = 1.0 / (q_s5 * q_s5);
+  const double t45 = t19 * X_dot_omega_z;
+  const double t46 = t20 * X_dot_omega_y;
+  const double w_dot_leg5_x = X_dot_v_x - (Pd_leg5_x - t45 + t46);
+  const double t47 = t18 * X_dot_omega_z;
+  const double t48 = t20 * X_dot_omega_x;
+  const double w_dot_leg5_y = X_dot_v_y + (t48 - (t47 + Pd_leg5_y));
+  const double t49 = t19 * X_dot_omega_x - t18 * X_dot_omega_y;
+  const double w_dot_leg5_z = X_dot_v_z - (t49 + Pd_leg5_z);
+  const double t50 = t48 - t47;
+  const double t51 = t46 - t45;
+  const double b_a_leg5 = inv_l2_leg5 * (w_dot_leg5_x * w_dot_leg5_x + w_leg5_z * (X_dot_omega_x * t50 - Pdd_leg5_z + X_dot_omega_y * t51) + w_dot_leg5_z * w_dot_leg5_z - qd_s5 * qd_s5 + w_dot_leg5_y * w_dot_leg5_y - q_s5 * qdd_s5 - w_leg5_x * (X_dot_omega_y * t49 + X_dot_omega_z * t50 + Pdd_leg5_x) + w_leg5_y * (X_dot_omega_x * t49 - Pdd_leg5_y - X_dot_omega_z * t51));
+  const double inv_l2_leg6 = 1.0 / (q_s6 * q_s6);
+  const double t52 = r_leg6_y * X_dot_omega_z;
+  const double t53 = r_leg6_z * X_dot_omega_y;
+  const double w_dot_leg6_x = X_dot_v_x - (t52 + Pd_leg6_x - t53);
+  const double t54 = r_leg6_z * X_dot_omega_x - r_leg6_x * X_dot_omega_z;
+  const double w_dot_leg6_y = X_dot_v_y - (t54 + Pd_leg6_y);
+  const double t55 = r_leg6_x * X_dot_omega_y - r_leg6_y * X_dot_omega_x;
+  const double w_dot_leg6_z = X_dot_v_z - (t55 + Pd_leg6_z);
+  const double t56 = t52 - t53;
+  const double b_a_leg6 = -(inv_l2_leg6 * (qd_s6 * qd_s6 - w_dot_leg6_y * w_dot_leg6_y - w_dot_leg6_x * w_dot_leg6_x - w_dot_leg6_z * w_dot_leg6_z + q_s6 * qdd_s6 + w_leg6_x * (X_dot_omega_y * t55 + Pdd_leg6_x - X_dot_omega_z * t54) + w_leg6_y * (X_dot_omega_z * t56 + Pdd_leg6_y - X_dot_omega_x * t55) + w_leg6_z * (X_dot_omega_x * t54 - X_dot_omega_y * t56 + Pdd_leg6_z)));
+  // --- outputs ---
+  b[0] = b_a_leg1;  // closure of s1
+  b[1] = b_a_leg2;  // closure of s2
+  b[2] = b_a_leg3;  // closure of s3
+  b[3] = b_a_leg4;  // closure of s4
+  b[4] = b_a_leg5;  // closure of s5
+  b[5] = b_a_leg6;  // closure of s6
+}
+
+static Status fj_finish(const double* pose, const double* q, const double* joint_points, const double* xdot,
+                        const double* xddot, const Params& p, double* s, double* sd, double* sdd) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_02 = pose[5];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double R_12 = pose[8];
+  const double R_20 = pose[9];
+  const double R_21 = pose[10];
+  const double R_22 = pose[11];
+  const double q_s1 = q[0];
+  const double q_s2 = q[1];
+  const double q_s3 = q[2];
+  const double q_s4 = q[3];
+  const double q_s5 = q[4];
+  const double q_s6 = q[5];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  const double P_leg5_x = joint_points[36];
+  const double P_leg5_y = joint_points[37];
+  const double P_leg5_z = joint_points[38];
+  const double P_leg6_x = joint_points[45];
+  const double P_leg6_y = joint_points[46];
+  const double P_leg6_z = joint_points[47];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  const double X_dot_omega_x = xdot[3];
+  const double X_dot_omega_y = xdot[4];
+  const double X_dot_omega_z = xdot[5];
+  const double X_ddot_v_x = xddot[0];
+  const double X_ddot_v_y = xddot[1];
+  const double X_ddot_v_z = xddot[2];
+  const double X_ddot_omega_x = xddot[3];
+  const double X_ddot_omega_y = xddot[4];
+  const double X_ddot_omega_z = xddot[5];
+  // --- every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double t0 = R_01 * 0.222943447643;
+  const double t1 = R_00 * 0.200739181908;
+  const double r_leg1_x = t1 - t0;
+  const double t2 = 0.200739181908 * R_10;
+  const double t3 = 0.222943447643 * R_11;
+  const double r_leg1_y = t2 - t3;
+  const double t4 = 0.222943447643 * R_21;
+  const double t5 = 0.200739181908 * R_20;
+  const double r_leg1_z = t5 - t4;
+  const double r_leg2_x = t0 + t1;
+  const double r_leg2_y = t2 + t3;
+  const double r_leg2_z = t4 + t5;
+  const double t6 = R_01 * 0.285316954889;
+  const double t7 = R_00 * 0.0927050983125;
+  const double r_leg3_x = t6 + t7;
+  const double t8 = R_11 * 0.285316954889;
+  const double t9 = R_10 * 0.0927050983125;
+  const double r_leg3_y = t8 + t9;
+  const double t10 = R_20 * 0.0927050983125;
+  const double t11 = R_21 * 0.285316954889;
+  const double r_leg3_z = t10 + t11;
+  const double t12 = R_00 * 0.29344428022;
+  const double t13 = R_01 * 0.0623735072453;
+  const double r_leg4_x = t13 - t12;
+  const double t14 = R_11 * 0.0623735072453;
+  const double t15 = R_10 * 0.29344428022;
+  const double r_leg4_y = t14 - t15;
+  const double t16 = R_21 * 0.0623735072453;
+  const double t17 = R_20 * 0.29344428022;
+  const double r_leg4_z = t16 - t17;
+  const double t18 = t12 + t13;
+  const double t19 = t14 + t15;
+  const double t20 = t16 + t17;
+  const double r_leg6_x = t7 - t6;
+  const double r_leg6_y = t9 - t8;
+  const double r_leg6_z = t10 - t11;
+  const double tip_leg1_x = r_leg1_x + p_x;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double tip_leg1_z = r_leg1_z + p_z;
+  const double t21 = r_leg1_y * X_dot_omega_z - r_leg1_z * X_dot_omega_y;
+  const double v_tip_leg1_x = X_dot_v_x - t21;
+  const double t22 = r_leg1_z * X_dot_omega_x - r_leg1_x * X_dot_omega_z;
+  const double v_tip_leg1_y = X_dot_v_y - t22;
+  const double t23 = r_leg1_y * X_dot_omega_x - r_leg1_x * X_dot_omega_y;
+  const double v_tip_leg1_z = t23 + X_dot_v_z;
+  const double tip_leg2_x = r_leg2_x + p_x;
+  const double tip_leg2_y = r_leg2_y + p_y;
+  const double tip_leg2_z = r_leg2_z + p_z;
+  const double t24 = r_leg2_z * X_dot_omega_y - r_leg2_y * X_dot_omega_z;
+  const double v_tip_leg2_x = X_dot_v_x + t24;
+  const double t25 = r_leg2_z * X_dot_omega_x - r_leg2_x * X_dot_omega_z;
+  const double v_tip_leg2_y = X_dot_v_y - t25;
+  const double t26 = r_leg2_y * X_dot_omega_x - r_leg2_x * X_dot_omega_y;
+  const double v_tip_leg2_z = X_dot_v_z + t26;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double tip_leg3_z = r_leg3_z + p_z;
+  const double t27 = r_leg3_y * X_dot_omega_z - r_leg3_z * X_dot_omega_y;
+  const double v_tip_leg3_x = X_dot_v_x - t27;
+  const double t28 = r_leg3_z * X_dot_omega_x - r_leg3_x * X_dot_omega_z;
+  const double v_tip_leg3_y = X_dot_v_y - t28;
+  const double t29 = r_leg3_x * X_dot_omega_y - r_leg3_y * X_dot_omega_x;
+  const double v_tip_leg3_z = X_dot_v_z - t29;
+  const double tip_leg4_x = r_leg4_x + p_x;
+  const double tip_leg4_y = r_leg4_y + p_y;
+  const double tip_leg4_z = r_leg4_z + p_z;
+  const double t30 = r_leg4_z * X_dot_omega_y - r_leg4_y * X_dot_omega_z;
+  const double v_tip_leg4_x = X_dot_v_x + t30;
+  const double t31 = r_leg4_x * X_dot_omega_z - r_leg4_z * X_dot_omega_x;
+  const double v_tip_leg4_y = X_dot_v_y + t31;
+  const double t32 = r_leg4_y * X_dot_omega_x - r_leg4_x * X_dot_omega_y;
+  const double v_tip_leg4_z = X_dot_v_z + t32;
+  const double tip_leg5_x = p_x - t18;
+  const double tip_leg5_y = p_y - t19;
+  const double tip_leg5_z = p_z - t20;
+  const double t33 = t20 * X_dot_omega_y - t19 * X_dot_omega_z;
+  const double v_tip_leg5_x = X_dot_v_x - t33;
+  const double t34 = t20 * X_dot_omega_x - t18 * X_dot_omega_z;
+  const double v_tip_leg5_y = X_dot_v_y + t34;
+  const double t35 = t19 * X_dot_omega_x - t18 * X_dot_omega_y;
+  const double v_tip_leg5_z = X_dot_v_z - t35;
+  const double tip_leg6_x = r_leg6_x + p_x;
+  const double tip_leg6_y = r_leg6_y + p_y;
+  const double tip_leg6_z = r_leg6_z + p_z;
+  const double t36 = r_leg6_y * X_dot_omega_z - r_leg6_z * X_dot_omega_y;
+  const double v_tip_leg6_x = X_dot_v_x - t36;
+  const double t37 = r_leg6_z * X_dot_omega_x - r_leg6_x * X_dot_omega_z;
+  const double v_tip_leg6_y = X_dot_v_y - t37;
+  const double t38 = r_leg6_x * X_dot_omega_y - r_leg6_y * X_dot_omega_x;
+  const double v_tip_leg6_z = X_dot_v_z - t38;
+  const double t39 = (P_leg1_x - tip_leg1_x) / q_s1;
+  const double x_s1_x = -t39;
+  const double t40 = (P_leg1_y - tip_leg1_y) / q_s1;
+  const double x_s1_y = -t40;
+  const double t41 = (P_leg1_z - tip_leg1_z) / q_s1;
+  const double x_s1_z = -t41;
+  const double t42 = (P_leg2_x - tip_leg2_x) / q_s2;
+  const double x_s2_x = -t42;
+  const double t43 = (P_leg2_y - tip_leg2_y) / q_s2;
+  const double x_s2_y = -t43;
+  const double t44 = (P_leg2_z - tip_leg2_z) / q_s2;
+  const double x_s2_z = -t44;
+  const double t45 = (P_leg3_x - tip_leg3_x) / q_s3;
+  const double x_s3_x = -t45;
+  const double t46 = (P_leg3_y - tip_leg3_y) / q_s3;
+  const double x_s3_y = -t46;
+  const double t47 = (P_leg3_z - tip_leg3_z) / q_s3;
+  const double x_s3_z = -t47;
+  const double x_s4_x = (tip_leg4_x - P_leg4_x) / q_s4;
+  const double x_s4_y = (tip_leg4_y - P_leg4_y) / q_s4;
+  const double x_s4_z = (tip_leg4_z - P_leg4_z) / q_s4;
+  const double x_s5_x = (tip_leg5_x - P_leg5_x) / q_s5;
+  const double x_s5_y = (tip_leg5_y - P_leg5_y) / q_s5;
+  const double x_s5_z = (tip_leg5_z - P_leg5_z) / q_s5;
+  const double t48 = (P_leg6_x - tip_leg6_x) / q_s6;
+  const double x_s6_x = -t48;
+  const double t49 = (P_leg6_y - tip_leg6_y) / q_s6;
+  const double x_s6_y = -t49;
+  const double t50 = (P_leg6_z - tip_leg6_z) / q_s6;
+  const double x_s6_z = -t50;
+  const double t51 = v_tip_leg1_z * t41 + v_tip_leg1_y * t40 + v_tip_leg1_x * t39;
+  const double u_leg1 = -t51;
+  const double inv_d_s1 = 1.0 / q_s1;
+  const double t52 = inv_d_s1 * (t39 * t51 - v_tip_leg1_x);
+  const double xd_s1_x = -t52;
+  const double t53 = inv_d_s1 * (t40 * t51 - v_tip_leg1_y);
+  const double xd_s1_y = -t53;
+  const double t54 = inv_d_s1 * (t41 * t51 - v_tip_leg1_z);
+  const double xd_s1_z = -t54;
+  const double t55 = v_tip_leg2_z * t44 + v_tip_leg2_y * t43 + v_tip_leg2_x * t42;
+  const double u_leg2 = -t55;
+  const double inv_d_s2 = 1.0 / q_s2;
+  const double t56 = inv_d_s2 * (t42 * t55 - v_tip_leg2_x);
+  const double xd_s2_x = -t56;
+  const double t57 = inv_d_s2 * (t43 * t55 - v_tip_leg2_y);
+  const double xd_s2_y = -t57;
+  const double t58 = inv_d_s2 * (t44 * t55 - v_tip_leg2_z);
+  const double xd_s2_z = -t58;
+  const double t59 = v_tip_leg3_z * t47 + v_tip_leg3_x * t45 + v_tip_leg3_y * t46;
+  const double u_leg3 = -t59;
+  const double inv_d_s3 = 1.0 / q_s3;
+  const double t60 = inv_d_s3 * (t45 * t59 - v_tip_leg3_x);
+  const double xd_s3_x = -t60;
+  const double t61 = inv_d_s3 * (t46 * t59 - v_tip_leg3_y);
+  const double xd_s3_y = -t61;
+  const double t62 = inv_d_s3 * (t47 * t59 - v_tip_leg3_z);
+  const double xd_s3_z = -t62;
+  const double u_leg4 = v_tip_leg4_y * x_s4_y + v_tip_leg4_z * x_s4_z + v_tip_leg4_x * x_s4_x;
+  const double inv_d_s4 = 1.0 / q_s4;
+  const double t63 = inv_d_s4 * (x_s4_x * u_leg4 - v_tip_leg4_x);
+  const double xd_s4_x = -t63;
+  const double t64 = inv_d_s4 * (x_s4_y * u_leg4 - v_tip_leg4_y);
+  const double xd_s4_y = -t64;
+  const double t65 = inv_d_s4 * (x_s4_z * u_leg4 - v_tip_leg4_z);
+  const double xd_s4_z = -t65;
+  const double u_leg5 = v_tip_leg5_x * x_s5_x + v_tip_leg5_z * x_s5_z + v_tip_leg5_y * x_s5_y;
+  const double inv_d_s5 = 1.0 / q_s5;
+  const double xd_s5_x = inv_d_s5 * (v_tip_leg5_x - x_s5_x * u_leg5);
+  const double t66 = inv_d_s5 * (x_s5_y * u_leg5 - v_tip_leg5_y);
+  const double xd_s5_y = -t66;
+  const double xd_s5_z = inv_d_s5 * (v_tip_leg5_z - x_s5_z * u_leg5);
+  const double t67 = v_tip_leg6_x * t48 + v_tip_leg6_y * t49 + v_tip_leg6_z * t50;
+  const double u_leg6 = -t67;
+  const double inv_d_s6 = 1.0 / q_s6;
+  const double xd_s6_x = inv_d_s6 * (v_tip_leg6_x - t48 * t67);
+  const double xd_s6_y = inv_d_s6 * (v_tip_leg6_y - t49 * t67);
+  const double t68 = inv_d_s6 * (t50 * t67 - v_tip_leg6_z);
+  const double xd_s6_z = -t68;
+  const double acc_tip_leg1_x = X_dot_omega_z * t22 + X_dot_omega_y * t23 + r_leg1_z * X_ddot_omega_y - r_leg1_y * X_ddot_omega_z + X_ddot_v_x;
+  const double acc_tip_leg1_y = r_leg1_x * X_ddot_omega_z - X_dot_omega_z * t21 + X_ddot_v_y - r_leg1_z * X_ddot_omega_x - X_dot_omega_x * t23;
+  const double acc_tip_leg1_z = r_leg1_y * X_ddot_omega_x - X_dot_omega_x * t22 - r_leg1_x * X_ddot_omega_y + X_dot_omega_y * t21 + X_ddot_v_z;
+  const double a_rel_leg1_x = acc_tip_leg1_x - t51 * t52 * 2.0;
+  const double a_rel_leg1_y = acc_tip_leg1_y - 2.0 * (t51 * t53);
+  const double a_rel_leg1_z = acc_tip_leg1_z - 2.0 * (t51 * t54);
+  const double xd2_s1 = t53 * t53 + t54 * t54 + t52 * t52;
+  const double udd_leg1 = q_s1 * xd2_s1 - t41 * a_rel_leg1_z - t39 * a_rel_leg1_x - t40 * a_rel_leg1_y;
+  const double xdd_s1_x = inv_d_s1 * (a_rel_leg1_x + t39 * udd_leg1);
+  const double xdd_s1_y = inv_d_s1 * (a_rel_leg1_y + t40 * udd_leg1);
+  const double xdd_s1_z = inv_d_s1 * (a_rel_leg1_z + t41 * udd_leg1);
+  const double acc_tip_leg2_x = X_ddot_v_x + (X_dot_omega_y * t26 + X_dot_omega_z * t25) + r_leg2_z * X_ddot_omega_y - r_leg2_y * X_ddot_omega_z;
+  const double a_rel_leg2_x = acc_tip_leg2_x - 2.0 * (t55 * t56);
+  const double t69 = X_dot_omega_x * t26 - r_leg2_x * X_ddot_omega_z - X_dot_omega_z * t24 - X_ddot_v_y + r_leg2_z * X_ddot_omega_x + 2.0 * (t55 * t57);
+  const double t70 = X_dot_omega_x * t25 - r_leg2_y * X_ddot_omega_x + X_dot_omega_y * t24 - X_ddot_v_z + r_leg2_x * X_ddot_omega_y + 2.0 * (t55 * t58);
+  const double xd2_s2 = t57 * t57 + t56 * t56 + t58 * t58;
+  const double udd_leg2 = t44 * t70 + t43 * t69 + q_s2 * xd2_s2 - t42 * a_rel_leg2_x;
+  const double xdd_s2_x = inv_d_s2 * (a_rel_leg2_x + t42 * udd_leg2);
+  const double xdd_s2_y = inv_d_s2 * (t43 * udd_leg2 - t69);
+  const double xdd_s2_z = inv_d_s2 * (t44 * udd_leg2 - t70);
+  const double acc_tip_leg3_x = X_ddot_v_x + (r_leg3_z * X_ddot_omega_y + X_dot_omega_z * t28 - X_dot_omega_y * t29) - r_leg3_y * X_ddot_omega_z;
+  const double acc_tip_leg3_y = X_dot_omega_x * t29 - (r_leg3_z * X_ddot_omega_x + X_dot_omega_z * t27 - r_leg3_x * X_ddot_omega_z - X_ddot_v_y);
+  const double acc_tip_leg3_z = X_ddot_v_z + (r_leg3_y * X_ddot_omega_x - X_dot_omega_x * t28 + X_dot_omega_y * t27) - r_leg3_x * X_ddot_omega_y;
+  const double a_rel_leg3_x = acc_tip_leg3_x - 2.0 * (t59 * t60);
+  const double a_rel_leg3_y = acc_tip_leg3_y - 2.0 * (t59 * t61);
+  const double a_rel_leg3_z = acc_tip_leg3_z - 2.0 * (t59 * t62);
+  const double xd2_s3 = t61 * t61 + t60 * t60 + t62 * t62;
+  const double udd_leg3 = q_s3 * xd2_s3 - t45 * a_rel_leg3_x - t46 * a_rel_leg3_y - t47 * a_rel_leg3_z;
+  const double xdd_s3_x = inv_d_s3 * (a_rel_leg3_x + t45 * udd_leg3);
+  const double xdd_s3_y = inv_d_s3 * (a_rel_leg3_y + t46 * udd_leg3);
+  const double xdd_s3_z = inv_d_s3 * (a_rel_leg3_z + t47 * udd_leg3);
+  const double acc_tip_leg4_x = X_ddot_v_x + (X_dot_omega_y * t32 - r_leg4_y * X_ddot_omega_z - X_dot_omega_z * t31 + r_leg4_z * X_ddot_omega_y);
+  const double acc_tip_leg4_y = X_ddot_v_y + (r_leg4_x * X_ddot_omega_z - r_leg4_z * X_ddot_omega_x + X_dot_omega_z * t30 - X_dot_omega_x * t32);
+  const double acc_tip_leg4_z = r_leg4_y * X_ddot_omega_x - (r_leg4_x * X_ddot_omega_y - X_ddot_v_z - X_dot_omega_x * t31 + X_dot_omega_y * t30);
+  const double a_rel_leg4_x = acc_tip_leg4_x + 2.0 * (u_leg4 * t63);
+  const double a_rel_leg4_y = acc_tip_leg4_y + 2.0 * (u_leg4 * t64);
+  const double a_rel_leg4_z = acc_tip_leg4_z + 2.0 * (u_leg4 * t65);
+  const double xd2_s4 = t65 * t65 + t64 * t64 + t63 * t63;
+  const double udd_leg4 = x_s4_z * a_rel_leg4_z + q_s4 * xd2_s4 + x_s4_x * a_rel_leg4_x + x_s4_y * a_rel_leg4_y;
+  const double xdd_s4_x = inv_d_s4 * (a_rel_leg4_x - x_s4_x * udd_leg4);
+  const double xdd_s4_y = inv_d_s4 * (a_rel_leg4_y - x_s4_y * udd_leg4);
+  const double xdd_s4_z = inv_d_s4 * (a_rel_leg4_z - x_s4_z * udd_leg4);
+  const double acc_tip_leg5_y = X_ddot_v_y + (t20 * X_ddot_omega_x - t18 * X_ddot_omega_z + X_dot_omega_x * t35) - X_dot_omega_z * t33;
+  const double acc_tip_leg5_z = X_ddot_v_z + (X_dot_omega_x * t34 - t19 * X_ddot_omega_x) + t18 * X_ddot_omega_y + X_dot_omega_y * t33;
+  const double t71 = X_dot_omega_y * t35 + X_dot_omega_z * t34 - X_ddot_v_x - t19 * X_ddot_omega_z + t20 * X_ddot_omega_y + 2.0 * (u_leg5 * xd_s5_x);
+  const double a_rel_leg5_y = acc_tip_leg5_y + 2.0 * (u_leg5 * t66);
+  const double a_rel_leg5_z = acc_tip_leg5_z - 2.0 * (u_leg5 * xd_s5_z);
+  const double xd2_s5 = xd_s5_x * xd_s5_x + xd_s5_z * xd_s5_z + t66 * t66;
+  const double udd_leg5 = x_s5_y * a_rel_leg5_y - x_s5_x * t71 + q_s5 * xd2_s5 + x_s5_z * a_rel_leg5_z;
+  const double xdd_s5_x = -(inv_d_s5 * (t71 + x_s5_x * udd_leg5));
+  const double xdd_s5_y = -(inv_d_s5 * (x_s5_y * udd_leg5 - a_rel_leg5_y));
+  const double xdd_s5_z = -(inv_d_s5 * (x_s5_z * udd_leg5 - a_rel_leg5_z));
+  const double acc_tip_leg6_x = X_dot_omega_z * t37 - (r_leg6_y * X_ddot_omega_z + X_dot_omega_y * t38 - X_ddot_v_x - r_leg6_z * X_ddot_omega_y);
+  const double acc_tip_leg6_y = X_ddot_v_y + r_leg6_x * X_ddot_omega_z - X_dot_omega_z * t36 + X_dot_omega_x * t38 - r_leg6_z * X_ddot_omega_x;
+  const double acc_tip_leg6_z = X_ddot_v_z + (r_leg6_y * X_ddot_omega_x - r_leg6_x * X_ddot_omega_y - X_dot_omega_x * t37 + X_dot_omega_y * t36);
+  const double a_rel_leg6_x = acc_tip_leg6_x + 2.0 * (t67 * xd_s6_x);
+  const double a_rel_leg6_y = acc_tip_leg6_y + 2.0 * (t67 * xd_s6_y);
+  const double a_rel_leg6_z = acc_tip_leg6_z - 2.0 * (t67 * t68);
+  const double xd2_s6 = t68 * t68 + xd_s6_y * xd_s6_y + xd_s6_x * xd_s6_x;
+  const double udd_leg6 = q_s6 * xd2_s6 - (t50 * a_rel_leg6_z + t49 * a_rel_leg6_y) - t48 * a_rel_leg6_x;
+  const double xdd_s6_x = inv_d_s6 * (a_rel_leg6_x + t48 * udd_leg6);
+  const double xdd_s6_y = inv_d_s6 * (a_rel_leg6_y + t49 * udd_leg6);
+  const double xdd_s6_z = inv_d_s6 * (a_rel_leg6_z + t50 * udd_leg6);
+  // --- outputs ---
+  s[0] = x_s1_x;  // s1.x[0]
+  s[1] = x_s1_y;  // s1.x[1]
+  s[2] = x_s1_z;  // s1.x[2]
+  s[3] = q_s1;  // s1.d
+  s[4] = x_s2_x;  // s2.x[0]
+  s[5] = x_s2_y;  // s2.x[1]
+  s[6] = x_s2_z;  // s2.x[2]
+  s[7] = q_s2;  // s2.d
+  s[8] = x_s3_x;  // s3.x[0]
+  s[9] = x_s3_y;  // s3.x[1]
+  s[10] = x_s3_z;  // s3.x[2]
+  s[11] = q_s3;  // s3.d
+  s[12] = x_s4_x;  // s4.x[0]
+  s[13] = x_s4_y;  // s4.x[1]
+  s[14] = x_s4_z;  // s4.x[2]
+  s[15] = q_s4;  // s4.d
+  s[16] = x_s5_x;  // s5.x[0]
+  s[17] = x_s5_y;  // s5.x[1]
+  s[18] = x_s5_z;  // s5.x[2]
+  s[19] = q_s5;  // s5.d
+  s[20] = x_s6_x;  // s6.x[0]
+  s[21] = x_s6_y;  // s6.x[1]
+  s[22] = x_s6_z;  // s6.x[2]
+  s[23] = q_s6;  // s6.d
+  s[24] = p_x;  // platform.p[0]
+  s[25] = p_y;  // platform.p[1]
+  s[26] = p_z;  // platform.p[2]
+  s[27] = R_00;  // platform.R[0]
+  s[28] = R_01;  // platform.R[1]
+  s[29] = R_02;  // platform.R[2]
+  s[30] = R_10;  // platform.R[3]
+  s[31] = R_11;  // platform.R[4]
+  s[32] = R_12;  // platform.R[5]
+  s[33] = R_20;  // platform.R[6]
+  s[34] = R_21;  // platform.R[7]
+  s[35] = R_22;  // platform.R[8]
+  sd[0] = xd_s1_x;  // s1.x_dot[0]
+  sd[1] = xd_s1_y;  // s1.x_dot[1]
+  sd[2] = xd_s1_z;  // s1.x_dot[2]
+  sd[3] = u_leg1;  // s1.d_dot
+  sd[4] = xd_s2_x;  // s2.x_dot[0]
+  sd[5] = xd_s2_y;  // s2.x_dot[1]
+  sd[6] = xd_s2_z;  // s2.x_dot[2]
+  sd[7] = u_leg2;  // s2.d_dot
+  sd[8] = xd_s3_x;  // s3.x_dot[0]
+  sd[9] = xd_s3_y;  // s3.x_dot[1]
+  sd[10] = xd_s3_z;  // s3.x_dot[2]
+  sd[11] = u_leg3;  // s3.d_dot
+  sd[12] = xd_s4_x;  // s4.x_dot[0]
+  sd[13] = xd_s4_y;  // s4.x_dot[1]
+  sd[14] = xd_s4_z;  // s4.x_dot[2]
+  sd[15] = u_leg4;  // s4.d_dot
+  sd[16] = xd_s5_x;  // s5.x_dot[0]
+  sd[17] = xd_s5_y;  // s5.x_dot[1]
+  sd[18] = xd_s5_z;  // s5.x_dot[2]
+  sd[19] = u_leg5;  // s5.d_dot
+  sd[20] = xd_s6_x;  // s6.x_dot[0]
+  sd[21] = xd_s6_y;  // s6.x_dot[1]
+  sd[22] = xd_s6_z;  // s6.x_dot[2]
+  sd[23] = u_leg6;  // s6.d_dot
+  sd[24] = X_dot_v_x;  // platform.v[0]
+  sd[25] = X_dot_v_y;  // platform.v[1]
+  sd[26] = X_dot_v_z;  // platform.v[2]
+  sd[27] = X_dot_omega_x;  // platform.omega[0]
+  sd[28] = X_dot_omega_y;  // platform.omega[1]
+  sd[29] = X_dot_omega_z;  // platform.omega[2]
+  sdd[0] = xdd_s1_x;  // s1.x_ddot[0]
+  sdd[1] = xdd_s1_y;  // s1.x_ddot[1]
+  sdd[2] = xdd_s1_z;  // s1.x_ddot[2]
+  sdd[3] = udd_leg1;  // s1.d_ddot
+  sdd[4] = xdd_s2_x;  // s2.x_ddot[0]
+  sdd[5] = xdd_s2_y;  // s2.x_ddot[1]
+  sdd[6] = xdd_s2_z;  // s2.x_ddot[2]
+  sdd[7] = udd_leg2;  // s2.d_ddot
+  sdd[8] = xdd_s3_x;  // s3.x_ddot[0]
+  sdd[9] = xdd_s3_y;  // s3.x_ddot[1]
+  sdd[10] = xdd_s3_z;  // s3.x_ddot[2]
+  sdd[11] = udd_leg3;  // s3.d_ddot
+  sdd[12] = xdd_s4_x;  // s4.x_ddot[0]
+  sdd[13] = xdd_s4_y;  // s4.x_ddot[1]
+  sdd[14] = xdd_s4_z;  // s4.x_ddot[2]
+  sdd[15] = udd_leg4;  // s4.d_ddot
+  sdd[16] = xdd_s5_x;  // s5.x_ddot[0]
+  sdd[17] = xdd_s5_y;  // s5.x_ddot[1]
+  sdd[18] = xdd_s5_z;  // s5.x_ddot[2]
+  sdd[19] = udd_leg5;  // s5.d_ddot
+  sdd[20] = xdd_s6_x;  // s6.x_ddot[0]
+  sdd[21] = xdd_s6_y;  // s6.x_ddot[1]
+  sdd[22] = xdd_s6_z;  // s6.x_ddot[2]
+  sdd[23] = udd_leg6;  // s6.d_ddot
+  sdd[24] = X_ddot_v_x;  // platform.a[0]
+  sdd[25] = X_ddot_v_y;  // platform.a[1]
+  sdd[26] = X_ddot_v_z;  // platform.a[2]
+  sdd[27] = X_ddot_omega_x;  // platform.alpha[0]
+  sdd[28] = X_ddot_omega_y;  // platform.alpha[1]
+  sdd[29] = X_ddot_omega_z;  // platform.alpha[2]
+  return Status::ok;
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept {
+  // --- every input finite, else invalid_input ---
+  double input_sum = 0.0;
+  for (int i = 0; i < n_joints; ++i) input_sum += q[i] + qd[i] + qdd[i];
+  input_sum += p.g0 + p.mcyl + p.ccyl + p.Icyl + p.mrod + p.crod + p.Irod + p.mP + p.Ixx + p.Iyy + p.Izz + p.Ixy + p.Ixz + p.Iyz + p.mrot + p.fv + p.fc + p.fu + p.ft;
+  if (!(input_sum - input_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  // --- each leg's joint point from its joint coordinate (cos, sin of the joint angles) ---
+  double joint_points[kd_n_joint_points];
+  const Status points = fj_joint_points(q, qd, qdd, p, joint_points);
+  if (points != Status::ok) return kd_fail_state(s, sd, sdd, points);
+  // --- Newton on the closures rho_i = (|B_i - P_i|^2 - l_i^2) / (2 l_i^2), from the pose held in s ---
+  double pose[n_pose];
+  fj_guess(s, p, pose);
+  double pose_sum = 0.0;
+  for (int i = 0; i < n_pose; ++i) pose_sum += pose[i];
+  if (!(pose_sum - pose_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  double K[36], rho[6];
+  for (iterations = 0;; ++iterations) {
+    fj_closure(pose, q, joint_points, p, K, rho);
+    double residual = 0.0;
+    for (int i = 0; i < n_joints; ++i)
+      if (!(std::fabs(rho[i]) <= residual)) residual = std::fabs(rho[i]);  // NaN propagates
+    if (residual < from_joints_tolerance) break;
+    if (iterations == from_joints_max_iterations || !(residual < 1e300)) return kd_fail_state(s, sd, sdd, Status::not_converged);
+    double A[6][6], b[6];
+    for (int i = 0; i < 6; ++i) {
+      for (int c = 0; c < 6; ++c) A[i][c] = K[i * 6 + c];
+      b[i] = rho[i];
+    }
+    double delta[6];
+    if (!kd_lu_solve(A, b, delta)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+    fj_update(pose, delta, p, pose);
+  }
+  // --- rates: K X_dot + b_v = 0, then accelerations: K X_ddot + b_a = 0 (the closures differentiated) ---
+  double b_rates[6], xdot[6], xddot[6];
+  fj_velocity(pose, q, qd, joint_points, p, b_rates);
+  {
+    double A[6][6], b[6];
+    for (int i = 0; i < 6; ++i) {
+      for (int c = 0; c < 6; ++c) A[i][c] = K[i * 6 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xdot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  fj_acceleration(pose, q, qd, qdd, joint_points, xdot, p, b_rates);
+  {
+    double A[6][6], b[6];
+    for (int i = 0; i < 6; ++i) {
+      for (int c = 0; c < 6; ++c) A[i][c] = K[i * 6 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xddot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  // --- every element's state at the solution ---
+  return fj_finish(pose, q, joint_points, xdot, xddot, p, s, sd, sdd);
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept {
+  int iterations = 0;
+  return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
+}
+
 }  // namespace kedyn::gough_stewart
 
 extern "C" int kedyn_gough_stewart_idm(const double* s, const double* sd, const double* sdd,
@@ -5441,5 +6670,33 @@ extern "C" int kedyn_gough_stewart_from_pose(const double* pose, const double* t
     p.ft = params[18];
   }
   return static_cast<int>(kedyn::gough_stewart::from_pose(pose, twist, accel, p, s, sd, sdd));
+}
+
+extern "C" int kedyn_gough_stewart_from_joints(const double* q, const double* qd, const double* qdd,
+                                               const double* params, double* s, double* sd,
+                                               double* sdd) noexcept {
+  kedyn::gough_stewart::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.mcyl = params[1];
+    p.ccyl = params[2];
+    p.Icyl = params[3];
+    p.mrod = params[4];
+    p.crod = params[5];
+    p.Irod = params[6];
+    p.mP = params[7];
+    p.Ixx = params[8];
+    p.Iyy = params[9];
+    p.Izz = params[10];
+    p.Ixy = params[11];
+    p.Ixz = params[12];
+    p.Iyz = params[13];
+    p.mrot = params[14];
+    p.fv = params[15];
+    p.fc = params[16];
+    p.fu = params[17];
+    p.ft = params[18];
+  }
+  return static_cast<int>(kedyn::gough_stewart::from_joints(q, qd, qdd, p, s, sd, sdd));
 }
 

@@ -28,6 +28,7 @@
 #define KEDYN_GOUGH_STEWART_N_DOF 6
 #define KEDYN_GOUGH_STEWART_N_POSE 12
 #define KEDYN_GOUGH_STEWART_N_TWIST 6
+#define KEDYN_GOUGH_STEWART_N_JOINTS 6
 
 /* Offsets into s (state). */
 #define KEDYN_GOUGH_STEWART_S_S1_X 0 /* size 3 */
@@ -86,6 +87,9 @@ int kedyn_gough_stewart_jacobian(const double* s, const double* params,
 int kedyn_gough_stewart_from_pose(const double* pose, const double* twist, const double* accel,
                                   const double* params, double* s, double* sd,
                                   double* sdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_from_joints(const double* q, const double* qd, const double* qdd,
+                                    const double* params, double* s, double* sd,
+                                    double* sdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
 
 #ifdef __cplusplus
 }

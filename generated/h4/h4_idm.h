@@ -28,6 +28,7 @@
 #define KEDYN_H4_N_DOF 4
 #define KEDYN_H4_N_POSE 6
 #define KEDYN_H4_N_TWIST 6
+#define KEDYN_H4_N_JOINTS 4
 
 /* Offsets into s (state). */
 #define KEDYN_H4_S_P1_X 0 /* size 3 */
@@ -75,6 +76,8 @@ int kedyn_h4_fdm_wrench(const double* s, const double* sd, const double* gamma, 
 int kedyn_h4_jacobian(const double* s, const double* params, double* J) KEDYN_H4_NOEXCEPT;
 int kedyn_h4_from_pose(const double* pose, const double* twist, const double* accel, const double* params,
                        double* s, double* sd, double* sdd) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
+                         double* s, double* sd, double* sdd) KEDYN_H4_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -147,6 +147,9 @@ inline constexpr int n_dof = 4;
 inline constexpr int n_pose = 6;
 inline constexpr int n_twist = 6;
 
+// Joint coordinates (from_joints): one per actuator, in gamma's order.
+inline constexpr int n_joints = n_actuators;
+
 // Inverse dynamic model: s[n_state], sd[n_rate], sdd[n_rate] in,
 // gamma[n_actuators] out.
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept;
@@ -199,5 +202,28 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept;
 // non-ok status s, sd and sdd are 0.
 Status from_pose(const double* pose, const double* twist, const double* accel, const Params& p, double* s,
                  double* sd, double* sdd) noexcept;
+
+// from_joints: q, qd, qdd hold n_joints entries in gamma's order. Newton stops
+// when every closure's relative residual is below from_joints_tolerance, and
+// fails with not_converged after from_joints_max_iterations steps.
+inline constexpr int from_joints_max_iterations = 8;
+inline constexpr double from_joints_tolerance = 1e-12;
+
+// Encoder front end: the element states s[n_state], sd[n_rate], sdd[n_rate]
+// of the joint coordinates q[n_joints] and their rates qd, qdd (a revolute
+// actuator's angle from its zero: direction, a slider's travel, a strut's
+// length). s holds on entry a nearby state: Newton's method on the legs'
+// closures starts from its pose, for at most from_joints_max_iterations
+// steps, then the rates and accelerations solve the closures' velocity and
+// acceleration equations. not_converged when the closures' relative
+// residual is not below from_joints_tolerance, platform_singular when
+// their Jacobian is singular, invalid_input for a non-finite q, qd, qdd,
+// parameter or guess; on a non-ok status s, sd and sdd are 0. It evaluates
+// cos and sin of the revolute joint angles, once per call.
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept;
+// The same, with the number of Newton iterations it took.
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept;
 
 }  // namespace kedyn::h4

@@ -15,10 +15,61 @@ namespace kedyn::orthoglide {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
 inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+// x = -A^-1 b by LU with partial pivoting, fixed size (the loops unroll).
+// Returns false, x untouched, when A with unit-norm columns has |det| < threshold.
+template <int n>
+inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n], double* x) noexcept {
+  double scale2 = 1.0;  // prod_c |a_c|^2
+  for (int c = 0; c < n; ++c) {
+    double s = A[0][c] * A[0][c];
+    for (int r = 1; r < n; ++r) s += A[r][c] * A[r][c];
+    scale2 *= s;
+  }
+  double det = 1.0;
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int r = k + 1; r < n; ++r)
+      if (std::fabs(A[r][k]) > std::fabs(A[p][k])) p = r;
+    if (p != k) {
+      for (int c = k; c < n; ++c) {
+        const double t = A[k][c];
+        A[k][c] = A[p][c];
+        A[p][c] = t;
+      }
+      const double t = b[k];
+      b[k] = b[p];
+      b[p] = t;
+    }
+    if (A[k][k] == 0.0) return false;
+    det *= A[k][k];
+    const double inv = 1.0 / A[k][k];
+    A[k][k] = inv;
+    for (int r = k + 1; r < n; ++r) {
+      const double l = A[r][k] * inv;
+      for (int c = k + 1; c < n; ++c) A[r][c] -= l * A[k][c];
+      b[r] -= l * b[k];
+    }
+  }
+  if (!(det * det >= 1e-18 * scale2)) return false;
+  double y[n];
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
+    y[i] = s * A[i][i];
+  }
+  for (int i = 0; i < n; ++i) x[i] = -y[i];
+  return true;
+}
 // A non-ok status writes zeros, never NaN or Inf.
 inline Status kd_fail(double* out, int n, Status status) noexcept {
   for (int k = 0; k < n; ++k) out[k] = 0.0;
   return status;
+}
+// from_joints' joint points: P, P_dot, P_ddot of each leg.
+constexpr int kd_n_joint_points = 27;
+// from_joints' non-ok return: s, sd and sdd zeroed.
+inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
+  return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
 }
 }  // namespace
 
@@ -1241,6 +1292,445 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   return Status::ok;
 }
 
+static Status fj_joint_points(const double* q, const double* qd, const double* qdd, const Params& p,
+                              double* joint_points) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double q_s1 = q[0];
+  const double q_s2 = q[1];
+  const double q_s3 = q[2];
+  const double qd_s1 = qd[0];
+  const double qd_s2 = qd[1];
+  const double qd_s3 = qd[2];
+  const double qdd_s1 = qdd[0];
+  const double qdd_s2 = qdd[1];
+  const double qdd_s3 = qdd[2];
+  // --- joint points P of the joint coordinates q: a revolute's x = cos q zero + sin q (z x zero) ---
+  const double P_leg1_x = q_s1 - 0.8;
+  const double P_leg2_y = q_s2 - 0.8;
+  const double P_leg3_z = 0.8 - q_s3;
+  // --- outputs ---
+  joint_points[0] = P_leg1_x;  // leg leg1 P_x
+  joint_points[1] = 0.0;  // leg leg1 P_y
+  joint_points[2] = 0.0;  // leg leg1 P_z
+  joint_points[3] = qd_s1;  // leg leg1 P_dot_x
+  joint_points[4] = 0.0;  // leg leg1 P_dot_y
+  joint_points[5] = 0.0;  // leg leg1 P_dot_z
+  joint_points[6] = qdd_s1;  // leg leg1 P_ddot_x
+  joint_points[7] = 0.0;  // leg leg1 P_ddot_y
+  joint_points[8] = 0.0;  // leg leg1 P_ddot_z
+  joint_points[9] = 0.0;  // leg leg2 P_x
+  joint_points[10] = P_leg2_y;  // leg leg2 P_y
+  joint_points[11] = 0.0;  // leg leg2 P_z
+  joint_points[12] = 0.0;  // leg leg2 P_dot_x
+  joint_points[13] = qd_s2;  // leg leg2 P_dot_y
+  joint_points[14] = 0.0;  // leg leg2 P_dot_z
+  joint_points[15] = 0.0;  // leg leg2 P_ddot_x
+  joint_points[16] = qdd_s2;  // leg leg2 P_ddot_y
+  joint_points[17] = 0.0;  // leg leg2 P_ddot_z
+  joint_points[18] = 0.0;  // leg leg3 P_x
+  joint_points[19] = 0.0;  // leg leg3 P_y
+  joint_points[20] = P_leg3_z;  // leg leg3 P_z
+  joint_points[21] = 0.0;  // leg leg3 P_dot_x
+  joint_points[22] = 0.0;  // leg leg3 P_dot_y
+  joint_points[23] = -qd_s3;  // leg leg3 P_dot_z
+  joint_points[24] = 0.0;  // leg leg3 P_ddot_x
+  joint_points[25] = 0.0;  // leg leg3 P_ddot_y
+  joint_points[26] = -qdd_s3;  // leg leg3 P_ddot_z
+  return Status::ok;
+}
+
+static void fj_guess(const double* s, const Params& p, double* guess) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = s[12];
+  const double p_y = s[13];
+  const double p_z = s[14];
+  // --- outputs ---
+  guess[0] = p_x;  // p_x
+  guess[1] = p_y;  // p_y
+  guess[2] = p_z;  // p_z
+}
+
+static void fj_closure(const double* pose, const double* q, const double* joint_points, const Params& p,
+                       double* K, double* rho) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  // --- closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K ---
+  const double tip_leg1_x = p_x - 0.03;
+  const double tip_leg2_y = p_y - 0.03;
+  const double tip_leg3_z = 0.03 + p_z;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = p_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = p_x - P_leg3_x;
+  const double w_leg3_y = p_y - P_leg3_y;
+  const double w_leg3_z = tip_leg3_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.L * p.L);
+  const double rho_leg1 = inv_l2_leg1 * (w_leg1_z * w_leg1_z + w_leg1_x * w_leg1_x + w_leg1_y * w_leg1_y) * 0.5 - 0.5;
+  const double K_leg1_v_x = w_leg1_x * inv_l2_leg1;
+  const double K_leg1_v_y = w_leg1_y * inv_l2_leg1;
+  const double K_leg1_v_z = w_leg1_z * inv_l2_leg1;
+  const double rho_leg2 = 0.5 * (inv_l2_leg1 * (w_leg2_z * w_leg2_z + w_leg2_y * w_leg2_y + w_leg2_x * w_leg2_x)) - 0.5;
+  const double K_leg2_v_x = w_leg2_x * inv_l2_leg1;
+  const double K_leg2_v_y = w_leg2_y * inv_l2_leg1;
+  const double K_leg2_v_z = w_leg2_z * inv_l2_leg1;
+  const double rho_leg3 = 0.5 * (inv_l2_leg1 * (w_leg3_z * w_leg3_z + w_leg3_x * w_leg3_x + w_leg3_y * w_leg3_y)) - 0.5;
+  const double K_leg3_v_x = w_leg3_x * inv_l2_leg1;
+  const double K_leg3_v_y = w_leg3_y * inv_l2_leg1;
+  const double K_leg3_v_z = w_leg3_z * inv_l2_leg1;
+  // --- outputs ---
+  K[0] = K_leg1_v_x;  // closure of s1 / d v_x
+  K[1] = K_leg1_v_y;  // closure of s1 / d v_y
+  K[2] = K_leg1_v_z;  // closure of s1 / d v_z
+  K[3] = K_leg2_v_x;  // closure of s2 / d v_x
+  K[4] = K_leg2_v_y;  // closure of s2 / d v_y
+  K[5] = K_leg2_v_z;  // closure of s2 / d v_z
+  K[6] = K_leg3_v_x;  // closure of s3 / d v_x
+  K[7] = K_leg3_v_y;  // closure of s3 / d v_y
+  K[8] = K_leg3_v_z;  // closure of s3 / d v_z
+  rho[0] = rho_leg1;  // closure of s1
+  rho[1] = rho_leg2;  // closure of s2
+  rho[2] = rho_leg3;  // closure of s3
+}
+
+static void fj_update(const double* pose, const double* delta, const Params& p, double* pose_next) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double delta_v_x = delta[0];
+  const double delta_v_y = delta[1];
+  const double delta_v_z = delta[2];
+  // --- outputs ---
+  pose_next[0] = p_x + delta_v_x;  // p_x
+  pose_next[1] = p_y + delta_v_y;  // p_y
+  pose_next[2] = p_z + delta_v_z;  // p_z
+}
+
+static void fj_velocity(const double* pose, const double* q, const double* qd, const double* joint_points,
+                        const Params& p, double* b) noexcept {
+  (void)q;
+  (void)qd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  // --- velocity equations K X_dot + b = 0 ---
+  const double tip_leg1_x = p_x - 0.03;
+  const double tip_leg2_y = p_y - 0.03;
+  const double tip_leg3_z = 0.03 + p_z;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = p_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = p_x - P_leg3_x;
+  const double w_leg3_y = p_y - P_leg3_y;
+  const double w_leg3_z = tip_leg3_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.L * p.L);
+  const double b_v_leg1 = -(inv_l2_leg1 * (w_leg1_x * Pd_leg1_x + w_leg1_y * Pd_leg1_y + w_leg1_z * Pd_leg1_z));
+  const double b_v_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pd_leg2_y + w_leg2_z * Pd_leg2_z + w_leg2_x * Pd_leg2_x));
+  const double b_v_leg3 = -(inv_l2_leg1 * (w_leg3_z * Pd_leg3_z + w_leg3_x * Pd_leg3_x + w_leg3_y * Pd_leg3_y));
+  // --- outputs ---
+  b[0] = b_v_leg1;  // closure of s1
+  b[1] = b_v_leg2;  // closure of s2
+  b[2] = b_v_leg3;  // closure of s3
+}
+
+static void fj_acceleration(const double* pose, const double* q, const double* qd, const double* qdd,
+                            const double* joint_points, const double* xdot, const Params& p,
+                            double* b) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double Pdd_leg1_x = joint_points[6];
+  const double Pdd_leg1_y = joint_points[7];
+  const double Pdd_leg1_z = joint_points[8];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double Pdd_leg2_x = joint_points[15];
+  const double Pdd_leg2_y = joint_points[16];
+  const double Pdd_leg2_z = joint_points[17];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double Pdd_leg3_x = joint_points[24];
+  const double Pdd_leg3_y = joint_points[25];
+  const double Pdd_leg3_z = joint_points[26];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  // --- acceleration equations K X_ddot + b = 0 ---
+  const double tip_leg1_x = p_x - 0.03;
+  const double tip_leg2_y = p_y - 0.03;
+  const double tip_leg3_z = 0.03 + p_z;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = p_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = p_x - P_leg3_x;
+  const double w_leg3_y = p_y - P_leg3_y;
+  const double w_leg3_z = tip_leg3_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.L * p.L);
+  const double w_dot_leg1_x = X_dot_v_x - Pd_leg1_x;
+  const double w_dot_leg1_y = X_dot_v_y - Pd_leg1_y;
+  const double w_dot_leg1_z = X_dot_v_z - Pd_leg1_z;
+  const double b_a_leg1 = inv_l2_leg1 * (w_dot_leg1_z * w_dot_leg1_z + w_dot_leg1_x * w_dot_leg1_x - w_leg1_y * Pdd_leg1_y - w_leg1_z * Pdd_leg1_z - w_leg1_x * Pdd_leg1_x + w_dot_leg1_y * w_dot_leg1_y);
+  const double w_dot_leg2_x = X_dot_v_x - Pd_leg2_x;
+  const double w_dot_leg2_y = X_dot_v_y - Pd_leg2_y;
+  const double w_dot_leg2_z = X_dot_v_z - Pd_leg2_z;
+  const double b_a_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pdd_leg2_y + w_leg2_x * Pdd_leg2_x - w_dot_leg2_x * w_dot_leg2_x - w_dot_leg2_y * w_dot_leg2_y - w_dot_leg2_z * w_dot_leg2_z + w_leg2_z * Pdd_leg2_z));
+  const double w_dot_leg3_x = X_dot_v_x - Pd_leg3_x;
+  const double w_dot_leg3_y = X_dot_v_y - Pd_leg3_y;
+  const double w_dot_leg3_z = X_dot_v_z - Pd_leg3_z;
+  const double b_a_leg3 = inv_l2_leg1 * (w_dot_leg3_x * w_dot_leg3_x - w_leg3_z * Pdd_leg3_z - w_leg3_y * Pdd_leg3_y + w_dot_leg3_z * w_dot_leg3_z + w_dot_leg3_y * w_dot_leg3_y - w_leg3_x * Pdd_leg3_x);
+  // --- outputs ---
+  b[0] = b_a_leg1;  // closure of s1
+  b[1] = b_a_leg2;  // closure of s2
+  b[2] = b_a_leg3;  // closure of s3
+}
+
+static Status fj_finish(const double* pose, const double* q, const double* joint_points, const double* xdot,
+                        const double* xddot, const Params& p, double* s, double* sd, double* sdd) noexcept {
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double q_s1 = q[0];
+  const double q_s2 = q[1];
+  const double q_s3 = q[2];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  const double X_ddot_v_x = xddot[0];
+  const double X_ddot_v_y = xddot[1];
+  const double X_ddot_v_z = xddot[2];
+  // --- every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double tip_leg1_x = p_x - 0.03;
+  const double tip_leg2_y = p_y - 0.03;
+  const double tip_leg3_z = 0.03 + p_z;
+  const double t0 = (P_leg1_x - tip_leg1_x) / p.L;
+  const double x_b1_x = -t0;
+  const double x_b1_y = (p_y - P_leg1_y) / p.L;
+  const double x_b1_z = (p_z - P_leg1_z) / p.L;
+  const double x_b2_x = (p_x - P_leg2_x) / p.L;
+  const double t1 = (P_leg2_y - tip_leg2_y) / p.L;
+  const double x_b2_y = -t1;
+  const double x_b2_z = (p_z - P_leg2_z) / p.L;
+  const double x_b3_x = (p_x - P_leg3_x) / p.L;
+  const double x_b3_y = (p_y - P_leg3_y) / p.L;
+  const double t2 = (P_leg3_z - tip_leg3_z) / p.L;
+  const double x_b3_z = -t2;
+  if (!(t0 * t0 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(t1 * t1 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(t2 * t2 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_b3 . x_s3| < 1e-9
+  const double t3 = (x_b1_z * X_dot_v_z - t0 * X_dot_v_x + x_b1_y * X_dot_v_y) / t0;
+  const double u_leg1 = -t3;
+  const double inv_d_b1 = 1.0 / p.L;
+  const double xd_b1_x = inv_d_b1 * (X_dot_v_x + t3);
+  const double xd_b1_y = X_dot_v_y * inv_d_b1;
+  const double xd_b1_z = X_dot_v_z * inv_d_b1;
+  const double t4 = (x_b2_z * X_dot_v_z - t1 * X_dot_v_y + x_b2_x * X_dot_v_x) / t1;
+  const double u_leg2 = -t4;
+  const double xd_b2_x = X_dot_v_x * inv_d_b1;
+  const double xd_b2_y = inv_d_b1 * (X_dot_v_y + t4);
+  const double u_leg3 = (x_b3_x * X_dot_v_x - t2 * X_dot_v_z + x_b3_y * X_dot_v_y) / t2;
+  const double xd_b3_z = inv_d_b1 * (X_dot_v_z + u_leg3);
+  const double t5 = xd_b1_y * xd_b1_y;
+  const double t6 = xd_b1_z * xd_b1_z;
+  const double xd2_b1 = t5 + xd_b1_x * xd_b1_x + t6;
+  const double t7 = 1.0 / t0 * (x_b1_z * X_ddot_v_z + x_b1_y * X_ddot_v_y + p.L * xd2_b1 - t0 * X_ddot_v_x);
+  const double udd_leg1 = -t7;
+  const double xdd_b1_x = inv_d_b1 * (X_ddot_v_x + t7);
+  const double xdd_b1_y = inv_d_b1 * X_ddot_v_y;
+  const double xdd_b1_z = inv_d_b1 * X_ddot_v_z;
+  const double t8 = xd_b2_x * xd_b2_x;
+  const double xd2_b2 = t6 + (xd_b2_y * xd_b2_y + t8);
+  const double t9 = 1.0 / t1 * (x_b2_x * X_ddot_v_x - t1 * X_ddot_v_y + x_b2_z * X_ddot_v_z + p.L * xd2_b2);
+  const double udd_leg2 = -t9;
+  const double xdd_b2_x = inv_d_b1 * X_ddot_v_x;
+  const double xdd_b2_y = inv_d_b1 * (X_ddot_v_y + t9);
+  const double xd2_b3 = t5 + t8 + xd_b3_z * xd_b3_z;
+  const double inv_kappa_leg3 = 1.0 / t2;
+  const double udd_leg3 = inv_kappa_leg3 * (x_b3_y * X_ddot_v_y - t2 * X_ddot_v_z + x_b3_x * X_ddot_v_x + p.L * xd2_b3);
+  const double xdd_b3_z = inv_d_b1 * (X_ddot_v_z + udd_leg3);
+  // --- outputs ---
+  s[0] = q_s1;  // s1.d
+  s[1] = x_b1_x;  // b1.x[0]
+  s[2] = x_b1_y;  // b1.x[1]
+  s[3] = x_b1_z;  // b1.x[2]
+  s[4] = q_s2;  // s2.d
+  s[5] = x_b2_x;  // b2.x[0]
+  s[6] = x_b2_y;  // b2.x[1]
+  s[7] = x_b2_z;  // b2.x[2]
+  s[8] = q_s3;  // s3.d
+  s[9] = x_b3_x;  // b3.x[0]
+  s[10] = x_b3_y;  // b3.x[1]
+  s[11] = x_b3_z;  // b3.x[2]
+  s[12] = p_x;  // platform.p[0]
+  s[13] = p_y;  // platform.p[1]
+  s[14] = p_z;  // platform.p[2]
+  sd[0] = u_leg1;  // s1.d_dot
+  sd[1] = xd_b1_x;  // b1.x_dot[0]
+  sd[2] = xd_b1_y;  // b1.x_dot[1]
+  sd[3] = xd_b1_z;  // b1.x_dot[2]
+  sd[4] = u_leg2;  // s2.d_dot
+  sd[5] = xd_b2_x;  // b2.x_dot[0]
+  sd[6] = xd_b2_y;  // b2.x_dot[1]
+  sd[7] = xd_b1_z;  // b2.x_dot[2]
+  sd[8] = u_leg3;  // s3.d_dot
+  sd[9] = xd_b2_x;  // b3.x_dot[0]
+  sd[10] = xd_b1_y;  // b3.x_dot[1]
+  sd[11] = xd_b3_z;  // b3.x_dot[2]
+  sd[12] = X_dot_v_x;  // platform.v[0]
+  sd[13] = X_dot_v_y;  // platform.v[1]
+  sd[14] = X_dot_v_z;  // platform.v[2]
+  sdd[0] = udd_leg1;  // s1.d_ddot
+  sdd[1] = xdd_b1_x;  // b1.x_ddot[0]
+  sdd[2] = xdd_b1_y;  // b1.x_ddot[1]
+  sdd[3] = xdd_b1_z;  // b1.x_ddot[2]
+  sdd[4] = udd_leg2;  // s2.d_ddot
+  sdd[5] = xdd_b2_x;  // b2.x_ddot[0]
+  sdd[6] = xdd_b2_y;  // b2.x_ddot[1]
+  sdd[7] = xdd_b1_z;  // b2.x_ddot[2]
+  sdd[8] = udd_leg3;  // s3.d_ddot
+  sdd[9] = xdd_b2_x;  // b3.x_ddot[0]
+  sdd[10] = xdd_b1_y;  // b3.x_ddot[1]
+  sdd[11] = xdd_b3_z;  // b3.x_ddot[2]
+  sdd[12] = X_ddot_v_x;  // platform.a[0]
+  sdd[13] = X_ddot_v_y;  // platform.a[1]
+  sdd[14] = X_ddot_v_z;  // platform.a[2]
+  return Status::ok;
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept {
+  // --- every input finite, else invalid_input ---
+  double input_sum = 0.0;
+  for (int i = 0; i < n_joints; ++i) input_sum += q[i] + qd[i] + qdd[i];
+  input_sum += p.g0 + p.L + p.mc + p.mb + p.mP + p.mrot + p.fv + p.fc + p.fu;
+  if (!(input_sum - input_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  // --- each leg's joint point from its joint coordinate (cos, sin of the joint angles) ---
+  double joint_points[kd_n_joint_points];
+  const Status points = fj_joint_points(q, qd, qdd, p, joint_points);
+  if (points != Status::ok) return kd_fail_state(s, sd, sdd, points);
+  // --- Newton on the closures rho_i = (|B_i - P_i|^2 - l_i^2) / (2 l_i^2), from the pose held in s ---
+  double pose[n_pose];
+  fj_guess(s, p, pose);
+  double pose_sum = 0.0;
+  for (int i = 0; i < n_pose; ++i) pose_sum += pose[i];
+  if (!(pose_sum - pose_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  double K[9], rho[3];
+  for (iterations = 0;; ++iterations) {
+    fj_closure(pose, q, joint_points, p, K, rho);
+    double residual = 0.0;
+    for (int i = 0; i < n_joints; ++i)
+      if (!(std::fabs(rho[i]) <= residual)) residual = std::fabs(rho[i]);  // NaN propagates
+    if (residual < from_joints_tolerance) break;
+    if (iterations == from_joints_max_iterations || !(residual < 1e300)) return kd_fail_state(s, sd, sdd, Status::not_converged);
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = rho[i];
+    }
+    double delta[3];
+    if (!kd_lu_solve(A, b, delta)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+    fj_update(pose, delta, p, pose);
+  }
+  // --- rates: K X_dot + b_v = 0, then accelerations: K X_ddot + b_a = 0 (the closures differentiated) ---
+  double b_rates[3], xdot[3], xddot[3];
+  fj_velocity(pose, q, qd, joint_points, p, b_rates);
+  {
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xdot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  fj_acceleration(pose, q, qd, qdd, joint_points, xdot, p, b_rates);
+  {
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xddot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  // --- every element's state at the solution ---
+  return fj_finish(pose, q, joint_points, xdot, xddot, p, s, sd, sdd);
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept {
+  int iterations = 0;
+  return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
+}
+
 }  // namespace kedyn::orthoglide
 
 extern "C" int kedyn_orthoglide_idm(const double* s, const double* sd, const double* sdd,
@@ -1377,5 +1867,23 @@ extern "C" int kedyn_orthoglide_from_pose(const double* pose, const double* twis
     p.fu = params[8];
   }
   return static_cast<int>(kedyn::orthoglide::from_pose(pose, twist, accel, p, s, sd, sdd));
+}
+
+extern "C" int kedyn_orthoglide_from_joints(const double* q, const double* qd, const double* qdd,
+                                            const double* params, double* s, double* sd,
+                                            double* sdd) noexcept {
+  kedyn::orthoglide::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.L = params[1];
+    p.mc = params[2];
+    p.mb = params[3];
+    p.mP = params[4];
+    p.mrot = params[5];
+    p.fv = params[6];
+    p.fc = params[7];
+    p.fu = params[8];
+  }
+  return static_cast<int>(kedyn::orthoglide::from_joints(q, qd, qdd, p, s, sd, sdd));
 }
 

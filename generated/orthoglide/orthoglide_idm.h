@@ -28,6 +28,7 @@
 #define KEDYN_ORTHOGLIDE_N_DOF 3
 #define KEDYN_ORTHOGLIDE_N_POSE 3
 #define KEDYN_ORTHOGLIDE_N_TWIST 3
+#define KEDYN_ORTHOGLIDE_N_JOINTS 3
 
 /* Offsets into s (state). */
 #define KEDYN_ORTHOGLIDE_S_S1_D 0 /* size 1 */
@@ -70,6 +71,8 @@ int kedyn_orthoglide_jacobian(const double* s, const double* params, double* J) 
 int kedyn_orthoglide_from_pose(const double* pose, const double* twist, const double* accel,
                                const double* params, double* s, double* sd,
                                double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
+                                 double* s, double* sd, double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -65,6 +65,12 @@ inline Status kd_fail(double* out, int n, Status status) noexcept {
   for (int k = 0; k < n; ++k) out[k] = 0.0;
   return status;
 }
+// from_joints' joint points: P, P_dot, P_ddot of each leg.
+constexpr int kd_n_joint_points = 36;
+// from_joints' non-ok return: s, sd and sdd zeroed.
+inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
+  return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
+}
 }  // namespace
 
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept {
@@ -3206,6 +3212,767 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   return Status::ok;
 }
 
+static Status fj_joint_points(const double* q, const double* qd, const double* qdd, const Params& p,
+                              double* joint_points) noexcept {
+  // --- inputs ---
+  const double q_p1 = q[0];
+  const double q_p2 = q[1];
+  const double q_p3 = q[2];
+  const double q_p4 = q[3];
+  const double qd_p1 = qd[0];
+  const double qd_p2 = qd[1];
+  const double qd_p3 = qd[2];
+  const double qd_p4 = qd[3];
+  const double qdd_p1 = qdd[0];
+  const double qdd_p2 = qdd[1];
+  const double qdd_p3 = qdd[2];
+  const double qdd_p4 = qdd[3];
+  // --- joint points P of the joint coordinates q: a revolute's x = cos q zero + sin q (z x zero) ---
+  const double cos_q_p1 = std::cos(q_p1);
+  const double sin_q_p1 = std::sin(q_p1);
+  const double x_p1_x = cos_q_p1 * 0.9845570985612705 - sin_q_p1 * 0.1750637588783375;
+  const double t0 = cos_q_p1 * 0.1750637588783375 + sin_q_p1 * 0.9845570985612705;
+  const double t1 = x_p1_x * p.lp;
+  const double P_leg1_x = t1 + 0.275;
+  const double t2 = t0 * p.lp;
+  const double P_leg1_z = -t2;
+  const double Pd_leg1_x = -(t2 * qd_p1);
+  const double Pd_leg1_z = -(t1 * qd_p1);
+  const double t3 = p.lp * (qd_p1 * qd_p1);
+  const double Pdd_leg1_x = -(x_p1_x * t3 + t2 * qdd_p1);
+  const double Pdd_leg1_z = t0 * t3 - t1 * qdd_p1;
+  const double cos_q_p2 = std::cos(q_p2);
+  const double sin_q_p2 = std::sin(q_p2);
+  const double x_p2_y = 0.9845570985612705 * cos_q_p2 - 0.1750637588783375 * sin_q_p2;
+  const double t4 = p.lp * x_p2_y;
+  const double P_leg2_y = 0.275 + t4;
+  const double t5 = p.lp * (0.9845570985612705 * sin_q_p2 + 0.1750637588783375 * cos_q_p2);
+  const double P_leg2_z = -t5;
+  const double Pd_leg2_y = -(t5 * qd_p2);
+  const double Pd_leg2_z = -(t4 * qd_p2);
+  const double t6 = qd_p2 * qd_p2;
+  const double Pdd_leg2_y = -(t5 * qdd_p2 + t4 * t6);
+  const double Pdd_leg2_z = t5 * t6 - t4 * qdd_p2;
+  const double cos_q_p3 = std::cos(q_p3);
+  const double sin_q_p3 = std::sin(q_p3);
+  const double x_p3_x = 0.1750637588783375 * sin_q_p3 - 0.9845570985612705 * cos_q_p3;
+  const double t7 = p.lp * x_p3_x;
+  const double P_leg3_x = t7 - 0.275;
+  const double t8 = p.lp * (0.1750637588783375 * cos_q_p3 + 0.9845570985612705 * sin_q_p3);
+  const double P_leg3_z = -t8;
+  const double Pd_leg3_x = t8 * qd_p3;
+  const double Pd_leg3_z = t7 * qd_p3;
+  const double t9 = qd_p3 * qd_p3;
+  const double Pdd_leg3_x = t8 * qdd_p3 - t7 * t9;
+  const double Pdd_leg3_z = t8 * t9 + t7 * qdd_p3;
+  const double cos_q_p4 = std::cos(q_p4);
+  const double sin_q_p4 = std::sin(q_p4);
+  const double x_p4_y = 0.1750637588783375 * sin_q_p4 - 0.9845570985612705 * cos_q_p4;
+  const double t10 = p.lp * x_p4_y;
+  const double P_leg4_y = t10 - 0.275;
+  const double t11 = p.lp * (0.9845570985612705 * sin_q_p4 + 0.1750637588783375 * cos_q_p4);
+  const double P_leg4_z = -t11;
+  const double Pd_leg4_y = t11 * qd_p4;
+  const double Pd_leg4_z = t10 * qd_p4;
+  const double t12 = qd_p4 * qd_p4;
+  const double Pdd_leg4_y = t11 * qdd_p4 - t10 * t12;
+  const double Pdd_leg4_z = t11 * t12 + t10 * qdd_p4;
+  // --- outputs ---
+  joint_points[0] = P_leg1_x;  // leg leg1 P_x
+  joint_points[1] = 0.0;  // leg leg1 P_y
+  joint_points[2] = P_leg1_z;  // leg leg1 P_z
+  joint_points[3] = Pd_leg1_x;  // leg leg1 P_dot_x
+  joint_points[4] = 0.0;  // leg leg1 P_dot_y
+  joint_points[5] = Pd_leg1_z;  // leg leg1 P_dot_z
+  joint_points[6] = Pdd_leg1_x;  // leg leg1 P_ddot_x
+  joint_points[7] = 0.0;  // leg leg1 P_ddot_y
+  joint_points[8] = Pdd_leg1_z;  // leg leg1 P_ddot_z
+  joint_points[9] = 0.0;  // leg leg2 P_x
+  joint_points[10] = P_leg2_y;  // leg leg2 P_y
+  joint_points[11] = P_leg2_z;  // leg leg2 P_z
+  joint_points[12] = 0.0;  // leg leg2 P_dot_x
+  joint_points[13] = Pd_leg2_y;  // leg leg2 P_dot_y
+  joint_points[14] = Pd_leg2_z;  // leg leg2 P_dot_z
+  joint_points[15] = 0.0;  // leg leg2 P_ddot_x
+  joint_points[16] = Pdd_leg2_y;  // leg leg2 P_ddot_y
+  joint_points[17] = Pdd_leg2_z;  // leg leg2 P_ddot_z
+  joint_points[18] = P_leg3_x;  // leg leg3 P_x
+  joint_points[19] = 0.0;  // leg leg3 P_y
+  joint_points[20] = P_leg3_z;  // leg leg3 P_z
+  joint_points[21] = Pd_leg3_x;  // leg leg3 P_dot_x
+  joint_points[22] = 0.0;  // leg leg3 P_dot_y
+  joint_points[23] = Pd_leg3_z;  // leg leg3 P_dot_z
+  joint_points[24] = Pdd_leg3_x;  // leg leg3 P_ddot_x
+  joint_points[25] = 0.0;  // leg leg3 P_ddot_y
+  joint_points[26] = Pdd_leg3_z;  // leg leg3 P_ddot_z
+  joint_points[27] = 0.0;  // leg leg4 P_x
+  joint_points[28] = P_leg4_y;  // leg leg4 P_y
+  joint_points[29] = P_leg4_z;  // leg leg4 P_z
+  joint_points[30] = 0.0;  // leg leg4 P_dot_x
+  joint_points[31] = Pd_leg4_y;  // leg leg4 P_dot_y
+  joint_points[32] = Pd_leg4_z;  // leg leg4 P_dot_z
+  joint_points[33] = 0.0;  // leg leg4 P_ddot_x
+  joint_points[34] = Pdd_leg4_y;  // leg leg4 P_ddot_y
+  joint_points[35] = Pdd_leg4_z;  // leg leg4 P_ddot_z
+  return Status::ok;
+}
+
+static void fj_guess(const double* s, const Params& p, double* guess) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = s[24];
+  const double p_y = s[25];
+  const double p_z = s[26];
+  const double x_nacelle_x = s[27];
+  const double x_nacelle_y = s[28];
+  const double x_nacelle_z = s[29];
+  // --- outputs ---
+  guess[0] = p_x;  // p_x
+  guess[1] = p_y;  // p_y
+  guess[2] = p_z;  // p_z
+  guess[3] = x_nacelle_x;  // x_nacelle_x
+  guess[4] = x_nacelle_y;  // x_nacelle_y
+  guess[5] = x_nacelle_z;  // x_nacelle_z
+}
+
+static void fj_closure(const double* pose, const double* q, const double* joint_points, const Params& p,
+                       double* K, double* rho) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double x_nacelle_x = pose[3];
+  const double x_nacelle_y = pose[4];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  // --- closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K ---
+  const double r_leg1_x = x_nacelle_x * p.Ln * 0.5;
+  const double r_leg1_y = 0.5 * (x_nacelle_y * p.Ln);
+  const double tip_leg2_x = r_leg1_x + p_x;
+  const double tip_leg1_x = tip_leg2_x + 0.06;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double tip_leg2_y = 0.06 + tip_leg1_y;
+  const double tip_leg4_x = p_x - r_leg1_x;
+  const double tip_leg3_x = tip_leg4_x - 0.06;
+  const double tip_leg3_y = p_y - r_leg1_y;
+  const double tip_leg4_y = tip_leg3_y - 0.06;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double w_leg4_x = tip_leg4_x - P_leg4_x;
+  const double w_leg4_y = tip_leg4_y - P_leg4_y;
+  const double w_leg4_z = p_z - P_leg4_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double rho_leg1 = 0.5 * (inv_l2_leg1 * (w_leg1_z * w_leg1_z + w_leg1_x * w_leg1_x + w_leg1_y * w_leg1_y)) - 0.5;
+  const double K_leg1_v_x = w_leg1_x * inv_l2_leg1;
+  const double K_leg1_v_y = w_leg1_y * inv_l2_leg1;
+  const double K_leg1_v_z = w_leg1_z * inv_l2_leg1;
+  const double K_leg1_theta_dot = inv_l2_leg1 * (r_leg1_x * w_leg1_y - r_leg1_y * w_leg1_x);
+  const double rho_leg2 = 0.5 * (inv_l2_leg1 * (w_leg2_z * w_leg2_z + w_leg2_y * w_leg2_y + w_leg2_x * w_leg2_x)) - 0.5;
+  const double K_leg2_v_x = w_leg2_x * inv_l2_leg1;
+  const double K_leg2_v_y = w_leg2_y * inv_l2_leg1;
+  const double K_leg2_v_z = w_leg2_z * inv_l2_leg1;
+  const double K_leg2_theta_dot = -(inv_l2_leg1 * (r_leg1_y * w_leg2_x - r_leg1_x * w_leg2_y));
+  const double rho_leg3 = 0.5 * (inv_l2_leg1 * (w_leg3_z * w_leg3_z + w_leg3_x * w_leg3_x + w_leg3_y * w_leg3_y)) - 0.5;
+  const double K_leg3_v_x = w_leg3_x * inv_l2_leg1;
+  const double K_leg3_v_y = w_leg3_y * inv_l2_leg1;
+  const double K_leg3_v_z = w_leg3_z * inv_l2_leg1;
+  const double K_leg3_theta_dot = inv_l2_leg1 * (r_leg1_y * w_leg3_x - r_leg1_x * w_leg3_y);
+  const double rho_leg4 = 0.5 * (inv_l2_leg1 * (w_leg4_x * w_leg4_x + w_leg4_z * w_leg4_z + w_leg4_y * w_leg4_y)) - 0.5;
+  const double K_leg4_v_x = w_leg4_x * inv_l2_leg1;
+  const double K_leg4_v_y = w_leg4_y * inv_l2_leg1;
+  const double K_leg4_v_z = w_leg4_z * inv_l2_leg1;
+  const double K_leg4_theta_dot = -(inv_l2_leg1 * (r_leg1_x * w_leg4_y - r_leg1_y * w_leg4_x));
+  // --- outputs ---
+  K[0] = K_leg1_v_x;  // closure of p1 / d v_x
+  K[1] = K_leg1_v_y;  // closure of p1 / d v_y
+  K[2] = K_leg1_v_z;  // closure of p1 / d v_z
+  K[3] = K_leg1_theta_dot;  // closure of p1 / d theta_dot
+  K[4] = K_leg2_v_x;  // closure of p2 / d v_x
+  K[5] = K_leg2_v_y;  // closure of p2 / d v_y
+  K[6] = K_leg2_v_z;  // closure of p2 / d v_z
+  K[7] = K_leg2_theta_dot;  // closure of p2 / d theta_dot
+  K[8] = K_leg3_v_x;  // closure of p3 / d v_x
+  K[9] = K_leg3_v_y;  // closure of p3 / d v_y
+  K[10] = K_leg3_v_z;  // closure of p3 / d v_z
+  K[11] = K_leg3_theta_dot;  // closure of p3 / d theta_dot
+  K[12] = K_leg4_v_x;  // closure of p4 / d v_x
+  K[13] = K_leg4_v_y;  // closure of p4 / d v_y
+  K[14] = K_leg4_v_z;  // closure of p4 / d v_z
+  K[15] = K_leg4_theta_dot;  // closure of p4 / d theta_dot
+  rho[0] = rho_leg1;  // closure of p1
+  rho[1] = rho_leg2;  // closure of p2
+  rho[2] = rho_leg3;  // closure of p3
+  rho[3] = rho_leg4;  // closure of p4
+}
+
+static void fj_update(const double* pose, const double* delta, const Params& p, double* pose_next) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double x_nacelle_x = pose[3];
+  const double x_nacelle_y = pose[4];
+  const double x_nacelle_z = pose[5];
+  const double delta_v_x = delta[0];
+  const double delta_v_y = delta[1];
+  const double delta_v_z = delta[2];
+  const double delta_theta_dot = delta[3];
+  // --- Newton update: p + delta_v; R turned by Cayley(delta_omega), x about z ---
+  const double t0 = delta_theta_dot * delta_theta_dot;
+  const double inv_1_h2 = 4.0 / (t0 + 4.0);
+  const double t1 = t0 - 4.0;
+  // --- outputs ---
+  pose_next[0] = p_x + delta_v_x;  // p_x
+  pose_next[1] = p_y + delta_v_y;  // p_y
+  pose_next[2] = p_z + delta_v_z;  // p_z
+  pose_next[3] = -(inv_1_h2 * (x_nacelle_x * t1) * 0.25 + inv_1_h2 * (delta_theta_dot * x_nacelle_y));  // x_nacelle_x
+  pose_next[4] = inv_1_h2 * (delta_theta_dot * x_nacelle_x) - 0.25 * (inv_1_h2 * (t1 * x_nacelle_y));  // x_nacelle_y
+  pose_next[5] = -(0.25 * (inv_1_h2 * (t1 * x_nacelle_z)));  // x_nacelle_z
+}
+
+static void fj_velocity(const double* pose, const double* q, const double* qd, const double* joint_points,
+                        const Params& p, double* b) noexcept {
+  (void)q;
+  (void)qd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double x_nacelle_x = pose[3];
+  const double x_nacelle_y = pose[4];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  const double Pd_leg4_x = joint_points[30];
+  const double Pd_leg4_y = joint_points[31];
+  const double Pd_leg4_z = joint_points[32];
+  // --- velocity equations K X_dot + b = 0 ---
+  const double r_leg1_x = x_nacelle_x * p.Ln * 0.5;
+  const double r_leg1_y = 0.5 * (x_nacelle_y * p.Ln);
+  const double tip_leg2_x = r_leg1_x + p_x;
+  const double tip_leg1_x = tip_leg2_x + 0.06;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double tip_leg2_y = 0.06 + tip_leg1_y;
+  const double tip_leg4_x = p_x - r_leg1_x;
+  const double tip_leg3_x = tip_leg4_x - 0.06;
+  const double tip_leg3_y = p_y - r_leg1_y;
+  const double tip_leg4_y = tip_leg3_y - 0.06;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double w_leg4_x = tip_leg4_x - P_leg4_x;
+  const double w_leg4_y = tip_leg4_y - P_leg4_y;
+  const double w_leg4_z = p_z - P_leg4_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double b_v_leg1 = -(inv_l2_leg1 * (w_leg1_x * Pd_leg1_x + w_leg1_y * Pd_leg1_y + w_leg1_z * Pd_leg1_z));
+  const double b_v_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pd_leg2_y + w_leg2_z * Pd_leg2_z + w_leg2_x * Pd_leg2_x));
+  const double b_v_leg3 = -(inv_l2_leg1 * (w_leg3_z * Pd_leg3_z + w_leg3_x * Pd_leg3_x + w_leg3_y * Pd_leg3_y));
+  const double b_v_leg4 = -(inv_l2_leg1 * (w_leg4_z * Pd_leg4_z + w_leg4_x * Pd_leg4_x + w_leg4_y * Pd_leg4_y));
+  // --- outputs ---
+  b[0] = b_v_leg1;  // closure of p1
+  b[1] = b_v_leg2;  // closure of p2
+  b[2] = b_v_leg3;  // closure of p3
+  b[3] = b_v_leg4;  // closure of p4
+}
+
+static void fj_acceleration(const double* pose, const double* q, const double* qd, const double* qdd,
+                            const double* joint_points, const double* xdot, const Params& p,
+                            double* b) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double x_nacelle_x = pose[3];
+  const double x_nacelle_y = pose[4];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double Pdd_leg1_x = joint_points[6];
+  const double Pdd_leg1_y = joint_points[7];
+  const double Pdd_leg1_z = joint_points[8];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double Pdd_leg2_x = joint_points[15];
+  const double Pdd_leg2_y = joint_points[16];
+  const double Pdd_leg2_z = joint_points[17];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double Pdd_leg3_x = joint_points[24];
+  const double Pdd_leg3_y = joint_points[25];
+  const double Pdd_leg3_z = joint_points[26];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  const double Pd_leg4_x = joint_points[30];
+  const double Pd_leg4_y = joint_points[31];
+  const double Pd_leg4_z = joint_points[32];
+  const double Pdd_leg4_x = joint_points[33];
+  const double Pdd_leg4_y = joint_points[34];
+  const double Pdd_leg4_z = joint_points[35];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  const double X_dot_theta_dot = xdot[3];
+  // --- acceleration equations K X_ddot + b = 0 ---
+  const double r_leg1_x = x_nacelle_x * p.Ln * 0.5;
+  const double r_leg1_y = 0.5 * (x_nacelle_y * p.Ln);
+  const double tip_leg2_x = r_leg1_x + p_x;
+  const double tip_leg1_x = tip_leg2_x + 0.06;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double tip_leg2_y = 0.06 + tip_leg1_y;
+  const double tip_leg4_x = p_x - r_leg1_x;
+  const double tip_leg3_x = tip_leg4_x - 0.06;
+  const double tip_leg3_y = p_y - r_leg1_y;
+  const double tip_leg4_y = tip_leg3_y - 0.06;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double w_leg4_x = tip_leg4_x - P_leg4_x;
+  const double w_leg4_y = tip_leg4_y - P_leg4_y;
+  const double w_leg4_z = p_z - P_leg4_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double t0 = r_leg1_y * X_dot_theta_dot;
+  const double w_dot_leg1_x = X_dot_v_x - (Pd_leg1_x + t0);
+  const double t1 = r_leg1_x * X_dot_theta_dot;
+  const double w_dot_leg1_y = X_dot_v_y - (Pd_leg1_y - t1);
+  const double w_dot_leg1_z = X_dot_v_z - Pd_leg1_z;
+  const double t2 = X_dot_theta_dot * X_dot_theta_dot;
+  const double t3 = r_leg1_x * t2;
+  const double t4 = r_leg1_y * t2;
+  const double b_a_leg1 = inv_l2_leg1 * (w_dot_leg1_z * w_dot_leg1_z + w_dot_leg1_x * w_dot_leg1_x - w_leg1_z * Pdd_leg1_z - w_leg1_x * (t3 + Pdd_leg1_x) + w_dot_leg1_y * w_dot_leg1_y - w_leg1_y * (t4 + Pdd_leg1_y));
+  const double w_dot_leg2_x = X_dot_v_x - (t0 + Pd_leg2_x);
+  const double w_dot_leg2_y = X_dot_v_y - (Pd_leg2_y - t1);
+  const double w_dot_leg2_z = X_dot_v_z - Pd_leg2_z;
+  const double b_a_leg2 = -(inv_l2_leg1 * (w_leg2_y * (t4 + Pdd_leg2_y) - w_dot_leg2_x * w_dot_leg2_x - w_dot_leg2_y * w_dot_leg2_y + w_leg2_x * (t3 + Pdd_leg2_x) - w_dot_leg2_z * w_dot_leg2_z + w_leg2_z * Pdd_leg2_z));
+  const double w_dot_leg3_x = X_dot_v_x - (Pd_leg3_x - t0);
+  const double w_dot_leg3_y = X_dot_v_y - (t1 + Pd_leg3_y);
+  const double w_dot_leg3_z = X_dot_v_z - Pd_leg3_z;
+  const double b_a_leg3 = inv_l2_leg1 * (w_dot_leg3_x * w_dot_leg3_x - w_leg3_y * (Pdd_leg3_y - t4) - w_leg3_z * Pdd_leg3_z - w_leg3_x * (Pdd_leg3_x - t3) + w_dot_leg3_z * w_dot_leg3_z + w_dot_leg3_y * w_dot_leg3_y);
+  const double w_dot_leg4_x = X_dot_v_x - (Pd_leg4_x - t0);
+  const double w_dot_leg4_y = X_dot_v_y - (t1 + Pd_leg4_y);
+  const double w_dot_leg4_z = X_dot_v_z - Pd_leg4_z;
+  const double b_a_leg4 = -(inv_l2_leg1 * (w_leg4_x * (Pdd_leg4_x - t3) + w_leg4_y * (Pdd_leg4_y - t4) - w_dot_leg4_x * w_dot_leg4_x - w_dot_leg4_y * w_dot_leg4_y - w_dot_leg4_z * w_dot_leg4_z + w_leg4_z * Pdd_leg4_z));
+  // --- outputs ---
+  b[0] = b_a_leg1;  // closure of p1
+  b[1] = b_a_leg2;  // closure of p2
+  b[2] = b_a_leg3;  // closure of p3
+  b[3] = b_a_leg4;  // closure of p4
+}
+
+static Status fj_finish(const double* pose, const double* q, const double* joint_points, const double* xdot,
+                        const double* xddot, const Params& p, double* s, double* sd, double* sdd) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double x_nacelle_x = pose[3];
+  const double x_nacelle_y = pose[4];
+  const double x_nacelle_z = pose[5];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  const double P_leg4_z = joint_points[29];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  const double X_dot_theta_dot = xdot[3];
+  const double X_ddot_v_x = xddot[0];
+  const double X_ddot_v_y = xddot[1];
+  const double X_ddot_v_z = xddot[2];
+  const double X_ddot_theta_dot = xddot[3];
+  // --- every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double xd_nacelle_x = -(x_nacelle_y * X_dot_theta_dot);
+  const double xd_nacelle_y = X_dot_theta_dot * x_nacelle_x;
+  const double t0 = X_dot_theta_dot * X_dot_theta_dot;
+  const double xdd_nacelle_x = -(x_nacelle_y * X_ddot_theta_dot + x_nacelle_x * t0);
+  const double xdd_nacelle_y = x_nacelle_x * X_ddot_theta_dot - x_nacelle_y * t0;
+  const double r_leg1_x = x_nacelle_x * p.Ln * 0.5;
+  const double r_leg1_y = 0.5 * (x_nacelle_y * p.Ln);
+  const double tip_leg2_x = r_leg1_x + p_x;
+  const double tip_leg1_x = tip_leg2_x + 0.06;
+  const double tip_leg1_y = r_leg1_y + p_y;
+  const double t1 = X_dot_theta_dot * r_leg1_y;
+  const double v_tip_leg1_x = X_dot_v_x - t1;
+  const double t2 = X_dot_theta_dot * r_leg1_x;
+  const double v_tip_leg1_y = t2 + X_dot_v_y;
+  const double tip_leg2_y = 0.06 + tip_leg1_y;
+  const double tip_leg4_x = p_x - r_leg1_x;
+  const double tip_leg3_x = tip_leg4_x - 0.06;
+  const double tip_leg3_y = p_y - r_leg1_y;
+  const double v_tip_leg3_x = t1 + X_dot_v_x;
+  const double v_tip_leg3_y = X_dot_v_y - t2;
+  const double tip_leg4_y = tip_leg3_y - 0.06;
+  const double t3 = (2476979795053773.0 - P_leg1_x * 9007199254740992.0) * 1.1102230246251565e-16 / p.lp;
+  const double x_p1_x = -t3;
+  const double x_p1_y = P_leg1_y / p.lp;
+  const double x_p1_z = P_leg1_z / p.lp;
+  const double t4 = (P_leg1_x - tip_leg1_x) / p.la;
+  const double x_a1_x = -t4;
+  const double t5 = (P_leg1_y - tip_leg1_y) / p.la;
+  const double x_a1_y = -t5;
+  const double x_a1_z = (p_z - P_leg1_z) / p.la;
+  const double x_p2_x = P_leg2_x / p.lp;
+  const double x_p2_y = 1.1102230246251565e-16 * (9007199254740992.0 * P_leg2_y - 2476979795053773.0) / p.lp;
+  const double x_p2_z = P_leg2_z / p.lp;
+  const double t6 = (P_leg2_x - tip_leg2_x) / p.la;
+  const double x_a2_x = -t6;
+  const double t7 = (P_leg2_y - tip_leg2_y) / p.la;
+  const double x_a2_y = -t7;
+  const double x_a2_z = (p_z - P_leg2_z) / p.la;
+  const double x_p3_x = 1.1102230246251565e-16 * (2476979795053773.0 + 9007199254740992.0 * P_leg3_x) / p.lp;
+  const double x_p3_y = P_leg3_y / p.lp;
+  const double x_p3_z = P_leg3_z / p.lp;
+  const double t8 = (P_leg3_x - tip_leg3_x) / p.la;
+  const double x_a3_x = -t8;
+  const double t9 = (P_leg3_y - tip_leg3_y) / p.la;
+  const double x_a3_y = -t9;
+  const double x_a3_z = (p_z - P_leg3_z) / p.la;
+  const double x_p4_x = P_leg4_x / p.lp;
+  const double x_p4_y = 1.1102230246251565e-16 * (2476979795053773.0 + 9007199254740992.0 * P_leg4_y) / p.lp;
+  const double x_p4_z = P_leg4_z / p.lp;
+  const double x_a4_x = (tip_leg4_x - P_leg4_x) / p.la;
+  const double x_a4_y = (tip_leg4_y - P_leg4_y) / p.la;
+  const double x_a4_z = (p_z - P_leg4_z) / p.la;
+  const double kappa_hat_leg1 = t3 * x_a1_z - x_p1_z * t4;
+  const double kappa_leg1 = p.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double t10 = x_p2_z * t7 + x_p2_y * x_a2_z;
+  const double t11 = p.lp * t10;
+  if (!(t10 * t10 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_z + x_p3_z * t8;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_a3 . y_p3| < 1e-9
+  const double kappa_hat_leg4 = x_p4_y * x_a4_z - x_p4_z * x_a4_y;
+  const double kappa_leg4 = p.lp * kappa_hat_leg4;
+  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg4: |x_a4 . y_p4| < 1e-9
+  const double u_leg1 = (x_a1_z * X_dot_v_z - v_tip_leg1_y * t5 - v_tip_leg1_x * t4) / kappa_leg1;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t12 = p.lp * x_p1_z;
+  const double t13 = inv_d_a1 * (u_leg1 * t12 - v_tip_leg1_x);
+  const double xd_a1_x = -t13;
+  const double xd_a1_y = v_tip_leg1_y * inv_d_a1;
+  const double t14 = p.lp * t3;
+  const double xd_a1_z = inv_d_a1 * (X_dot_v_z - u_leg1 * t14);
+  const double xd_p1_x = x_p1_z * u_leg1;
+  const double xd_p1_z = t3 * u_leg1;
+  const double t15 = (x_a2_z * X_dot_v_z - v_tip_leg1_y * t7 - v_tip_leg1_x * t6) / t11;
+  const double xd_a2_x = v_tip_leg1_x * inv_d_a1;
+  const double t16 = p.lp * x_p2_z;
+  const double xd_a2_y = inv_d_a1 * (v_tip_leg1_y + t15 * t16);
+  const double t17 = p.lp * x_p2_y;
+  const double xd_a2_z = inv_d_a1 * (X_dot_v_z - t15 * t17);
+  const double t18 = x_p2_z * t15;
+  const double xd_p2_y = -t18;
+  const double xd_p2_z = x_p2_y * t15;
+  const double u_leg3 = (x_a3_z * X_dot_v_z - (v_tip_leg3_y * t9 + v_tip_leg3_x * t8)) / kappa_leg3;
+  const double t19 = p.lp * x_p3_z;
+  const double xd_a3_x = inv_d_a1 * (v_tip_leg3_x + u_leg3 * t19);
+  const double xd_a3_y = v_tip_leg3_y * inv_d_a1;
+  const double t20 = p.lp * x_p3_x;
+  const double t21 = inv_d_a1 * (u_leg3 * t20 - X_dot_v_z);
+  const double xd_a3_z = -t21;
+  const double t22 = x_p3_z * u_leg3;
+  const double xd_p3_x = -t22;
+  const double xd_p3_z = x_p3_x * u_leg3;
+  const double u_leg4 = (v_tip_leg3_x * x_a4_x + x_a4_z * X_dot_v_z + v_tip_leg3_y * x_a4_y) / kappa_leg4;
+  const double xd_a4_x = v_tip_leg3_x * inv_d_a1;
+  const double t23 = p.lp * x_p4_z;
+  const double xd_a4_y = inv_d_a1 * (v_tip_leg3_y + u_leg4 * t23);
+  const double t24 = p.lp * x_p4_y;
+  const double t25 = inv_d_a1 * (u_leg4 * t24 - X_dot_v_z);
+  const double xd_a4_z = -t25;
+  const double t26 = x_p4_z * u_leg4;
+  const double xd_p4_y = -t26;
+  const double xd_p4_z = x_p4_y * u_leg4;
+  const double t27 = X_ddot_theta_dot * r_leg1_y;
+  const double t28 = t0 * r_leg1_x;
+  const double acc_tip_leg1_x = X_ddot_v_x - (t27 + t28);
+  const double t29 = t0 * r_leg1_y;
+  const double t30 = X_ddot_theta_dot * r_leg1_x;
+  const double acc_tip_leg1_y = t30 - (t29 - X_ddot_v_y);
+  const double xd2_p1 = xd_p1_x * xd_p1_x + xd_p1_z * xd_p1_z;
+  const double a_rel_leg1_x = acc_tip_leg1_x - t14 * xd2_p1;
+  const double a_rel_leg1_y = acc_tip_leg1_y + xd2_p1 * (p.lp * x_p1_y);
+  const double a_rel_leg1_z = t12 * xd2_p1 + X_ddot_v_z;
+  const double xd2_a1 = xd_a1_y * xd_a1_y + xd_a1_z * xd_a1_z + t13 * t13;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_z * a_rel_leg1_z - t5 * a_rel_leg1_y + p.la * xd2_a1 - t4 * a_rel_leg1_x);
+  const double xdd_a1_x = -(inv_d_a1 * (t12 * udd_leg1 - a_rel_leg1_x));
+  const double xdd_a1_y = inv_d_a1 * a_rel_leg1_y;
+  const double xdd_a1_z = inv_d_a1 * (a_rel_leg1_z - t14 * udd_leg1);
+  const double xdd_p1_x = x_p1_z * udd_leg1 + t3 * xd2_p1;
+  const double xdd_p1_y = -(x_p1_y * xd2_p1);
+  const double xdd_p1_z = t3 * udd_leg1 - x_p1_z * xd2_p1;
+  const double xd2_p2 = t18 * t18 + xd_p2_z * xd_p2_z;
+  const double a_rel_leg2_x = acc_tip_leg1_x + xd2_p2 * (p.lp * x_p2_x);
+  const double a_rel_leg2_y = acc_tip_leg1_y + t17 * xd2_p2;
+  const double a_rel_leg2_z = X_ddot_v_z + t16 * xd2_p2;
+  const double xd2_a2 = xd_a2_y * xd_a2_y + xd_a2_x * xd_a2_x + xd_a2_z * xd_a2_z;
+  const double t31 = 1.0 / t11 * (x_a2_z * a_rel_leg2_z - (t6 * a_rel_leg2_x + t7 * a_rel_leg2_y) + p.la * xd2_a2);
+  const double xdd_a2_x = inv_d_a1 * a_rel_leg2_x;
+  const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y + t16 * t31);
+  const double xdd_a2_z = inv_d_a1 * (a_rel_leg2_z - t17 * t31);
+  const double xdd_p2_x = -(x_p2_x * xd2_p2);
+  const double xdd_p2_y = -(x_p2_z * t31 + x_p2_y * xd2_p2);
+  const double xdd_p2_z = x_p2_y * t31 - x_p2_z * xd2_p2;
+  const double acc_tip_leg3_x = t28 + (t27 + X_ddot_v_x);
+  const double acc_tip_leg3_y = X_ddot_v_y - (t30 - t29);
+  const double xd2_p3 = xd_p3_z * xd_p3_z + t22 * t22;
+  const double a_rel_leg3_x = acc_tip_leg3_x + t20 * xd2_p3;
+  const double a_rel_leg3_y = acc_tip_leg3_y + xd2_p3 * (p.lp * x_p3_y);
+  const double a_rel_leg3_z = X_ddot_v_z + t19 * xd2_p3;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_y * xd_a3_y + t21 * t21;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (x_a3_z * a_rel_leg3_z + p.la * xd2_a3 - t9 * a_rel_leg3_y - t8 * a_rel_leg3_x);
+  const double xdd_a3_x = inv_d_a1 * (a_rel_leg3_x + t19 * udd_leg3);
+  const double xdd_a3_y = inv_d_a1 * a_rel_leg3_y;
+  const double xdd_a3_z = -(inv_d_a1 * (t20 * udd_leg3 - a_rel_leg3_z));
+  const double xdd_p3_x = -(x_p3_z * udd_leg3 + x_p3_x * xd2_p3);
+  const double xdd_p3_y = -(x_p3_y * xd2_p3);
+  const double xdd_p3_z = x_p3_x * udd_leg3 - x_p3_z * xd2_p3;
+  const double xd2_p4 = t26 * t26 + xd_p4_z * xd_p4_z;
+  const double a_rel_leg4_x = acc_tip_leg3_x + xd2_p4 * (p.lp * x_p4_x);
+  const double a_rel_leg4_y = acc_tip_leg3_y + t24 * xd2_p4;
+  const double a_rel_leg4_z = X_ddot_v_z + t23 * xd2_p4;
+  const double xd2_a4 = t25 * t25 + xd_a4_x * xd_a4_x + xd_a4_y * xd_a4_y;
+  const double inv_kappa_leg4 = 1.0 / kappa_leg4;
+  const double udd_leg4 = inv_kappa_leg4 * (x_a4_x * a_rel_leg4_x + x_a4_y * a_rel_leg4_y + p.la * xd2_a4 + x_a4_z * a_rel_leg4_z);
+  const double xdd_a4_x = inv_d_a1 * a_rel_leg4_x;
+  const double xdd_a4_y = inv_d_a1 * (a_rel_leg4_y + t23 * udd_leg4);
+  const double xdd_a4_z = inv_d_a1 * (a_rel_leg4_z - t24 * udd_leg4);
+  const double xdd_p4_x = -(x_p4_x * xd2_p4);
+  const double xdd_p4_y = -(x_p4_y * xd2_p4 + x_p4_z * udd_leg4);
+  const double xdd_p4_z = x_p4_y * udd_leg4 - x_p4_z * xd2_p4;
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = x_p1_y;  // p1.x[1]
+  s[2] = x_p1_z;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = x_a1_z;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = x_p2_z;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = x_a2_z;  // a2.x[2]
+  s[12] = x_p3_x;  // p3.x[0]
+  s[13] = x_p3_y;  // p3.x[1]
+  s[14] = x_p3_z;  // p3.x[2]
+  s[15] = x_a3_x;  // a3.x[0]
+  s[16] = x_a3_y;  // a3.x[1]
+  s[17] = x_a3_z;  // a3.x[2]
+  s[18] = x_p4_x;  // p4.x[0]
+  s[19] = x_p4_y;  // p4.x[1]
+  s[20] = x_p4_z;  // p4.x[2]
+  s[21] = x_a4_x;  // a4.x[0]
+  s[22] = x_a4_y;  // a4.x[1]
+  s[23] = x_a4_z;  // a4.x[2]
+  s[24] = p_x;  // platform.p[0]
+  s[25] = p_y;  // platform.p[1]
+  s[26] = p_z;  // platform.p[2]
+  s[27] = x_nacelle_x;  // platform.x[0]
+  s[28] = x_nacelle_y;  // platform.x[1]
+  s[29] = x_nacelle_z;  // platform.x[2]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = 0.0;  // p1.x_dot[1]
+  sd[2] = xd_p1_z;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = xd_a1_z;  // a1.x_dot[2]
+  sd[6] = 0.0;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = xd_p2_z;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = xd_a2_z;  // a2.x_dot[2]
+  sd[12] = xd_p3_x;  // p3.x_dot[0]
+  sd[13] = 0.0;  // p3.x_dot[1]
+  sd[14] = xd_p3_z;  // p3.x_dot[2]
+  sd[15] = xd_a3_x;  // a3.x_dot[0]
+  sd[16] = xd_a3_y;  // a3.x_dot[1]
+  sd[17] = xd_a3_z;  // a3.x_dot[2]
+  sd[18] = 0.0;  // p4.x_dot[0]
+  sd[19] = xd_p4_y;  // p4.x_dot[1]
+  sd[20] = xd_p4_z;  // p4.x_dot[2]
+  sd[21] = xd_a4_x;  // a4.x_dot[0]
+  sd[22] = xd_a4_y;  // a4.x_dot[1]
+  sd[23] = xd_a4_z;  // a4.x_dot[2]
+  sd[24] = X_dot_v_x;  // platform.v[0]
+  sd[25] = X_dot_v_y;  // platform.v[1]
+  sd[26] = X_dot_v_z;  // platform.v[2]
+  sd[27] = xd_nacelle_x;  // platform.x_dot[0]
+  sd[28] = xd_nacelle_y;  // platform.x_dot[1]
+  sd[29] = 0.0;  // platform.x_dot[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = xdd_p1_z;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = xdd_a1_z;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = xdd_p2_z;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = xdd_a2_z;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = xdd_p3_z;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = xdd_a3_z;  // a3.x_ddot[2]
+  sdd[18] = xdd_p4_x;  // p4.x_ddot[0]
+  sdd[19] = xdd_p4_y;  // p4.x_ddot[1]
+  sdd[20] = xdd_p4_z;  // p4.x_ddot[2]
+  sdd[21] = xdd_a4_x;  // a4.x_ddot[0]
+  sdd[22] = xdd_a4_y;  // a4.x_ddot[1]
+  sdd[23] = xdd_a4_z;  // a4.x_ddot[2]
+  sdd[24] = X_ddot_v_x;  // platform.a[0]
+  sdd[25] = X_ddot_v_y;  // platform.a[1]
+  sdd[26] = X_ddot_v_z;  // platform.a[2]
+  sdd[27] = xdd_nacelle_x;  // platform.x_ddot[0]
+  sdd[28] = xdd_nacelle_y;  // platform.x_ddot[1]
+  sdd[29] = 0.0;  // platform.x_ddot[2]
+  return Status::ok;
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept {
+  // --- every input finite, else invalid_input ---
+  double input_sum = 0.0;
+  for (int i = 0; i < n_joints; ++i) input_sum += q[i] + qd[i] + qdd[i];
+  input_sum += p.g0 + p.lp + p.la + p.Ln + p.mp + p.ma + p.mpart + p.mc + p.mc2 + p.It + p.kt + p.Irot + p.fv + p.fc + p.fs + p.fn + p.fcn;
+  if (!(input_sum - input_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  // --- each leg's joint point from its joint coordinate (cos, sin of the joint angles) ---
+  double joint_points[kd_n_joint_points];
+  const Status points = fj_joint_points(q, qd, qdd, p, joint_points);
+  if (points != Status::ok) return kd_fail_state(s, sd, sdd, points);
+  // --- Newton on the closures rho_i = (|B_i - P_i|^2 - l_i^2) / (2 l_i^2), from the pose held in s ---
+  double pose[n_pose];
+  fj_guess(s, p, pose);
+  double pose_sum = 0.0;
+  for (int i = 0; i < n_pose; ++i) pose_sum += pose[i];
+  if (!(pose_sum - pose_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  double K[16], rho[4];
+  for (iterations = 0;; ++iterations) {
+    fj_closure(pose, q, joint_points, p, K, rho);
+    double residual = 0.0;
+    for (int i = 0; i < n_joints; ++i)
+      if (!(std::fabs(rho[i]) <= residual)) residual = std::fabs(rho[i]);  // NaN propagates
+    if (residual < from_joints_tolerance) break;
+    if (iterations == from_joints_max_iterations || !(residual < 1e300)) return kd_fail_state(s, sd, sdd, Status::not_converged);
+    double A[4][4], b[4];
+    for (int i = 0; i < 4; ++i) {
+      for (int c = 0; c < 4; ++c) A[i][c] = K[i * 4 + c];
+      b[i] = rho[i];
+    }
+    double delta[4];
+    if (!kd_lu_solve(A, b, delta)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+    fj_update(pose, delta, p, pose);
+  }
+  // --- rates: K X_dot + b_v = 0, then accelerations: K X_ddot + b_a = 0 (the closures differentiated) ---
+  double b_rates[4], xdot[4], xddot[4];
+  fj_velocity(pose, q, qd, joint_points, p, b_rates);
+  {
+    double A[4][4], b[4];
+    for (int i = 0; i < 4; ++i) {
+      for (int c = 0; c < 4; ++c) A[i][c] = K[i * 4 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xdot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  fj_acceleration(pose, q, qd, qdd, joint_points, xdot, p, b_rates);
+  {
+    double A[4][4], b[4];
+    for (int i = 0; i < 4; ++i) {
+      for (int c = 0; c < 4; ++c) A[i][c] = K[i * 4 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xddot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  // --- every element's state at the solution ---
+  return fj_finish(pose, q, joint_points, xdot, xddot, p, s, sd, sdd);
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept {
+  int iterations = 0;
+  return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
+}
+
 }  // namespace kedyn::quattro
 
 extern "C" int kedyn_quattro_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -3405,5 +4172,30 @@ extern "C" int kedyn_quattro_from_pose(const double* pose, const double* twist, 
     p.fcn = params[16];
   }
   return static_cast<int>(kedyn::quattro::from_pose(pose, twist, accel, p, s, sd, sdd));
+}
+
+extern "C" int kedyn_quattro_from_joints(const double* q, const double* qd, const double* qdd,
+                                         const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::quattro::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.Ln = params[3];
+    p.mp = params[4];
+    p.ma = params[5];
+    p.mpart = params[6];
+    p.mc = params[7];
+    p.mc2 = params[8];
+    p.It = params[9];
+    p.kt = params[10];
+    p.Irot = params[11];
+    p.fv = params[12];
+    p.fc = params[13];
+    p.fs = params[14];
+    p.fn = params[15];
+    p.fcn = params[16];
+  }
+  return static_cast<int>(kedyn::quattro::from_joints(q, qd, qdd, p, s, sd, sdd));
 }
 

@@ -28,6 +28,7 @@
 #define KEDYN_QUATTRO_N_DOF 4
 #define KEDYN_QUATTRO_N_POSE 6
 #define KEDYN_QUATTRO_N_TWIST 6
+#define KEDYN_QUATTRO_N_JOINTS 4
 
 /* Offsets into s (state). */
 #define KEDYN_QUATTRO_S_P1_X 0 /* size 3 */
@@ -75,6 +76,8 @@ int kedyn_quattro_fdm_wrench(const double* s, const double* sd, const double* ga
 int kedyn_quattro_jacobian(const double* s, const double* params, double* J) KEDYN_QUATTRO_NOEXCEPT;
 int kedyn_quattro_from_pose(const double* pose, const double* twist, const double* accel,
                             const double* params, double* s, double* sd, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
+                              double* s, double* sd, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -15,10 +15,61 @@ namespace kedyn::rrr3 {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
 inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+// x = -A^-1 b by LU with partial pivoting, fixed size (the loops unroll).
+// Returns false, x untouched, when A with unit-norm columns has |det| < threshold.
+template <int n>
+inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n], double* x) noexcept {
+  double scale2 = 1.0;  // prod_c |a_c|^2
+  for (int c = 0; c < n; ++c) {
+    double s = A[0][c] * A[0][c];
+    for (int r = 1; r < n; ++r) s += A[r][c] * A[r][c];
+    scale2 *= s;
+  }
+  double det = 1.0;
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int r = k + 1; r < n; ++r)
+      if (std::fabs(A[r][k]) > std::fabs(A[p][k])) p = r;
+    if (p != k) {
+      for (int c = k; c < n; ++c) {
+        const double t = A[k][c];
+        A[k][c] = A[p][c];
+        A[p][c] = t;
+      }
+      const double t = b[k];
+      b[k] = b[p];
+      b[p] = t;
+    }
+    if (A[k][k] == 0.0) return false;
+    det *= A[k][k];
+    const double inv = 1.0 / A[k][k];
+    A[k][k] = inv;
+    for (int r = k + 1; r < n; ++r) {
+      const double l = A[r][k] * inv;
+      for (int c = k + 1; c < n; ++c) A[r][c] -= l * A[k][c];
+      b[r] -= l * b[k];
+    }
+  }
+  if (!(det * det >= 1e-18 * scale2)) return false;
+  double y[n];
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
+    y[i] = s * A[i][i];
+  }
+  for (int i = 0; i < n; ++i) x[i] = -y[i];
+  return true;
+}
 // A non-ok status writes zeros, never NaN or Inf.
 inline Status kd_fail(double* out, int n, Status status) noexcept {
   for (int k = 0; k < n; ++k) out[k] = 0.0;
   return status;
+}
+// from_joints' joint points: P, P_dot, P_ddot of each leg.
+constexpr int kd_n_joint_points = 27;
+// from_joints' non-ok return: s, sd and sdd zeroed.
+inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
+  return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
 }
 }  // namespace
 
@@ -1779,6 +1830,652 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   return Status::ok;
 }
 
+static Status fj_joint_points(const double* q, const double* qd, const double* qdd, const Params& p,
+                              double* joint_points) noexcept {
+  // --- inputs ---
+  const double q_p1 = q[0];
+  const double q_p2 = q[1];
+  const double q_p3 = q[2];
+  const double qd_p1 = qd[0];
+  const double qd_p2 = qd[1];
+  const double qd_p3 = qd[2];
+  const double qdd_p1 = qdd[0];
+  const double qdd_p2 = qdd[1];
+  const double qdd_p3 = qdd[2];
+  // --- joint points P of the joint coordinates q: a revolute's x = cos q zero + sin q (z x zero) ---
+  const double cos_q_p1 = std::cos(q_p1);
+  const double sin_q_p1 = std::sin(q_p1);
+  const double x_p1_x = sin_q_p1 * 0.625 + cos_q_p1 * 0.7806247497997998;
+  const double x_p1_y = sin_q_p1 * 0.7806247497997998 - cos_q_p1 * 0.625;
+  const double P_leg1_x = x_p1_x * p.lp;
+  const double t0 = x_p1_y * p.lp;
+  const double P_leg1_y = 0.3 + t0;
+  const double Pd_leg1_x = -(t0 * qd_p1);
+  const double Pd_leg1_y = P_leg1_x * qd_p1;
+  const double t1 = p.lp * (qd_p1 * qd_p1);
+  const double Pdd_leg1_x = -(x_p1_x * t1 + t0 * qdd_p1);
+  const double Pdd_leg1_y = P_leg1_x * qdd_p1 - x_p1_y * t1;
+  const double cos_q_p2 = std::cos(q_p2);
+  const double sin_q_p2 = std::sin(q_p2);
+  const double x_p2_x = cos_q_p2 * 0.1509535024653763 - sin_q_p2 * 0.9885408641494977;
+  const double x_p2_y = cos_q_p2 * 0.9885408641494977 + sin_q_p2 * 0.1509535024653763;
+  const double t2 = p.lp * x_p2_x;
+  const double P_leg2_x = t2 - 0.259807621135332;
+  const double t3 = p.lp * x_p2_y;
+  const double P_leg2_y = t3 - 0.15;
+  const double Pd_leg2_x = -(t3 * qd_p2);
+  const double Pd_leg2_y = t2 * qd_p2;
+  const double t4 = qd_p2 * qd_p2;
+  const double Pdd_leg2_x = -(t3 * qdd_p2 + t2 * t4);
+  const double Pdd_leg2_y = t2 * qdd_p2 - t3 * t4;
+  const double cos_q_p3 = std::cos(q_p3);
+  const double sin_q_p3 = std::sin(q_p3);
+  const double x_p3_x = sin_q_p3 * 0.36354086414949777 - cos_q_p3 * 0.9315782522651741;
+  const double t5 = p.lp * x_p3_x;
+  const double P_leg3_x = 0.259807621135332 + t5;
+  const double t6 = p.lp * (sin_q_p3 * 0.9315782522651741 + cos_q_p3 * 0.36354086414949777);
+  const double P_leg3_y = -(0.15 + t6);
+  const double Pd_leg3_x = t6 * qd_p3;
+  const double Pd_leg3_y = t5 * qd_p3;
+  const double t7 = qd_p3 * qd_p3;
+  const double Pdd_leg3_x = t6 * qdd_p3 - t5 * t7;
+  const double Pdd_leg3_y = t6 * t7 + t5 * qdd_p3;
+  // --- outputs ---
+  joint_points[0] = P_leg1_x;  // leg leg1 P_x
+  joint_points[1] = P_leg1_y;  // leg leg1 P_y
+  joint_points[2] = 0.0;  // leg leg1 P_z
+  joint_points[3] = Pd_leg1_x;  // leg leg1 P_dot_x
+  joint_points[4] = Pd_leg1_y;  // leg leg1 P_dot_y
+  joint_points[5] = 0.0;  // leg leg1 P_dot_z
+  joint_points[6] = Pdd_leg1_x;  // leg leg1 P_ddot_x
+  joint_points[7] = Pdd_leg1_y;  // leg leg1 P_ddot_y
+  joint_points[8] = 0.0;  // leg leg1 P_ddot_z
+  joint_points[9] = P_leg2_x;  // leg leg2 P_x
+  joint_points[10] = P_leg2_y;  // leg leg2 P_y
+  joint_points[11] = 0.0;  // leg leg2 P_z
+  joint_points[12] = Pd_leg2_x;  // leg leg2 P_dot_x
+  joint_points[13] = Pd_leg2_y;  // leg leg2 P_dot_y
+  joint_points[14] = 0.0;  // leg leg2 P_dot_z
+  joint_points[15] = Pdd_leg2_x;  // leg leg2 P_ddot_x
+  joint_points[16] = Pdd_leg2_y;  // leg leg2 P_ddot_y
+  joint_points[17] = 0.0;  // leg leg2 P_ddot_z
+  joint_points[18] = P_leg3_x;  // leg leg3 P_x
+  joint_points[19] = P_leg3_y;  // leg leg3 P_y
+  joint_points[20] = 0.0;  // leg leg3 P_z
+  joint_points[21] = Pd_leg3_x;  // leg leg3 P_dot_x
+  joint_points[22] = Pd_leg3_y;  // leg leg3 P_dot_y
+  joint_points[23] = 0.0;  // leg leg3 P_dot_z
+  joint_points[24] = Pdd_leg3_x;  // leg leg3 P_ddot_x
+  joint_points[25] = Pdd_leg3_y;  // leg leg3 P_ddot_y
+  joint_points[26] = 0.0;  // leg leg3 P_ddot_z
+  return Status::ok;
+}
+
+static void fj_guess(const double* s, const Params& p, double* guess) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = s[18];
+  const double p_y = s[19];
+  const double p_z = s[20];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_02 = s[23];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  const double R_12 = s[26];
+  const double R_20 = s[27];
+  const double R_21 = s[28];
+  const double R_22 = s[29];
+  // --- outputs ---
+  guess[0] = p_x;  // p_x
+  guess[1] = p_y;  // p_y
+  guess[2] = p_z;  // p_z
+  guess[3] = R_00;  // R_00
+  guess[4] = R_01;  // R_01
+  guess[5] = R_02;  // R_02
+  guess[6] = R_10;  // R_10
+  guess[7] = R_11;  // R_11
+  guess[8] = R_12;  // R_12
+  guess[9] = R_20;  // R_20
+  guess[10] = R_21;  // R_21
+  guess[11] = R_22;  // R_22
+}
+
+static void fj_closure(const double* pose, const double* q, const double* joint_points, const Params& p,
+                       double* K, double* rho) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  // --- closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K ---
+  const double t0 = R_01 * 0.025;
+  const double t1 = R_00 * 0.0433012701892219;
+  const double t2 = t0 + t1;
+  const double t3 = 0.025 * R_11;
+  const double t4 = 0.0433012701892219 * R_10;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t1 - t0;
+  const double r_leg3_y = t4 - t3;
+  const double tip_leg1_x = p_x + R_01 * 0.05;
+  const double tip_leg1_y = p_y + R_11 * 0.05;
+  const double tip_leg2_x = p_x - t2;
+  const double tip_leg2_y = p_y - t5;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double rho_leg1 = inv_l2_leg1 * (P_leg1_z * P_leg1_z + w_leg1_x * w_leg1_x + w_leg1_y * w_leg1_y) * 0.5 - 0.5;
+  const double K_leg1_v_x = w_leg1_x * inv_l2_leg1;
+  const double K_leg1_v_y = w_leg1_y * inv_l2_leg1;
+  const double K_leg1_omega_z = -(0.05 * (inv_l2_leg1 * (R_11 * w_leg1_x - R_01 * w_leg1_y)));
+  const double rho_leg2 = 0.5 * (inv_l2_leg1 * (P_leg2_z * P_leg2_z + w_leg2_y * w_leg2_y + w_leg2_x * w_leg2_x)) - 0.5;
+  const double K_leg2_v_x = w_leg2_x * inv_l2_leg1;
+  const double K_leg2_v_y = w_leg2_y * inv_l2_leg1;
+  const double K_leg2_omega_z = -(inv_l2_leg1 * (t2 * w_leg2_y - t5 * w_leg2_x));
+  const double rho_leg3 = 0.5 * (inv_l2_leg1 * (P_leg3_z * P_leg3_z + w_leg3_x * w_leg3_x + w_leg3_y * w_leg3_y)) - 0.5;
+  const double K_leg3_v_x = w_leg3_x * inv_l2_leg1;
+  const double K_leg3_v_y = w_leg3_y * inv_l2_leg1;
+  const double K_leg3_omega_z = inv_l2_leg1 * (r_leg3_x * w_leg3_y - r_leg3_y * w_leg3_x);
+  // --- outputs ---
+  K[0] = K_leg1_v_x;  // closure of p1 / d v_x
+  K[1] = K_leg1_v_y;  // closure of p1 / d v_y
+  K[2] = K_leg1_omega_z;  // closure of p1 / d omega_z
+  K[3] = K_leg2_v_x;  // closure of p2 / d v_x
+  K[4] = K_leg2_v_y;  // closure of p2 / d v_y
+  K[5] = K_leg2_omega_z;  // closure of p2 / d omega_z
+  K[6] = K_leg3_v_x;  // closure of p3 / d v_x
+  K[7] = K_leg3_v_y;  // closure of p3 / d v_y
+  K[8] = K_leg3_omega_z;  // closure of p3 / d omega_z
+  rho[0] = rho_leg1;  // closure of p1
+  rho[1] = rho_leg2;  // closure of p2
+  rho[2] = rho_leg3;  // closure of p3
+}
+
+static void fj_update(const double* pose, const double* delta, const Params& p, double* pose_next) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_02 = pose[5];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double R_12 = pose[8];
+  const double R_20 = pose[9];
+  const double R_21 = pose[10];
+  const double R_22 = pose[11];
+  const double delta_v_x = delta[0];
+  const double delta_v_y = delta[1];
+  const double delta_omega_z = delta[2];
+  // --- Newton update: p + delta_v; R turned by Cayley(delta_omega), x about z ---
+  const double t0 = delta_omega_z * delta_omega_z;
+  const double cayley_scale = 8.0 / (4.0 + t0);
+  const double R_col0_x = R_00 - cayley_scale * (delta_omega_z * R_10 * 2.0 + t0 * R_00) * 0.25;
+  const double R_col0_y = R_10 - 0.25 * (cayley_scale * (t0 * R_10 - 2.0 * (delta_omega_z * R_00)));
+  const double R_col1_x = R_01 - 0.25 * (cayley_scale * (t0 * R_01 + 2.0 * (delta_omega_z * R_11)));
+  const double R_col1_y = R_11 - 0.25 * (cayley_scale * (t0 * R_11 - 2.0 * (delta_omega_z * R_01)));
+  const double R_col2_x = R_02 - 0.25 * (cayley_scale * (2.0 * (delta_omega_z * R_12) + t0 * R_02));
+  const double R_col2_y = R_12 - 0.25 * (cayley_scale * (t0 * R_12 - 2.0 * (delta_omega_z * R_02)));
+  // --- outputs ---
+  pose_next[0] = p_x + delta_v_x;  // p_x
+  pose_next[1] = p_y + delta_v_y;  // p_y
+  pose_next[2] = p_z;  // p_z
+  pose_next[3] = R_col0_x;  // R_00
+  pose_next[4] = R_col1_x;  // R_01
+  pose_next[5] = R_col2_x;  // R_02
+  pose_next[6] = R_col0_y;  // R_10
+  pose_next[7] = R_col1_y;  // R_11
+  pose_next[8] = R_col2_y;  // R_12
+  pose_next[9] = R_20;  // R_20
+  pose_next[10] = R_21;  // R_21
+  pose_next[11] = R_22;  // R_22
+}
+
+static void fj_velocity(const double* pose, const double* q, const double* qd, const double* joint_points,
+                        const Params& p, double* b) noexcept {
+  (void)q;
+  (void)qd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  // --- velocity equations K X_dot + b = 0 ---
+  const double t0 = R_01 * 0.025;
+  const double t1 = R_00 * 0.0433012701892219;
+  const double t2 = 0.025 * R_11;
+  const double t3 = 0.0433012701892219 * R_10;
+  const double r_leg3_x = t1 - t0;
+  const double r_leg3_y = t3 - t2;
+  const double tip_leg1_x = p_x + R_01 * 0.05;
+  const double tip_leg1_y = p_y + R_11 * 0.05;
+  const double tip_leg2_x = p_x - (t0 + t1);
+  const double tip_leg2_y = p_y - (t2 + t3);
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double b_v_leg1 = inv_l2_leg1 * (P_leg1_z * Pd_leg1_z - w_leg1_x * Pd_leg1_x - w_leg1_y * Pd_leg1_y);
+  const double b_v_leg2 = inv_l2_leg1 * (Pd_leg2_z * P_leg2_z - w_leg2_y * Pd_leg2_y - w_leg2_x * Pd_leg2_x);
+  const double b_v_leg3 = inv_l2_leg1 * (Pd_leg3_z * P_leg3_z - w_leg3_x * Pd_leg3_x - w_leg3_y * Pd_leg3_y);
+  // --- outputs ---
+  b[0] = b_v_leg1;  // closure of p1
+  b[1] = b_v_leg2;  // closure of p2
+  b[2] = b_v_leg3;  // closure of p3
+}
+
+static void fj_acceleration(const double* pose, const double* q, const double* qd, const double* qdd,
+                            const double* joint_points, const double* xdot, const Params& p,
+                            double* b) noexcept {
+  (void)q;
+  (void)qd;
+  (void)qdd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double Pdd_leg1_x = joint_points[6];
+  const double Pdd_leg1_y = joint_points[7];
+  const double Pdd_leg1_z = joint_points[8];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double Pdd_leg2_x = joint_points[15];
+  const double Pdd_leg2_y = joint_points[16];
+  const double Pdd_leg2_z = joint_points[17];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double Pdd_leg3_x = joint_points[24];
+  const double Pdd_leg3_y = joint_points[25];
+  const double Pdd_leg3_z = joint_points[26];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_omega_z = xdot[2];
+  // --- acceleration equations K X_ddot + b = 0 ---
+  const double t0 = R_01 * 0.025;
+  const double t1 = R_00 * 0.0433012701892219;
+  const double t2 = t0 + t1;
+  const double t3 = 0.025 * R_11;
+  const double t4 = 0.0433012701892219 * R_10;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t1 - t0;
+  const double r_leg3_y = t4 - t3;
+  const double tip_leg1_x = p_x + R_01 * 0.05;
+  const double tip_leg1_y = p_y + R_11 * 0.05;
+  const double tip_leg2_x = p_x - t2;
+  const double tip_leg2_y = p_y - t5;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = tip_leg1_y - P_leg1_y;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg3_x = tip_leg3_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double w_dot_leg1_x = X_dot_v_x - (0.05 * (R_11 * X_dot_omega_z) + Pd_leg1_x);
+  const double w_dot_leg1_y = 0.05 * (R_01 * X_dot_omega_z) - Pd_leg1_y + X_dot_v_y;
+  const double t6 = X_dot_omega_z * X_dot_omega_z;
+  const double b_a_leg1 = -(inv_l2_leg1 * (w_leg1_x * (R_01 * t6 * 3602879701896397.0 + Pdd_leg1_x * 7.205759403792794e+16) - 7.205759403792794e+16 * (Pdd_leg1_z * P_leg1_z) - 7.205759403792794e+16 * (w_dot_leg1_x * w_dot_leg1_x) + w_leg1_y * (7.205759403792794e+16 * Pdd_leg1_y + 3602879701896397.0 * (R_11 * t6)) - 7.205759403792794e+16 * (w_dot_leg1_y * w_dot_leg1_y) - 7.205759403792794e+16 * (Pd_leg1_z * Pd_leg1_z)) * 1.3877787807814457e-17);
+  const double w_dot_leg2_x = X_dot_v_x - (Pd_leg2_x - t5 * X_dot_omega_z);
+  const double w_dot_leg2_y = X_dot_v_y - (t2 * X_dot_omega_z + Pd_leg2_y);
+  const double b_a_leg2 = inv_l2_leg1 * (w_dot_leg2_x * w_dot_leg2_x + w_dot_leg2_y * w_dot_leg2_y + Pdd_leg2_z * P_leg2_z + Pd_leg2_z * Pd_leg2_z - w_leg2_x * (Pdd_leg2_x - t2 * t6) - w_leg2_y * (Pdd_leg2_y - t5 * t6));
+  const double w_dot_leg3_x = X_dot_v_x - (Pd_leg3_x + r_leg3_y * X_dot_omega_z);
+  const double w_dot_leg3_y = X_dot_v_y + (r_leg3_x * X_dot_omega_z - Pd_leg3_y);
+  const double b_a_leg3 = inv_l2_leg1 * (w_dot_leg3_x * w_dot_leg3_x + P_leg3_z * Pdd_leg3_z + Pd_leg3_z * Pd_leg3_z - w_leg3_y * (r_leg3_y * t6 + Pdd_leg3_y) - w_leg3_x * (Pdd_leg3_x + r_leg3_x * t6) + w_dot_leg3_y * w_dot_leg3_y);
+  // --- outputs ---
+  b[0] = b_a_leg1;  // closure of p1
+  b[1] = b_a_leg2;  // closure of p2
+  b[2] = b_a_leg3;  // closure of p3
+}
+
+static Status fj_finish(const double* pose, const double* q, const double* joint_points, const double* xdot,
+                        const double* xddot, const Params& p, double* s, double* sd, double* sdd) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double R_00 = pose[3];
+  const double R_01 = pose[4];
+  const double R_10 = pose[6];
+  const double R_11 = pose[7];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_omega_z = xdot[2];
+  const double X_ddot_v_x = xddot[0];
+  const double X_ddot_v_y = xddot[1];
+  const double X_ddot_omega_z = xddot[2];
+  // --- every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double t0 = R_01 * 0.025;
+  const double t1 = R_00 * 0.0433012701892219;
+  const double t2 = t0 + t1;
+  const double t3 = 0.025 * R_11;
+  const double t4 = 0.0433012701892219 * R_10;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t1 - t0;
+  const double r_leg3_y = t4 - t3;
+  const double tip_leg1_x = p_x + R_01 * 0.05;
+  const double tip_leg1_y = p_y + R_11 * 0.05;
+  const double v_tip_leg1_x = X_dot_v_x - 0.05 * (R_11 * X_dot_omega_z);
+  const double v_tip_leg1_y = 0.05 * (R_01 * X_dot_omega_z) + X_dot_v_y;
+  const double tip_leg2_x = p_x - t2;
+  const double tip_leg2_y = p_y - t5;
+  const double v_tip_leg2_x = X_dot_v_x + t5 * X_dot_omega_z;
+  const double v_tip_leg2_y = X_dot_v_y - t2 * X_dot_omega_z;
+  const double tip_leg3_x = r_leg3_x + p_x;
+  const double tip_leg3_y = r_leg3_y + p_y;
+  const double v_tip_leg3_x = X_dot_v_x - r_leg3_y * X_dot_omega_z;
+  const double v_tip_leg3_y = X_dot_v_y + r_leg3_x * X_dot_omega_z;
+  const double x_p1_x = P_leg1_x / p.lp;
+  const double t6 = (5404319552844595.0 - P_leg1_y * 1.8014398509481984e+16) * 5.551115123125783e-17 / p.lp;
+  const double x_p1_y = -t6;
+  const double x_p1_z = P_leg1_z / p.lp;
+  const double t7 = (P_leg1_x - tip_leg1_x) / p.la;
+  const double x_a1_x = -t7;
+  const double t8 = (P_leg1_y - tip_leg1_y) / p.la;
+  const double x_a1_y = -t8;
+  const double x_p2_x = 5.551115123125783e-17 * (1.8014398509481984e+16 * P_leg2_x + 4680278022932385.0) / p.lp;
+  const double x_p2_y = (5404319552844595.0 + P_leg2_y * 3.602879701896397e+16) * 2.7755575615628914e-17 / p.lp;
+  const double x_p2_z = P_leg2_z / p.lp;
+  const double t9 = (P_leg2_x - tip_leg2_x) / p.la;
+  const double x_a2_x = -t9;
+  const double t10 = (P_leg2_y - tip_leg2_y) / p.la;
+  const double x_a2_y = -t10;
+  const double t11 = 5.551115123125783e-17 * (4680278022932385.0 - 1.8014398509481984e+16 * P_leg3_x) / p.lp;
+  const double x_p3_x = -t11;
+  const double x_p3_y = 2.7755575615628914e-17 * (5404319552844595.0 + 3.602879701896397e+16 * P_leg3_y) / p.lp;
+  const double x_p3_z = P_leg3_z / p.lp;
+  const double t12 = (P_leg3_x - tip_leg3_x) / p.la;
+  const double x_a3_x = -t12;
+  const double t13 = (P_leg3_y - tip_leg3_y) / p.la;
+  const double x_a3_y = -t13;
+  const double t14 = t6 * t7 + x_p1_x * t8;
+  const double t15 = p.lp * t14;
+  if (!(t14 * t14 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_y * t9 - x_p2_x * t10;
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_y * t12 + t11 * t13;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_a3 . y_p3| < 1e-9
+  const double u_leg1 = (v_tip_leg1_y * t8 + v_tip_leg1_x * t7) / t15;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t16 = p.lp * t6;
+  const double xd_a1_x = inv_d_a1 * (v_tip_leg1_x - u_leg1 * t16);
+  const double t17 = p.lp * x_p1_x;
+  const double t18 = inv_d_a1 * (u_leg1 * t17 - v_tip_leg1_y);
+  const double xd_a1_y = -t18;
+  const double xd_p1_x = t6 * u_leg1;
+  const double xd_p1_y = x_p1_x * u_leg1;
+  const double t19 = (v_tip_leg2_y * t10 + v_tip_leg2_x * t9) / kappa_leg2;
+  const double t20 = p.lp * x_p2_y;
+  const double xd_a2_x = inv_d_a1 * (v_tip_leg2_x - t19 * t20);
+  const double t21 = p.lp * x_p2_x;
+  const double xd_a2_y = inv_d_a1 * (v_tip_leg2_y + t19 * t21);
+  const double xd_p2_x = x_p2_y * t19;
+  const double t22 = x_p2_x * t19;
+  const double xd_p2_y = -t22;
+  const double t23 = (v_tip_leg3_y * t13 + v_tip_leg3_x * t12) / kappa_leg3;
+  const double t24 = p.lp * x_p3_y;
+  const double xd_a3_x = inv_d_a1 * (v_tip_leg3_x - t23 * t24);
+  const double t25 = p.lp * t11;
+  const double t26 = inv_d_a1 * (t23 * t25 - v_tip_leg3_y);
+  const double xd_a3_y = -t26;
+  const double xd_p3_x = x_p3_y * t23;
+  const double xd_p3_y = t11 * t23;
+  const double t27 = X_dot_omega_z * X_dot_omega_z;
+  const double acc_tip_leg1_y = 0.05 * (R_01 * X_ddot_omega_z) + X_ddot_v_y - 0.05 * (R_11 * t27);
+  const double xd2_p1 = xd_p1_x * xd_p1_x + xd_p1_y * xd_p1_y;
+  const double a_rel_leg1_x = t17 * xd2_p1 - (0.05 * (R_11 * X_ddot_omega_z) - X_ddot_v_x + 0.05 * (R_01 * t27));
+  const double a_rel_leg1_y = acc_tip_leg1_y - t16 * xd2_p1;
+  const double a_rel_leg1_z = xd2_p1 * (p.lp * x_p1_z);
+  const double xd2_a1 = t18 * t18 + xd_a1_x * xd_a1_x;
+  const double t28 = 1.0 / t15 * (p.la * xd2_a1 - (t8 * a_rel_leg1_y + P_leg1_z / p.la * a_rel_leg1_z) - t7 * a_rel_leg1_x);
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x + t16 * t28);
+  const double xdd_a1_y = inv_d_a1 * (a_rel_leg1_y + t17 * t28);
+  const double xdd_p1_x = -(t6 * t28 + x_p1_x * xd2_p1);
+  const double xdd_p1_y = t6 * xd2_p1 - x_p1_x * t28;
+  const double acc_tip_leg2_x = X_ddot_v_x + t2 * t27 + t5 * X_ddot_omega_z;
+  const double acc_tip_leg2_y = X_ddot_v_y - t2 * X_ddot_omega_z + t5 * t27;
+  const double xd2_p2 = t22 * t22 + xd_p2_x * xd_p2_x;
+  const double a_rel_leg2_x = acc_tip_leg2_x + t21 * xd2_p2;
+  const double a_rel_leg2_y = acc_tip_leg2_y + t20 * xd2_p2;
+  const double a_rel_leg2_z = xd2_p2 * (p.lp * x_p2_z);
+  const double xd2_a2 = xd_a2_y * xd_a2_y + xd_a2_x * xd_a2_x;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (p.la * xd2_a2 - (t9 * a_rel_leg2_x + t10 * a_rel_leg2_y + P_leg2_z / p.la * a_rel_leg2_z));
+  const double xdd_a2_x = inv_d_a1 * (a_rel_leg2_x + t20 * udd_leg2);
+  const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y - t21 * udd_leg2);
+  const double xdd_p2_x = -(x_p2_x * xd2_p2 + x_p2_y * udd_leg2);
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  const double acc_tip_leg3_y = X_ddot_v_y + (r_leg3_x * X_ddot_omega_z - r_leg3_y * t27);
+  const double xd2_p3 = xd_p3_x * xd_p3_x + xd_p3_y * xd_p3_y;
+  const double t29 = r_leg3_y * X_ddot_omega_z - X_ddot_v_x + r_leg3_x * t27 + t25 * xd2_p3;
+  const double a_rel_leg3_y = acc_tip_leg3_y + t24 * xd2_p3;
+  const double a_rel_leg3_z = xd2_p3 * (p.lp * x_p3_z);
+  const double xd2_a3 = xd_a3_x * xd_a3_x + t26 * t26;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (p.la * xd2_a3 - P_leg3_z / p.la * a_rel_leg3_z - t13 * a_rel_leg3_y + t12 * t29);
+  const double xdd_a3_x = inv_d_a1 * (t24 * udd_leg3 - t29);
+  const double xdd_a3_y = inv_d_a1 * (a_rel_leg3_y + t25 * udd_leg3);
+  const double xdd_p3_x = t11 * xd2_p3 - x_p3_y * udd_leg3;
+  const double xdd_p3_y = -(x_p3_y * xd2_p3 + t11 * udd_leg3);
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = x_p1_y;  // p1.x[1]
+  s[2] = 0.0;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = 0.0;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = 0.0;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = 0.0;  // a2.x[2]
+  s[12] = x_p3_x;  // p3.x[0]
+  s[13] = x_p3_y;  // p3.x[1]
+  s[14] = 0.0;  // p3.x[2]
+  s[15] = x_a3_x;  // a3.x[0]
+  s[16] = x_a3_y;  // a3.x[1]
+  s[17] = 0.0;  // a3.x[2]
+  s[18] = p_x;  // platform.p[0]
+  s[19] = p_y;  // platform.p[1]
+  s[20] = 0.0;  // platform.p[2]
+  s[21] = R_00;  // platform.R[0]
+  s[22] = R_01;  // platform.R[1]
+  s[23] = 0.0;  // platform.R[2]
+  s[24] = R_10;  // platform.R[3]
+  s[25] = R_11;  // platform.R[4]
+  s[26] = 0.0;  // platform.R[5]
+  s[27] = 0.0;  // platform.R[6]
+  s[28] = 0.0;  // platform.R[7]
+  s[29] = 1.0;  // platform.R[8]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = xd_p1_y;  // p1.x_dot[1]
+  sd[2] = 0.0;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = 0.0;  // a1.x_dot[2]
+  sd[6] = xd_p2_x;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = 0.0;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = 0.0;  // a2.x_dot[2]
+  sd[12] = xd_p3_x;  // p3.x_dot[0]
+  sd[13] = xd_p3_y;  // p3.x_dot[1]
+  sd[14] = 0.0;  // p3.x_dot[2]
+  sd[15] = xd_a3_x;  // a3.x_dot[0]
+  sd[16] = xd_a3_y;  // a3.x_dot[1]
+  sd[17] = 0.0;  // a3.x_dot[2]
+  sd[18] = X_dot_v_x;  // platform.v[0]
+  sd[19] = X_dot_v_y;  // platform.v[1]
+  sd[20] = 0.0;  // platform.v[2]
+  sd[21] = 0.0;  // platform.omega[0]
+  sd[22] = 0.0;  // platform.omega[1]
+  sd[23] = X_dot_omega_z;  // platform.omega[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = 0.0;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = 0.0;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = 0.0;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = 0.0;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = 0.0;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = 0.0;  // a3.x_ddot[2]
+  sdd[18] = X_ddot_v_x;  // platform.a[0]
+  sdd[19] = X_ddot_v_y;  // platform.a[1]
+  sdd[20] = 0.0;  // platform.a[2]
+  sdd[21] = 0.0;  // platform.alpha[0]
+  sdd[22] = 0.0;  // platform.alpha[1]
+  sdd[23] = X_ddot_omega_z;  // platform.alpha[2]
+  return Status::ok;
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept {
+  // --- every input finite, else invalid_input ---
+  double input_sum = 0.0;
+  for (int i = 0; i < n_joints; ++i) input_sum += q[i] + qd[i] + qdd[i];
+  input_sum += p.g0 + p.lp + p.la + p.mp + p.ma + p.mP + p.IP + p.Irot + p.fv + p.fc + p.fe + p.ft;
+  if (!(input_sum - input_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  // --- each leg's joint point from its joint coordinate (cos, sin of the joint angles) ---
+  double joint_points[kd_n_joint_points];
+  const Status points = fj_joint_points(q, qd, qdd, p, joint_points);
+  if (points != Status::ok) return kd_fail_state(s, sd, sdd, points);
+  // --- Newton on the closures rho_i = (|B_i - P_i|^2 - l_i^2) / (2 l_i^2), from the pose held in s ---
+  double pose[n_pose];
+  fj_guess(s, p, pose);
+  double pose_sum = 0.0;
+  for (int i = 0; i < n_pose; ++i) pose_sum += pose[i];
+  if (!(pose_sum - pose_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  double K[9], rho[3];
+  for (iterations = 0;; ++iterations) {
+    fj_closure(pose, q, joint_points, p, K, rho);
+    double residual = 0.0;
+    for (int i = 0; i < n_joints; ++i)
+      if (!(std::fabs(rho[i]) <= residual)) residual = std::fabs(rho[i]);  // NaN propagates
+    if (residual < from_joints_tolerance) break;
+    if (iterations == from_joints_max_iterations || !(residual < 1e300)) return kd_fail_state(s, sd, sdd, Status::not_converged);
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = rho[i];
+    }
+    double delta[3];
+    if (!kd_lu_solve(A, b, delta)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+    fj_update(pose, delta, p, pose);
+  }
+  // --- rates: K X_dot + b_v = 0, then accelerations: K X_ddot + b_a = 0 (the closures differentiated) ---
+  double b_rates[3], xdot[3], xddot[3];
+  fj_velocity(pose, q, qd, joint_points, p, b_rates);
+  {
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xdot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  fj_acceleration(pose, q, qd, qdd, joint_points, xdot, p, b_rates);
+  {
+    double A[3][3], b[3];
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) A[i][c] = K[i * 3 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xddot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  // --- every element's state at the solution ---
+  return fj_finish(pose, q, joint_points, xdot, xddot, p, s, sd, sdd);
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept {
+  int iterations = 0;
+  return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
+}
+
 }  // namespace kedyn::rrr3
 
 extern "C" int kedyn_rrr3_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -1938,5 +2635,25 @@ extern "C" int kedyn_rrr3_from_pose(const double* pose, const double* twist, con
     p.ft = params[11];
   }
   return static_cast<int>(kedyn::rrr3::from_pose(pose, twist, accel, p, s, sd, sdd));
+}
+
+extern "C" int kedyn_rrr3_from_joints(const double* q, const double* qd, const double* qdd,
+                                      const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::rrr3::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.IP = params[6];
+    p.Irot = params[7];
+    p.fv = params[8];
+    p.fc = params[9];
+    p.fe = params[10];
+    p.ft = params[11];
+  }
+  return static_cast<int>(kedyn::rrr3::from_joints(q, qd, qdd, p, s, sd, sdd));
 }
 

@@ -28,6 +28,7 @@
 #define KEDYN_RRR3_N_DOF 3
 #define KEDYN_RRR3_N_POSE 12
 #define KEDYN_RRR3_N_TWIST 6
+#define KEDYN_RRR3_N_JOINTS 3
 
 /* Offsets into s (state). */
 #define KEDYN_RRR3_S_P1_X 0 /* size 3 */
@@ -71,6 +72,8 @@ int kedyn_rrr3_fdm_wrench(const double* s, const double* sd, const double* gamma
 int kedyn_rrr3_jacobian(const double* s, const double* params, double* J) KEDYN_RRR3_NOEXCEPT;
 int kedyn_rrr3_from_pose(const double* pose, const double* twist, const double* accel, const double* params,
                          double* s, double* sd, double* sdd) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
+                           double* s, double* sd, double* sdd) KEDYN_RRR3_NOEXCEPT;
 
 #ifdef __cplusplus
 }

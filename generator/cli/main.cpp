@@ -161,6 +161,7 @@ int main(int argc, char** argv) {
     const std::string source = fs::path(robot_file).filename().string();
     const kedyn::Generated g = kedyn::generate(model, options, source);
     const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.slp("idm"), &g.slp("fdm"));
+    for (const auto& o : g.omitted) std::cerr << robot_file << ": warning: the kernel has no " << o << "\n";
     if (command == "report") {
       std::cout << g.report_md;
       return ok;

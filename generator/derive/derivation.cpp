@@ -51,8 +51,12 @@ std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOp
     }
     d->program.set_efforts(xdd, names);
   }
-  if (direction == Direction::from_pose) {
+  if (direction == Direction::from_pose || direction == Direction::fj_finish) {
     derive_from_pose(*d);
+    return d;
+  }
+  if (direction >= Direction::fj_joint_points) {
+    derive_from_joints_step(*d);
     return d;
   }
   derive_kinematics(*d);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "derive/layout.hpp"
@@ -80,7 +81,12 @@ struct PlatformState {
 //   accelerations  sdd from xdd (second-order kinematics)
 //   jacobian       J with q_dot = J X_dot, from s alone
 //   from_pose      (s, sd, sdd) from the platform's pose, twist and accel
-enum class Direction { inverse, forward, accelerations, jacobian, from_pose };
+//   fj_*           from_joints' internal steps (from_joints.cpp): the joint
+//                  points of q, the guess's pose, a leg's closure and its
+//                  Jacobian, the Newton update, the velocity and acceleration
+//                  equations, and (s, sd, sdd) of the solution
+enum class Direction { inverse, forward, accelerations, jacobian, from_pose,
+                       fj_joint_points, fj_guess, fj_closure, fj_update, fj_velocity, fj_acceleration, fj_finish };
 
 // What else a derivation takes in: the environment's wrench on the platform
 // (idm_wrench, fdm_wrench).
@@ -132,6 +138,29 @@ std::string twist_name(const Model& m, int r);
 
 // d.legs: each leg's first and last element in d.elements (file order).
 void add_leg_records(Derivation& d);
+// d.elements with their constant directions and lengths, then d.legs.
+void add_element_records(Derivation& d);
+
+// A leg's chain (constraints.cpp checks its structure): the element carrying
+// its rate (the last one for a strut), and the point where the moving part
+// begins plus every constant step after it.
+struct LegChain {
+  int rate = -1;
+  LegRate kind = LegRate::revolute;
+  Vec3 offset;  // base + sum of d_j x_j over the leg's constant elements (not the last)
+};
+LegChain leg_chain(const Derivation& d, int l);
+
+// A robot that a front end cannot serve (the generator leaves that function out).
+struct FrontEndUnavailable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+// The actuator (index in actuator order) on leg l's rate element, else FrontEndUnavailable.
+int leg_actuator(const Derivation& d, int l);
+
+// The platform's motion (d.platform) from the pose and the twist (or, for
+// fj_finish, X_dot), each leg's tip and tip velocity.
+void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3>& tip_velocities);
 
 void derive_kinematics(Derivation& d);              // velocities; accelerations too when inverse
 void derive_constraints(Derivation& d);
@@ -142,7 +171,8 @@ void derive_dynamic_coordinates(Derivation& d);
 void derive_solve(Derivation& d);
 void derive_state_residuals(Derivation& d);  // needs derive_kinematics
 void derive_jacobian(Derivation& d);         // needs derive_constraints
-void derive_from_pose(Derivation& d);        // the whole of from_pose
+void derive_from_pose(Derivation& d);        // the whole of from_pose, and fj_finish
+void derive_from_joints_step(Derivation& d); // the other fj_* directions
 
 // All stages in order. Throws RobotFileError for robots that do not fit.
 std::unique_ptr<Derivation> derive(const Model& m, Direction direction = Direction::inverse,

@@ -36,15 +36,28 @@ Vec3 pose_vec(const Derivation& d, int array, int offset) {
   return v;
 }
 
-// The platform's motion from the pose, twist and accel arrays, and every
-// leg's tip offset r (rotating with the platform or the nacelle's links).
+}  // namespace
+
+// The platform's motion from the pose, twist and accel arrays (from_joints'
+// last step: the rates from X_dot and X_ddot), and every leg's tip offset r
+// (rotating with the platform or the nacelle's links).
 void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3>& tip_velocities) {
   const Model& m = d.model;
   StageProgram& P = d.program;
   PlatformState& pf = d.platform;
+  const bool from_dof_rates = d.direction == Direction::fj_finish;
+  Vec3 dof_v = zero3(), dof_a = zero3(), dof_omega = zero3(), dof_alpha = zero3();
+  ex dof_theta_d = 0, dof_theta_dd = 0;
+  for (size_t c = 0; c < d.rows.size() && from_dof_rates; ++c) {
+    const int r = d.rows[c];
+    const ex xd = d.layout.xdot(static_cast<int>(c)), xdd = d.layout.xddot(static_cast<int>(c));
+    if (r == nacelle_row) dof_theta_d = xd, dof_theta_dd = xdd;
+    else if (r < 3) dof_v[r] = xd, dof_a[r] = xdd;
+    else dof_omega[r - 3] = xd, dof_alpha[r - 3] = xdd;
+  }
   pf.p = pose_vec(d, 0, 0);
-  pf.v = pose_vec(d, 1, 0);
-  pf.a = pose_vec(d, 2, 0);
+  pf.v = from_dof_rates ? dof_v : pose_vec(d, 1, 0);
+  pf.a = from_dof_rates ? dof_a : pose_vec(d, 2, 0);
   switch (m.platform.kind) {
     case PlatformKind::point:
     case PlatformKind::translating:
@@ -57,8 +70,8 @@ void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3
         }
       for (int k = 0; k < 3; ++k) {
         const bool kept = !m.planar() || k == m.plane_axis;
-        pf.omega[k] = kept ? ex(d.layout.twist(3 + k)) : ex(0);
-        pf.alpha[k] = kept ? ex(d.layout.accel(3 + k)) : ex(0);
+        pf.omega[k] = from_dof_rates ? dof_omega[k] : kept ? ex(d.layout.twist(3 + k)) : ex(0);
+        pf.alpha[k] = from_dof_rates ? dof_alpha[k] : kept ? ex(d.layout.accel(3 + k)) : ex(0);
       }
       for (size_t l = 0; l < d.legs.size(); ++l)
         d.legs[l].r = P.intern("r_" + m.legs[l].name, mul(pf.R, m.legs[l].attach));
@@ -66,12 +79,20 @@ void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3
     case PlatformKind::nacelle: {
       pf.z = m.platform.nacelle.axis;
       pf.x = pose_vec(d, 0, 3);
-      pf.xd = pose_vec(d, 1, 3);
-      pf.xdd = pose_vec(d, 2, 3);
       pf.t = P.intern("t_nacelle", cross(pf.z, pf.x));
       pf.xh = P.intern("x_h_nacelle", cross(pf.t, pf.z));
-      pf.theta_d = P.intern("theta_dot", dot(pf.t, pf.xd));
-      pf.theta_dd = P.intern("theta_ddot", dot(pf.t, pf.xdd));
+      if (from_dof_rates) {
+        // x turns about z: x_dot = theta_dot t, x_ddot = theta_ddot t - theta_dot^2 x_h
+        pf.theta_d = dof_theta_d;
+        pf.theta_dd = dof_theta_dd;
+        pf.xd = P.intern("xd_nacelle", pf.theta_d * pf.t);
+        pf.xdd = P.intern("xdd_nacelle", pf.theta_dd * pf.t - (pf.theta_d * pf.theta_d) * pf.xh);
+      } else {
+        pf.xd = pose_vec(d, 1, 3);
+        pf.xdd = pose_vec(d, 2, 3);
+        pf.theta_d = P.intern("theta_dot", dot(pf.t, pf.xd));
+        pf.theta_dd = P.intern("theta_ddot", dot(pf.t, pf.xdd));
+      }
       pf.omega = pf.theta_d * pf.z;
       pf.alpha = pf.theta_dd * pf.z;
       const ex half = m.platform.nacelle.length / 2;
@@ -94,6 +115,53 @@ void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3
   }
 }
 
+LegChain leg_chain(const Derivation& d, int l) {
+  const LegState& leg = d.legs[l];
+  LegChain c;
+  // The leg's structure (constraints.cpp checks it): fixed elements, one rate, the last.
+  for (int j = leg.first; j < leg.last; ++j) {
+    const ElementState& es = d.elements[j];
+    if (!es.fixed || es.varying_d) c.rate = j;
+  }
+  if (c.rate < 0) c.rate = leg.last;  // a strut
+  const ElementState& k = d.elements[c.rate];
+  c.kind = c.rate == leg.last ? LegRate::strut : k.fixed ? LegRate::slider : LegRate::revolute;
+  c.offset = d.model.legs[l].base;
+  for (int j = leg.first; j < leg.last; ++j)
+    if (j != c.rate) c.offset = c.offset + d.elements[j].d * d.elements[j].x;
+  return c;
+}
+
+void add_element_records(Derivation& d) {
+  for (const auto& ref : elements_in_order(d.model)) {
+    ElementState es;
+    es.element = ref.element;
+    es.leg = ref.leg;
+    es.index = ref.index;
+    const Element& e = *ref.element;
+    es.fixed = e.joint.kind == JointKind::fixed;
+    es.varying_d = e.type == ElementType::telescopic;
+    es.x = es.fixed ? e.joint.direction : zero3();
+    es.xd = es.xdd = zero3();
+    es.d = es.varying_d ? ex(0) : e.length;
+    es.dd = es.ddd = 0;
+    es.z = e.joint.axis;
+    d.elements.push_back(std::move(es));
+  }
+  add_leg_records(d);
+}
+
+int leg_actuator(const Derivation& d, int l) {
+  const LegChain c = leg_chain(d, l);
+  const auto& acts = d.layout.actuators();
+  for (size_t k = 0; k < acts.size(); ++k)
+    if (acts[k].element == d.elements[c.rate].element->name) return static_cast<int>(k);
+  throw FrontEndUnavailable("leg " + d.model.legs[l].name + " has no actuator on its rate element " +
+                            d.elements[c.rate].element->name);
+}
+
+namespace {
+
 // One leg's closed-form inverse kinematics: the directions (and a slider's or
 // strut's length) of its elements.
 void leg_inverse_kinematics(Derivation& d, int l, const Vec3& tip) {
@@ -101,19 +169,32 @@ void leg_inverse_kinematics(Derivation& d, int l, const Vec3& tip) {
   StageProgram& P = d.program;
   LegState& leg = d.legs[l];
   const std::string& name = m.legs[l].name;
-  // The leg's structure (constraints.cpp checks it): fixed elements, one rate, the last.
-  int rate = -1;
-  for (int j = leg.first; j < leg.last; ++j) {
-    const ElementState& es = d.elements[j];
-    if (!es.fixed || es.varying_d) rate = j;
-  }
+  const LegChain chain = leg_chain(d, l);
+  const int rate = chain.rate;
   ElementState& last = d.elements[leg.last];
-  if (rate < 0) rate = leg.last;  // a strut
+  if (d.direction == Direction::fj_finish) {
+    // from_joints: the joint point P (start of the last element) is known, and q
+    Vec3 joint_point;
+    for (int c = 0; c < 3; ++c) joint_point[c] = d.layout.joint_point(l, 0, c);
+    const ex q = d.layout.q(leg_actuator(d, l));
+    const Vec3 along_last = tip - joint_point;
+    ElementState& k = d.elements[rate];
+    switch (chain.kind) {
+      case LegRate::strut:
+        last.d = q;
+        break;
+      case LegRate::slider:
+        k.d = q;
+        break;
+      case LegRate::revolute:
+        k.x = P.intern("x_" + k.element->name, (1 / k.d) * (joint_point - chain.offset));
+        break;
+    }
+    last.x = P.intern("x_" + last.element->name, (1 / last.d) * along_last);
+    return;
+  }
   // w: the tip less every constant step of the chain
-  Vec3 w = tip - m.legs[l].base;
-  for (int j = leg.first; j < leg.last; ++j)
-    if (j != rate) w = w - d.elements[j].d * d.elements[j].x;
-  w = P.intern("w_ik_" + name, w);
+  const Vec3 w = P.intern("w_ik_" + name, tip - chain.offset);
   const double branch = m.home.branches.empty() ? 1.0 : m.home.branches[l];
   const std::string& last_name = last.element->name;
   if (rate == leg.last) {
@@ -171,22 +252,7 @@ void derive_from_pose(Derivation& d) {
   P.set_stage(Stage::kinematics);
   if (m.planar()) d.n[m.plane_axis] = 1;
   // Element and leg records: constant directions and lengths now, the rest below.
-  for (const auto& ref : elements_in_order(m)) {
-    ElementState es;
-    es.element = ref.element;
-    es.leg = ref.leg;
-    es.index = ref.index;
-    const Element& e = *ref.element;
-    es.fixed = e.joint.kind == JointKind::fixed;
-    es.varying_d = e.type == ElementType::telescopic;
-    es.x = es.fixed ? e.joint.direction : zero3();
-    es.xd = es.xdd = zero3();
-    es.d = es.varying_d ? ex(0) : e.length;
-    es.dd = es.ddd = 0;
-    es.z = e.joint.axis;
-    d.elements.push_back(std::move(es));
-  }
-  add_leg_records(d);
+  add_element_records(d);
   std::vector<Vec3> tips, tip_velocities;
   platform_from_pose(d, tips, tip_velocities);
   for (size_t l = 0; l < d.legs.size(); ++l) leg_inverse_kinematics(d, static_cast<int>(l), tips[l]);
@@ -209,9 +275,7 @@ void derive_from_pose(Derivation& d) {
       if (!es.fixed) push(order == 0 ? es.x : order == 1 ? es.xd : es.xdd);
       if (es.varying_d) d.solution.push_back(order == 0 ? es.d : order == 1 ? es.dd : es.ddd);
     }
-    const int array = order;
-    if (m.platform.kind != PlatformKind::point)
-      for (int c = 0; c < 3; ++c) d.solution.push_back(pose_vec(d, array, 0)[c]);
+    if (m.platform.kind != PlatformKind::point) push(order == 0 ? pf.p : order == 1 ? pf.v : pf.a);
     if (m.platform.kind == PlatformKind::spatial) {
       if (order == 0)
         for (int i = 0; i < 3; ++i)
@@ -219,8 +283,7 @@ void derive_from_pose(Derivation& d) {
       else
         for (int c = 0; c < 3; ++c) d.solution.push_back(order == 1 ? pf.omega[c] : pf.alpha[c]);
     }
-    if (m.platform.kind == PlatformKind::nacelle)
-      for (int c = 0; c < 3; ++c) d.solution.push_back(pose_vec(d, array, 3)[c]);
+    if (m.platform.kind == PlatformKind::nacelle) push(order == 0 ? pf.x : order == 1 ? pf.xd : pf.xdd);
   }
 }
 

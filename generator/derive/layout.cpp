@@ -1,5 +1,7 @@
 #include "derive/layout.hpp"
 
+#include "derive/derivation.hpp"
+
 #include <stdexcept>
 
 namespace kedyn {
@@ -107,6 +109,28 @@ Layout::Layout(const Model& m) {
     inputs_.push_back({wrench_.back(), InputArray::wrench, k, wrench_names_.back()});
   }
   add_pose_inputs(m);
+  add_joint_inputs(m);
+}
+
+void Layout::add_joint_inputs(const Model& m) {
+  static const char* axes[] = {"x", "y", "z"};
+  auto add_array = [&](std::vector<GiNaC::symbol>& to, InputArray array, const char* c_name, const std::string& local) {
+    to.emplace_back(std::string(c_name) + "[" + std::to_string(to.size()) + "]");
+    inputs_.push_back({to.back(), array, static_cast<int>(to.size()) - 1, local});
+  };
+  for (const auto& a : actuators_) add_array(q_, InputArray::q, "q", "q_" + a.element);
+  for (const auto& a : actuators_) add_array(qd_, InputArray::qd, "qd", "qd_" + a.element);
+  for (const auto& a : actuators_) add_array(qdd_, InputArray::qdd, "qdd", "qdd_" + a.element);
+  static const char* orders[] = {"P_", "Pd_", "Pdd_"};
+  for (const auto& leg : m.legs)
+    for (const char* o : orders)
+      for (const char* c : axes) add_array(joint_points_, InputArray::joint_points, "joint_points", o + leg.name + "_" + c);
+  for (int r : retained_rows(m)) {
+    const std::string dof = twist_name(m, r);
+    add_array(delta_, InputArray::delta, "delta", "delta_" + dof);
+    add_array(xdot_, InputArray::xdot, "xdot", "X_dot_" + dof);
+    add_array(xddot_, InputArray::xddot, "xddot", "X_ddot_" + dof);
+  }
 }
 
 // from_pose's arrays: the platform's own entries of s and sd (a point

@@ -20,7 +20,11 @@ struct LayoutEntry {
 // s, sd, sdd and param feed the idm; gamma (actuator efforts) feeds the fdm,
 // xdd (platform acceleration) feeds accelerations(), wrench (the
 // environment's wrench on the platform) idm_wrench and fdm_wrench.
-enum class InputArray { s, sd, sdd, param, gamma, xdd, wrench, pose, twist, accel };
+// from_joints: the joint coordinates q, qd, qdd and, between its internal
+// steps, each leg's joint point and its rates (joint_points), the Newton step
+// (delta) and the platform rates X_dot, X_ddot (n_dof each).
+enum class InputArray { s, sd, sdd, param, gamma, xdd, wrench, pose, twist, accel,
+                        q, qd, qdd, joint_points, delta, xdot, xddot };
 
 struct Input {
   GiNaC::symbol symbol;
@@ -71,16 +75,28 @@ class Layout {
   GiNaC::symbol pose(int index) const { return pose_[index]; }
   GiNaC::symbol twist(int index) const { return twist_[index]; }
   GiNaC::symbol accel(int index) const { return accel_[index]; }
+  // from_joints' arrays (docs/kernel-api.md, "Front ends").
+  GiNaC::symbol q(int k) const { return q_[k]; }
+  GiNaC::symbol qd(int k) const { return qd_[k]; }
+  GiNaC::symbol qdd(int k) const { return qdd_[k]; }
+  // Leg l's joint point P (the start of its last element), P_dot, P_ddot: entries 9 l + 3 order + c.
+  GiNaC::symbol joint_point(int leg, int order, int c) const { return joint_points_[9 * leg + 3 * order + c]; }
+  int n_joint_points() const { return static_cast<int>(joint_points_.size()); }
+  GiNaC::symbol delta(int c) const { return delta_[c]; }
+  GiNaC::symbol xdot(int c) const { return xdot_[c]; }
+  GiNaC::symbol xddot(int c) const { return xddot_[c]; }
   int state_offset(const std::string& name) const;
   int rate_offset(const std::string& name) const;
 
  private:
   void add(std::vector<LayoutEntry>& table, int& n, const std::string& name, int size);
   void add_pose_inputs(const Model& m);
+  void add_joint_inputs(const Model& m);
   std::vector<LayoutEntry> state_, rates_;
   std::vector<ActuatorInfo> actuators_;
   int n_state_ = 0, n_rate_ = 0;
   std::vector<GiNaC::symbol> s_, sd_, sdd_, gamma_, xdd_, wrench_, pose_, twist_, accel_;
+  std::vector<GiNaC::symbol> q_, qd_, qdd_, joint_points_, delta_, xdot_, xddot_;
   std::vector<std::string> xdd_names_, wrench_names_;
   std::vector<Input> inputs_;
 };

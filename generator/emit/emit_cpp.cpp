@@ -7,6 +7,7 @@
 #include <map>
 
 #include "emit/templates.inc"
+#include "emit/from_joints_source.hpp"
 #include "emit/lu_source.hpp"
 
 #ifndef KEDYN_VERSION
@@ -257,6 +258,13 @@ class Printer {
       case InputArray::pose: return "pose";
       case InputArray::twist: return "twist";
       case InputArray::accel: return "accel";
+      case InputArray::q: return "q";
+      case InputArray::qd: return "qd";
+      case InputArray::qdd: return "qdd";
+      case InputArray::joint_points: return "joint_points";
+      case InputArray::delta: return "delta";
+      case InputArray::xdot: return "xdot";
+      case InputArray::xddot: return "xddot";
       case InputArray::param: return "p";
     }
     return "";
@@ -287,6 +295,8 @@ class Printer {
       case Op::sqrt: prec = 4; return "std::sqrt(" + expr(n.a, 0) + ")";
       case Op::sign: prec = 4; return "kd_sign(" + expr(n.a, 0) + ")";
       case Op::safe_div: prec = 4; return "kd_safe_div(" + expr(n.a, 0) + ", " + expr(n.b, 0) + ")";
+      case Op::cos: prec = 4; return "std::cos(" + expr(n.a, 0) + ")";
+      case Op::sin: prec = 4; return "std::sin(" + expr(n.a, 0) + ")";
     }
     return "";
   }
@@ -378,9 +388,19 @@ std::vector<std::string> output_labels(const Derivation& d, const std::string& o
   if (out == "s") entries(d.layout.state(), false);
   if (out == "sd") entries(d.layout.rates(), false);
   if (out == "sdd") entries(d.layout.rates(), true);
-  if (out == "J")
+  if (out == "J" || out == "K")
     for (const auto& a : d.layout.actuators())
-      for (int r : d.rows) labels.push_back("d " + a.name + " / d " + twist_name(d.model, r));
+      for (int r : d.rows) labels.push_back((out == "J" ? "d " + a.name : "closure of " + a.element) + " / d " +
+                                            twist_name(d.model, r));
+  if (out == "rho" || out == "b")
+    for (const auto& a : d.layout.actuators()) labels.push_back("closure of " + a.element);
+  if (out == "guess" || out == "pose_next")
+    for (const auto& in : d.layout.inputs())
+      if (in.array == InputArray::pose) labels.push_back(in.local);
+  if (out == "joint_points")
+    for (const auto& leg : d.model.legs)
+      for (const char* what : {"P", "P_dot", "P_ddot"})
+        for (const char* c : {"x", "y", "z"}) labels.push_back(fmt::format("leg {} {}_{}", leg.name, what, c));
   return labels;
 }
 
@@ -388,6 +408,35 @@ std::string comma_list(const std::vector<std::string>& items) {
   std::string s;
   for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
   return s;
+}
+
+// One heading for the whole program of a front end or a from_joints step.
+const char* program_banner(Direction d) {
+  switch (d) {
+    case Direction::from_pose:
+      return "inverse kinematics of every leg in closed form (home: branches), then the rates and accelerations by "
+             "projection on x_n (eq. 37-46, 33)";
+    case Direction::fj_joint_points:
+      return "joint points P of the joint coordinates q: a revolute's x = cos q zero + sin q (z x zero)";
+    case Direction::fj_guess: return "the pose held in s";
+    case Direction::fj_closure: return "closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K";
+    case Direction::fj_update: return "Newton update: p + delta_v; R turned by Cayley(delta_omega), x about z";
+    case Direction::fj_velocity: return "velocity equations K X_dot + b = 0";
+    case Direction::fj_acceleration: return "acceleration equations K X_ddot + b = 0";
+    case Direction::fj_finish:
+      return "every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33)";
+    default: return nullptr;
+  }
+}
+
+std::string from_joints_constants() {
+  return fmt::format(
+      "// from_joints: q, qd, qdd hold n_joints entries in gamma's order. Newton stops\n"
+      "// when every closure's relative residual is below from_joints_tolerance, and\n"
+      "// fails with not_converged after from_joints_max_iterations steps.\n"
+      "inline constexpr int from_joints_max_iterations = {};\n"
+      "inline constexpr double from_joints_tolerance = {};\n\n",
+      from_joints_max_iterations, cpp_double(from_joints_tolerance));
 }
 
 }  // namespace
@@ -417,11 +466,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
   for (const KernelFunction& f : functions) {
     const KernelFunctionSpec& spec = *f.spec;
     const std::string ret = spec.returns_status ? "Status" : "void";
-    const char* banner = spec.residuals ? "residuals of the measured state"
-                         : spec.direction == Direction::from_pose
-                             ? "inverse kinematics of every leg in closed form (home: branches), then the rates "
-                               "and accelerations by projection on x_n (eq. 37-46, 33)"
-                             : nullptr;
+    const char* banner = spec.residuals ? "residuals of the measured state" : program_banner(spec.direction);
     printers.emplace_back(*f.derivation, f.program, banner);
     const auto first_out = spec.args.end() - spec.n_outputs;
     const std::vector<std::string> inputs(spec.args.begin(), first_out);
@@ -433,15 +478,38 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       outs.push_back({*a, array_size(*a), static_cast<int>(l.size())});
     }
     std::string body;
-    if (f.program.outputs.empty() && f.program.lu.n == 0) {
+    if (spec.composite) {
+      body = from_joints_body(from_joints_shape(*f.derivation, o.bake));
+    } else if (f.program.outputs.empty() && f.program.lu.n == 0) {
       for (const auto& a : spec.args) body += "  (void)" + a + ";\n";
     } else {
       body = printers.back().body(outs, labels, inputs);
     }
-    if (spec.returns_status) body += "  return Status::ok;\n";
-    declarations += spec.doc + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept;") + "\n\n";
-    definitions += "\n" + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept {") + "\n" + body +
-                   "}\n";
+    if (spec.returns_status && !spec.composite) body += "  return Status::ok;\n";
+    if (spec.internal) {
+      // a step of a composite: internal linkage, no declaration, no C ABI
+      definitions += "\n" + signature("static " + ret + " " + spec.name, declared_args(spec, false), " noexcept {") +
+                     "\n" + body + "}\n";
+      continue;
+    }
+    if (spec.composite) {
+      // with the number of Newton iterations it took, and without
+      std::vector<std::string> counted = declared_args(spec, false);
+      counted.push_back("int& iterations");
+      declarations += from_joints_constants() + spec.doc +
+                      signature(ret + " " + spec.name, declared_args(spec, false), " noexcept;") + "\n" +
+                      "// The same, with the number of Newton iterations it took.\n" +
+                      signature(ret + " " + spec.name, counted, " noexcept;") + "\n\n";
+      std::string call = spec.name + "(";
+      for (const auto& a : spec.args) call += a + ", ";
+      definitions += "\n" + signature(ret + " " + spec.name, counted, " noexcept {") + "\n" + body + "}\n";
+      definitions += "\n" + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept {") +
+                     "\n  int iterations = 0;\n  return " + call + "iterations);\n}\n";
+    } else {
+      declarations += spec.doc + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept;") + "\n\n";
+      definitions += "\n" + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept {") + "\n" +
+                     body + "}\n";
+    }
     const std::string c_name = "kedyn_" + o.name + "_" + spec.name;
     const std::string c_ret = spec.returns_status ? "int" : "void";
     prototypes += signature(c_ret + " " + c_name, declared_args(spec, true), " KEDYN_" + upper(o.name) + "_NOEXCEPT;") +
@@ -457,8 +525,10 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
   auto any_uses = [&](Op op) {
     return std::any_of(printers.begin(), printers.end(), [op](const Printer& pr) { return pr.uses(op); });
   };
-  const bool lu = std::any_of(functions.begin(), functions.end(),
-                              [](const KernelFunction& f) { return f.program.lu.n > 0; });
+  const bool composite = std::any_of(functions.begin(), functions.end(),
+                                     [](const KernelFunction& f) { return f.spec->composite; });
+  const bool lu = composite || std::any_of(functions.begin(), functions.end(),
+                                           [](const KernelFunction& f) { return f.program.lu.n > 0; });
   std::string helpers;
   if (any_uses(Op::sign))
     helpers += "// sign(v) with sign(0) = 0, for Coulomb friction.\n"
@@ -472,6 +542,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
              "  for (int k = 0; k < n; ++k) out[k] = 0.0;\n"
              "  return status;\n"
              "}\n";
+  if (composite) helpers += from_joints_helpers(static_cast<int>(m.legs.size()));
   const bool cmath = any_uses(Op::sqrt) || lu;
   const std::string includes = cmath ? "\n#include <cmath>\n" : "";
 
@@ -507,7 +578,8 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       {"N_ACTUATORS", actuator_names.size()},   {"N_PARAMS", n_params},
       {"N_RESIDUALS", d.residuals.size()},      {"N_XDD", xdd_names.size()},
       {"N_WRENCH", wrench_names.size()},        {"N_DOF", dof_names.size()},
-      {"N_POSE", pose_names.size()},            {"N_TWIST", twist_names.size()}};
+      {"N_POSE", pose_names.size()},            {"N_TWIST", twist_names.size()},
+      {"N_JOINTS", actuator_names.size()}};
   std::string size_macros;
   for (const auto& [what, n] : sizes) size_macros += fmt::format("#define KEDYN_{}_{} {}\n", NAME, what, n);
 

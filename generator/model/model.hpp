@@ -44,6 +44,9 @@ struct Actuator {
   Mobility mobility = Mobility::joint;
   ex rotor_inertia = 0;  // kg m^2 (joint) or kg (d)
   Friction friction;
+  // mobility joint: the direction, unit and perpendicular to the joint axis,
+  // from which the joint angle is measured; absent: the element's x at home.
+  std::optional<Vec3> zero;
   SourcePos pos;
 };
 

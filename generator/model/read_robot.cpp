@@ -477,7 +477,7 @@ class Reader {
 
     if (map.has("actuator")) {
       const YAML::Node an = map.get("actuator");
-      const Map a(*this, an, "actuator", {"mobility", "rotor_inertia", "viscous", "coulomb"});
+      const Map a(*this, an, "actuator", {"mobility", "rotor_inertia", "viscous", "coulomb", "zero"});
       Actuator act;
       act.pos = pos_of(an);
       const std::string mob = scalar(a.required("mobility"), "actuator mobility");
@@ -493,6 +493,16 @@ class Reader {
         fail(a.get("mobility"), "only a revolute joint can be actuated (element " + e.name + ")");
       if (a.has("rotor_inertia")) act.rotor_inertia = positive_expr(a.get("rotor_inertia"), "rotor_inertia", true);
       act.friction = friction(a, "actuator");
+      if (a.has("zero")) {
+        if (act.mobility != Mobility::joint)
+          fail(a.get("zero"), "zero: is the direction a joint angle is measured from; mobility d has none");
+        const Vec3 zero = unit_vec3(a.get("zero"), "actuator zero");
+        double along = 0;
+        for (int k = 0; k < 3; ++k) along += to_double(zero[k] * e.joint.axis[k]);
+        if (std::fabs(along) > 1e-6)
+          fail(a.get("zero"), "actuator zero must be perpendicular to the joint axis of " + e.name);
+        act.zero = zero;
+      }
       e.actuator = act;
     }
 

@@ -13,6 +13,7 @@ OpCount& OpCount::operator+=(const OpCount& o) {
   sqrt += o.sqrt;
   fn += o.fn;
   cmp += o.cmp;
+  trig += o.trig;
   return *this;
 }
 
@@ -27,6 +28,7 @@ OpReport count_ops(const Slp& p) {
       case Op::sqrt: ++c.sqrt; break;
       case Op::sign: ++c.fn; break;
       case Op::safe_div: ++c.div; ++c.cmp; break;
+      case Op::cos: case Op::sin: ++c.trig; break;
       case Op::input: case Op::constant: case Op::neg: break;
     }
   }

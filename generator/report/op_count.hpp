@@ -13,6 +13,7 @@ namespace kedyn {
 
 struct OpCount {
   int add = 0, mul = 0, div = 0, sqrt = 0, fn = 0, cmp = 0;
+  int trig = 0;  // cos, sin: from_joints' joint points only
   int arithmetic() const { return add + mul + div + sqrt; }
   OpCount& operator+=(const OpCount& o);
 };

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "emit/from_joints_source.hpp"
 #include "emit/templates.inc"
 
 namespace kedyn {
@@ -21,8 +22,9 @@ std::string json_string(const std::string& s) {
 }
 
 std::string json_counts(const OpCount& c) {
+  // cos and sin (from_joints' joint angles only) are function calls
   return fmt::format(R"({{"add": {}, "mul": {}, "div": {}, "sqrt": {}, "fn": {}, "cmp": {}}})", c.add, c.mul,
-                     c.div, c.sqrt, c.fn, c.cmp);
+                     c.div, c.sqrt, c.fn + c.trig, c.cmp);
 }
 
 std::string json_layout(const std::vector<LayoutEntry>& entries) {
@@ -79,13 +81,23 @@ std::string report_json(const std::vector<KernelFunction>& functions, const Emit
                      json_counts(ops.stages[i]));
   s += "\n    }\n  },\n";
   // The front ends under their own keys too (docs/report.md).
-  for (size_t i = 1; i < functions.size(); ++i)
-    if (functions[i].spec->direction == Direction::from_pose)
-      s += fmt::format("  \"ops_{}\": {},\n", functions[i].spec->name, json_counts(functions[i].ops.total));
+  for (size_t i = 1; i < functions.size(); ++i) {
+    const KernelFunction& f = functions[i];
+    if (f.spec->direction == Direction::from_pose)
+      s += fmt::format("  \"ops_{}\": {},\n", f.spec->name, json_counts(f.ops.total));
+    if (f.spec->composite)
+      s += fmt::format("  \"ops_{}\": {{\"iterations\": {}, \"per_iteration\": {}, \"total\": {}, \"cos_sin\": {}}},\n",
+                       f.spec->name, from_joints_max_iterations, json_counts(f.per_iteration),
+                       json_counts(f.ops.total), f.ops.total.trig);
+  }
   s += "  \"functions\": {";
-  for (size_t i = 1; i < functions.size(); ++i)
-    s += fmt::format("{}\n    {}: {}", i > 1 ? "," : "", json_string(functions[i].spec->name),
+  bool first = true;
+  for (size_t i = 1; i < functions.size(); ++i) {
+    if (functions[i].spec->internal) continue;
+    s += fmt::format("{}\n    {}: {}", first ? "" : ",", json_string(functions[i].spec->name),
                      json_counts(functions[i].ops.total));
+    first = false;
+  }
   s += "\n  }\n}\n";
   return s;
 }
@@ -96,12 +108,21 @@ std::string report_markdown(const std::vector<KernelFunction>& functions, const 
   const Model& m = d.model;
   std::string rows;
   auto row = [](const std::string& name, const OpCount& c) {
-    return fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", name, c.add, c.mul, c.div, c.sqrt, c.fn, c.cmp);
+    return fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", name, c.add, c.mul, c.div, c.sqrt, c.fn + c.trig,
+                       c.cmp);
   };
   for (int i = 0; i < n_stages; ++i) rows += row(stage_name(static_cast<Stage>(i)), ops.stages[i]);
   rows += row("**total**", ops.total);
   std::string function_rows;
-  for (size_t i = 1; i < functions.size(); ++i) function_rows += row(functions[i].spec->name, functions[i].ops.total);
+  for (size_t i = 1; i < functions.size(); ++i) {
+    const KernelFunction& f = functions[i];
+    if (f.spec->internal) continue;
+    function_rows += row(f.spec->composite ? fmt::format("{} (bound: {} iterations)", f.spec->name,
+                                                         from_joints_max_iterations)
+                                           : f.spec->name,
+                         f.ops.total);
+    if (f.spec->composite) function_rows += row(f.spec->name + ", one Newton iteration", f.per_iteration);
+  }
   std::string actuator_list;
   for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
   std::string paper;

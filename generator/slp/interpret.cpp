@@ -20,6 +20,13 @@ const std::vector<double>& NumericInputs::array(InputArray a) const {
     case InputArray::pose: return pose;
     case InputArray::twist: return twist;
     case InputArray::accel: return accel;
+    case InputArray::q: return q;
+    case InputArray::qd: return qd;
+    case InputArray::qdd: return qdd;
+    case InputArray::joint_points: return joint_points;
+    case InputArray::delta: return delta;
+    case InputArray::xdot: return xdot;
+    case InputArray::xddot: return xddot;
   }
   return params;
 }
@@ -74,6 +81,8 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
       case Op::sqrt: v = std::sqrt(a); break;
       case Op::sign: v = (a > 0) - (a < 0); break;
       case Op::safe_div: v = b != 0 ? a / b : 0; break;
+      case Op::cos: v = std::cos(a); break;
+      case Op::sin: v = std::sin(a); break;
     }
     r.values[i] = v;
   }

@@ -15,6 +15,7 @@ struct NumericInputs {
   std::vector<double> gamma, xdd;          // fdm and accelerations() inputs
   std::vector<double> wrench;              // idm_wrench and fdm_wrench
   std::vector<double> pose, twist, accel;  // from_pose
+  std::vector<double> q, qd, qdd, joint_points, delta, xdot, xddot;  // from_joints' steps
   const std::vector<double>& array(InputArray a) const;
 };
 

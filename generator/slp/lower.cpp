@@ -203,6 +203,8 @@ class Lowering {
       const std::string name = ex_to<function>(e).get_name();
       if (name == "kd_sign") return b_.sign(lower(e.op(0)));
       if (name == "kd_safe_div") return b_.safe_div(lower(e.op(0)), lower(e.op(1)));
+      if (name == "cos") return b_.cos(lower(e.op(0)));
+      if (name == "sin") return b_.sin(lower(e.op(0)));
       throw std::logic_error("lower: function " + name + " cannot reach a kernel");
     }
     throw std::logic_error("lower: unsupported expression");
@@ -212,7 +214,7 @@ class Lowering {
     for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
       if (is_a<function>(*it)) {
         const std::string name = ex_to<function>(*it).get_name();
-        if (name == "kd_sign" || name == "kd_safe_div") return true;
+        if (name == "kd_sign" || name == "kd_safe_div" || name == "cos" || name == "sin") return true;
       }
     return false;
   }

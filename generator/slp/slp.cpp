@@ -151,6 +151,24 @@ int SlpBuilder::sqrt(int a) {
   return make(n);
 }
 
+int SlpBuilder::cos(int a) {
+  const Node& na = slp.nodes[a];
+  if (na.op == Op::constant) return constant(std::cos(na.value));
+  Node n;
+  n.op = Op::cos;
+  n.a = a;
+  return make(n);
+}
+
+int SlpBuilder::sin(int a) {
+  const Node& na = slp.nodes[a];
+  if (na.op == Op::constant) return constant(std::sin(na.value));
+  Node n;
+  n.op = Op::sin;
+  n.a = a;
+  return make(n);
+}
+
 int SlpBuilder::sign(int a) {
   const Node& na = slp.nodes[a];
   if (na.op == Op::constant) return constant(na.value > 0 ? 1.0 : na.value < 0 ? -1.0 : 0.0);
@@ -175,7 +193,7 @@ int SlpBuilder::safe_div(int a, int b) {
 namespace kedyn {
 
 std::string dump(const Slp& p) {
-  static const char* names[] = {"input", "const", "add", "sub", "mul", "div", "neg", "sqrt", "sign", "safe_div"};
+  static const char* names[] = {"input", "const", "add", "sub", "mul", "div", "neg", "sqrt", "sign", "safe_div", "cos", "sin"};
   std::vector<std::string> label(p.nodes.size());
   for (const auto& nv : p.names)
     if (label[nv.node].empty()) label[nv.node] = nv.name;

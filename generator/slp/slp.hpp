@@ -22,6 +22,7 @@ enum class Op : std::uint8_t {
   sqrt,
   sign,      // sign(a), sign(0) = 0
   safe_div,  // a / b, or 0 when b == 0
+  cos, sin,  // of a joint angle: from_joints' joint points only
 };
 
 struct Node {
@@ -86,6 +87,8 @@ class SlpBuilder {
   int sqrt(int a);
   int sign(int a);
   int safe_div(int a, int b);
+  int cos(int a);
+  int sin(int a);
 
   bool is_constant(int n, double v) const { return slp.nodes[n].op == Op::constant && slp.nodes[n].value == v; }
   Slp slp;

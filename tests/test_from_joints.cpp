@@ -254,3 +254,54 @@ TEST_CASE("from_joints: the five-bar from a guess in its other assembly mode, an
   CHECK((rs.status == 2 || rs.status == 3));
   CHECK(all_zero(rs));
 }
+
+TEST_CASE("zero: sets the direction a joint angle is measured from", "[from_joints]") {
+  // The five-bar with both angles measured from the base's x axis: its joint
+  // points are then base + lp (cos q, sin q, 0), by the interpreter of the
+  // generator's own fj_joint_points program.
+  std::string text = robot_text("five_bar");
+  const std::string act = "actuator: {mobility: joint, rotor_inertia: Irot, viscous: fv, coulomb: fc}";
+  for (size_t at = text.find(act); at != std::string::npos; at = text.find(act, at + 1))
+    text.replace(at, act.size(), "actuator: {mobility: joint, rotor_inertia: Irot, viscous: fv, coulomb: fc, zero: [1, 0, 0]}");
+  const Model m = read_robot_text(text, "five_bar.yaml");
+  const Generated g = generate(m, {}, "five_bar.yaml");
+  NumericInputs in;
+  for (const auto& prm : m.parameters) in.params.push_back(prm.value);
+  in.q = {0.3, 1.2};
+  in.qd = {0.5, -0.25};
+  in.qdd = {2.0, 1.0};
+  const Interpretation r = interpret(g.slp("fj_joint_points"), g.function("fj_joint_points").derivation->layout, in);
+  REQUIRE(r.status == 0);
+  const double lp = 0.15, bases[2] = {-0.10, 0.10};
+  for (int l = 0; l < 2; ++l) {
+    const double q = in.q[l], qd = in.qd[l], qdd = in.qdd[l];
+    CHECK(std::abs(r.gamma[9 * l + 0] - (bases[l] + lp * std::cos(q))) < 1e-15);
+    CHECK(std::abs(r.gamma[9 * l + 1] - lp * std::sin(q)) < 1e-15);
+    // P_dot = lp q_dot (-sin q, cos q), P_ddot = lp (q_ddot (-sin q, cos q) - q_dot^2 (cos q, sin q))
+    CHECK(std::abs(r.gamma[9 * l + 3] + lp * qd * std::sin(q)) < 1e-15);
+    CHECK(std::abs(r.gamma[9 * l + 4] - lp * qd * std::cos(q)) < 1e-15);
+    CHECK(std::abs(r.gamma[9 * l + 6] - lp * (-qdd * std::sin(q) - qd * qd * std::cos(q))) < 1e-15);
+    CHECK(std::abs(r.gamma[9 * l + 7] - lp * (qdd * std::cos(q) - qd * qd * std::sin(q))) < 1e-15);
+  }
+}
+
+TEST_CASE("a robot whose actuator does not drive its leg's rate has no from_joints, and is told so", "[from_joints]") {
+  // The five-bar actuated at its distal joints: idm and the rest are generated, from_joints is not.
+  std::string text = robot_text("five_bar");
+  const std::string act = "\n        actuator: {mobility: joint, rotor_inertia: Irot, viscous: fv, coulomb: fc}";
+  const size_t first = text.find(act);
+  REQUIRE(first != std::string::npos);
+  text.erase(first, act.size());
+  const std::string distal = "joint: {kind: revolute, axis: [0, 0, 1], viscous: fp}";
+  const size_t at = text.find(distal);
+  REQUIRE(at != std::string::npos);
+  text.insert(at + distal.size(), act);
+  const Model m = read_robot_text(text, "five_bar.yaml");
+  const Generated g = generate(m, {}, "five_bar.yaml");
+  REQUIRE(g.omitted.size() == 1);
+  CHECK(g.omitted[0] == "from_joints: leg leg1 has no actuator on its rate element p1");
+  CHECK(g.kernel.header.find("Status from_joints(") == std::string::npos);
+  CHECK(g.kernel.source.find("fj_") == std::string::npos);
+  CHECK(g.report_json.find("ops_from_joints") == std::string::npos);
+  CHECK(g.kernel.header.find("Status idm(") != std::string::npos);
+}

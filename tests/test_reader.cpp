@@ -310,3 +310,25 @@ TEST_CASE("nacelle keys on another platform kind, and other kinds' keys on a nac
                           "home: {p: [0, 0, -0.70], R: [[1, 0, 0], [0, 1, 0], [0, 0, 1]], ")) ==
         "robot.yaml:26:29: home R needs a spatial platform");
 }
+
+TEST_CASE("an actuator's zero: is a unit direction perpendicular to its joint axis, for mobility joint") {
+  const std::string with_zero =
+      replaced(minimal, "actuator: {mobility: joint}}\n      - {name: a1", "actuator: {mobility: joint, zero: [0, 2, 0]}}\n      - {name: a1");
+  std::vector<std::string> warnings;
+  const Model m = read_robot_text(with_zero, "robot.yaml", &warnings);
+  const auto& zero = m.legs[0].elements[0].actuator->zero;
+  REQUIRE(zero.has_value());
+  CHECK(to_double((*zero)[0]) == 0.0);
+  CHECK(to_double((*zero)[1]) == 1.0);  // normalised, with a warning
+  REQUIRE(warnings.size() == 1);
+  CHECK(warnings[0] == "robot.yaml:9:118: warning: actuator zero is not a unit vector; it is normalised");
+  CHECK_FALSE(m.legs[1].elements[0].actuator->zero.has_value());  // default: x at home
+  CHECK(error_of(replaced(with_zero, "zero: [0, 2, 0]", "zero: [0, 0.6, 0.8]")) ==
+        "robot.yaml:9:118: actuator zero must be perpendicular to the joint axis of p1");
+  CHECK(error_of(replaced(with_zero, "zero: [0, 2, 0]", "zero: [0, 0, 0]")) ==
+        "robot.yaml:9:118: actuator zero must not be zero");
+  CHECK(error_of(replaced(with_zero, "zero: [0, 2, 0]", "zero: [l, 0, 0]")) ==
+        "robot.yaml:9:118: actuator zero must be a constant vector (no parameters)");
+  CHECK(error_of(replaced(with_zero, "zero: [0, 2, 0]", "zeros: [0, 1, 0]")) ==
+        "robot.yaml:9:112: unknown key 'zeros' in actuator (did you mean 'zero'?)");
+}

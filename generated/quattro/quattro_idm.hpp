@@ -68,7 +68,7 @@ enum class Status : int {
   ok = 0,
   leg_singular = 1,
   platform_singular = 2,
-  not_converged = 3,  // reserved for the encoder front end (from_joints)
+  not_converged = 3,  // from_joints: Newton did not close the legs within its bound
   unreachable = 4,    // from_pose: a leg cannot reach the pose
   invalid_input = 5,
 };

@@ -157,6 +157,9 @@ struct FrontEndUnavailable : std::runtime_error {
 };
 // The actuator (index in actuator order) on leg l's rate element, else FrontEndUnavailable.
 int leg_actuator(const Derivation& d, int l);
+// from_joints' joint point of leg l (order 0: P, 1: P_dot, 2: P_ddot) as
+// input symbols; the out-of-plane component of a planar robot is 0.
+Vec3 joint_point(const Derivation& d, int l, int order);
 
 // The platform's motion (d.platform) from the pose and the twist (or, for
 // fj_finish, X_dot), each leg's tip and tip velocity.

@@ -46,12 +46,6 @@ std::vector<ex> dof_symbols(const Derivation& d, InputArray a) {
   return out;
 }
 
-Vec3 joint_point(const Derivation& d, int l, int order) {
-  Vec3 v;
-  for (int c = 0; c < 3; ++c) v[c] = d.layout.joint_point(l, order, c);
-  return v;
-}
-
 // The direction an actuated revolute element's angle is measured from:
 // zero: in the file, else the element's x at home (default parameters).
 Vec3 zero_direction(const Derivation& d, const ElementState& k, const NumericInputs& home) {
@@ -260,6 +254,13 @@ void derive_rate_equations(Derivation& d, bool acceleration) {
 }
 
 }  // namespace
+
+Vec3 joint_point(const Derivation& d, int l, int order) {
+  Vec3 v;
+  for (int c = 0; c < 3; ++c)
+    v[c] = d.model.planar() && c == d.model.plane_axis ? ex(0) : ex(d.layout.joint_point(l, order, c));
+  return v;
+}
 
 void derive_from_joints_step(Derivation& d) {
   const Model& m = d.model;

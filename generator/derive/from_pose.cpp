@@ -174,10 +174,9 @@ void leg_inverse_kinematics(Derivation& d, int l, const Vec3& tip) {
   ElementState& last = d.elements[leg.last];
   if (d.direction == Direction::fj_finish) {
     // from_joints: the joint point P (start of the last element) is known, and q
-    Vec3 joint_point;
-    for (int c = 0; c < 3; ++c) joint_point[c] = d.layout.joint_point(l, 0, c);
+    const Vec3 point = joint_point(d, l, 0);
     const ex q = d.layout.q(leg_actuator(d, l));
-    const Vec3 along_last = tip - joint_point;
+    const Vec3 along_last = tip - point;
     ElementState& k = d.elements[rate];
     switch (chain.kind) {
       case LegRate::strut:
@@ -187,7 +186,8 @@ void leg_inverse_kinematics(Derivation& d, int l, const Vec3& tip) {
         k.d = q;
         break;
       case LegRate::revolute:
-        k.x = P.intern("x_" + k.element->name, (1 / k.d) * (joint_point - chain.offset));
+        // x_k = (P - A - o) / d_k: the difference first, so that its constant stays a plain offset
+        k.x = P.intern("x_" + k.element->name, (1 / k.d) * P.intern("arm_" + name, point - chain.offset));
         break;
     }
     last.x = P.intern("x_" + last.element->name, (1 / last.d) * along_last);

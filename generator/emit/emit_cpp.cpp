@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <map>
+#include <stdexcept>
 
 #include "emit/templates.inc"
 #include "emit/from_joints_source.hpp"
@@ -116,6 +117,8 @@ class Printer {
       out += pivoted_lu(out_array, "  ");
     }
     if (!p_.outputs.empty()) out += "  // --- outputs ---\n";
+    if (!p_.outputs.empty() && labels.size() != p_.outputs.size())
+      throw std::logic_error(fmt::format("emit: {} outputs but {} labels", p_.outputs.size(), labels.size()));
     size_t k = 0;
     for (const OutputArray& o : outs)
       for (int i = 0; i < o.count && k < p_.outputs.size(); ++i, ++k)

@@ -305,3 +305,24 @@ TEST_CASE("a robot whose actuator does not drive its leg's rate has no from_join
   CHECK(g.report_json.find("ops_from_joints") == std::string::npos);
   CHECK(g.kernel.header.find("Status idm(") != std::string::npos);
 }
+
+TEST_CASE("without home: a revolute's angle is measured from the world x axis", "[from_joints]") {
+  std::string text = robot_text("five_bar");
+  const size_t home = text.find("home: {p: [0, 0.25, 0]");
+  REQUIRE(home != std::string::npos);
+  text.erase(home, text.find('\n', home) - home);
+  const Model m = read_robot_text(text, "five_bar.yaml");
+  REQUIRE_FALSE(m.home.given);
+  const Generated g = generate(m, {}, "five_bar.yaml");
+  CHECK(g.omitted.empty());
+  NumericInputs in;
+  for (const auto& prm : m.parameters) in.params.push_back(prm.value);
+  in.q = {0.0, M_PI / 2};
+  in.qd = in.qdd = {0.0, 0.0};
+  const Interpretation r = interpret(g.slp("fj_joint_points"), g.function("fj_joint_points").derivation->layout, in);
+  REQUIRE(r.status == 0);
+  CHECK(std::abs(r.gamma[0] - (-0.10 + 0.15)) < 1e-15);  // leg1: q = 0 along +x
+  CHECK(std::abs(r.gamma[1]) < 1e-15);
+  CHECK(std::abs(r.gamma[9] - 0.10) < 1e-15);  // leg2: q = pi/2 along +y
+  CHECK(std::abs(r.gamma[10] - 0.15) < 1e-15);
+}

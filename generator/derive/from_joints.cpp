@@ -14,6 +14,8 @@
 // B_i is leg i's tip, l_i its last element's length (a strut's: q_i).
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "derive/derivation.hpp"
 #include "derive/vec3.hpp"
 #include "model/error.hpp"
@@ -47,11 +49,24 @@ std::vector<ex> dof_symbols(const Derivation& d, InputArray a) {
 }
 
 // The direction an actuated revolute element's angle is measured from:
-// zero: in the file, else the element's x at home (default parameters).
+// zero: in the file, else the element's x at home (default parameters), else
+// (no home: in the file) the world axis e_x, or e_y if z is along e_x, made
+// perpendicular to z.
 Vec3 zero_direction(const Derivation& d, const ElementState& k, const NumericInputs& home) {
   if (k.element->actuator->zero) return *k.element->actuator->zero;
-  const int o = d.layout.state_offset(k.element->name + ".x");
-  return {home.s[o], home.s[o + 1], home.s[o + 2]};
+  if (d.model.home.given) {
+    const int o = d.layout.state_offset(k.element->name + ".x");
+    return {home.s[o], home.s[o + 1], home.s[o + 2]};
+  }
+  const AtDefaults num(d.model);
+  const std::array<double, 3> z = num(k.z);
+  std::array<double, 3> e{1, 0, 0};
+  if (std::fabs(z[0]) > 0.9) e = {0, 1, 0};
+  const double along = e[0] * z[0] + e[1] * z[1] + e[2] * z[2];
+  double norm = 0;
+  for (int c = 0; c < 3; ++c) e[c] -= along * z[c], norm += e[c] * e[c];
+  norm = std::sqrt(norm);
+  return {e[0] / norm, e[1] / norm, e[2] / norm};
 }
 
 NumericInputs home_state(const Derivation& d) {
@@ -74,7 +89,8 @@ void derive_joint_points(Derivation& d) {
   bool needs_home = false;
   for (size_t l = 0; l < d.legs.size(); ++l) {
     const LegChain c = leg_chain(d, static_cast<int>(l));
-    needs_home = needs_home || (c.kind == LegRate::revolute && !d.elements[c.rate].element->actuator->zero);
+    needs_home = needs_home || (c.kind == LegRate::revolute && !d.elements[c.rate].element->actuator->zero &&
+                                d.model.home.given);
   }
   const NumericInputs home = needs_home ? home_state(d) : NumericInputs{};
   for (size_t li = 0; li < d.legs.size(); ++li) {

@@ -1,6 +1,8 @@
 # Benchmarks (not tests): Google Benchmark timings and a call driver for
 # callgrind instruction counts (scripts/bench.sh), for every bundled robot:
-# run-time kernel, --bake kernel and the Eigen reference of tests/physics.
+# run-time kernel, --bake kernel, the Eigen reference of tests/physics, the
+# planner path (from_pose + kernel) and the encoder paths (from_joints +
+# kernel, and the five-bar's hand-written forward kinematics + kernel).
 # No optimisation flag of its own: the bench and the kernel libraries are
 # compiled with the same flags (those of CMAKE_BUILD_TYPE; Release in
 # scripts/bench.sh), so kernel and reference are compared like for like.

@@ -4,15 +4,27 @@
 //   (a) ROBOT/kernel     kernel with run-time parameters (kedyn_ROBOT),
 //   (b) ROBOT/baked      the --bake kernel (kedyn_ROBOT_baked),
 //   (c) ROBOT/reference  the hand-written fixed-size Eigen reference,
-//   (d) five_bar/encoders  five-bar fed by encoders (forward kinematics + kernel),
-//   (e) ROBOT/planner  the planner path: from_pose (the platform's pose, twist
-//       and acceleration to s, sd, sdd), then the kernel.
+//   (d) ROBOT/planner    the planner path: from_pose (the platform's pose, twist
+//       and acceleration to s, sd, sdd), then the kernel,
+//   (e) ROBOT/encoders   the generated encoder path: from_joints (joint
+//       readings q, q_dot, q_ddot to s, sd, sdd by Newton on the closures),
+//       then the kernel,
+//   (f) five_bar/encoders_hand  the five-bar's hand-written encoder path
+//       (closed-form forward kinematics, bench/five_bar_encoders.hpp, then
+//       the kernel), the baseline of (e).
 // Per robot, 64 random consistent states are built once, before any timing,
-// and cycled; every case of a robot reads the same states, and the run-time
+// and cycled; cases (a)-(d) and (f) read the same states, and the run-time
 // kernel gets the reference's parameter values (which are the robot file's,
-// the values --bake folds in). At start-up every case is checked against the
-// reference on all 64 states (relative deviation <= 1e-9, status ok); the
-// program aborts otherwise.
+// the values --bake folds in). At start-up every one of these cases is
+// checked against the reference on all 64 states (relative deviation <= 1e-9,
+// status ok); the program aborts otherwise.
+// Case (e) runs as a control loop does: along a closed platform motion sampled
+// at 1 kHz (bench/encoder_ticks.hpp, 256 ticks), from_joints gets the encoder
+// readings of tick k and, as its guess, the state it returned at tick k - 1
+// (it writes its solution over the guess, as a controller keeps it), so
+// Newton starts one tick (up to about 0.8 mm) away. At start-up one loop is
+// checked: status ok and gamma equal to the kernel's on from_pose's state of
+// the same tick (relative deviation <= 1e-9); it prints Newton's iterations.
 // The reference is called through a non-inlined wrapper with the kernel's
 // signature, so that both pay one function call per evaluation and the
 // compiler cannot hoist work of the reference out of the timing loop.
@@ -26,11 +38,14 @@
 #include <cstring>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "delta_baked_idm.hpp"
 #include "delta_idm.hpp"
 #include "delta_model.hpp"
+#include "encoder_ticks.hpp"
 #include "five_bar_baked_idm.hpp"
 #include "five_bar_encoders.hpp"
 #include "five_bar_idm.hpp"
@@ -62,6 +77,24 @@ constexpr double tolerance = 1e-9;
 // planner path: from_pose then idm (run-time parameters).
 #define KEDYN_BENCH_KERNELS(ROBOT)                                                                      \
   static constexpr int n_pose = kedyn::ROBOT::n_pose, n_twist = kedyn::ROBOT::n_twist;                 \
+  static constexpr int ns = kedyn::ROBOT::n_state, nr = kedyn::ROBOT::n_rate;                          \
+  static constexpr int max_iterations = kedyn::ROBOT::from_joints_max_iterations;                       \
+  static_assert(kedyn::ROBOT::n_joints == kedyn::ROBOT::n_actuators, "one joint per actuator");       \
+  static int from_pose(const double* pose, const double* twist, const double* accel, const KernelParams& p, \
+                       double* s, double* sd, double* sdd) noexcept {                                   \
+    return static_cast<int>(kedyn::ROBOT::from_pose(pose, twist, accel, p, s, sd, sdd));               \
+  }                                                                                                     \
+  static int from_joints(const double* q, const double* qd, const double* qdd, const KernelParams& p,  \
+                         double* s, double* sd, double* sdd, int& iterations) noexcept {                \
+    return static_cast<int>(kedyn::ROBOT::from_joints(q, qd, qdd, p, s, sd, sdd, iterations));         \
+  }                                                                                                     \
+  /* s holds the guess on entry and the solution on return */                                          \
+  static int encoders(const double* q, const double* qd, const double* qdd, const KernelParams& p,     \
+                      double* s, double* sd, double* sdd, double* g) noexcept {                         \
+    const kedyn::ROBOT::Status st = kedyn::ROBOT::from_joints(q, qd, qdd, p, s, sd, sdd);               \
+    if (st != kedyn::ROBOT::Status::ok) return static_cast<int>(st);                                    \
+    return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, p, g));                                       \
+  }                                                                                                     \
   static int planner(const double* pose, const double* twist, const double* accel, const KernelParams& p, \
                      double* g) noexcept {                                                              \
     double s[kedyn::ROBOT::n_state], sd[kedyn::ROBOT::n_rate], sdd[kedyn::ROBOT::n_rate];               \
@@ -148,6 +181,63 @@ struct GoughStewart {
 KEDYN_BENCH_NACELLE(H4, h4, H4Desc)
 KEDYN_BENCH_NACELLE(Quattro, quattro, QuattroDesc)
 
+// The encoder path's robot data: from_pose's pose at the robot file's home:
+// (the angles' zero: directions are the elements' x there, none of the files
+// sets zero:), how the motion of encoder_ticks.hpp moves it, and each
+// actuator's joint reading in gamma's order, with the joint axes of the robot
+// files (robots/*.yaml).
+struct EncoderSpec {
+  kedyn_bench::MotionSpec motion;
+  int n_joints;
+  kedyn_bench::JointReading joints[6];
+};
+#define KEDYN_BENCH_REVOLUTE(ROBOT, E, ZX, ZY, ZZ) \
+  kedyn_bench::JointReading{true, kedyn::ROBOT::layout::E##_x, kedyn::ROBOT::layout::E##_x_dot, {ZX, ZY, ZZ}}
+#define KEDYN_BENCH_SLIDER(ROBOT, E) \
+  kedyn_bench::JointReading{false, kedyn::ROBOT::layout::E##_d, kedyn::ROBOT::layout::E##_d_dot, {0, 0, 0}}
+template <class R>
+EncoderSpec encoder_spec();
+template <>
+EncoderSpec encoder_spec<FiveBar>() {  // home: p [0, 0.25, 0]; axes +z
+  return {{3, {0, 0.25, 0}, true, {0, 0, 1}}, 2,
+          {KEDYN_BENCH_REVOLUTE(five_bar, p1, 0, 0, 1), KEDYN_BENCH_REVOLUTE(five_bar, p2, 0, 0, 1)}};
+}
+template <>
+EncoderSpec encoder_spec<RRR3>() {  // home: p 0, R identity; axes +z
+  return {{12, {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}, true, {0, 0, 1}}, 3,
+          {KEDYN_BENCH_REVOLUTE(rrr3, p1, 0, 0, 1), KEDYN_BENCH_REVOLUTE(rrr3, p2, 0, 0, 1),
+           KEDYN_BENCH_REVOLUTE(rrr3, p3, 0, 0, 1)}};
+}
+template <>
+EncoderSpec encoder_spec<Delta>() {  // home: p [0, 0, -0.45]
+  return {{3, {0, 0, -0.45}, false, {0, 0, 1}}, 3,
+          {KEDYN_BENCH_REVOLUTE(delta, p1, 0, 1, 0),
+           KEDYN_BENCH_REVOLUTE(delta, p2, -0.866025403784439, -0.5, 0),
+           KEDYN_BENCH_REVOLUTE(delta, p3, 0.866025403784439, -0.5, 0)}};
+}
+template <>
+EncoderSpec encoder_spec<Orthoglide>() {  // home: p 0; slider travels
+  return {{3, {0, 0, 0}, false, {0, 0, 1}}, 3,
+          {KEDYN_BENCH_SLIDER(orthoglide, s1), KEDYN_BENCH_SLIDER(orthoglide, s2), KEDYN_BENCH_SLIDER(orthoglide, s3)}};
+}
+template <>
+EncoderSpec encoder_spec<GoughStewart>() {  // home: p [0, 0, 0.7], R identity; strut lengths
+  return {{12, {0, 0, 0.7, 1, 0, 0, 0, 1, 0, 0, 0, 1}, false, {0, 0, 1}}, 6,
+          {KEDYN_BENCH_SLIDER(gough_stewart, s1), KEDYN_BENCH_SLIDER(gough_stewart, s2),
+           KEDYN_BENCH_SLIDER(gough_stewart, s3), KEDYN_BENCH_SLIDER(gough_stewart, s4),
+           KEDYN_BENCH_SLIDER(gough_stewart, s5), KEDYN_BENCH_SLIDER(gough_stewart, s6)}};
+}
+// The nacelle robots: home p [0, 0, -0.70], x at 45 degrees; nacelle axis +z.
+#define KEDYN_BENCH_NACELLE_ENCODERS(NAME, ROBOT)                                                          \
+  template <>                                                                                             \
+  EncoderSpec encoder_spec<NAME>() {                                                                      \
+    return {{6, {0, 0, -0.70, 0.707106781186548, 0.707106781186548, 0}, false, {0, 0, 1}}, 4,             \
+            {KEDYN_BENCH_REVOLUTE(ROBOT, p1, 0, 1, 0), KEDYN_BENCH_REVOLUTE(ROBOT, p2, -1, 0, 0),          \
+             KEDYN_BENCH_REVOLUTE(ROBOT, p3, 0, -1, 0), KEDYN_BENCH_REVOLUTE(ROBOT, p4, 1, 0, 0)}};        \
+  }
+KEDYN_BENCH_NACELLE_ENCODERS(H4, h4)
+KEDYN_BENCH_NACELLE_ENCODERS(Quattro, quattro)
+
 // The planner path's inputs of a state: the platform's pose, twist and
 // acceleration, its own entries of s, sd, sdd (they come last), or a point
 // platform's E and its derivatives (the five-bar's oracle carries them).
@@ -169,6 +259,12 @@ PlannerInputs planner_inputs(const State& st) {
   return in;
 }
 
+// One control tick of the encoder path: from_pose's state on the motion and
+// the encoder readings of it.
+struct Tick {
+  std::vector<double> s, sd, sdd, q, qd, qdd;
+};
+
 // The states and parameters of one robot, built once.
 template <class R>
 struct Samples {
@@ -176,6 +272,7 @@ struct Samples {
   std::vector<PlannerInputs> planner;               // the same states as the planner sees them
   typename R::RefParams params{};                   // the oracle's defaults = the robot file's
   typename R::KernelParams kp = R::kernel_params(params);  // the same values, in the kernel's struct
+  std::vector<Tick> ticks;                          // the encoder path's control loop
   Samples() {
     std::mt19937 rng(seed);
     states.resize(n_states);
@@ -186,6 +283,33 @@ struct Samples {
       }
       planner.push_back(planner_inputs<R>(st));
     }
+    build_ticks();
+  }
+
+ private:
+  Tick state_of(const kedyn_bench::Motion& m, const char* what) const {
+    Tick t{std::vector<double>(R::ns), std::vector<double>(R::nr), std::vector<double>(R::nr), {}, {}, {}};
+    if (R::from_pose(m.pose.data(), m.twist.data(), m.accel.data(), kp, t.s.data(), t.sd.data(), t.sdd.data()) != 0) {
+      std::fprintf(stderr, "bench_kernels: %s: from_pose fails at %s\n", R::name, what);
+      std::abort();
+    }
+    return t;
+  }
+  void build_ticks() {
+    const EncoderSpec spec = encoder_spec<R>();
+    if (spec.motion.n_pose != R::n_pose || spec.n_joints != R::na) {
+      std::fprintf(stderr, "bench_kernels: %s: encoder spec does not fit the kernel\n", R::name);
+      std::abort();
+    }
+    const std::vector<double> rest(R::n_twist, 0.0);
+    const Tick home = state_of({{spec.motion.home, spec.motion.home + R::n_pose}, rest, rest}, "home");
+    for (int k = 0; k < kedyn_bench::n_ticks; ++k) {
+      Tick t = state_of(kedyn_bench::motion_at(spec.motion, k * kedyn_bench::tick_s), "a tick");
+      t.q.resize(R::na), t.qd.resize(R::na), t.qdd.resize(R::na);
+      kedyn_bench::read_joints(spec.joints, spec.n_joints, home.s.data(), t.s.data(), t.sd.data(), t.sdd.data(), t.q.data(),
+                               t.qd.data(), t.qdd.data());
+      ticks.push_back(std::move(t));
+    }
   }
 };
 template <class R>
@@ -194,11 +318,26 @@ const Samples<R>& samples() {
   return s;
 }
 
-enum class Kind { kernel, baked, reference, encoders, planner };
+enum class Kind { kernel, baked, reference, encoders_hand, planner, encoders };
 
-// One evaluation of case (R, K) on state i of the cycle.
+// The encoder path's state between calls, as a controller keeps it: the
+// state from_joints returned at the previous tick, its next guess. It starts
+// at the last tick's state, the one before tick 0 on the closed motion.
+template <class R>
+struct Warm {
+  double s[R::ns], sd[R::nr], sdd[R::nr];
+  explicit Warm(const Samples<R>& S) {
+    const Tick& last = S.ticks.back();
+    std::copy(last.s.begin(), last.s.end(), s);
+    std::copy(last.sd.begin(), last.sd.end(), sd);
+    std::copy(last.sdd.begin(), last.sdd.end(), sdd);
+  }
+};
+
+// One evaluation of case (R, K) on state i of the cycle (tick i for the
+// encoder path, which also reads and updates w).
 template <class R, Kind K>
-inline int evaluate(const Samples<R>& S, int i, double* g) {
+inline int evaluate(const Samples<R>& S, int i, Warm<R>& w, double* g) {
   const auto& st = S.states[i & (n_states - 1)];
   if constexpr (K == Kind::kernel) {
     return R::kernel(st.s.data(), st.sd.data(), st.sdd.data(), S.kp, g);
@@ -209,8 +348,11 @@ inline int evaluate(const Samples<R>& S, int i, double* g) {
   } else if constexpr (K == Kind::planner) {
     const PlannerInputs& in = S.planner[i & (n_states - 1)];
     return R::planner(in.pose.data(), in.twist.data(), in.accel.data(), S.kp, g);
+  } else if constexpr (K == Kind::encoders) {
+    const Tick& t = S.ticks[i & (kedyn_bench::n_ticks - 1)];
+    return R::encoders(t.q.data(), t.qd.data(), t.qdd.data(), S.kp, w.s, w.sd, w.sdd, g);
   } else {
-    static_assert(std::is_same<R, FiveBar>::value, "encoders: five-bar only");
+    static_assert(std::is_same<R, FiveBar>::value, "encoders_hand: five-bar only");
     double s[12], sd[12], sdd[12];
     kedyn_bench::five_bar_state_from_encoders(st.q, st.qd, st.qdd, {}, s, sd, sdd);
     return R::kernel(s, sd, sdd, S.kp, g);
@@ -220,10 +362,11 @@ inline int evaluate(const Samples<R>& S, int i, double* g) {
 template <class R, Kind K>
 void run_benchmark(benchmark::State& state) {
   const Samples<R>& S = samples<R>();
+  Warm<R> w(S);
   double g[R::na];
   int i = 0;
   for (auto _ : state) {
-    int status = evaluate<R, K>(S, i++, g);
+    int status = evaluate<R, K>(S, i++, w, g);
     benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(g);
   }
@@ -232,9 +375,10 @@ void run_benchmark(benchmark::State& state) {
 template <class R, Kind K>
 void run_calls(int n) {
   const Samples<R>& S = samples<R>();
+  Warm<R> w(S);
   double g[R::na];
   for (int i = 0; i < n; ++i) {
-    int status = evaluate<R, K>(S, i, g);
+    int status = evaluate<R, K>(S, i, w, g);
     benchmark::DoNotOptimize(status);
     benchmark::DoNotOptimize(g);
   }
@@ -256,22 +400,15 @@ double rel_dev(const double* a, const double* b) {
 // Every case of robot R against its reference on all states; aborts on a
 // mismatch. Also checks that the run-time kernel's parameter values are the
 // defaults of its Params (the robot file's, which --bake folds in).
-template <class R>
-double check_case(const Samples<R>& S, Kind k, const char* label) {
+template <class R, Kind K>
+double check_case(const Samples<R>& S, const char* label) {
+  static_assert(K != Kind::encoders, "the encoder path: check_encoders");
+  Warm<R> unused(S);
   double worst = 0.0;
   for (int i = 0; i < n_states; ++i) {
     double ref[R::na], g[R::na];
     int rs = R::reference(S.states[i].s.data(), S.states[i].sd.data(), S.states[i].sdd.data(), S.params, ref);
-    int ks = -1;
-    switch (k) {
-      case Kind::kernel: ks = evaluate<R, Kind::kernel>(S, i, g); break;
-      case Kind::baked: ks = evaluate<R, Kind::baked>(S, i, g); break;
-      case Kind::reference: ks = evaluate<R, Kind::reference>(S, i, g); break;
-      case Kind::encoders:
-        if constexpr (std::is_same<R, FiveBar>::value) ks = evaluate<R, Kind::encoders>(S, i, g);
-        break;
-      case Kind::planner: ks = evaluate<R, Kind::planner>(S, i, g); break;
-    }
+    int ks = evaluate<R, K>(S, i, unused, g);
     const double dev = rel_dev<R::na>(g, ref);
     if (rs != 0 || ks != 0 || !(dev <= tolerance)) {
       std::fprintf(stderr, "bench_kernels: %s/%s disagrees with the reference on state %d: status %d vs %d, rel dev %.3e\n",
@@ -283,6 +420,37 @@ double check_case(const Samples<R>& S, Kind k, const char* label) {
   return worst;
 }
 
+// The encoder path over one loop of the motion, warm-started as it is timed:
+// its gamma against the kernel's on from_pose's state of the same tick, and
+// Newton's iterations (counted on a copy of the same guess).
+struct EncoderCheck {
+  double worst = 0.0;
+  int it_min = 1 << 30, it_max = 0, it_sum = 0;
+};
+template <class R>
+EncoderCheck check_encoders(const Samples<R>& S) {
+  EncoderCheck c;
+  Warm<R> w(S);
+  for (int i = 0; i < kedyn_bench::n_ticks; ++i) {
+    const Tick& t = S.ticks[i];
+    Warm<R> copy = w;
+    int it = -1;
+    R::from_joints(t.q.data(), t.qd.data(), t.qdd.data(), S.kp, copy.s, copy.sd, copy.sdd, it);
+    double ref[R::na], g[R::na];
+    const int rs = R::kernel(t.s.data(), t.sd.data(), t.sdd.data(), S.kp, ref);
+    const int es = evaluate<R, Kind::encoders>(S, i, w, g);
+    const double dev = rel_dev<R::na>(g, ref);
+    if (rs != 0 || es != 0 || !(dev <= tolerance)) {
+      std::fprintf(stderr, "bench_kernels: %s/encoders disagrees with the kernel on tick %d: status %d vs %d, rel dev %.3e\n",
+                   R::name, i, es, rs, dev);
+      std::abort();
+    }
+    c.worst = std::max(c.worst, dev);
+    c.it_min = std::min(c.it_min, it), c.it_max = std::max(c.it_max, it), c.it_sum += it;
+  }
+  return c;
+}
+
 template <class R>
 void check_robot(bool verbose) {
   const Samples<R>& S = samples<R>();
@@ -291,16 +459,20 @@ void check_robot(bool verbose) {
     std::fprintf(stderr, "bench_kernels: %s: reference parameters differ from the robot file's defaults\n", R::name);
     std::abort();
   }
-  const double dk = check_case(S, Kind::kernel, "kernel");
-  const double db = check_case(S, Kind::baked, "baked");
-  const double dp = check_case(S, Kind::planner, "planner");
-  double de = -1.0;
-  if constexpr (std::is_same<R, FiveBar>::value) de = check_case(S, Kind::encoders, "encoders");
+  const double dk = check_case<R, Kind::kernel>(S, "kernel");
+  const double db = check_case<R, Kind::baked>(S, "baked");
+  const double dp = check_case<R, Kind::planner>(S, "planner");
+  double dh = -1.0;
+  if constexpr (std::is_same<R, FiveBar>::value) dh = check_case<R, Kind::encoders_hand>(S, "encoders_hand");
+  const EncoderCheck e = check_encoders(S);
   if (verbose) {
     std::fprintf(stderr, "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e, planner %.2e",
                  R::name, n_states, dk, db, dp);
-    if (de >= 0.0) std::fprintf(stderr, ", encoders %.2e", de);
-    std::fprintf(stderr, "\n");
+    if (dh >= 0.0) std::fprintf(stderr, ", encoders_hand %.2e", dh);
+    std::fprintf(stderr, "\n[check] %-14s %d ticks: encoders vs kernel max rel dev %.2e, Newton iterations per tick "
+                 "min %d, mean %.2f, max %d (of %d)\n",
+                 R::name, kedyn_bench::n_ticks, e.worst, e.it_min, double(e.it_sum) / kedyn_bench::n_ticks, e.it_max,
+                 R::max_iterations);
   }
 }
 
@@ -317,12 +489,14 @@ void add_robot(std::vector<Case>& c) {
   c.push_back({r + "/baked", run_benchmark<R, Kind::baked>, run_calls<R, Kind::baked>});
   c.push_back({r + "/reference", run_benchmark<R, Kind::reference>, run_calls<R, Kind::reference>});
   c.push_back({r + "/planner", run_benchmark<R, Kind::planner>, run_calls<R, Kind::planner>});
+  c.push_back({r + "/encoders", run_benchmark<R, Kind::encoders>, run_calls<R, Kind::encoders>});
 }
 
 std::vector<Case> cases() {
   std::vector<Case> c;
   add_robot<FiveBar>(c);
-  c.push_back({"five_bar/encoders", run_benchmark<FiveBar, Kind::encoders>, run_calls<FiveBar, Kind::encoders>});
+  c.push_back({"five_bar/encoders_hand", run_benchmark<FiveBar, Kind::encoders_hand>,
+               run_calls<FiveBar, Kind::encoders_hand>});
   add_robot<RRR3>(c);
   add_robot<Delta>(c);
   add_robot<Orthoglide>(c);

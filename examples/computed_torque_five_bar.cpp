@@ -1,27 +1,36 @@
-// Computed-torque control of the planar five-bar with kedyn's generated kernel.
+// Computed-torque control of the planar five-bar with kedyn's generated kernel,
+// fed by the motors' encoders.
 //
 // The end-effector E follows a circle in task space. Each control period the
 // controller
-//   1. measures E and its velocity v from the robot's kinematic elements
-//      (the unit directions x of the four links, as a camera would see them):
-//        E = P1 + lp x_p1 + la x_a1,   v = lp xd_p1 + la xd_a1;
-//   2. asks for the task-space acceleration
-//        xdd_cmd = xdd_ref + Kd (v_ref - v) + Kp (E_ref - E);
-//   3. turns it into the accelerations of every element,
-//        sdd = accelerations(s, sd, xdd_cmd),
-//      and those into motor torques, gamma = idm(s, sd, sdd).
+//   1. reads the two motor encoders: the joint angles q (each proximal link's
+//      direction x about +z, from its direction at the robot file's home
+//      pose) and their rates q_dot;
+//   2. turns the task-space reference (E_ref, v_ref, a_ref) into joint space,
+//      q_ref, q_dot_ref, q_ddot_ref (from_pose of the reference, then the
+//      same reading as the encoders'), and asks for the joint acceleration
+//        q_ddot_cmd = q_ddot_ref + Kd (q_dot_ref - q_dot) + Kp (q_ref - q);
+//   3. turns the joint readings into the state of every element,
+//        (s, sd, sdd) = from_joints(q, q_dot, q_ddot_cmd),
+//      warm-started from the state it returned the period before (Newton on
+//      the closures, a few iterations), and those into motor torques,
+//      gamma = idm(s, sd, sdd).
 // Step 3 is the two kernel calls, and only they are timed.
 //
 // The "robot" is a simulation by the same kernel's forward dynamics: fdm gives
 // E's acceleration under the torques, accelerations() the element
 // accelerations, and RK4 integrates (s, sd) with several substeps per control
-// period. The simulated robot has its own parameters: by default it carries a
-// 50 % heavier payload and 20 % more friction than the controller's model.
-// Nothing is renormalised: the residual of check_state at the end shows how
-// far the integrated state drifted from a consistent one.
+// period. The encoders are simulated from that state by the definition of the
+// joint angle (atan2: it is the sensor, not the controller). The simulated
+// robot has its own parameters: by default it carries a 50 % heavier payload
+// and 20 % more friction than the controller's model. Nothing is
+// renormalised: the residual of check_state at the end shows how far the
+// integrated state drifted from a consistent one. The tracking error is E's,
+// measured on the simulated robot's links (the controller never sees it).
 //
 // Exit status: 0 success, 1 the controller failed (a kernel reported a
-// singularity, or the RMS tracking error exceeded its bound), 2 bad usage.
+// singularity or no convergence, or the RMS tracking error exceeded its
+// bound), 2 bad usage.
 #include "five_bar_idm.hpp"
 
 #include <algorithm>
@@ -44,8 +53,10 @@ using Rates = std::array<double, kb::n_rate>;   // sd or sdd, same layout
 
 constexpr double kPi = 3.14159265358979323846;
 
-// Base points of the legs (literals of robots/five_bar.yaml, not parameters).
+// Base points of the legs and the home pose of E, whose link directions are
+// the encoders' zeros (literals of robots/five_bar.yaml, not parameters).
 constexpr double kBase[2][2] = {{-0.10, 0.0}, {0.10, 0.0}};
+constexpr double kHome[kb::n_pose] = {0.0, 0.25, 0.0};
 
 // Settings of the run. Geometry and gains are fixed; see --help for the rest.
 struct Settings {
@@ -58,7 +69,7 @@ struct Settings {
   double cx = 0.0, cy = 0.25, radius = 0.03;  // m
   double rev_per_s = 1.0;
   double ramp = 0.25;  // s
-  // Task-space PD: critically damped, natural frequency 10 Hz.
+  // Joint-space PD: critically damped, natural frequency 10 Hz.
   double bandwidth_hz = 10.0;
   // A healthy controller tracks to a few hundredths of a millimetre; 1 mm RMS
   // means it is broken.
@@ -83,6 +94,14 @@ const char* status_name(kb::Status st) {
 struct TaskReference {
   double E[2], v[2], a[2];  // position, velocity, acceleration (m, m/s, m/s^2)
 };
+
+// The reference as from_pose's inputs (pose, twist, accel of E; planar: z = 0).
+struct PoseInputs {
+  double pose[kb::n_pose], twist[kb::n_twist], accel[kb::n_twist];
+};
+PoseInputs pose_inputs(const TaskReference& r) {
+  return {{r.E[0], r.E[1], 0.0}, {r.v[0], r.v[1], 0.0}, {r.a[0], r.a[1], 0.0}};
+}
 
 // Phase th(t): its rate rises from 0 to w by the quintic smoothstep
 // h(u) = 10u^3 - 15u^4 + 6u^5 over the ramp (u = t/T), so E starts at rest
@@ -137,6 +156,27 @@ bool state_at(const double E[2], const kb::Params& p, State& s) {
     s[oa + 2] = 0.0;
   }
   return true;
+}
+
+// The encoders: each motor's angle q (p_i.x about +z, from p_i.x at home),
+// q_dot and q_ddot, read off a state by their definition. For x = (cos q,
+// sin q) turned by q from the zero direction x0: with y = z x x,
+// q_dot = y . x_dot, q_ddot = y . x_ddot. sdd may be null (no q_ddot).
+struct Joints {
+  double q[kb::n_joints], qd[kb::n_joints], qdd[kb::n_joints];
+};
+constexpr int kMotor[kb::n_joints] = {lay::p1_x, lay::p2_x};  // gamma's order; rates share the offsets
+
+void read_encoders(const double* zero_s, const double* s, const double* sd, const double* sdd, Joints& j) {
+  for (int i = 0; i < kb::n_joints; ++i) {
+    const int o = kMotor[i];
+    const double* x = s + o;
+    const double* x0 = zero_s + o;
+    j.q[i] = std::atan2(x0[0] * x[1] - x0[1] * x[0], x0[0] * x[0] + x0[1] * x[1]);
+    const double y[2] = {-x[1], x[0]};
+    j.qd[i] = y[0] * sd[o] + y[1] * sd[o + 1];
+    j.qdd[i] = sdd ? y[0] * sdd[o] + y[1] * sdd[o + 1] : 0.0;
+  }
 }
 
 // E and its velocity from leg 1's kinematic elements.
@@ -218,15 +258,16 @@ class Plant {
 void usage(std::FILE* out, const char* argv0) {
   std::fprintf(out,
                "usage: %s [--duration SECONDS] [--period SECONDS] [--substeps N] [--no-mismatch]\n"
-               "Computed-torque control of the five-bar (kedyn kernel) along a circle of E.\n"
+               "Computed-torque control of the five-bar (kedyn kernel, fed by the motor encoders)\n"
+               "along a circle of E.\n"
                "  --duration SECONDS  simulated time, more than the 0.25 s ramp (default 5)\n"
                "  --period SECONDS    control period (default 0.001, i.e. 1 kHz)\n"
                "  --substeps N        plant RK4 steps per control period (default 10)\n"
                "  --no-mismatch       simulate the robot with the controller's own parameters\n"
                "                      (default: payload mE +50 %%, friction fv, fc, fp +20 %%)\n"
                "  --help              this text\n"
-               "Exit status: 0 success, 1 controller failure (singular state, or RMS\n"
-               "tracking error above 1 mm), 2 bad usage.\n",
+               "Exit status: 0 success, 1 controller failure (singular state, no convergence,\n"
+               "or RMS tracking error above 1 mm), 2 bad usage.\n",
                argv0);
 }
 
@@ -302,14 +343,28 @@ int main(int argc, char** argv) {
   }
   Plant plant(real, cfg.substeps, s0, sd0);
 
+  // The encoders' zeros: the link directions at home. The controller's
+  // state (s, sd, sdd), from_joints' guess of the next period, starts at the
+  // reference's start point.
+  State s_home{}, s_ctl{};
+  Rates sd_ctl{}, sdd_ctl{}, rest{};
+  const PoseInputs start_in = pose_inputs(start);
+  if (kb::from_pose(kHome, rest.data(), rest.data(), model, s_home.data(), sd_ctl.data(), sdd_ctl.data()) !=
+          kb::Status::ok ||
+      kb::from_pose(start_in.pose, start_in.twist, start_in.accel, model, s_ctl.data(), sd_ctl.data(),
+                    sdd_ctl.data()) != kb::Status::ok) {
+    std::fprintf(stderr, "home or start point out of reach\n");
+    return 1;
+  }
+
   const long steps = std::lround(cfg.duration / cfg.period);
   std::vector<std::int64_t> latency_ns;
   latency_ns.reserve(static_cast<std::size_t>(steps));
 
   std::printf("kedyn computed-torque example: five-bar, E on a circle r = %.0f mm about (%.3f, %.3f) m, %.3g rev/s\n",
               cfg.radius * 1e3, cfg.cx, cfg.cy, cfg.rev_per_s);
-  std::printf("controller: %.0f Hz, task-space PD %.0f Hz critically damped (Kp = %.1f 1/s^2, Kd = %.2f 1/s), "
-              "nominal model\n",
+  std::printf("controller: %.0f Hz, encoders, joint-space PD %.0f Hz critically damped (Kp = %.1f 1/s^2, "
+              "Kd = %.2f 1/s), nominal model\n",
               1.0 / cfg.period, cfg.bandwidth_hz, kp, kd);
   std::printf("plant:      RK4, %d substeps (%.0f Hz), %s\n", cfg.substeps, cfg.substeps / cfg.period,
               cfg.mismatch ? "mismatch: payload mE +50 %, friction fv fc fp +20 %" : "no mismatch");
@@ -318,7 +373,8 @@ int main(int argc, char** argv) {
   // ---- control loop: no heap allocation from here on ----------------------
   using clock = std::chrono::steady_clock;
   double err_sq = 0.0, err_max = 0.0, gamma_max[kb::n_actuators] = {0.0, 0.0};
-  long err_n = 0;
+  long err_n = 0, iterations_sum = 0;
+  int iterations_max = 0;
   const char* failure = nullptr;
   kb::Status failure_status = kb::Status::ok;
   double failure_t = 0.0;
@@ -328,14 +384,18 @@ int main(int argc, char** argv) {
     const double* s = plant.s();
     const double* sd = plant.sd();
 
-    // 1. measure
-    double E[2], v[2];
-    measure_end_effector(s, sd, model, E, v);
-    if (!std::isfinite(E[0]) || !std::isfinite(E[1]) || !std::isfinite(v[0]) || !std::isfinite(v[1])) {
-      failure = "measured state is not finite";
+    // 1. read the encoders (q, q_dot; q_ddot is the controller's to choose)
+    Joints enc;
+    read_encoders(s_home.data(), s, sd, nullptr, enc);
+    if (!std::isfinite(enc.q[0]) || !std::isfinite(enc.q[1]) || !std::isfinite(enc.qd[0]) ||
+        !std::isfinite(enc.qd[1])) {
+      failure = "measured joint state is not finite";
       failure_t = t;
       break;
     }
+    // E on the simulated robot, for the tracking error only
+    double E[2], v[2];
+    measure_end_effector(s, sd, model, E, v);
     const TaskReference ref = circle_reference(cfg, t);
     if (t >= cfg.ramp) {
       const double e2 = (ref.E[0] - E[0]) * (ref.E[0] - E[0]) + (ref.E[1] - E[1]) * (ref.E[1] - E[1]);
@@ -344,19 +404,35 @@ int main(int argc, char** argv) {
       ++err_n;
     }
 
-    // 2. task-space computed-torque law (planar: z stays 0)
-    double xdd_cmd[kb::n_xdd];
-    for (int j = 0; j < 2; ++j)
-      xdd_cmd[j] = ref.a[j] + kd * (ref.v[j] - v[j]) + kp * (ref.E[j] - E[j]);
-    xdd_cmd[2] = 0.0;
+    // 2. the reference in joint space, and the joint-space computed-torque law
+    const PoseInputs ref_in = pose_inputs(ref);
+    State s_ref;
+    Rates sd_ref, sdd_ref;
+    kb::Status st = kb::from_pose(ref_in.pose, ref_in.twist, ref_in.accel, model, s_ref.data(), sd_ref.data(),
+                                  sdd_ref.data());
+    if (st != kb::Status::ok) {
+      failure = "the reference's from_pose";
+      failure_status = st;
+      failure_t = t;
+      break;
+    }
+    Joints jref;
+    read_encoders(s_home.data(), s_ref.data(), sd_ref.data(), sdd_ref.data(), jref);
+    double qdd_cmd[kb::n_joints];
+    for (int j = 0; j < kb::n_joints; ++j)
+      qdd_cmd[j] = jref.qdd[j] + kd * (jref.qd[j] - enc.qd[j]) + kp * (jref.q[j] - enc.q[j]);
 
-    // 3. kernels: element accelerations, then torques
-    double sdd[kb::n_rate], gamma[kb::n_actuators];
+    // 3. kernels: element states from the joints (s_ctl: last period's state
+    //    in, this period's out), then torques
+    double gamma[kb::n_actuators];
+    int iterations = 0;
     const clock::time_point t0 = clock::now();
-    kb::Status st = kb::accelerations(s, sd, xdd_cmd, model, sdd);
-    if (st == kb::Status::ok) st = kb::idm(s, sd, sdd, model, gamma);
+    st = kb::from_joints(enc.q, enc.qd, qdd_cmd, model, s_ctl.data(), sd_ctl.data(), sdd_ctl.data(), iterations);
+    if (st == kb::Status::ok) st = kb::idm(s_ctl.data(), sd_ctl.data(), sdd_ctl.data(), model, gamma);
     const clock::time_point t1 = clock::now();
     latency_ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
+    iterations_sum += iterations;
+    iterations_max = std::max(iterations_max, iterations);
     if (st != kb::Status::ok) {
       // A real drive would brake here; the simulation just stops.
       failure = "the controller's kernel";
@@ -401,7 +477,10 @@ int main(int argc, char** argv) {
   std::sort(latency_ns.begin(), latency_ns.end());
   const std::size_t n = latency_ns.size();
   const std::size_t p99 = std::min(n - 1, static_cast<std::size_t>(std::ceil(0.99 * n)) - 1);
-  std::printf("kernel latency per control step (accelerations + idm), %zu steps: median %lld ns, p99 %lld ns, "
+  std::printf("from_joints: Newton iterations per control step, warm-started from the last one: mean %.2f, "
+              "max %d (of %d)\n",
+              double(iterations_sum) / double(n), iterations_max, kb::from_joints_max_iterations);
+  std::printf("kernel latency per control step (from_joints + idm), %zu steps: median %lld ns, p99 %lld ns, "
               "max %lld ns\n",
               n, static_cast<long long>(latency_ns[n / 2]), static_cast<long long>(latency_ns[p99]),
               static_cast<long long>(latency_ns[n - 1]));

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Benchmarks (not part of the test suite), for every bundled robot: the
-# run-time kernel, the --bake kernel and the Eigen reference of tests/physics
-# (plus the encoder-fed five-bar). First Google Benchmark timings of every
+# run-time kernel, the --bake kernel, the Eigen reference of tests/physics,
+# the planner path (from_pose + kernel), the encoder path (from_joints +
+# kernel, warm-started from the previous control tick) and the five-bar's
+# hand-written encoder path. First Google Benchmark timings of every
 # case (median of repetitions), then instructions per call from callgrind,
 # which are repeatable on a noisy machine: (Ir(2N calls) - Ir(N calls)) / N,
 # so start-up cancels. Ends with one markdown table of both, with the
@@ -98,7 +100,9 @@ for c in $("$bench" --benchmark_list_tests=true); do
   case ${c#*/} in
     kernel) echo "$c $(ops_of "$robot")" ;;
     baked) echo "$c $(ops_of "${robot}_baked")" ;;
-    encoders) echo "$c $(ops_of "$robot")+FK" ;;
+    encoders_hand) echo "$c $(ops_of "$robot")+FK" ;;
+    # from_joints' count depends on Newton's iterations (the bench prints them)
+    encoders) echo "$c $(ops_of "$robot")+FJ" ;;
     planner) echo "$c $(( $(from_pose_ops_of "$robot") + $(ops_of "$robot") ))" ;;
     *) echo "$c -" ;;
   esac >>"$work/ops.txt"

@@ -25,8 +25,11 @@ TEST_CASE("five-bar motion constraints match finite differences of the closure")
     const auto pos = five_bar_fk::flat(t);
     const auto vel = five_bar_fk::derivative(t, 1);
     const auto acc = five_bar_fk::derivative(t, 2);
-    NumericInputs in{{pos.begin(), pos.begin() + 12}, {vel.begin(), vel.begin() + 12},
-                     {acc.begin(), acc.begin() + 12}, params, {}, {}, {}, {}, {}, {}};
+    NumericInputs in;
+    in.s.assign(pos.begin(), pos.begin() + 12);
+    in.sd.assign(vel.begin(), vel.begin() + 12);
+    in.sdd.assign(acc.begin(), acc.begin() + 12);
+    in.params = params;
     const GiNaC::exmap values = evaluate_definitions(d, in);
     const double Ed[3] = {vel[12], vel[13], vel[14]};
     const double qd[2] = {five_bar_fk::q1_dot(t), five_bar_fk::q2_dot(t)};

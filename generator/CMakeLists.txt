@@ -28,6 +28,7 @@ add_library(kedyn_generator STATIC
   numeric/static_state.cpp
   opt/dead_code.cpp
   opt/static_pivot_lu.cpp
+  opt/hoist_parameters.cpp
   report/op_count.cpp
   report/report.cpp
   emit/emit_cpp.cpp

@@ -43,6 +43,23 @@ struct KernelFunction {
   OpCount per_iteration;  // a composite's loop body (from_joints: one Newton step)
 };
 
+// Prepared parameters (opt/hoist_parameters): prepare(), the program of every
+// parameter-only subexpression that idm and fdm use, and their prepared
+// overloads, which read those values from a Prepared instead of a Params.
+// Empty (no members, no functions) for a --bake kernel.
+struct PreparedFunction {
+  size_t function = 0;  // index into the kernel's functions
+  Slp program;          // inputs past prepared_base: members of Prepared
+  OpReport ops;
+};
+struct PreparedKernel {
+  Slp prepare;                       // outputs: the members, in order
+  std::vector<std::string> members;  // Prepared's member names, C ABI order
+  OpReport prepare_ops;
+  std::vector<PreparedFunction> functions;  // idm, then fdm
+  bool empty() const { return functions.empty(); }
+};
+
 // In emission order; the first is the idm, whose derivation defines the layout.
 const std::vector<KernelFunctionSpec>& kernel_function_specs();
 

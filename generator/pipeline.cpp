@@ -7,6 +7,7 @@
 #include "emit/from_joints_source.hpp"
 #include "model/error.hpp"
 #include "opt/dead_code.hpp"
+#include "opt/hoist_parameters.hpp"
 #include "opt/static_pivot_lu.hpp"
 #include "report/report.hpp"
 #include "slp/lower.hpp"
@@ -89,10 +90,18 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
     g.functions.push_back({&spec, d, std::move(program), ops, {}});
   }
   g.derivation = g.derivations.front().get();
+  // Prepared parameters for idm and fdm; a baked kernel has no parameters to prepare.
+  if (!options.bake) {
+    std::vector<size_t> prepared;
+    for (const char* name : {"idm", "fdm"})
+      for (size_t i = 0; i < g.functions.size(); ++i)
+        if (g.functions[i].spec->name == name) prepared.push_back(i);
+    g.prepared = hoist_parameters(g.derivation->layout, g.functions, prepared);
+  }
   g.emit = {options.name.empty() ? model.robot : options.name, source, options.bake, options.cse};
-  g.kernel = emit_cpp(g.functions, g.emit);
-  g.report_json = report_json(g.functions, g.emit);
-  g.report_md = report_markdown(g.functions, g.emit);
+  g.kernel = emit_cpp(g.functions, g.emit, g.prepared);
+  g.report_json = report_json(g.functions, g.emit, g.prepared);
+  g.report_md = report_markdown(g.functions, g.emit, g.prepared);
   return g;
 }
 

@@ -28,6 +28,7 @@ struct Generated {
   std::vector<std::unique_ptr<Derivation>> derivations;
   const Derivation* derivation = nullptr;  // the idm's: layout, residuals
   std::vector<KernelFunction> functions;   // kernel_function_specs() order
+  PreparedKernel prepared;                 // prepare() and the prepared idm, fdm
   EmitOptions emit;
   EmittedKernel kernel;
   std::string report_json;

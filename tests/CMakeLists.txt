@@ -80,6 +80,8 @@ kedyn_kernel_table_test(test_from_pose)
 kedyn_kernel_table_test(test_from_joints)
 # No function of any kernel allocates.
 kedyn_kernel_table_test(test_no_alloc)
+# Prepared parameters: prepare() + the prepared idm, fdm equal the Params ones.
+kedyn_kernel_table_test(test_prepared)
 
 # find_package(kedyn) + kedyn_generate() in a downstream C++ project and in a
 # project(x C) one.

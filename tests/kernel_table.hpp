@@ -33,6 +33,12 @@ struct KernelAbi {
   // The C++ from_joints that also tells how many Newton iterations it took.
   int (*from_joints_counted)(const double*, const double*, const double*, const double*, double*, double*, double*,
                              int*);
+  // Prepared parameters: n_prepared doubles from prepare(params, prepared), then
+  // idm_prepared / fdm_prepared with the prepared array in place of params.
+  int n_prepared;
+  void (*prepare)(const double*, double*);
+  int (*idm_prepared)(const double*, const double*, const double*, const double*, double*);
+  int (*fdm_prepared)(const double*, const double*, const double*, const double*, double*);
 };
 
 // The C++ API's from_joints(..., int& iterations) behind a C-like pointer.
@@ -68,7 +74,8 @@ std::vector<double> kernel_defaults(int n) {
                                                  const kedyn::R::Params&, double*, double*, double*, int&) noexcept; \
           return call_counted<kedyn::R::Params>(static_cast<Signature>(kedyn::R::from_joints), q, qd, qdd, params,  \
                                                 s, sd, sdd, it);                                                    \
-        }                                                                                                           \
+        },                                                                                                          \
+        KEDYN_##NAME##_N_PREPARED, kedyn_##R##_prepare, kedyn_##R##_idm_prepared, kedyn_##R##_fdm_prepared          \
   }
 
 inline const std::vector<KernelAbi>& kernels() {

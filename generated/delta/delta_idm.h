@@ -29,6 +29,7 @@
 #define KEDYN_DELTA_N_POSE 3
 #define KEDYN_DELTA_N_TWIST 3
 #define KEDYN_DELTA_N_JOINTS 3
+#define KEDYN_DELTA_N_PREPARED 19
 
 /* Offsets into s (state). */
 #define KEDYN_DELTA_S_P1_X 0 /* size 3 */
@@ -72,6 +73,14 @@ int kedyn_delta_from_pose(const double* pose, const double* twist, const double*
                           double* s, double* sd, double* sdd) KEDYN_DELTA_NOEXCEPT;
 int kedyn_delta_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                             double* s, double* sd, double* sdd) KEDYN_DELTA_NOEXCEPT;
+/* Prepared parameters: kedyn_delta_prepare fills prepared[KEDYN_DELTA_N_PREPARED]
+ * from params (NULL: the defaults) once; the _prepared functions take it in
+ * place of params (NULL: the defaults' prepared values). */
+void kedyn_delta_prepare(const double* params, double* prepared) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_idm_prepared(const double* s, const double* sd, const double* sdd, const double* prepared,
+                             double* gamma) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
+                             double* xdd) KEDYN_DELTA_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -9,6 +9,7 @@
 #pragma once
 
 #include "delta_idm.h"
+#include <cmath>
 
 namespace kedyn::delta {
 
@@ -199,5 +200,45 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 // The same, with the number of Newton iterations it took.
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
+
+// Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
+// parameter-only subexpression of idm and fdm (and copies the parameters they
+// read bare); the overloads taking a Prepared read them instead of recomputing
+// them on every call, with the same statuses and results, bit for bit. The
+// finite check reads param_sum_idm, the sum of the parameters idm reads (the
+// fdm's too, or param_sum_fdm when it reads others): a non-finite parameter
+// still gives invalid_input. A Prepared not filled by prepare() holds NaN, so
+// those functions return invalid_input.
+// C ABI: n_prepared doubles in member order.
+struct Prepared {
+  double param_sum_idm = NAN;
+  double lp = NAN;
+  double la = NAN;
+  double mp = NAN;
+  double g0 = NAN;
+  double lp_sq = NAN;
+  double ma = NAN;
+  double la_sq = NAN;
+  double fc = NAN;
+  double fv = NAN;
+  double Irot = NAN;
+  double fs = NAN;
+  double mP = NAN;
+  double inv_d_a1 = NAN;
+  double lp_inv_d_a1 = NAN;
+  double mp_lp_sq = NAN;
+  double ma_la_sq = NAN;
+  double g0_mP = NAN;
+  double half_la_acc_S_a1_y_by_a_y_ma = NAN;
+};
+inline constexpr int n_prepared = 19;
+
+Prepared prepare(const Params& p) noexcept;
+
+// idm with prepared parameters.
+Status idm(const double* s, const double* sd, const double* sdd, const Prepared& pr, double* gamma) noexcept;
+
+// fdm with prepared parameters.
+Status fdm(const double* s, const double* sd, const double* gamma, const Prepared& pr, double* xdd) noexcept;
 
 }  // namespace kedyn::delta

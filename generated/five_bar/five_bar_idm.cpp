@@ -71,6 +71,28 @@ constexpr int kd_n_joint_points = 18;
 inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
   return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
 }
+// The C ABI's prepared array as a Prepared (NULL: prepare() of the defaults).
+inline Prepared kd_prepared(const double* a) noexcept {
+  if (a == nullptr) return prepare(Params{});
+  Prepared pr;
+  pr.param_sum_idm = a[0];
+  pr.lp = a[1];
+  pr.la = a[2];
+  pr.mp = a[3];
+  pr.g0 = a[4];
+  pr.lp_sq = a[5];
+  pr.ma = a[6];
+  pr.la_sq = a[7];
+  pr.Irot = a[8];
+  pr.fc = a[9];
+  pr.fv = a[10];
+  pr.fp = a[11];
+  pr.mE = a[12];
+  pr.inv_d_a1 = a[13];
+  pr.lp_inv_d_a1 = a[14];
+  pr.g0_mE = a[15];
+  return pr;
+}
 }  // namespace
 
 Status idm(const double* s, const double* sd, const double* sdd, const Params& p, double* gamma) noexcept {
@@ -1380,6 +1402,345 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
   return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
 }
 
+Prepared prepare(const Params& p) noexcept {
+  Prepared pr;
+  // --- parameter-only subexpressions of idm and fdm ---
+  const double t0 = 1.0 / p.la;
+  // --- outputs ---
+  pr.param_sum_idm = p.g0 + p.lp + p.la + (p.mp + p.ma) + (p.mE + p.Irot + p.fv + (p.fc + p.fp));
+  pr.lp = p.lp;
+  pr.la = p.la;
+  pr.mp = p.mp;
+  pr.g0 = p.g0;
+  pr.lp_sq = p.lp * p.lp;
+  pr.ma = p.ma;
+  pr.la_sq = p.la * p.la;
+  pr.Irot = p.Irot;
+  pr.fc = p.fc;
+  pr.fv = p.fv;
+  pr.fp = p.fp;
+  pr.mE = p.mE;
+  pr.inv_d_a1 = t0;
+  pr.lp_inv_d_a1 = p.lp * t0;
+  pr.g0_mE = p.g0 * p.mE;
+  return pr;
+}
+
+Status idm(const double* s, const double* sd, const double* sdd, const Prepared& pr, double* gamma) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xdd_p1_x = sdd[0];
+  const double xdd_p1_y = sdd[1];
+  const double xdd_a1_x = sdd[3];
+  const double xdd_a1_y = sdd[4];
+  const double xdd_p2_x = sdd[6];
+  const double xdd_p2_y = sdd[7];
+  const double xdd_a2_x = sdd[9];
+  const double xdd_a2_y = sdd[10];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
+      xd_p1_x + xd_p1_y + (xd_a1_x + xd_a1_y + xd_p2_x)) + (xd_p2_y + xd_a2_x + xd_a2_y + (xdd_p1_x +
+      xdd_p1_y + xdd_a1_x) + (xdd_a1_y + xdd_p2_x + xdd_p2_y + (xdd_a2_x + xdd_a2_y + pr.param_sum_idm)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omegad_a1_z = x_a1_x * xdd_a1_y - x_a1_y * xdd_a1_x;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y - x_p2_y * xdd_p2_x;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double acc_A_a1_x = xdd_p1_x * pr.lp;
+  const double acc_A_a1_y = xdd_p1_y * pr.lp;
+  const double t0 = xdd_a1_x * pr.la;
+  const double acc_A_leg1_tip_x = acc_A_a1_x + t0;
+  const double t1 = xdd_a1_y * pr.la;
+  const double acc_A_leg1_tip_y = acc_A_a1_y + t1;
+  const double acc_A_a2_x = xdd_p2_x * pr.lp;
+  const double acc_A_a2_y = xdd_p2_y * pr.lp;
+  const double acc_S_p1_x = acc_A_a1_x * 0.5;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_a1_x = acc_A_a1_x + t0 * 0.5;
+  const double acc_S_a1_y = acc_A_a1_y + t1 * 0.5;
+  const double acc_S_p2_x = acc_A_a2_x * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_a2_x = acc_A_a2_x + xdd_a2_x * pr.la * 0.5;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * pr.la * 0.5;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = pr.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t2 = acc_S_a1_x * pr.ma;
+  const double t3 = pr.ma * (acc_S_a1_y + pr.g0);
+  const double t4 = acc_S_a2_x * pr.ma;
+  const double t5 = pr.ma * (acc_S_a2_y + pr.g0);
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t6 = qd_a1 * pr.fp;
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t7 = pr.fp * qd_a2;
+  const double qd_E_a2 = omega_a2_z - omega_a1_z;
+  const double t8 = pr.fp * qd_E_a2;
+  const double tau_joint_p1_z = t6 - (omegad_p1_z * pr.Irot + kd_sign(omega_p1_z) * pr.fc + omega_p1_z * pr.fv);
+  const double tau_joint_a1_z = t8 - t6;
+  const double tau_joint_p2_z = t7 - (pr.fc * kd_sign(omega_p2_z) + omegad_p2_z * pr.Irot + omega_p2_z * pr.fv);
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_joint_a1_z - 0.08333333333333333 * (omegad_a1_z * pr.ma * pr.la_sq);
+  const double t9 = 0.5 * (pr.la * t2) + x_a1_y * tau_total_a1_z;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - 0.5 * (pr.la * t3);
+  const double t10 = (omegad_p1_z * pr.mp * pr.lp_sq * 0.08333333333333333 + (0.5 * (x_p1_x * (2.0 * (pr.lp * t3) + pr.lp * (pr.mp * (acc_S_p1_y + pr.g0)))) - 0.5 * (x_p1_y * (pr.lp * t2 * 2.0 + pr.lp * (acc_S_p1_x * pr.mp))) - tau_joint_p1_z) + pr.inv_d_a1 * (x_p1_x * (pr.lp * F_x_a1_y) + x_p1_y * (pr.lp * t9))) / kappa_leg1;
+  const double mu_leg1_by_p1_tau = 1.0 / kappa_leg1;
+  const double w_leg1_x_by_p1_tau = x_a1_x * mu_leg1_by_p1_tau;
+  const double w_leg1_y = F_x_a1_y * pr.inv_d_a1 - x_a1_y * t10;
+  const double w_leg1_y_by_p1_tau = x_a1_y * mu_leg1_by_p1_tau;
+  const double t11 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma)) + (t7 + t8);
+  const double F_x_a2_x = x_a2_y * t11 - 0.5 * (pr.la * t4);
+  const double t12 = 0.5 * (pr.la * t5) + x_a2_x * t11;
+  const double mu_leg2 = (pr.inv_d_a1 * (x_p2_y * (pr.lp * F_x_a2_x) + x_p2_x * (pr.lp * t12)) - (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z * pr.mp)) + (0.5 * (x_p2_x * (2.0 * (pr.lp * t5) + pr.lp * (pr.mp * (acc_S_p2_y + pr.g0)))) - (tau_joint_p2_z + 0.5 * (x_p2_y * (pr.lp * (acc_S_p2_x * pr.mp) + 2.0 * (pr.lp * t4))))))) / kappa_leg2;
+  const double mu_leg2_by_p2_tau = 1.0 / kappa_leg2;
+  const double w_leg2_x = pr.inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_x_by_p2_tau = x_a2_x * mu_leg2_by_p2_tau;
+  const double w_leg2_y = x_a2_y * mu_leg2 - pr.inv_d_a1 * t12;
+  const double w_leg2_y_by_p2_tau = x_a2_y * mu_leg2_by_p2_tau;
+  const double b_fx = w_leg2_x - acc_A_leg1_tip_x * pr.mE - (t9 * pr.inv_d_a1 + x_a1_x * t10);
+  const double b_fy = w_leg1_y + (w_leg2_y - pr.mE * (acc_A_leg1_tip_y + pr.g0));
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau;
+  const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
+  const double det_A = w_leg1_x_by_p1_tau * w_leg2_y_by_p2_tau - w_leg1_y_by_p1_tau * w_leg2_x_by_p2_tau;
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  const double inv_det_A = 1.0 / det_A;
+  const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
+  const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
+  // --- outputs ---
+  gamma[0] = Gamma_p1_tau;  // p1.tau
+  gamma[1] = Gamma_p2_tau;  // p2.tau
+  return Status::ok;
+}
+
+Status fdm(const double* s, const double* sd, const double* gamma, const Prepared& pr, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double Gamma_p1_tau = gamma[0];
+  const double Gamma_p2_tau = gamma[1];
+  // --- every input finite, else invalid_input ---
+  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + x_a2_y +
+      (xd_p1_x + xd_p1_y)) + (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + Gamma_p1_tau +
+      (Gamma_p2_tau + pr.param_sum_idm)));
+  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double t0 = x_p1_x * pr.lp;
+  const double a_rel_leg1_x = xd2_p1 * t0;
+  const double t1 = x_p1_y * pr.lp;
+  const double a_rel_leg1_y = xd2_p1 * t1;
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * pr.la + x_a1_x * a_rel_leg1_x);
+  const double udd_leg1_by_a_E_x = x_a1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_E_y = x_a1_y * inv_kappa_leg1;
+  const double t2 = pr.lp * udd_leg1;
+  const double xdd_a1_x = pr.inv_d_a1 * (a_rel_leg1_x + x_p1_y * t2);
+  const double xdd_a1_x_by_a_E_x = pr.inv_d_a1 * (1.0 + t1 * udd_leg1_by_a_E_x);
+  const double xdd_a1_x_by_a_E_y = udd_leg1_by_a_E_y * (x_p1_y * pr.lp_inv_d_a1);
+  const double t3 = pr.inv_d_a1 * (x_p1_x * t2 - a_rel_leg1_y);
+  const double t4 = udd_leg1_by_a_E_x * (x_p1_x * pr.lp_inv_d_a1);
+  const double t5 = pr.inv_d_a1 * (t0 * udd_leg1_by_a_E_y - 1.0);
+  const double t6 = x_p1_y * udd_leg1 + x_p1_x * xd2_p1;
+  const double t7 = x_p1_y * udd_leg1_by_a_E_x;
+  const double t8 = x_p1_y * udd_leg1_by_a_E_y;
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double xdd_p1_y_by_a_E_x = x_p1_x * udd_leg1_by_a_E_x;
+  const double xdd_p1_y_by_a_E_y = x_p1_x * udd_leg1_by_a_E_y;
+  const double xd2_p2 = xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double t9 = x_p2_x * pr.lp;
+  const double a_rel_leg2_x = xd2_p2 * t9;
+  const double t10 = x_p2_y * pr.lp;
+  const double a_rel_leg2_y = xd2_p2 * t10;
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y + pr.la * xd2_a2);
+  const double udd_leg2_by_a_E_x = x_a2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_E_y = x_a2_y * inv_kappa_leg2;
+  const double t11 = pr.lp * udd_leg2;
+  const double xdd_a2_x = pr.inv_d_a1 * (a_rel_leg2_x + x_p2_y * t11);
+  const double xdd_a2_x_by_a_E_x = pr.inv_d_a1 * (1.0 + t10 * udd_leg2_by_a_E_x);
+  const double xdd_a2_x_by_a_E_y = udd_leg2_by_a_E_y * (x_p2_y * pr.lp_inv_d_a1);
+  const double xdd_a2_y = pr.inv_d_a1 * (a_rel_leg2_y - x_p2_x * t11);
+  const double t12 = udd_leg2_by_a_E_x * (x_p2_x * pr.lp_inv_d_a1);
+  const double t13 = pr.inv_d_a1 * (t9 * udd_leg2_by_a_E_y - 1.0);
+  const double t14 = x_p2_y * udd_leg2 + x_p2_x * xd2_p2;
+  const double t15 = x_p2_y * udd_leg2_by_a_E_x;
+  const double t16 = x_p2_y * udd_leg2_by_a_E_y;
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  const double xdd_p2_y_by_a_E_x = x_p2_x * udd_leg2_by_a_E_x;
+  const double xdd_p2_y_by_a_E_y = x_p2_x * udd_leg2_by_a_E_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y + x_p1_y * t6;
+  const double omegad_p1_z_by_a_E_x = x_p1_x * xdd_p1_y_by_a_E_x + x_p1_y * t7;
+  const double omegad_p1_z_by_a_E_y = x_p1_x * xdd_p1_y_by_a_E_y + x_p1_y * t8;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y + x_p2_y * t14;
+  const double omegad_p2_z_by_a_E_x = x_p2_x * xdd_p2_y_by_a_E_x + x_p2_y * t15;
+  const double omegad_p2_z_by_a_E_y = x_p2_x * xdd_p2_y_by_a_E_y + x_p2_y * t16;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double t17 = pr.lp * t6;
+  const double t18 = pr.lp * t7;
+  const double t19 = pr.lp * t8;
+  const double acc_A_a1_y = pr.lp * xdd_p1_y;
+  const double acc_A_a1_y_by_a_E_x = pr.lp * xdd_p1_y_by_a_E_x;
+  const double acc_A_a1_y_by_a_E_y = pr.lp * xdd_p1_y_by_a_E_y;
+  const double t20 = pr.lp * t14;
+  const double t21 = pr.lp * t15;
+  const double t22 = pr.lp * t16;
+  const double acc_A_a2_y = pr.lp * xdd_p2_y;
+  const double acc_A_a2_y_by_a_E_x = pr.lp * xdd_p2_y_by_a_E_x;
+  const double acc_A_a2_y_by_a_E_y = pr.lp * xdd_p2_y_by_a_E_y;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_p1_y_by_a_E_x = acc_A_a1_y_by_a_E_x * 0.5;
+  const double acc_S_p1_y_by_a_E_y = acc_A_a1_y_by_a_E_y * 0.5;
+  const double acc_S_a1_x = pr.la * xdd_a1_x * 0.5 - t17;
+  const double acc_S_a1_x_by_a_E_x = pr.la * xdd_a1_x_by_a_E_x * 0.5 - t18;
+  const double acc_S_a1_x_by_a_E_y = pr.la * xdd_a1_x_by_a_E_y * 0.5 - t19;
+  const double acc_S_a1_y = acc_A_a1_y - pr.la * t3 * 0.5;
+  const double acc_S_a1_y_by_a_E_x = acc_A_a1_y_by_a_E_x - pr.la * t4 * 0.5;
+  const double acc_S_a1_y_by_a_E_y = acc_A_a1_y_by_a_E_y - pr.la * t5 * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_p2_y_by_a_E_x = acc_A_a2_y_by_a_E_x * 0.5;
+  const double acc_S_p2_y_by_a_E_y = acc_A_a2_y_by_a_E_y * 0.5;
+  const double acc_S_a2_x = pr.la * xdd_a2_x * 0.5 - t20;
+  const double acc_S_a2_x_by_a_E_x = pr.la * xdd_a2_x_by_a_E_x * 0.5 - t21;
+  const double acc_S_a2_x_by_a_E_y = pr.la * xdd_a2_x_by_a_E_y * 0.5 - t22;
+  const double acc_S_a2_y = acc_A_a2_y + pr.la * xdd_a2_y * 0.5;
+  const double acc_S_a2_y_by_a_E_x = acc_A_a2_y_by_a_E_x - pr.la * t12 * 0.5;
+  const double acc_S_a2_y_by_a_E_y = acc_A_a2_y_by_a_E_y - pr.la * t13 * 0.5;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double f_p1_x = t17 * 0.5 * pr.mp;
+  const double f_p1_x_by_a_E_x = t18 * 0.5 * pr.mp;
+  const double f_p1_x_by_a_E_y = t19 * 0.5 * pr.mp;
+  const double t23 = acc_S_a1_x * pr.ma;
+  const double t24 = acc_S_a1_x_by_a_E_x * pr.ma;
+  const double t25 = acc_S_a1_x_by_a_E_y * pr.ma;
+  const double t26 = pr.ma * (acc_S_a1_y + pr.g0);
+  const double t27 = acc_S_a1_y_by_a_E_x * pr.ma;
+  const double t28 = acc_S_a1_y_by_a_E_y * pr.ma;
+  const double tau_a1_z = 0.08333333333333333 * ((x_a1_y * xdd_a1_x + x_a1_x * t3) * pr.ma * pr.la_sq);
+  const double tau_a1_z_by_a_E_x = 0.08333333333333333 * (pr.la_sq * ((x_a1_x * t4 + x_a1_y * xdd_a1_x_by_a_E_x) * pr.ma));
+  const double tau_a1_z_by_a_E_y = 0.08333333333333333 * (pr.la_sq * ((x_a1_x * t5 + x_a1_y * xdd_a1_x_by_a_E_y) * pr.ma));
+  const double f_p2_x = t20 * 0.5 * pr.mp;
+  const double f_p2_x_by_a_E_x = t21 * 0.5 * pr.mp;
+  const double f_p2_x_by_a_E_y = t22 * 0.5 * pr.mp;
+  const double t29 = acc_S_a2_x * pr.ma;
+  const double t30 = acc_S_a2_x_by_a_E_x * pr.ma;
+  const double t31 = acc_S_a2_x_by_a_E_y * pr.ma;
+  const double t32 = pr.ma * (acc_S_a2_y + pr.g0);
+  const double t33 = acc_S_a2_y_by_a_E_x * pr.ma;
+  const double t34 = acc_S_a2_y_by_a_E_y * pr.ma;
+  const double tau_a2_z_by_a_E_x = 0.08333333333333333 * (pr.la_sq * ((x_a2_y * xdd_a2_x_by_a_E_x + x_a2_x * t12) * pr.ma));
+  const double tau_a2_z_by_a_E_y = 0.08333333333333333 * (pr.la_sq * ((x_a2_x * t13 + x_a2_y * xdd_a2_x_by_a_E_y) * pr.ma));
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t35 = qd_a1 * pr.fp;
+  const double T_p2 = Gamma_p2_tau - (pr.fc * kd_sign(omega_p2_z) + omegad_p2_z * pr.Irot + omega_p2_z * pr.fv);
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t36 = pr.fp * qd_a2;
+  const double qd_E_a2 = omega_a2_z - omega_a1_z;
+  const double t37 = pr.fp * qd_E_a2;
+  const double tau_joint_p1_z = t35 - (omegad_p1_z * pr.Irot + kd_sign(omega_p1_z) * pr.fc - Gamma_p1_tau + omega_p1_z * pr.fv);
+  const double tau_joint_a1_z = t37 - t35;
+  const double tau_joint_p2_z = T_p2 + t36;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_a1_z + tau_joint_a1_z;
+  const double t38 = 0.5 * (pr.la * t23) + x_a1_y * tau_total_a1_z;
+  const double t39 = 0.5 * (pr.la * t24) + x_a1_y * tau_a1_z_by_a_E_x;
+  const double t40 = 0.5 * (pr.la * t25) + x_a1_y * tau_a1_z_by_a_E_y;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - 0.5 * (pr.la * t26);
+  const double F_x_a1_y_by_a_E_x = x_a1_x * tau_a1_z_by_a_E_x - 0.5 * (pr.la * t27);
+  const double F_x_a1_y_by_a_E_y = x_a1_x * tau_a1_z_by_a_E_y - 0.5 * (pr.la * t28);
+  const double t41 = (omegad_p1_z * pr.mp * pr.lp_sq * 0.08333333333333333 + (0.5 * (x_p1_y * (pr.lp * f_p1_x - pr.lp * t23 * 2.0)) + 0.5 * (x_p1_x * (2.0 * (pr.lp * t26) + pr.lp * (pr.mp * (acc_S_p1_y + pr.g0)))) - tau_joint_p1_z) + pr.inv_d_a1 * (x_p1_x * (pr.lp * F_x_a1_y) + x_p1_y * (pr.lp * t38))) / kappa_leg1;
+  const double t42 = (0.08333333333333333 * (pr.lp_sq * (omegad_p1_z_by_a_E_x * pr.mp)) + (omegad_p1_z_by_a_E_x * pr.Irot + (0.5 * (x_p1_x * (2.0 * (pr.lp * t27) + pr.lp * (acc_S_p1_y_by_a_E_x * pr.mp))) + 0.5 * (x_p1_y * (pr.lp * f_p1_x_by_a_E_x - 2.0 * (pr.lp * t24))))) + pr.inv_d_a1 * (x_p1_y * (pr.lp * t39) + x_p1_x * (pr.lp * F_x_a1_y_by_a_E_x))) / kappa_leg1;
+  const double t43 = (0.08333333333333333 * (pr.lp_sq * (omegad_p1_z_by_a_E_y * pr.mp)) + (omegad_p1_z_by_a_E_y * pr.Irot + (0.5 * (x_p1_y * (pr.lp * f_p1_x_by_a_E_y - 2.0 * (pr.lp * t25))) + 0.5 * (x_p1_x * (pr.lp * (acc_S_p1_y_by_a_E_y * pr.mp) + 2.0 * (pr.lp * t28))))) + pr.inv_d_a1 * (x_p1_y * (pr.lp * t40) + x_p1_x * (pr.lp * F_x_a1_y_by_a_E_y))) / kappa_leg1;
+  const double w_leg1_y = pr.inv_d_a1 * F_x_a1_y - x_a1_y * t41;
+  const double w_leg1_y_by_a_E_x = pr.inv_d_a1 * F_x_a1_y_by_a_E_x - x_a1_y * t42;
+  const double w_leg1_y_by_a_E_y = pr.inv_d_a1 * F_x_a1_y_by_a_E_y - x_a1_y * t43;
+  const double t44 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma)) + (t36 + t37);
+  const double F_x_a2_x = x_a2_y * t44 - 0.5 * (pr.la * t29);
+  const double t45 = 0.5 * (pr.la * t30) + x_a2_y * tau_a2_z_by_a_E_x;
+  const double t46 = 0.5 * (pr.la * t31) + x_a2_y * tau_a2_z_by_a_E_y;
+  const double t47 = 0.5 * (pr.la * t32) + x_a2_x * t44;
+  const double F_x_a2_y_by_a_E_x = x_a2_x * tau_a2_z_by_a_E_x - 0.5 * (pr.la * t33);
+  const double F_x_a2_y_by_a_E_y = x_a2_x * tau_a2_z_by_a_E_y - 0.5 * (pr.la * t34);
+  const double mu_leg2 = (pr.inv_d_a1 * (x_p2_y * (pr.lp * F_x_a2_x) + x_p2_x * (pr.lp * t47)) - (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z * pr.mp)) + (0.5 * (x_p2_y * (pr.lp * f_p2_x - 2.0 * (pr.lp * t29))) - tau_joint_p2_z + 0.5 * (x_p2_x * (2.0 * (pr.lp * t32) + pr.lp * (pr.mp * (acc_S_p2_y + pr.g0))))))) / kappa_leg2;
+  const double t48 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z_by_a_E_x * pr.mp)) + (omegad_p2_z_by_a_E_x * pr.Irot + (0.5 * (x_p2_x * (2.0 * (pr.lp * t33) + pr.lp * (acc_S_p2_y_by_a_E_x * pr.mp))) + 0.5 * (x_p2_y * (pr.lp * f_p2_x_by_a_E_x - 2.0 * (pr.lp * t30))))) + pr.inv_d_a1 * (x_p2_x * (pr.lp * F_x_a2_y_by_a_E_x) + x_p2_y * (pr.lp * t45))) / kappa_leg2;
+  const double t49 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z_by_a_E_y * pr.mp)) + omegad_p2_z_by_a_E_y * pr.Irot + 0.5 * (x_p2_x * (2.0 * (pr.lp * t34) + pr.lp * (acc_S_p2_y_by_a_E_y * pr.mp))) + 0.5 * (x_p2_y * (pr.lp * f_p2_x_by_a_E_y - 2.0 * (pr.lp * t31))) + pr.inv_d_a1 * (x_p2_y * (pr.lp * t46) + x_p2_x * (pr.lp * F_x_a2_y_by_a_E_y))) / kappa_leg2;
+  const double w_leg2_x = pr.inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_y = x_a2_y * mu_leg2 - pr.inv_d_a1 * t47;
+  const double w_leg2_y_by_a_E_x = pr.inv_d_a1 * F_x_a2_y_by_a_E_x - x_a2_y * t48;
+  const double w_leg2_y_by_a_E_y = pr.inv_d_a1 * F_x_a2_y_by_a_E_y - x_a2_y * t49;
+  const double b_fx = w_leg2_x - (pr.inv_d_a1 * t38 + x_a1_x * t41);
+  const double t50 = pr.inv_d_a1 * t39 + x_a1_x * t42 + (pr.mE + (x_a2_x * t48 + pr.inv_d_a1 * t45));
+  const double t51 = pr.inv_d_a1 * t40 + x_a1_x * t43 + (pr.inv_d_a1 * t46 + x_a2_x * t49);
+  const double b_fy = w_leg1_y + (w_leg2_y - pr.g0_mE);
+  const double M_fy_a_E_x = w_leg1_y_by_a_E_x + w_leg2_y_by_a_E_x;
+  const double M_fy_a_E_y = w_leg1_y_by_a_E_y - (pr.mE - w_leg2_y_by_a_E_y);
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_E_x = t50 * t50 + M_fy_a_E_x * M_fy_a_E_x;
+  const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t51 * t51;
+  const double det_M = t51 * M_fy_a_E_x - t50 * M_fy_a_E_y;
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  const double inv_det_M = 1.0 / det_M;
+  const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t51 * b_fy));
+  const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t50 * b_fy);
+  // --- outputs ---
+  xdd[0] = xdd_a_E_x;  // platform a_E_x
+  xdd[1] = xdd_a_E_y;  // platform a_E_y
+  xdd[2] = 0.0;  // platform a_E_z
+  return Status::ok;
+}
+
 }  // namespace kedyn::five_bar
 
 extern "C" int kedyn_five_bar_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -1541,5 +1902,50 @@ extern "C" int kedyn_five_bar_from_joints(const double* q, const double* qd, con
     p.fp = params[9];
   }
   return static_cast<int>(kedyn::five_bar::from_joints(q, qd, qdd, p, s, sd, sdd));
+}
+
+extern "C" void kedyn_five_bar_prepare(const double* params, double* prepared) noexcept {
+  kedyn::five_bar::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mE = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fp = params[9];
+  }
+  const kedyn::five_bar::Prepared pr = kedyn::five_bar::prepare(p);
+  prepared[0] = pr.param_sum_idm;
+  prepared[1] = pr.lp;
+  prepared[2] = pr.la;
+  prepared[3] = pr.mp;
+  prepared[4] = pr.g0;
+  prepared[5] = pr.lp_sq;
+  prepared[6] = pr.ma;
+  prepared[7] = pr.la_sq;
+  prepared[8] = pr.Irot;
+  prepared[9] = pr.fc;
+  prepared[10] = pr.fv;
+  prepared[11] = pr.fp;
+  prepared[12] = pr.mE;
+  prepared[13] = pr.inv_d_a1;
+  prepared[14] = pr.lp_inv_d_a1;
+  prepared[15] = pr.g0_mE;
+}
+
+extern "C" int kedyn_five_bar_idm_prepared(const double* s, const double* sd, const double* sdd,
+                                           const double* prepared, double* gamma) noexcept {
+  const kedyn::five_bar::Prepared pr = kedyn::five_bar::kd_prepared(prepared);
+  return static_cast<int>(kedyn::five_bar::idm(s, sd, sdd, pr, gamma));
+}
+
+extern "C" int kedyn_five_bar_fdm_prepared(const double* s, const double* sd, const double* gamma,
+                                           const double* prepared, double* xdd) noexcept {
+  const kedyn::five_bar::Prepared pr = kedyn::five_bar::kd_prepared(prepared);
+  return static_cast<int>(kedyn::five_bar::fdm(s, sd, gamma, pr, xdd));
 }
 

@@ -29,6 +29,7 @@
 #define KEDYN_FIVE_BAR_N_POSE 3
 #define KEDYN_FIVE_BAR_N_TWIST 3
 #define KEDYN_FIVE_BAR_N_JOINTS 2
+#define KEDYN_FIVE_BAR_N_PREPARED 16
 
 /* Offsets into s (state). */
 #define KEDYN_FIVE_BAR_S_P1_X 0 /* size 3 */
@@ -67,6 +68,14 @@ int kedyn_five_bar_from_pose(const double* pose, const double* twist, const doub
                              double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
 int kedyn_five_bar_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                                double* s, double* sd, double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
+/* Prepared parameters: kedyn_five_bar_prepare fills prepared[KEDYN_FIVE_BAR_N_PREPARED]
+ * from params (NULL: the defaults) once; the _prepared functions take it in
+ * place of params (NULL: the defaults' prepared values). */
+void kedyn_five_bar_prepare(const double* params, double* prepared) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_idm_prepared(const double* s, const double* sd, const double* sdd, const double* prepared,
+                                double* gamma) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_fdm_prepared(const double* s, const double* sd, const double* gamma,
+                                const double* prepared, double* xdd) KEDYN_FIVE_BAR_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -29,6 +29,7 @@
 #define KEDYN_GOUGH_STEWART_N_POSE 12
 #define KEDYN_GOUGH_STEWART_N_TWIST 6
 #define KEDYN_GOUGH_STEWART_N_JOINTS 6
+#define KEDYN_GOUGH_STEWART_N_PREPARED 21
 
 /* Offsets into s (state). */
 #define KEDYN_GOUGH_STEWART_S_S1_X 0 /* size 3 */
@@ -90,6 +91,14 @@ int kedyn_gough_stewart_from_pose(const double* pose, const double* twist, const
 int kedyn_gough_stewart_from_joints(const double* q, const double* qd, const double* qdd,
                                     const double* params, double* s, double* sd,
                                     double* sdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
+/* Prepared parameters: kedyn_gough_stewart_prepare fills prepared[KEDYN_GOUGH_STEWART_N_PREPARED]
+ * from params (NULL: the defaults) once; the _prepared functions take it in
+ * place of params (NULL: the defaults' prepared values). */
+void kedyn_gough_stewart_prepare(const double* params, double* prepared) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_idm_prepared(const double* s, const double* sd, const double* sdd,
+                                     const double* prepared, double* gamma) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_fdm_prepared(const double* s, const double* sd, const double* gamma,
+                                     const double* prepared, double* xdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
 
 #ifdef __cplusplus
 }

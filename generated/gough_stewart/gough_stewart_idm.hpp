@@ -9,6 +9,7 @@
 #pragma once
 
 #include "gough_stewart_idm.h"
+#include <cmath>
 
 namespace kedyn::gough_stewart {
 
@@ -240,5 +241,47 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 // The same, with the number of Newton iterations it took.
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
+
+// Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
+// parameter-only subexpression of idm and fdm (and copies the parameters they
+// read bare); the overloads taking a Prepared read them instead of recomputing
+// them on every call, with the same statuses and results, bit for bit. The
+// finite check reads param_sum_idm, the sum of the parameters idm reads (the
+// fdm's too, or param_sum_fdm when it reads others): a non-finite parameter
+// still gives invalid_input. A Prepared not filled by prepare() holds NaN, so
+// those functions return invalid_input.
+// C ABI: n_prepared doubles in member order.
+struct Prepared {
+  double param_sum_idm = NAN;
+  double ccyl = NAN;
+  double crod = NAN;
+  double mcyl = NAN;
+  double g0 = NAN;
+  double Icyl = NAN;
+  double mrod = NAN;
+  double Irod = NAN;
+  double fu = NAN;
+  double fv = NAN;
+  double fc = NAN;
+  double mrot = NAN;
+  double ft = NAN;
+  double mP = NAN;
+  double Iyy = NAN;
+  double Ixy = NAN;
+  double Iyz = NAN;
+  double Izz = NAN;
+  double Ixz = NAN;
+  double Ixx = NAN;
+  double g0_mP = NAN;
+};
+inline constexpr int n_prepared = 21;
+
+Prepared prepare(const Params& p) noexcept;
+
+// idm with prepared parameters.
+Status idm(const double* s, const double* sd, const double* sdd, const Prepared& pr, double* gamma) noexcept;
+
+// fdm with prepared parameters.
+Status fdm(const double* s, const double* sd, const double* gamma, const Prepared& pr, double* xdd) noexcept;
 
 }  // namespace kedyn::gough_stewart

@@ -29,6 +29,7 @@
 #define KEDYN_ORTHOGLIDE_N_POSE 3
 #define KEDYN_ORTHOGLIDE_N_TWIST 3
 #define KEDYN_ORTHOGLIDE_N_JOINTS 3
+#define KEDYN_ORTHOGLIDE_N_PREPARED 16
 
 /* Offsets into s (state). */
 #define KEDYN_ORTHOGLIDE_S_S1_D 0 /* size 1 */
@@ -73,6 +74,14 @@ int kedyn_orthoglide_from_pose(const double* pose, const double* twist, const do
                                double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
 int kedyn_orthoglide_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                                  double* s, double* sd, double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
+/* Prepared parameters: kedyn_orthoglide_prepare fills prepared[KEDYN_ORTHOGLIDE_N_PREPARED]
+ * from params (NULL: the defaults) once; the _prepared functions take it in
+ * place of params (NULL: the defaults' prepared values). */
+void kedyn_orthoglide_prepare(const double* params, double* prepared) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_idm_prepared(const double* s, const double* sd, const double* sdd,
+                                  const double* prepared, double* gamma) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_fdm_prepared(const double* s, const double* sd, const double* gamma,
+                                  const double* prepared, double* xdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
 
 #ifdef __cplusplus
 }

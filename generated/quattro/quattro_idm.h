@@ -29,6 +29,7 @@
 #define KEDYN_QUATTRO_N_POSE 6
 #define KEDYN_QUATTRO_N_TWIST 6
 #define KEDYN_QUATTRO_N_JOINTS 4
+#define KEDYN_QUATTRO_N_PREPARED 28
 
 /* Offsets into s (state). */
 #define KEDYN_QUATTRO_S_P1_X 0 /* size 3 */
@@ -78,6 +79,14 @@ int kedyn_quattro_from_pose(const double* pose, const double* twist, const doubl
                             const double* params, double* s, double* sd, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
 int kedyn_quattro_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                               double* s, double* sd, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
+/* Prepared parameters: kedyn_quattro_prepare fills prepared[KEDYN_QUATTRO_N_PREPARED]
+ * from params (NULL: the defaults) once; the _prepared functions take it in
+ * place of params (NULL: the defaults' prepared values). */
+void kedyn_quattro_prepare(const double* params, double* prepared) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_idm_prepared(const double* s, const double* sd, const double* sdd, const double* prepared,
+                               double* gamma) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
+                               double* xdd) KEDYN_QUATTRO_NOEXCEPT;
 
 #ifdef __cplusplus
 }

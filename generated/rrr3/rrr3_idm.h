@@ -29,6 +29,7 @@
 #define KEDYN_RRR3_N_POSE 12
 #define KEDYN_RRR3_N_TWIST 6
 #define KEDYN_RRR3_N_JOINTS 3
+#define KEDYN_RRR3_N_PREPARED 18
 
 /* Offsets into s (state). */
 #define KEDYN_RRR3_S_P1_X 0 /* size 3 */
@@ -74,6 +75,14 @@ int kedyn_rrr3_from_pose(const double* pose, const double* twist, const double* 
                          double* s, double* sd, double* sdd) KEDYN_RRR3_NOEXCEPT;
 int kedyn_rrr3_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                            double* s, double* sd, double* sdd) KEDYN_RRR3_NOEXCEPT;
+/* Prepared parameters: kedyn_rrr3_prepare fills prepared[KEDYN_RRR3_N_PREPARED]
+ * from params (NULL: the defaults) once; the _prepared functions take it in
+ * place of params (NULL: the defaults' prepared values). */
+void kedyn_rrr3_prepare(const double* params, double* prepared) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_idm_prepared(const double* s, const double* sd, const double* sdd, const double* prepared,
+                            double* gamma) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
+                            double* xdd) KEDYN_RRR3_NOEXCEPT;
 
 #ifdef __cplusplus
 }

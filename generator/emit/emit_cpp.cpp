@@ -33,7 +33,10 @@ struct OutputArray {
 class Printer {
  public:
   // `banner`: one heading for the whole program instead of the stages'.
-  Printer(const Derivation& d, const Slp& p, const char* banner = nullptr) : d_(d), p_(p), banner_(banner) {
+  // `members`: the names of Prepared's members, for a prepared program's inputs.
+  Printer(const Derivation& d, const Slp& p, const char* banner = nullptr,
+          const std::vector<std::string>* members = nullptr)
+      : d_(d), p_(p), banner_(banner), members_(members) {
     uses_.assign(p.nodes.size(), 0);
     for (const Node& n : p.nodes) {
       if (n.a >= 0) ++uses_[n.a];
@@ -50,7 +53,9 @@ class Printer {
     int t = 0;
     for (size_t i = 0; i < p.nodes.size(); ++i) {
       const Node& n = p.nodes[i];
-      if (n.op == Op::input) {
+      if (p.is_prepared_input(n)) {
+        name_[i] = "pr." + (*members_)[n.input - p.prepared_base];
+      } else if (n.op == Op::input) {
         const Input& in = d.layout.inputs()[n.input];
         name_[i] = in.array == InputArray::param ? "p." + in.local : in.local;
       } else if (n.op != Op::constant && name_[i].empty() && uses_[i] > 1) {
@@ -73,6 +78,7 @@ class Printer {
     for (size_t i = 0; i < p_.nodes.size(); ++i) {
       const Node& n = p_.nodes[i];
       if (n.op != Op::input) continue;
+      if (p_.is_prepared_input(n)) { used["pr"] = true; continue; }
       const Input& in = d_.layout.inputs()[n.input];
       if (in.array == InputArray::param) { used["p"] = true; continue; }
       const char* arr = array_name(in.array);
@@ -120,6 +126,10 @@ class Printer {
     for (const OutputArray& o : outs)
       for (int i = 0; i < o.count && k < p_.outputs.size(); ++i, ++k)
         out += fmt::format("  {}[{}] = {};  // {}\n", o.name, i, expr(p_.outputs[k], 0), labels[k]);
+    // members: every output, named by its label
+    if (!outs.empty() && outs.front().count < 0)
+      for (; k < p_.outputs.size(); ++k)
+        out += fmt::format("  {}.{} = {};\n", outs.front().name, labels[k], expr(p_.outputs[k], 0));
     return out;
   }
 
@@ -148,7 +158,11 @@ class Printer {
     // layout order, the parameters last
     std::vector<std::pair<long, std::string>> keyed;
     for (size_t i = 0; i < p_.nodes.size(); ++i)
-      if (p_.nodes[i].op == Op::input) {
+      if (p_.is_prepared_input(p_.nodes[i])) {
+        // of the members, only prepare()'s sum of the parameters: the prepared values themselves may
+        // overflow where the Params function's would (docs/kernel-api.md, "Prepared parameters")
+        if (p_.nodes[i].input - p_.prepared_base == p_.finite_member) keyed.emplace_back(100L * 100000, name_[i]);
+      } else if (p_.nodes[i].op == Op::input) {
         const Input& in = d_.layout.inputs()[p_.nodes[i].input];
         const long array = in.array == InputArray::param ? 100 : static_cast<long>(in.array);
         keyed.emplace_back(array * 100000 + in.index, name_[i]);
@@ -304,6 +318,7 @@ class Printer {
   const Derivation& d_;
   const Slp& p_;
   const char* banner_;
+  const std::vector<std::string>* members_;
   std::vector<int> uses_;
   std::vector<std::string> name_;
   std::vector<std::pair<int, std::string>> inputs_;
@@ -439,9 +454,18 @@ std::string from_joints_constants() {
       from_joints_max_iterations, cpp_double(from_joints_tolerance));
 }
 
+// A prepared overload's arguments: the Params replaced by the Prepared.
+std::vector<std::string> prepared_args(const KernelFunctionSpec& f, bool c_abi) {
+  std::vector<std::string> out = declared_args(f, c_abi);
+  for (auto& a : out)
+    if (a == "const Params& p" || a == "const double* params") a = c_abi ? "const double* prepared" : "const Prepared& pr";
+  return out;
+}
+
 }  // namespace
 
-EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitOptions& o) {
+EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitOptions& o,
+                       const PreparedKernel& prepared) {
   const Derivation& d = *functions.front().derivation;
   const Model& m = d.model;
   const std::string ns = "kedyn::" + o.name + "::";
@@ -461,7 +485,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
 
   // Every function: its declaration, definition, C ABI definition and prototype.
   std::vector<Printer> printers;
-  printers.reserve(functions.size());
+  printers.reserve(functions.size() + 1 + prepared.functions.size());
   std::string declarations, definitions, c_abi, prototypes;
   for (const KernelFunction& f : functions) {
     const KernelFunctionSpec& spec = *f.spec;
@@ -522,6 +546,77 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
              (spec.returns_status ? "  return static_cast<int>(" + call + ");\n" : "  " + call + ";\n") + "}\n";
   }
 
+  // Prepared parameters: Prepared, prepare() and the prepared overloads, after everything else.
+  std::string hpp_includes, prepared_helper;
+  if (!prepared.empty()) {
+    hpp_includes = "\n#include <cmath>";  // NAN
+    const std::vector<std::string>& members = prepared.members;
+    declarations += fmt::format(
+        "// Prepared parameters (docs/kernel-api.md): prepare(p) computes once every\n"
+        "// parameter-only subexpression of idm and fdm (and copies the parameters they\n"
+        "// read bare); the overloads taking a Prepared read them instead of recomputing\n"
+        "// them on every call, with the same statuses and results, bit for bit. The\n"
+        "// finite check reads param_sum_idm, the sum of the parameters idm reads (the\n"
+        "// fdm's too, or param_sum_fdm when it reads others): a non-finite parameter\n"
+        "// still gives invalid_input. A Prepared not filled by prepare() holds NaN, so\n"
+        "// those functions return invalid_input.\n"
+        "// C ABI: n_prepared doubles in member order.\n"
+        "struct Prepared {{\n");
+    for (const auto& m : members) declarations += "  double " + m + " = NAN;\n";
+    declarations += fmt::format("}};\ninline constexpr int n_prepared = {};\n\n", members.size());
+    declarations += "Prepared prepare(const Params& p) noexcept;\n\n";
+    printers.emplace_back(d, prepared.prepare, "parameter-only subexpressions of idm and fdm");
+    definitions += "\nPrepared prepare(const Params& p) noexcept {\n  Prepared pr;\n" +
+                   printers.back().body({{"pr", "", -1}}, members, {"p"}) + "  return pr;\n}\n";
+    const std::string c_prepare = "kedyn_" + o.name + "_prepare";
+    prototypes += fmt::format(
+        "/* Prepared parameters: kedyn_{0}_prepare fills prepared[KEDYN_{1}_N_PREPARED]\n"
+        " * from params (NULL: the defaults) once; the _prepared functions take it in\n"
+        " * place of params (NULL: the defaults' prepared values). */\n",
+        o.name, upper(o.name));
+    prototypes += signature("void " + c_prepare, {"const double* params", "double* prepared"},
+                            " KEDYN_" + upper(o.name) + "_NOEXCEPT;") + "\n";
+    c_abi += "\n" + signature("extern \"C\" void " + c_prepare, {"const double* params", "double* prepared"}, " noexcept {") +
+             "\n  " + ns + "Params p;\n" + params_from_array + "  const " + ns + "Prepared pr = " + ns + "prepare(p);\n";
+    prepared_helper = "// The C ABI's prepared array as a Prepared (NULL: prepare() of the defaults).\n"
+                      "inline Prepared kd_prepared(const double* a) noexcept {\n"
+                      "  if (a == nullptr) return prepare(Params{});\n  Prepared pr;\n";
+    for (size_t k = 0; k < members.size(); ++k) {
+      c_abi += fmt::format("  prepared[{}] = pr.{};\n", k, members[k]);
+      prepared_helper += fmt::format("  pr.{} = a[{}];\n", members[k], k);
+    }
+    if (members.empty()) c_abi += "  (void)pr;\n  (void)prepared;\n";
+    if (members.empty()) prepared_helper += "  (void)a;\n";
+    c_abi += "}\n";
+    prepared_helper += "  return pr;\n}\n";
+    for (const PreparedFunction& pf : prepared.functions) {
+      const KernelFunction& f = functions[pf.function];
+      const KernelFunctionSpec& spec = *f.spec;
+      printers.emplace_back(*f.derivation, pf.program, nullptr, &members);
+      const auto first_out = spec.args.end() - spec.n_outputs;
+      std::vector<std::string> inputs(spec.args.begin(), first_out);
+      for (auto& a : inputs)
+        if (a == "p") a = "pr";
+      std::vector<OutputArray> outs;
+      std::vector<std::string> labels;
+      for (auto a = first_out; a != spec.args.end(); ++a) {
+        const std::vector<std::string> l = output_labels(*f.derivation, *a);
+        labels.insert(labels.end(), l.begin(), l.end());
+        outs.push_back({*a, array_size(*a), static_cast<int>(l.size())});
+      }
+      declarations += "// " + spec.name + " with prepared parameters.\n" +
+                      signature("Status " + spec.name, prepared_args(spec, false), " noexcept;") + "\n\n";
+      definitions += "\n" + signature("Status " + spec.name, prepared_args(spec, false), " noexcept {") + "\n" +
+                     printers.back().body(outs, labels, inputs) + "  return Status::ok;\n}\n";
+      const std::string c_name = "kedyn_" + o.name + "_" + spec.name + "_prepared";
+      prototypes += signature("int " + c_name, prepared_args(spec, true), " KEDYN_" + upper(o.name) + "_NOEXCEPT;") + "\n";
+      std::string call = ns + spec.name + "(";
+      for (size_t i = 0; i < spec.args.size(); ++i) call += (i ? ", " : "") + (spec.args[i] == "p" ? std::string("pr") : spec.args[i]);
+      c_abi += "\n" + signature("extern \"C\" int " + c_name, prepared_args(spec, true), " noexcept {") + "\n  const " +
+               ns + "Prepared pr = " + ns + "kd_prepared(prepared);\n  return static_cast<int>(" + call + "));\n}\n";
+    }
+  }
+
   auto any_uses = [&](Op op) {
     return std::any_of(printers.begin(), printers.end(), [op](const Printer& pr) { return pr.uses(op); });
   };
@@ -543,6 +638,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
              "  return status;\n"
              "}\n";
   if (composite) helpers += from_joints_helpers(static_cast<int>(m.legs.size()));
+  helpers += prepared_helper;
   const bool cmath = any_uses(Op::sqrt) || lu;
   const std::string includes = cmath ? "\n#include <cmath>\n" : "";
 
@@ -582,6 +678,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       {"N_JOINTS", actuator_names.size()}};
   std::string size_macros;
   for (const auto& [what, n] : sizes) size_macros += fmt::format("#define KEDYN_{}_{} {}\n", NAME, what, n);
+  if (!prepared.empty()) size_macros += fmt::format("#define KEDYN_{}_N_PREPARED {}\n", NAME, prepared.members.size());
 
   const std::string description = m.description.empty() ? m.robot : m.description;
   EmittedKernel k;
@@ -599,7 +696,8 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       fmt::arg("n_dof", dof_names.size()), fmt::arg("dof_list", comma_list(dof_names)),
       fmt::arg("n_pose", pose_names.size()), fmt::arg("pose_list", comma_list(pose_names)),
       fmt::arg("n_twist", twist_names.size()), fmt::arg("twist_list", comma_list(twist_names)),
-      fmt::arg("accel_list", comma_list(accel_names)), fmt::arg("declarations", declarations));
+      fmt::arg("accel_list", comma_list(accel_names)), fmt::arg("declarations", declarations),
+      fmt::arg("hpp_includes", hpp_includes));
   k.source = fmt::format(fmt::runtime(templates::kernel_cpp_in), fmt::arg("generator", generator_version()),
                          fmt::arg("source", o.source), fmt::arg("name", o.name), fmt::arg("includes", includes),
                          fmt::arg("helpers", helpers), fmt::arg("definitions", definitions), fmt::arg("c_abi", c_abi));

@@ -25,7 +25,10 @@ struct EmittedKernel {
 };
 
 // The kernel's files from its functions (kernel_function_specs() order).
-EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitOptions& o);
+// `prepared` (opt/hoist_parameters): Prepared, prepare() and the prepared
+// overloads with their C ABI, after the other functions; none when empty.
+EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitOptions& o,
+                       const PreparedKernel& prepared = {});
 
 // "2.0", "0.15", "1e-18": shortest round-trip form, always a double literal.
 std::string cpp_double(double v);

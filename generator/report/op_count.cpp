@@ -35,8 +35,10 @@ OpReport count_ops(const Slp& p) {
   for (const auto& g : p.guards) ++r.stages[static_cast<int>(p.nodes[g.lhs].stage)].cmp;
   if (p.finite_inputs) {
     // n - 1 additions sum the n inputs, one subtraction and one comparison test the sum (v - v == 0)
-    const int n = static_cast<int>(std::count_if(p.nodes.begin(), p.nodes.end(),
-                                                 [](const Node& node) { return node.op == Op::input; }));
+    // (a prepared program sums its other inputs and one member, prepare()'s sum of the parameters)
+    const int n = static_cast<int>(std::count_if(p.nodes.begin(), p.nodes.end(), [&p](const Node& node) {
+      return node.op == Op::input && (!p.is_prepared_input(node) || node.input - p.prepared_base == p.finite_member);
+    }));
     if (n > 0) {
       r.stages[static_cast<int>(Stage::kinematics)].add += n;
       ++r.stages[static_cast<int>(Stage::kinematics)].cmp;

@@ -38,9 +38,26 @@ std::string json_layout(const std::vector<LayoutEntry>& entries) {
 // The paper's Table 3 (vision-based column) for the five-bar.
 constexpr int paper_add = 404, paper_mul = 656;
 
+// "total", "arithmetic" and "stages" of an op report, the body of "ops".
+std::string json_ops(const OpReport& ops) {
+  std::string s = "    \"total\": " + json_counts(ops.total) + ",\n";
+  s += fmt::format("    \"arithmetic\": {},\n", ops.total.arithmetic());
+  s += "    \"stages\": {";
+  for (int i = 0; i < n_stages; ++i)
+    s += fmt::format("{}\n      {}: {}", i ? "," : "", json_string(stage_name(static_cast<Stage>(i))),
+                     json_counts(ops.stages[i]));
+  return s + "\n    }\n";
+}
+
+// The prepared functions' name in the report: idm_prepared, fdm_prepared.
+std::string prepared_name(const std::vector<KernelFunction>& functions, const PreparedFunction& f) {
+  return functions[f.function].spec->name + "_prepared";
+}
+
 }  // namespace
 
-std::string report_json(const std::vector<KernelFunction>& functions, const EmitOptions& o) {
+std::string report_json(const std::vector<KernelFunction>& functions, const EmitOptions& o,
+                        const PreparedKernel& prepared) {
   const Derivation& d = *functions.front().derivation;
   const OpReport& ops = functions.front().ops;
   const Model& m = d.model;
@@ -80,6 +97,9 @@ std::string report_json(const std::vector<KernelFunction>& functions, const Emit
     s += fmt::format("{}\n      {}: {}", i ? "," : "", json_string(stage_name(static_cast<Stage>(i))),
                      json_counts(ops.stages[i]));
   s += "\n    }\n  },\n";
+  // The prepared idm (docs/report.md, "ops_prepared"), same shape as "ops".
+  for (const PreparedFunction& f : prepared.functions)
+    if (f.function == 0) s += "  \"ops_prepared\": {\n" + json_ops(f.ops) + "  },\n";
   // The front ends under their own keys too (docs/report.md).
   for (size_t i = 1; i < functions.size(); ++i) {
     const KernelFunction& f = functions[i];
@@ -98,11 +118,18 @@ std::string report_json(const std::vector<KernelFunction>& functions, const Emit
                      json_counts(functions[i].ops.total));
     first = false;
   }
+  if (!prepared.empty()) {
+    s += ",\n    \"prepare\": " + json_counts(prepared.prepare_ops.total);
+    for (const PreparedFunction& f : prepared.functions)
+      if (f.function != 0)
+        s += fmt::format(",\n    {}: {}", json_string(prepared_name(functions, f)), json_counts(f.ops.total));
+  }
   s += "\n  }\n}\n";
   return s;
 }
 
-std::string report_markdown(const std::vector<KernelFunction>& functions, const EmitOptions& o) {
+std::string report_markdown(const std::vector<KernelFunction>& functions, const EmitOptions& o,
+                            const PreparedKernel& prepared) {
   const Derivation& d = *functions.front().derivation;
   const OpReport& ops = functions.front().ops;
   const Model& m = d.model;
@@ -122,6 +149,17 @@ std::string report_markdown(const std::vector<KernelFunction>& functions, const 
                                            : f.spec->name,
                          f.ops.total);
     if (f.spec->composite) function_rows += row(f.spec->name + ", one Newton iteration", f.per_iteration);
+  }
+  std::string prepared_note;
+  if (!prepared.empty()) {
+    function_rows += row("prepare (once per parameter set)", prepared.prepare_ops.total);
+    for (const PreparedFunction& f : prepared.functions) function_rows += row(prepared_name(functions, f), f.ops.total);
+    for (const PreparedFunction& f : prepared.functions)
+      if (f.function == 0)
+        prepared_note = fmt::format(
+            "\n\nWith prepared parameters (prepare() once per parameter set, then idm(..., const Prepared&, ...)): "
+            "**{}** arithmetic operations per call; prepare() costs {}.",
+            f.ops.total.arithmetic(), prepared.prepare_ops.total.arithmetic());
   }
   std::string actuator_list;
   for (const auto& a : d.layout.actuators()) actuator_list += (actuator_list.empty() ? "" : ", ") + a.name;
@@ -147,6 +185,7 @@ std::string report_markdown(const std::vector<KernelFunction>& functions, const 
                      fmt::arg("actuator_list", actuator_list),
                      fmt::arg("n_params", o.bake ? 0 : m.parameters.size()), fmt::arg("stage_rows", rows),
                      fmt::arg("arithmetic", ops.total.arithmetic()), fmt::arg("paper", paper),
+                     fmt::arg("prepared_note", prepared_note),
                      fmt::arg("function_rows", function_rows));
 }
 

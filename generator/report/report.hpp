@@ -14,7 +14,11 @@ namespace kedyn {
 
 // `functions` in kernel_function_specs() order: the first (idm) by stage,
 // the others by their totals.
-std::string report_json(const std::vector<KernelFunction>& functions, const EmitOptions& o);
-std::string report_markdown(const std::vector<KernelFunction>& functions, const EmitOptions& o);
+// `prepared`: ops_prepared (the prepared idm, by stage) and the prepare and
+// fdm_prepared totals among the functions; nothing when it is empty (--bake).
+std::string report_json(const std::vector<KernelFunction>& functions, const EmitOptions& o,
+                        const PreparedKernel& prepared = {});
+std::string report_markdown(const std::vector<KernelFunction>& functions, const EmitOptions& o,
+                            const PreparedKernel& prepared = {});
 
 }  // namespace kedyn

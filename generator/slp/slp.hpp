@@ -69,6 +69,16 @@ struct Slp {
   // The function returns invalid_input (and zeros) unless every input node's
   // value is finite: one test of their sum, before anything else.
   bool finite_inputs = false;
+  // A prepared program (opt/hoist_parameters): an input node whose `input` is
+  // prepared_base + k reads member k of the kernel's Prepared instead of an
+  // entry of Layout::inputs(); its finite check reads the inputs below
+  // prepared_base and member finite_member (prepare()'s sum of the
+  // parameters the function reads), not the other members.
+  int prepared_base = -1;
+  int finite_member = -1;
+  bool is_prepared_input(const Node& n) const {
+    return n.op == Op::input && prepared_base >= 0 && n.input >= prepared_base;
+  }
 };
 
 class SlpBuilder {

@@ -1,0 +1,241 @@
+#include "opt/hoist_parameters.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "emit/emit_cpp.hpp"
+#include "report/op_count.hpp"
+
+namespace kedyn {
+namespace {
+
+// A constant as part of an identifier: 2, 12, 0p25, m3 (never first).
+std::string constant_text(double v) {
+  if (v == std::floor(v) && std::fabs(v) < 1000) return (v < 0 ? "m" : "") + std::to_string(static_cast<int>(std::fabs(v)));
+  std::string s;
+  for (char c : cpp_double(v)) s += c == '.' ? 'p' : c == '-' ? 'm' : c == '+' ? '_' : c;
+  return s;
+}
+
+// The prepare() program, shared by every prepared function: its nodes are
+// copies of hoisted nodes (identical copies once), its outputs the members.
+class PrepareBuilder {
+ public:
+  int copy(const Node& n) {
+    const auto key = std::make_tuple(static_cast<int>(n.op), n.a, n.b, n.input, n.value);
+    auto it = table_.find(key);
+    if (it != table_.end()) return it->second;
+    prepare.nodes.push_back(n);
+    const int id = static_cast<int>(prepare.nodes.size()) - 1;
+    table_.emplace(key, id);
+    return id;
+  }
+  int add(int a, int b, Stage stage) {
+    Node n;
+    n.op = Op::add;
+    n.a = a;
+    n.b = b;
+    n.stage = stage;
+    return copy(n);
+  }
+  Slp prepare;
+  std::map<int, int> member_of;  // prepare() node -> member
+  std::set<std::string> taken;   // member names
+
+ private:
+  std::map<std::tuple<int, int, int, int, double>, int> table_;
+};
+
+class Hoister {
+ public:
+  Hoister(const Layout& layout, PreparedKernel& k, PrepareBuilder& b) : layout_(layout), k_(k), b_(b) {}
+
+  Slp run(const Slp& p, const std::string& function) {
+    const size_t n = p.nodes.size();
+    // parameter-only: a parameter, a constant, or an operation of such nodes
+    std::vector<bool> po(n, false);
+    for (size_t i = 0; i < n; ++i) {
+      const Node& x = p.nodes[i];
+      if (x.op == Op::input) po[i] = layout_.inputs()[x.input].array == InputArray::param;
+      else if (x.op == Op::constant) po[i] = true;
+      else po[i] = po[x.a] && (x.b < 0 || po[x.b]);
+    }
+    // the hoisted nodes the function itself needs: used by a node it keeps, or a result
+    std::vector<bool> needed(n, false);
+    for (size_t i = 0; i < n; ++i) {
+      const Node& x = p.nodes[i];
+      if (po[i]) continue;
+      if (x.a >= 0) needed[x.a] = true;
+      if (x.b >= 0) needed[x.b] = true;
+    }
+    for (int o : p.outputs) needed[o] = true;
+    for (int o : p.lu.A) needed[o] = true;
+    for (int o : p.lu.b) needed[o] = true;
+    for (int o : p.lu.multipliers) needed[o] = true;
+    for (const auto& g : p.guards) needed[g.lhs] = needed[g.rhs] = true;
+    std::vector<std::string> label(n);
+    for (const auto& nv : p.names)
+      if (label[nv.node].empty()) label[nv.node] = nv.name;
+
+    Slp out;
+    out.lu.n = p.lu.n;
+    out.finite_inputs = p.finite_inputs;
+    out.prepared_base = static_cast<int>(layout_.inputs().size());
+    // the parameters the function reads, summed for its finite check
+    std::vector<int> params;
+    for (size_t i = 0; i < n; ++i)
+      if (p.nodes[i].op == Op::input && po[i]) params.push_back(p.nodes[i].input);
+    std::sort(params.begin(), params.end());
+    if (p.finite_inputs && !params.empty()) {
+      std::vector<int> terms;
+      for (int in : params) {
+        Node x;
+        x.op = Op::input;
+        x.input = in;
+        terms.push_back(b_.copy(x));
+      }
+      const int sum = balanced_sum(terms, 0, terms.size());
+      out.finite_member = member(sum, "param_sum_" + function);
+      Node x;
+      x.op = Op::input;
+      x.input = out.prepared_base + out.finite_member;
+      out.nodes.push_back(x);
+    }
+    std::vector<int> index(n, -1), in_prepare(n, -1);
+    for (size_t i = 0; i < n; ++i) {
+      Node x = p.nodes[i];
+      if (po[i] && x.op != Op::constant) {
+        if (x.a >= 0) x.a = in_prepare[x.a];
+        if (x.b >= 0) x.b = in_prepare[x.b];
+        in_prepare[i] = b_.copy(x);
+        if (!needed[i]) continue;
+        Node in;
+        in.op = Op::input;
+        in.input = out.prepared_base + member(in_prepare[i], name_of(p, label, static_cast<int>(i)));
+        in.stage = x.stage;
+        index[i] = static_cast<int>(out.nodes.size());
+        out.nodes.push_back(in);
+        continue;
+      }
+      // a constant stays, and feeds prepare() too when a hoisted node uses it
+      if (x.op == Op::constant) in_prepare[i] = b_.copy(x);
+      if (x.a >= 0) x.a = index[x.a];
+      if (x.b >= 0) x.b = index[x.b];
+      index[i] = static_cast<int>(out.nodes.size());
+      out.nodes.push_back(x);
+    }
+    for (const auto& nv : p.names)
+      if (!po[nv.node]) out.names.push_back({nv.name, index[nv.node]});
+    auto position = [&](int before_node) {
+      for (size_t i = static_cast<size_t>(before_node); i < n; ++i)
+        if (index[i] >= 0) return index[i];
+      return static_cast<int>(out.nodes.size());
+    };
+    for (auto g : p.guards) {
+      g.lhs = index[g.lhs];
+      g.rhs = index[g.rhs];
+      g.before_node = position(g.before_node);
+      out.guards.push_back(g);
+    }
+    for (int o : p.outputs) out.outputs.push_back(index[o]);
+    for (int o : p.lu.A) out.lu.A.push_back(index[o]);
+    for (int o : p.lu.b) out.lu.b.push_back(index[o]);
+    for (int o : p.lu.multipliers) out.lu.multipliers.push_back(index[o]);
+    out.lu.check_before = p.lu.fast() ? position(p.lu.check_before) : -1;
+    return out;
+  }
+
+ private:
+  int balanced_sum(const std::vector<int>& t, size_t lo, size_t hi) {
+    if (hi - lo == 1) return t[lo];
+    const size_t mid = lo + (hi - lo + 1) / 2;
+    return b_.add(balanced_sum(t, lo, mid), balanced_sum(t, mid, hi), Stage::kinematics);
+  }
+
+  // The member that holds prepare() node q, added under `name` (made unique) the first time.
+  int member(int q, const std::string& name) {
+    auto it = b_.member_of.find(q);
+    if (it != b_.member_of.end()) return it->second;
+    std::string unique = name;
+    for (int k = 2; b_.taken.count(unique); ++k) unique = name + "_" + std::to_string(k);
+    b_.taken.insert(unique);
+    k_.members.push_back(unique);
+    b_.prepare.outputs.push_back(q);
+    const int m = static_cast<int>(k_.members.size()) - 1;
+    b_.member_of.emplace(q, m);
+    return m;
+  }
+
+  // What a hoisted node is: its definition's name, a parameter's name, or
+  // its operation on its operands' names (lp_sq, half_la, mp_over_12).
+  std::string name_of(const Slp& p, const std::vector<std::string>& label, int i) const {
+    std::string s = describe(p, label, i, 0);
+    if (s.empty() || s.size() > 40) s = "prepared_" + std::to_string(k_.members.size());
+    return s;
+  }
+
+  std::string describe(const Slp& p, const std::vector<std::string>& label, int i, int depth) const {
+    const Node& x = p.nodes[i];
+    if (x.op == Op::input) return layout_.inputs()[x.input].local;
+    if (depth > 0 && x.op == Op::constant) return constant_text(x.value);
+    if (!label[i].empty()) return label[i];
+    if (depth > 3) return "";
+    auto d = [&](int j) { return describe(p, label, j, depth + 1); };
+    const bool ca = x.a >= 0 && p.nodes[x.a].op == Op::constant, cb = x.b >= 0 && p.nodes[x.b].op == Op::constant;
+    switch (x.op) {
+      case Op::mul: {
+        if (x.a == x.b) return (d(x.a).empty() ? "" : d(x.a) + "_sq");
+        if (ca || cb) {
+          const double c = p.nodes[ca ? x.a : x.b].value;
+          const std::string other = d(ca ? x.b : x.a);
+          if (c == 0.5) return (other.empty() ? "" : "half_" + other);
+          if (c == 0.25) return (other.empty() ? "" : "quarter_" + other);
+          if (c == 2) return (other.empty() ? "" : "twice_" + other);
+          const double inv = 1 / c;
+          if (inv == std::floor(inv) && inv < 1000) return join(other, "_over_", constant_text(inv));
+          return join(other, "_times_", constant_text(c));
+        }
+        return join(d(x.a), "_", d(x.b));
+      }
+      case Op::div: return join(d(x.a), "_over_", d(x.b));
+      case Op::add: return join(d(x.a), "_plus_", d(x.b));
+      case Op::sub: return join(d(x.a), "_minus_", d(x.b));
+      case Op::neg: return (d(x.a).empty() ? "" : "neg_" + d(x.a));
+      case Op::sqrt: return (d(x.a).empty() ? "" : "sqrt_" + d(x.a));
+      case Op::sign: return (d(x.a).empty() ? "" : "sign_" + d(x.a));
+      case Op::safe_div: return join(d(x.a), "_over_", d(x.b));
+      default: return "";
+    }
+  }
+
+  // a + mid + b, or "" when an operand has no name
+  static std::string join(const std::string& a, const std::string& mid, const std::string& b) {
+    return a.empty() || b.empty() ? "" : a + mid + b;
+  }
+
+  const Layout& layout_;
+  PreparedKernel& k_;
+  PrepareBuilder& b_;
+};
+
+}  // namespace
+
+PreparedKernel hoist_parameters(const Layout& layout, const std::vector<KernelFunction>& all,
+                                const std::vector<size_t>& functions) {
+  PreparedKernel k;
+  PrepareBuilder b;
+  for (size_t f : functions) {
+    Hoister h(layout, k, b);
+    Slp program = h.run(all[f].program, all[f].spec->name);
+    const OpReport ops = count_ops(program);
+    k.functions.push_back({f, std::move(program), ops});
+  }
+  k.prepare = std::move(b.prepare);
+  k.prepare_ops = count_ops(k.prepare);
+  return k;
+}
+
+}  // namespace kedyn

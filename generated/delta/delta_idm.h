@@ -29,7 +29,7 @@
 #define KEDYN_DELTA_N_POSE 3
 #define KEDYN_DELTA_N_TWIST 3
 #define KEDYN_DELTA_N_JOINTS 3
-#define KEDYN_DELTA_N_PREPARED 19
+#define KEDYN_DELTA_N_PREPARED 21
 
 /* Offsets into s (state). */
 #define KEDYN_DELTA_S_P1_X 0 /* size 3 */

@@ -213,7 +213,7 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
-  double la = NAN;
+  double half_la = NAN;
   double mp = NAN;
   double g0 = NAN;
   double lp_sq = NAN;
@@ -225,13 +225,15 @@ struct Prepared {
   double fs = NAN;
   double mP = NAN;
   double inv_d_a1 = NAN;
+  double la = NAN;
   double lp_inv_d_a1 = NAN;
+  double half_inv_d_a1 = NAN;
   double mp_lp_sq = NAN;
   double ma_la_sq = NAN;
   double g0_mP = NAN;
   double half_la_acc_S_a1_y_by_a_y_ma = NAN;
 };
-inline constexpr int n_prepared = 19;
+inline constexpr int n_prepared = 21;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -29,7 +29,7 @@
 #define KEDYN_FIVE_BAR_N_POSE 3
 #define KEDYN_FIVE_BAR_N_TWIST 3
 #define KEDYN_FIVE_BAR_N_JOINTS 2
-#define KEDYN_FIVE_BAR_N_PREPARED 16
+#define KEDYN_FIVE_BAR_N_PREPARED 18
 
 /* Offsets into s (state). */
 #define KEDYN_FIVE_BAR_S_P1_X 0 /* size 3 */

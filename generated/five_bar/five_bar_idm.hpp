@@ -184,6 +184,7 @@ struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
   double la = NAN;
+  double half_la = NAN;
   double mp = NAN;
   double g0 = NAN;
   double lp_sq = NAN;
@@ -194,11 +195,12 @@ struct Prepared {
   double fv = NAN;
   double fp = NAN;
   double mE = NAN;
+  double twice_lp = NAN;
   double inv_d_a1 = NAN;
   double lp_inv_d_a1 = NAN;
   double g0_mE = NAN;
 };
-inline constexpr int n_prepared = 16;
+inline constexpr int n_prepared = 18;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -29,7 +29,7 @@
 #define KEDYN_H4_N_POSE 6
 #define KEDYN_H4_N_TWIST 6
 #define KEDYN_H4_N_JOINTS 4
-#define KEDYN_H4_N_PREPARED 27
+#define KEDYN_H4_N_PREPARED 29
 
 /* Offsets into s (state). */
 #define KEDYN_H4_S_P1_X 0 /* size 3 */

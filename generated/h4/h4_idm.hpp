@@ -239,8 +239,7 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
-  double la = NAN;
-  double Ln = NAN;
+  double half_la = NAN;
   double mp = NAN;
   double g0 = NAN;
   double lp_sq = NAN;
@@ -250,12 +249,15 @@ struct Prepared {
   double fv = NAN;
   double Irot = NAN;
   double fs = NAN;
+  double half_Ln = NAN;
   double mpart = NAN;
   double mc = NAN;
+  double twice_mpart = NAN;
   double fn = NAN;
   double fcn = NAN;
   double mc_Ln_sq_plus_It_times_12 = NAN;
   double inv_d_a1 = NAN;
+  double la = NAN;
   double lp_inv_d_a1 = NAN;
   double mp_lp_sq = NAN;
   double ma_la_sq = NAN;
@@ -265,7 +267,7 @@ struct Prepared {
   double mc_Ln_sq_over_12 = NAN;
   double half_la_acc_S_a1_y_by_a_y_ma = NAN;
 };
-inline constexpr int n_prepared = 27;
+inline constexpr int n_prepared = 29;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -200,6 +200,7 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 struct Prepared {
   double param_sum_idm = NAN;
   double L = NAN;
+  double half_L = NAN;
   double mc = NAN;
   double g0 = NAN;
   double mb = NAN;
@@ -215,7 +216,7 @@ struct Prepared {
   double half_L_acc_S_b1_y_by_a_y_mb = NAN;
   double half_L_g0_mb = NAN;
 };
-inline constexpr int n_prepared = 16;
+inline constexpr int n_prepared = 17;
 
 Prepared prepare(const Params& p) noexcept;
 

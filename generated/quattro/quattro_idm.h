@@ -29,7 +29,7 @@
 #define KEDYN_QUATTRO_N_POSE 6
 #define KEDYN_QUATTRO_N_TWIST 6
 #define KEDYN_QUATTRO_N_JOINTS 4
-#define KEDYN_QUATTRO_N_PREPARED 28
+#define KEDYN_QUATTRO_N_PREPARED 30
 
 /* Offsets into s (state). */
 #define KEDYN_QUATTRO_S_P1_X 0 /* size 3 */

@@ -241,8 +241,7 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
-  double la = NAN;
-  double Ln = NAN;
+  double half_la = NAN;
   double mp = NAN;
   double g0 = NAN;
   double lp_sq = NAN;
@@ -252,12 +251,15 @@ struct Prepared {
   double fv = NAN;
   double Irot = NAN;
   double fs = NAN;
+  double half_Ln = NAN;
   double mpart = NAN;
   double mc_plus_mc2 = NAN;
+  double twice_mpart = NAN;
   double fn = NAN;
   double fcn = NAN;
-  double prepared_17 = NAN;
+  double prepared_18 = NAN;
   double inv_d_a1 = NAN;
+  double la = NAN;
   double lp_inv_d_a1 = NAN;
   double mp_lp_sq = NAN;
   double ma_la_sq = NAN;
@@ -268,7 +270,7 @@ struct Prepared {
   double It_kt_sq = NAN;
   double half_la_acc_S_a1_y_by_a_y_ma = NAN;
 };
-inline constexpr int n_prepared = 28;
+inline constexpr int n_prepared = 30;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -29,7 +29,7 @@
 #define KEDYN_RRR3_N_POSE 12
 #define KEDYN_RRR3_N_TWIST 6
 #define KEDYN_RRR3_N_JOINTS 3
-#define KEDYN_RRR3_N_PREPARED 18
+#define KEDYN_RRR3_N_PREPARED 20
 
 /* Offsets into s (state). */
 #define KEDYN_RRR3_S_P1_X 0 /* size 3 */

@@ -208,7 +208,7 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
-  double la = NAN;
+  double half_la = NAN;
   double mp = NAN;
   double lp_sq = NAN;
   double ma = NAN;
@@ -220,12 +220,14 @@ struct Prepared {
   double ft = NAN;
   double mP = NAN;
   double IP = NAN;
+  double twice_lp = NAN;
   double inv_d_a1 = NAN;
+  double la = NAN;
   double lp_inv_d_a1 = NAN;
   double ma_la_sq = NAN;
   double mp_lp_sq = NAN;
 };
-inline constexpr int n_prepared = 18;
+inline constexpr int n_prepared = 20;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "emit/emit_cpp.hpp"
+#include "opt/dead_code.hpp"
 #include "report/op_count.hpp"
 
 namespace kedyn {
@@ -221,6 +222,86 @@ class Hoister {
   PrepareBuilder& b_;
 };
 
+// 2^k (k != 0): a product by it rounds exactly as its operand does.
+bool power_of_two(double v) {
+  int e = 0;
+  return v != 0 && std::isfinite(v) && std::fabs(std::frexp(v, &e)) == 0.5 && std::fabs(v) != 1;
+}
+
+// c (P X) -> X (P c) and (P X) c -> X (P c) for a power of two c, P
+// parameter-only and the product P X used once and unnamed: P c is hoisted
+// and the product by c disappears. Exact, since scaling by 2^k rounds the
+// same way before or after the product (barring an intermediate that
+// overflows or becomes subnormal).
+Slp scale_parameters_by_powers_of_two(const Layout& layout, const Slp& p) {
+  const size_t n = p.nodes.size();
+  std::vector<bool> po(n, false), named(n, false);
+  std::vector<int> uses(n, 0);
+  for (size_t i = 0; i < n; ++i) {
+    const Node& x = p.nodes[i];
+    if (x.op == Op::input) po[i] = layout.inputs()[x.input].array == InputArray::param;
+    else if (x.op == Op::constant) po[i] = true;
+    else po[i] = po[x.a] && (x.b < 0 || po[x.b]);
+    if (x.a >= 0) ++uses[x.a];
+    if (x.b >= 0) ++uses[x.b];
+  }
+  for (int o : p.outputs) ++uses[o];
+  for (int o : p.lu.A) ++uses[o];
+  for (int o : p.lu.b) ++uses[o];
+  for (int o : p.lu.multipliers) ++uses[o];
+  for (const auto& g : p.guards) ++uses[g.lhs], ++uses[g.rhs];
+  for (const auto& nv : p.names) named[nv.node] = true;
+  Slp out = p;
+  out.nodes.clear();
+  std::vector<int> index(n, -1), first(n + 1, -1);
+  bool changed = false;
+  for (size_t i = 0; i < n; ++i) {
+    Node x = p.nodes[i];
+    first[i] = static_cast<int>(out.nodes.size());
+    if (x.op == Op::mul && !po[i]) {
+      const bool ca = p.nodes[x.a].op == Op::constant && power_of_two(p.nodes[x.a].value);
+      const bool cb = p.nodes[x.b].op == Op::constant && power_of_two(p.nodes[x.b].value);
+      const int c = ca ? x.a : x.b, m = ca ? x.b : x.a;
+      const Node& pm = p.nodes[m];
+      if ((ca || cb) && pm.op == Op::mul && uses[m] == 1 && !named[m] && po[pm.a] != po[pm.b]) {
+        const int param = po[pm.a] ? pm.a : pm.b, other = po[pm.a] ? pm.b : pm.a;
+        Node k;
+        k.op = Op::mul;
+        k.a = index[param];
+        k.b = index[c];
+        k.stage = x.stage;
+        out.nodes.push_back(k);
+        x.a = index[other];
+        x.b = static_cast<int>(out.nodes.size()) - 1;
+        index[i] = static_cast<int>(out.nodes.size());
+        out.nodes.push_back(x);
+        changed = true;
+        continue;
+      }
+    }
+    if (x.a >= 0) x.a = index[x.a];
+    if (x.b >= 0) x.b = index[x.b];
+    index[i] = static_cast<int>(out.nodes.size());
+    out.nodes.push_back(x);
+  }
+  if (!changed) return p;
+  first[n] = static_cast<int>(out.nodes.size());
+  for (auto& nv : out.names) nv.node = index[nv.node];
+  for (auto& g : out.guards) {
+    g.lhs = index[g.lhs];
+    g.rhs = index[g.rhs];
+    g.before_node = first[g.before_node];
+  }
+  for (int& o : out.outputs) o = index[o];
+  for (int& o : out.lu.A) o = index[o];
+  for (int& o : out.lu.b) o = index[o];
+  for (int& o : out.lu.multipliers) o = index[o];
+  if (p.lu.fast()) out.lu.check_before = first[p.lu.check_before];
+  Slp live = eliminate_dead_code(out);
+  live.finite_inputs = p.finite_inputs;
+  return live;
+}
+
 }  // namespace
 
 PreparedKernel hoist_parameters(const Layout& layout, const std::vector<KernelFunction>& all,
@@ -229,7 +310,7 @@ PreparedKernel hoist_parameters(const Layout& layout, const std::vector<KernelFu
   PrepareBuilder b;
   for (size_t f : functions) {
     Hoister h(layout, k, b);
-    Slp program = h.run(all[f].program, all[f].spec->name);
+    Slp program = h.run(scale_parameters_by_powers_of_two(layout, all[f].program), all[f].spec->name);
     const OpReport ops = count_ops(program);
     k.functions.push_back({f, std::move(program), ops});
   }

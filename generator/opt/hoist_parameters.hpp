@@ -7,7 +7,9 @@
 // hoisted, never a bare constant. Guards, the LU and its fast path stay in
 // the function (their operands may be prepared values). Nodes keep their
 // order and their operands, so a prepared function computes the same values
-// with the same roundings as the Params one.
+// with the same roundings as the Params one; the one rewrite before the
+// hoisting, c (P X) -> X (P c) for a power of two c, is exact too (barring
+// overflow and subnormals).
 #pragma once
 
 #include <string>

@@ -32,10 +32,15 @@ Slp eliminate_dead_code(const Slp& p) {
   }
   for (const auto& nv : p.names)
     if (live[nv.node]) out.names.push_back({nv.name, index[nv.node]});
-  // a position stays before the first live node created after it
+  out.lu.n = p.lu.n;
+  remap_statements(p, index, out);
+  return out;
+}
+
+void remap_statements(const Slp& p, const std::vector<int>& index, Slp& out) {
   auto position = [&](int before_node) {
     for (size_t i = static_cast<size_t>(before_node); i < p.nodes.size(); ++i)
-      if (live[i]) return index[i];
+      if (index[i] >= 0) return index[i];
     return static_cast<int>(out.nodes.size());
   };
   for (auto g : p.guards) {
@@ -45,12 +50,10 @@ Slp eliminate_dead_code(const Slp& p) {
     out.guards.push_back(g);
   }
   for (int o : p.outputs) out.outputs.push_back(index[o]);
-  out.lu.n = p.lu.n;
   for (int o : p.lu.A) out.lu.A.push_back(index[o]);
   for (int o : p.lu.b) out.lu.b.push_back(index[o]);
   for (int o : p.lu.multipliers) out.lu.multipliers.push_back(index[o]);
   out.lu.check_before = p.lu.fast() ? position(p.lu.check_before) : -1;
-  return out;
 }
 
 }  // namespace kedyn

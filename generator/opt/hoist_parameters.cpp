@@ -130,22 +130,7 @@ class Hoister {
     }
     for (const auto& nv : p.names)
       if (!po[nv.node]) out.names.push_back({nv.name, index[nv.node]});
-    auto position = [&](int before_node) {
-      for (size_t i = static_cast<size_t>(before_node); i < n; ++i)
-        if (index[i] >= 0) return index[i];
-      return static_cast<int>(out.nodes.size());
-    };
-    for (auto g : p.guards) {
-      g.lhs = index[g.lhs];
-      g.rhs = index[g.rhs];
-      g.before_node = position(g.before_node);
-      out.guards.push_back(g);
-    }
-    for (int o : p.outputs) out.outputs.push_back(index[o]);
-    for (int o : p.lu.A) out.lu.A.push_back(index[o]);
-    for (int o : p.lu.b) out.lu.b.push_back(index[o]);
-    for (int o : p.lu.multipliers) out.lu.multipliers.push_back(index[o]);
-    out.lu.check_before = p.lu.fast() ? position(p.lu.check_before) : -1;
+    remap_statements(p, index, out);
     return out;
   }
 

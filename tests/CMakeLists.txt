@@ -11,6 +11,8 @@ endfunction()
 
 kedyn_generator_test(test_reader)
 kedyn_generator_test(test_slp)
+# test_slp compiles the emitted LU solver with the same compiler
+target_compile_definitions(test_slp PRIVATE KEDYN_CXX="${CMAKE_CXX_COMPILER}")
 kedyn_generator_test(test_determinism)
 kedyn_generator_test(test_constraints_fd)
 kedyn_generator_test(test_constraints_all_robots)

@@ -110,7 +110,10 @@ struct Derivation {
   std::vector<int> rows;
   std::vector<GiNaC::symbol> gamma;    // actuator efforts, in actuator order
   std::vector<std::vector<ex>> A;      // rows x unknowns: A (inverse) or M (forward)
+  // When lu_solve, rows x lu_columns entries, row-major (row i, column j at
+  // i * lu_columns + j): one solve of A against several right-hand sides.
   std::vector<ex> b;
+  size_t lu_columns = 1;
   // The program's outputs: Gamma in actuator order (inverse), xdd (forward,
   // n_xdd entries), sdd (accelerations), J row-major (jacobian); closed form
   // unless lu_solve.

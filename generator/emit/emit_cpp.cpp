@@ -211,9 +211,20 @@ class Printer {
       out += indent + "    {" + row + "},\n";
     }
     out += indent + "};\n";
-    std::string rhs;
-    for (int r = 0; r < n; ++r) rhs += (r ? ", " : "") + expr(p_.lu.b[r], 0);
-    out += fmt::format("{}double b[{}] = {{{}}};\n", indent, n, rhs);
+    const int m = p_.lu.m;
+    if (m == 1) {
+      std::string rhs;
+      for (int r = 0; r < n; ++r) rhs += (r ? ", " : "") + expr(p_.lu.b[r], 0);
+      out += fmt::format("{}double b[{}] = {{{}}};\n", indent, n, rhs);
+    } else {  // one row of right-hand sides a line; kd_lu_solve<n, m> writes out_array n x m, row-major
+      out += fmt::format("{}double b[{}][{}] = {{\n", indent, n, m);
+      for (int r = 0; r < n; ++r) {
+        std::string row;
+        for (int j = 0; j < m; ++j) row += (j ? ", " : "") + expr(p_.lu.b[r * m + j], 0);
+        out += indent + "    {" + row + "},\n";
+      }
+      out += indent + "};\n";
+    }
     out += fmt::format("{}if (!kd_lu_solve(A, b, {})) return {};\n", indent, out_array, fail("platform_singular"));
     return out;
   }
@@ -635,6 +646,9 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
     helpers += "// a / b, or 0 when b = 0 (direction of a vector Coulomb torque at rest).\n"
                "inline double kd_safe_div(double a, double b) noexcept { return b != 0.0 ? a / b : 0.0; }\n";
   if (lu) helpers += lu_solve_source(platform_singular_threshold);
+  // the several-column solve only where a function solves for more than one column
+  if (std::any_of(functions.begin(), functions.end(), [](const KernelFunction& f) { return f.program.lu.m > 1; }))
+    helpers += lu_solve_columns_source(platform_singular_threshold);
   helpers += "// A non-ok status writes zeros, never NaN or Inf.\n"
              "inline Status kd_fail(double* out, int n, Status status) noexcept {\n"
              "  for (int k = 0; k < n; ++k) out[k] = 0.0;\n"

@@ -33,6 +33,7 @@ Slp eliminate_dead_code(const Slp& p) {
   for (const auto& nv : p.names)
     if (live[nv.node]) out.names.push_back({nv.name, index[nv.node]});
   out.lu.n = p.lu.n;
+  out.lu.m = p.lu.m;
   remap_statements(p, index, out);
   return out;
 }

@@ -83,6 +83,7 @@ class Hoister {
 
     Slp out;
     out.lu.n = p.lu.n;
+    out.lu.m = p.lu.m;
     out.finite_inputs = p.finite_inputs;
     out.prepared_base = static_cast<int>(layout_.inputs().size());
     // the parameters the function reads, summed for its finite check

@@ -27,19 +27,18 @@ std::vector<int> home_pivot_order(const Derivation& d, const Slp& p) {
   const Interpretation r = interpret(p, d.layout, in);
   std::vector<double> a(n * n), x;
   for (int i = 0; i < n * n; ++i) a[i] = r.values[p.lu.A[i]];
-  lu_solve(n, a, std::vector<double>(n, 0.0), 0.0, x, &order);
+  lu_solve(n, a, std::vector<double>(n, 0.0), 0.0, x, &order);  // the order depends on A only
   return order;
 }
 
 Slp add_static_pivot_lu(const Slp& p, const std::vector<int>& row_order, double threshold) {
-  const int n = p.lu.n;
+  const int n = p.lu.n, m = p.lu.m;
   SlpBuilder b(p);
   b.set_stage(Stage::solve);
-  std::vector<std::vector<int>> a(n, std::vector<int>(n));
-  std::vector<int> rhs(n);
+  std::vector<std::vector<int>> a(n, std::vector<int>(n)), rhs(n, std::vector<int>(m));
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n; ++c) a[r][c] = p.lu.A[row_order[r] * n + c];
-    rhs[r] = p.lu.b[row_order[r]];
+    for (int j = 0; j < m; ++j) rhs[r][j] = p.lu.b[row_order[r] * m + j];
   }
   auto name = [&b](const std::string& s, int node) { b.slp.names.push_back({s, node}); };
   // prod_c |a_c|^2, the scale of the unit-column determinant
@@ -61,21 +60,24 @@ Slp add_static_pivot_lu(const Slp& p, const std::vector<int>& row_order, double 
       name(fmt::format("lu_l_{}{}", r, k), l);
       multipliers.push_back(l);
       for (int c = k + 1; c < n; ++c) a[r][c] = b.sub(a[r][c], b.mul(l, a[k][c]));
-      rhs[r] = b.sub(rhs[r], b.mul(l, rhs[k]));
+      // the multipliers depend on A only: every column shares them
+      for (int j = 0; j < m; ++j) rhs[r][j] = b.sub(rhs[r][j], b.mul(l, rhs[k][j]));
     }
   }
   const int lhs = b.mul(det, det);
   const int bound = b.mul(b.constant(threshold * threshold), scale2);
   const int check_before = static_cast<int>(b.slp.nodes.size());
-  std::vector<int> y(n);
-  for (int i = n - 1; i >= 0; --i) {
-    int s = rhs[i];
-    for (int c = i + 1; c < n; ++c) s = b.sub(s, b.mul(a[i][c], y[c]));
-    y[i] = b.mul(s, inv[i]);
-  }
-  // the solution is -y: negations are free
+  std::vector<std::vector<int>> y(n, std::vector<int>(m));
+  for (int j = 0; j < m; ++j)
+    for (int i = n - 1; i >= 0; --i) {
+      int s = rhs[i][j];
+      for (int c = i + 1; c < n; ++c) s = b.sub(s, b.mul(a[i][c], y[c][j]));
+      y[i][j] = b.mul(s, inv[i]);
+    }
+  // the solution is -y, n x m row-major: negations are free
   std::vector<int> outputs;
-  for (int v : y) outputs.push_back(b.neg(v));
+  for (const auto& row : y)
+    for (int v : row) outputs.push_back(b.neg(v));
   Slp out = std::move(b.slp);
   out.guards.push_back({2, lhs, bound, "|det| (unit columns) < 1e-9", check_before});
   out.outputs = outputs;

@@ -39,10 +39,10 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
     std::vector<double> A, b;
     for (int o : p.lu.A) A.push_back(r.values[o]);
     for (int o : p.lu.b) b.push_back(r.values[o]);
-    r.gamma.assign(p.lu.n, 0.0);
-    if (r.status == 0 && !lu_solve(p.lu.n, A, b, platform_singular_threshold, r.gamma)) {
+    r.gamma.assign(p.lu.n * p.lu.m, 0.0);
+    if (r.status == 0 && !lu_solve(p.lu.n, p.lu.m, A, b, platform_singular_threshold, r.gamma)) {
       r.status = 2;
-      r.gamma.assign(p.lu.n, 0.0);
+      r.gamma.assign(p.lu.n * p.lu.m, 0.0);
     }
   };
   if (p.finite_inputs)

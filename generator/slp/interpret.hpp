@@ -22,7 +22,7 @@ struct NumericInputs {
 struct Interpretation {
   int status = 0;              // 0 ok, 1 leg_singular, 2 platform_singular, 4 unreachable, 5 invalid_input
   std::vector<double> values;  // per node (NaN after a failed guard is possible, never reported)
-  std::vector<double> gamma;
+  std::vector<double> gamma;  // the outputs; an LU solve's x is n x m, row-major
 };
 
 Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in);

@@ -67,7 +67,11 @@ class Lowering {
     b_.set_stage(Stage::solve);
     if (lu_solve) {
       LuSolve& lu = b_.slp.lu;
-      lu.n = static_cast<int>(d_.b.size());
+      // b: rows x lu_columns, row-major
+      if (d_.lu_columns == 0 || d_.b.size() != d_.A.size() * d_.lu_columns)
+        throw std::logic_error("lower: A and b of the LU solve disagree in size");
+      lu.m = static_cast<int>(d_.lu_columns);
+      lu.n = static_cast<int>(d_.A.size());
       for (const auto& row : d_.A)
         for (const auto& a : row) lu.A.push_back(lower(a));
       for (const auto& v : d_.b) lu.b.push_back(lower(v));

@@ -6,9 +6,10 @@
 
 namespace kedyn {
 
-bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x,
+bool lu_solve(int n, int m, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x,
               std::vector<int>* row_order) {
   auto a = [&](int r, int c) -> double& { return A[r * n + c]; };
+  auto rhs = [&](int r, int j) -> double& { return b[r * m + j]; };
   std::vector<int> order(n);
   for (int i = 0; i < n; ++i) order[i] = i;
   auto finish = [&](bool solved) {
@@ -28,7 +29,7 @@ bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double thresh
       if (std::fabs(a(r, k)) > std::fabs(a(p, k))) p = r;
     if (p != k) {
       for (int c = k; c < n; ++c) std::swap(a(k, c), a(p, c));
-      std::swap(b[k], b[p]);
+      for (int j = 0; j < m; ++j) std::swap(rhs(k, j), rhs(p, j));
       std::swap(order[k], order[p]);
     }
     if (a(k, k) == 0) return finish(false);
@@ -38,19 +39,27 @@ bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double thresh
     for (int r = k + 1; r < n; ++r) {
       const double l = a(r, k) * inv;
       for (int c = k + 1; c < n; ++c) a(r, c) -= l * a(k, c);
-      b[r] -= l * b[k];
+      for (int j = 0; j < m; ++j) rhs(r, j) -= l * rhs(k, j);
     }
   }
   if (!(det * det >= threshold * threshold * scale2)) return finish(false);
+  // back substitution, one column at a time
+  x.assign(n * m, 0);
   std::vector<double> y(n);
-  for (int i = n - 1; i >= 0; --i) {
-    double s = b[i];
-    for (int c = i + 1; c < n; ++c) s -= a(i, c) * y[c];
-    y[i] = s * a(i, i);
+  for (int j = 0; j < m; ++j) {
+    for (int i = n - 1; i >= 0; --i) {
+      double s = rhs(i, j);
+      for (int c = i + 1; c < n; ++c) s -= a(i, c) * y[c];
+      y[i] = s * a(i, i);
+    }
+    for (int i = 0; i < n; ++i) x[i * m + j] = -y[i];
   }
-  x.assign(n, 0);
-  for (int i = 0; i < n; ++i) x[i] = -y[i];
   return finish(true);
+}
+
+bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x,
+              std::vector<int>* row_order) {
+  return lu_solve(n, 1, std::move(A), std::move(b), threshold, x, row_order);
 }
 
 }  // namespace kedyn

@@ -14,4 +14,9 @@ namespace kedyn {
 bool lu_solve(int n, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x,
               std::vector<int>* row_order = nullptr);
 
+// The same with m right-hand sides: b and x are n x m, row-major; A is
+// factored once.
+bool lu_solve(int n, int m, std::vector<double> A, std::vector<double> b, double threshold, std::vector<double>& x,
+              std::vector<int>* row_order = nullptr);
+
 }  // namespace kedyn

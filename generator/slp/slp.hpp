@@ -46,14 +46,17 @@ struct GuardStmt {
 };
 
 // x = -A^-1 b by the kernel's fixed-size LU with partial pivoting (r = k > 3).
+// b has m columns (m right-hand sides share one factorisation of A); x is
+// n x m, row-major, and is what the function writes to its output array.
 // With a fast path (opt/static_pivot_lu), the elimination in a row order
 // fixed at generation time is part of the program and its solution is in
 // `outputs`; only when one of its `multipliers` exceeds lu_multiplier_bound
 // (or is NaN) does the kernel fall back to the pivoted LU of A and b.
 struct LuSolve {
   int n = 0;
+  int m = 1;
   std::vector<int> A;  // n x n, row-major
-  std::vector<int> b;
+  std::vector<int> b;  // n x m, row-major: row i, column j at i * m + j
   std::vector<int> multipliers;  // fast path: the L entries, checked before `check_before`
   int check_before = -1;
   bool fast() const { return !multipliers.empty(); }

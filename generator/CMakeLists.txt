@@ -6,6 +6,7 @@ add_library(kedyn_generator STATIC
   model/exact.cpp
   model/expression.cpp
   model/read_robot.cpp
+  model/at_defaults.cpp
   derive/functions.cpp
   derive/layout.cpp
   derive/stage_program.cpp
@@ -20,15 +21,18 @@ add_library(kedyn_generator STATIC
   derive/from_pose.cpp
   derive/from_joints.cpp
   derive/derivation.cpp
+  derive/dynamic_parameters.cpp
   derive/evaluate.cpp
   slp/interpret.cpp
   slp/slp.cpp
   slp/lower.cpp
   slp/lu_solve.cpp
   numeric/static_state.cpp
+  numeric/base_parameters.cpp
   opt/dead_code.cpp
   opt/static_pivot_lu.cpp
   opt/hoist_parameters.cpp
+  opt/select_columns.cpp
   report/op_count.cpp
   report/report.cpp
   emit/emit_cpp.cpp

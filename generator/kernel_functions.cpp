@@ -82,6 +82,24 @@ const std::vector<KernelFunctionSpec>& kernel_function_specs() {
        "// parameter or guess; on a non-ok status s, sd and sdd are 0. It evaluates\n"
        "// cos and sin of the revolute joint angles, once per call.\n",
        3, false, true, "from_joints"},
+      // Identification (docs/identification.md).
+      {"dynamic_parameters", Direction::dynamic_parameters, {false, true}, false, true, {"p", "pi"},
+       "// The dynamic parameters pi[n_dynamic] (listed above) at the parameters p:\n"
+       "// the values regressor()'s Y multiplies, Y pi = idm's gamma. invalid_input\n"
+       "// for a non-finite parameter, then every pi entry is 0.\n",
+       1, false, false, ""},
+      {"regressor", Direction::inverse, {false, true}, false, true, {"s", "sd", "sdd", "p", "Y"},
+       "// Regressor of the dynamic parameters: Y[n_actuators * n_dynamic], row-major\n"
+       "// (row = actuator, column = pi's entry), with gamma = Y pi wherever idm is ok;\n"
+       "// the geometry is p's (p's inertial and friction entries are not read). The\n"
+       "// same status as idm; on a non-ok status every Y entry is 0.\n",
+       1, false, false, ""},
+      {"regressor_base", Direction::inverse, {false, true}, false, true, {"s", "sd", "sdd", "p", "Yb"},
+       "// Regressor of the base parameters: Yb[n_actuators * n_base], row-major, with\n"
+       "// gamma = Yb beta, beta the base parameters listed above (combinations of pi\n"
+       "// at the file's geometry). Its columns are those of Y for the kept\n"
+       "// parameters. The same status as idm; on a non-ok status every Yb entry is 0.\n",
+       1, false, false, "regressor_base", true},
   };
   return specs;
 }
@@ -101,6 +119,9 @@ std::string array_size(const std::string& arg) {
   if (arg == "K") return "n_actuators * n_dof";
   if (arg == "delta" || arg == "xdot" || arg == "xddot") return "n_dof";
   if (arg == "guess" || arg == "pose_next") return "n_pose";
+  if (arg == "pi") return "n_dynamic";
+  if (arg == "Y") return "n_actuators * n_dynamic";
+  if (arg == "Yb") return "n_actuators * n_base";
   throw std::logic_error("array_size: unknown argument " + arg);
 }
 

@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
 #include "derive/derivation.hpp"
+#include "numeric/base_parameters.hpp"
 #include "report/op_count.hpp"
 #include "slp/slp.hpp"
 
@@ -31,6 +34,9 @@ struct KernelFunctionSpec {
   bool composite = false;
   // Functions a robot may lack together (FrontEndUnavailable): all or none.
   std::string group;
+  // regressor_base: the regressor's program restricted to the base
+  // parameters' columns (numeric/base_parameters), not a derivation of its own.
+  bool base_columns = false;
 };
 
 // A function of one generated kernel: its derivation, its program after all
@@ -41,6 +47,7 @@ struct KernelFunction {
   Slp program;
   OpReport ops;
   OpCount per_iteration;  // a composite's loop body (from_joints: one Newton step)
+  std::shared_ptr<const BaseParameters> base;  // regressor_base: its columns
 };
 
 // Prepared parameters (opt/hoist_parameters): prepare(), the program of every

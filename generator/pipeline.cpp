@@ -8,6 +8,7 @@
 #include "model/error.hpp"
 #include "opt/dead_code.hpp"
 #include "opt/hoist_parameters.hpp"
+#include "opt/select_columns.hpp"
 #include "opt/static_pivot_lu.hpp"
 #include "report/report.hpp"
 #include "slp/lower.hpp"
@@ -30,7 +31,7 @@ Slp optimise(const Derivation& d, Slp p) {
 // The derivation a function is lowered from, derived once per (direction, options).
 const Derivation& derivation_for(Generated& g, const Model& model, const KernelFunctionSpec& spec) {
   for (const auto& d : g.derivations)
-    if (d->direction == spec.direction && d->options.wrench == spec.options.wrench) return *d;
+    if (d->direction == spec.direction && d->options == spec.options) return *d;
   try {
     g.derivations.push_back(derive(model, spec.direction, spec.options));
   } catch (const GiNaC::pole_error& e) {
@@ -71,13 +72,30 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
       g.functions.erase(first, g.functions.end());
       continue;
     }
+    if (spec.base_columns) {
+      // regressor_base: the regressor's kept columns (numeric/base_parameters)
+      const KernelFunction& full = g.function("regressor");
+      std::shared_ptr<const BaseParameters> base;
+      try {
+        base = std::make_shared<BaseParameters>(base_parameters(*d, full.program, g.function("from_pose").program));
+      } catch (const FrontEndUnavailable& e) {
+        g.omitted.push_back(spec.group + ": " + e.what());
+        continue;
+      }
+      // (already optimised: the LU's fast path, if any, carries over)
+      Slp program = select_columns(full.program, d->layout.actuators().size(), d->pi->list.size(), base->columns());
+      program.finite_inputs = true;
+      const OpReport ops = count_ops(program);
+      g.functions.push_back({&spec, d, std::move(program), ops, {}, base});
+      continue;
+    }
     if (spec.composite) {
       // from_joints: its steps, already in g.functions, make up its count
       std::vector<OpCount> steps;
       for (const auto& f : g.functions)
         if (f.spec->internal && f.spec->group == spec.group) steps.push_back(f.ops.total);
       const FromJointsOps ops = from_joints_ops(from_joints_shape(*d, options.bake), steps);
-      KernelFunction f{&spec, d, Slp{}, {}, ops.per_iteration};
+      KernelFunction f{&spec, d, Slp{}, {}, ops.per_iteration, nullptr};
       f.ops.total = ops.total;
       g.functions.push_back(std::move(f));
       continue;
@@ -87,7 +105,7 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
     // (internal steps: their caller checks its inputs).
     program.finite_inputs = spec.returns_status && !spec.internal;
     const OpReport ops = count_ops(program);
-    g.functions.push_back({&spec, d, std::move(program), ops, {}});
+    g.functions.push_back({&spec, d, std::move(program), ops, {}, nullptr});
   }
   g.derivation = g.derivations.front().get();
   // Prepared parameters for idm and fdm; a baked kernel has no parameters to prepare.

@@ -84,6 +84,9 @@ kedyn_kernel_table_test(test_from_joints)
 kedyn_kernel_table_test(test_no_alloc)
 # Prepared parameters: prepare() + the prepared idm, fdm equal the Params ones.
 kedyn_kernel_table_test(test_prepared)
+# The regressor and the base parameters: Y pi = idm, Yb beta = idm, the rank, the seed.
+kedyn_kernel_table_test(test_regressor)
+target_link_libraries(test_regressor PRIVATE Eigen3::Eigen)
 
 # find_package(kedyn) + kedyn_generate() in a downstream C++ project and in a
 # project(x C) one.

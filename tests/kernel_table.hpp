@@ -39,6 +39,11 @@ struct KernelAbi {
   void (*prepare)(const double*, double*);
   int (*idm_prepared)(const double*, const double*, const double*, const double*, double*);
   int (*fdm_prepared)(const double*, const double*, const double*, const double*, double*);
+  // Identification: pi[n_dynamic] of the params, Y[n_actuators * n_dynamic], Yb[n_actuators * n_base].
+  int n_dynamic, n_base;
+  int (*dynamic_parameters)(const double*, double*);
+  int (*regressor)(const double*, const double*, const double*, const double*, double*);
+  int (*regressor_base)(const double*, const double*, const double*, const double*, double*);
 };
 
 // The C++ API's from_joints(..., int& iterations) behind a C-like pointer.
@@ -75,7 +80,9 @@ std::vector<double> kernel_defaults(int n) {
           return call_counted<kedyn::R::Params>(static_cast<Signature>(kedyn::R::from_joints), q, qd, qdd, params,  \
                                                 s, sd, sdd, it);                                                    \
         },                                                                                                          \
-        KEDYN_##NAME##_N_PREPARED, kedyn_##R##_prepare, kedyn_##R##_idm_prepared, kedyn_##R##_fdm_prepared          \
+        KEDYN_##NAME##_N_PREPARED, kedyn_##R##_prepare, kedyn_##R##_idm_prepared, kedyn_##R##_fdm_prepared,         \
+        KEDYN_##NAME##_N_DYNAMIC, KEDYN_##NAME##_N_BASE, kedyn_##R##_dynamic_parameters, kedyn_##R##_regressor,      \
+        kedyn_##R##_regressor_base                                                                                  \
   }
 
 inline const std::vector<KernelAbi>& kernels() {

@@ -314,7 +314,10 @@ TEST_CASE("without home: a revolute's angle is measured from the world x axis", 
   const Model m = read_robot_text(text, "five_bar.yaml");
   REQUIRE_FALSE(m.home.given);
   const Generated g = generate(m, {}, "five_bar.yaml");
-  CHECK(g.omitted.empty());
+  // from_joints is there; only regressor_base, which samples states near home:, is not
+  REQUIRE(g.omitted.size() == 1);
+  CHECK(g.omitted.front().rfind("regressor_base: ", 0) == 0);
+  CHECK(g.omitted.front().find("home:") != std::string::npos);
   NumericInputs in;
   for (const auto& prm : m.parameters) in.params.push_back(prm.value);
   in.q = {0.0, M_PI / 2};

@@ -68,6 +68,14 @@ Robot robot_of(const KernelAbi& k) {
          return k.from_pose(a[POSE].data(), a[TWIST].data(), a[ACCEL].data(), a[PARAMS].data(), o, o + k.n_state,
                             o + k.n_state + k.n_rate);
        }},
+      {"dynamic_parameters", {PARAMS}, k.n_dynamic,
+       [k](V a, double* o) { return k.dynamic_parameters(a[PARAMS].data(), o); }},
+      {"regressor", {S, SD, SDD, PARAMS}, k.n_actuators * k.n_dynamic,
+       [k](V a, double* o) { return k.regressor(a[S].data(), a[SD].data(), a[SDD].data(), a[PARAMS].data(), o); }},
+      {"regressor_base", {S, SD, SDD, PARAMS}, k.n_actuators * k.n_base,
+       [k](V a, double* o) {
+         return k.regressor_base(a[S].data(), a[SD].data(), a[SDD].data(), a[PARAMS].data(), o);
+       }},
       // from_joints: s in (the guess) and out, then sd, sdd, contiguous in o
       {"from_joints", {Q, QD, QDD, PARAMS, S}, k.n_state + 2 * k.n_rate,
        [k](V a, double* o) {

@@ -75,6 +75,7 @@ TEST_CASE("no kernel function allocates", "[alloc]") {
     std::vector<double> out(static_cast<size_t>(k.n_state + 2 * k.n_rate + k.n_actuators * k.n_dof + k.n_residuals));
     std::vector<double> gamma(static_cast<size_t>(k.n_actuators)), xdd(static_cast<size_t>(k.n_xdd), 0.0);
     std::vector<double> wrench(static_cast<size_t>(k.n_wrench), 0.5);
+    std::vector<double> Y(static_cast<size_t>(k.n_actuators * k.n_dynamic)), pi(static_cast<size_t>(k.n_dynamic));
     int not_ok = 0;
     double sum = 0.0;
     g_news = g_deletes = 0;
@@ -95,11 +96,14 @@ TEST_CASE("no kernel function allocates", "[alloc]") {
       std::copy(next.s.begin(), next.s.end(), o);  // the guess: a state some mm away
       not_ok += k.from_joints(x.q.q.data(), x.q.qd.data(), x.q.qdd.data(), k.params.data(), o, o + k.n_state,
                               o + k.n_state + k.n_rate) != 0;
-      sum += gamma[0] + xdd[0] + o[0];
+      not_ok += k.dynamic_parameters(k.params.data(), pi.data()) != 0;
+      not_ok += k.regressor(x.s.data(), x.sd.data(), x.sdd.data(), k.params.data(), Y.data()) != 0;
+      not_ok += k.regressor_base(x.s.data(), x.sd.data(), x.sdd.data(), k.params.data(), Y.data()) != 0;
+      sum += gamma[0] + xdd[0] + o[0] + Y[0] + pi[0];
     }
     g_armed = false;
     const long news = g_news, deletes = g_deletes;
-    std::printf("[no_alloc] %s: 500 rounds of 9 functions, %ld news, %ld deletes\n", k.name.c_str(), news, deletes);
+    std::printf("[no_alloc] %s: 500 rounds of 12 functions, %ld news, %ld deletes\n", k.name.c_str(), news, deletes);
     CHECK(not_ok == 0);
     CHECK(news == 0);
     CHECK(deletes == 0);

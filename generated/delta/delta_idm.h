@@ -30,6 +30,8 @@
 #define KEDYN_DELTA_N_TWIST 3
 #define KEDYN_DELTA_N_JOINTS 3
 #define KEDYN_DELTA_N_PREPARED 21
+#define KEDYN_DELTA_N_DYNAMIC 55
+#define KEDYN_DELTA_N_BASE 25
 
 /* Offsets into s (state). */
 #define KEDYN_DELTA_S_P1_X 0 /* size 3 */
@@ -73,6 +75,11 @@ int kedyn_delta_from_pose(const double* pose, const double* twist, const double*
                           double* s, double* sd, double* sdd) KEDYN_DELTA_NOEXCEPT;
 int kedyn_delta_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                             double* s, double* sd, double* sdd) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_dynamic_parameters(const double* params, double* pi) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_regressor(const double* s, const double* sd, const double* sdd, const double* params,
+                          double* Y) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_regressor_base(const double* s, const double* sd, const double* sdd, const double* params,
+                               double* Yb) KEDYN_DELTA_NOEXCEPT;
 /* Prepared parameters: kedyn_delta_prepare fills prepared[KEDYN_DELTA_N_PREPARED]
  * from params (NULL: the defaults) once; the _prepared functions take it in
  * place of params (NULL: the defaults' prepared values). */

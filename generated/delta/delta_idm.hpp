@@ -201,6 +201,110 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
 
+// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic
+// parameters pi, in Y's column order, with their values at the file's defaults:
+//   [0] p1.m = 0.35
+//   [1] p1.mx = 0.034999999999999996
+//   [2] p1.my = 0.0
+//   [3] p1.mz = 0.0
+//   [4] p1.Jxx = 0.0
+//   [5] p1.Jxy = 0.0
+//   [6] p1.Jxz = 0.0
+//   [7] p1.Jyy = 0.005322916666666667
+//   [8] p1.Jyz = 0.0
+//   [9] p1.Jzz = 0.005322916666666667
+//   [10] p1.fv = 0.02
+//   [11] p1.fc = 0.05
+//   [12] p1.rotor = 0.0003
+//   [13] a1.m = 0.12
+//   [14] a1.mx = 0.036
+//   [15] a1.J = 0.014399999999999998
+//   [16] a1.fv = 0.001
+//   [17] leg1.tip.fv = 0.001
+//   [18] p2.m = 0.35
+//   [19] p2.mx = 0.034999999999999996
+//   [20] p2.my = 0.0
+//   [21] p2.mz = 0.0
+//   [22] p2.Jxx = 0.0
+//   [23] p2.Jxy = 0.0
+//   [24] p2.Jxz = 0.0
+//   [25] p2.Jyy = 0.005322916666666667
+//   [26] p2.Jyz = 0.0
+//   [27] p2.Jzz = 0.005322916666666667
+//   [28] p2.fv = 0.02
+//   [29] p2.fc = 0.05
+//   [30] p2.rotor = 0.0003
+//   [31] a2.m = 0.12
+//   [32] a2.mx = 0.036
+//   [33] a2.J = 0.014399999999999998
+//   [34] a2.fv = 0.001
+//   [35] leg2.tip.fv = 0.001
+//   [36] p3.m = 0.35
+//   [37] p3.mx = 0.034999999999999996
+//   [38] p3.my = 0.0
+//   [39] p3.mz = 0.0
+//   [40] p3.Jxx = 0.0
+//   [41] p3.Jxy = 0.0
+//   [42] p3.Jxz = 0.0
+//   [43] p3.Jyy = 0.005322916666666667
+//   [44] p3.Jyz = 0.0
+//   [45] p3.Jzz = 0.005322916666666667
+//   [46] p3.fv = 0.02
+//   [47] p3.fc = 0.05
+//   [48] p3.rotor = 0.0003
+//   [49] a3.m = 0.12
+//   [50] a3.mx = 0.036
+//   [51] a3.J = 0.014399999999999998
+//   [52] a3.fv = 0.001
+//   [53] leg3.tip.fv = 0.001
+//   [54] platform.m = 0.3
+inline constexpr int n_dynamic = 55;
+// The base parameters beta, in Yb's column order, as combinations of pi:
+//   [0] p1.mxR = p1.mx + 0.25 a1.m + 0.694444444444 a2.J + 0.694444444444 a3.J + 0.25 platform.m
+//   [1] p1.my = p1.my
+//   [2] p1.JzzR = p1.Jzz + p1.rotor + 0.0625 a1.m + 0.173611111111 a2.J + 0.173611111111 a3.J + 0.0625 platform.m
+//   [3] p1.fv = p1.fv
+//   [4] p1.fc = p1.fc
+//   [5] a1.mxR = a1.mx + 1.66666666667 a2.J + 1.66666666667 a3.J + 0.6 platform.m
+//   [6] a1.JR = a1.J + a2.J + a3.J + 0.36 platform.m
+//   [7] a1.fv = a1.fv
+//   [8] leg1.tip.fv = leg1.tip.fv
+//   [9] p2.mxR = p2.mx + 0.25 a2.m - 0.694444444444 a2.J
+//   [10] p2.my = p2.my
+//   [11] p2.JzzR = p2.Jzz + p2.rotor + 0.0625 a2.m - 0.173611111111 a2.J
+//   [12] p2.fv = p2.fv
+//   [13] p2.fc = p2.fc
+//   [14] a2.mxR = a2.mx - 1.66666666667 a2.J
+//   [15] a2.fv = a2.fv
+//   [16] leg2.tip.fv = leg2.tip.fv
+//   [17] p3.mxR = p3.mx + 0.25 a3.m - 0.694444444444 a3.J
+//   [18] p3.my = p3.my
+//   [19] p3.JzzR = p3.Jzz + p3.rotor + 0.0625 a3.m - 0.173611111111 a3.J
+//   [20] p3.fv = p3.fv
+//   [21] p3.fc = p3.fc
+//   [22] a3.mxR = a3.mx - 1.66666666667 a3.J
+//   [23] a3.fv = a3.fv
+//   [24] leg3.tip.fv = leg3.tip.fv
+inline constexpr int n_base = 25;
+
+// The dynamic parameters pi[n_dynamic] (listed above) at the parameters p:
+// the values regressor()'s Y multiplies, Y pi = idm's gamma. invalid_input
+// for a non-finite parameter, then every pi entry is 0.
+Status dynamic_parameters(const Params& p, double* pi) noexcept;
+
+// Regressor of the dynamic parameters: Y[n_actuators * n_dynamic], row-major
+// (row = actuator, column = pi's entry), with gamma = Y pi wherever idm is ok;
+// the geometry is p's (p's inertial and friction entries are not read). The
+// same status as idm; on a non-ok status every Y entry is 0.
+Status regressor(const double* s, const double* sd, const double* sdd, const Params& p, double* Y) noexcept;
+
+// Regressor of the base parameters: Yb[n_actuators * n_base], row-major, with
+// gamma = Yb beta, beta the base parameters listed above (combinations of pi
+// at the file's geometry). Its columns are those of Y for the kept
+// parameters. The same status as idm; on a non-ok status every Yb entry is 0.
+Status regressor_base(const double* s, const double* sd, const double* sdd, const Params& p,
+                      double* Yb) noexcept;
+
 // Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
 // parameter-only subexpression of idm and fdm (and copies the parameters they
 // read bare); the overloads taking a Prepared read them instead of recomputing

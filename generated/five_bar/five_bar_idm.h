@@ -30,6 +30,8 @@
 #define KEDYN_FIVE_BAR_N_TWIST 3
 #define KEDYN_FIVE_BAR_N_JOINTS 2
 #define KEDYN_FIVE_BAR_N_PREPARED 18
+#define KEDYN_FIVE_BAR_N_DYNAMIC 50
+#define KEDYN_FIVE_BAR_N_BASE 18
 
 /* Offsets into s (state). */
 #define KEDYN_FIVE_BAR_S_P1_X 0 /* size 3 */
@@ -68,6 +70,11 @@ int kedyn_five_bar_from_pose(const double* pose, const double* twist, const doub
                              double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
 int kedyn_five_bar_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                                double* s, double* sd, double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_dynamic_parameters(const double* params, double* pi) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_regressor(const double* s, const double* sd, const double* sdd, const double* params,
+                             double* Y) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_regressor_base(const double* s, const double* sd, const double* sdd, const double* params,
+                                  double* Yb) KEDYN_FIVE_BAR_NOEXCEPT;
 /* Prepared parameters: kedyn_five_bar_prepare fills prepared[KEDYN_FIVE_BAR_N_PREPARED]
  * from params (NULL: the defaults) once; the _prepared functions take it in
  * place of params (NULL: the defaults' prepared values). */

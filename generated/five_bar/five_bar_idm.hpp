@@ -171,6 +171,98 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
 
+// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic
+// parameters pi, in Y's column order, with their values at the file's defaults:
+//   [0] p1.m = 0.3
+//   [1] p1.mx = 0.0225
+//   [2] p1.my = 0.0
+//   [3] p1.mz = 0.0
+//   [4] p1.Jxx = 0.0
+//   [5] p1.Jxy = 0.0
+//   [6] p1.Jxz = 0.0
+//   [7] p1.Jyy = 0.00225
+//   [8] p1.Jyz = 0.0
+//   [9] p1.Jzz = 0.00225
+//   [10] p1.fv = 0.01
+//   [11] p1.fc = 0.02
+//   [12] p1.rotor = 0.0001
+//   [13] a1.m = 0.2
+//   [14] a1.mx = 0.020000000000000004
+//   [15] a1.my = 0.0
+//   [16] a1.mz = 0.0
+//   [17] a1.Jxx = 0.0
+//   [18] a1.Jxy = 0.0
+//   [19] a1.Jxz = 0.0
+//   [20] a1.Jyy = 0.002666666666666667
+//   [21] a1.Jyz = 0.0
+//   [22] a1.Jzz = 0.002666666666666667
+//   [23] a1.fv = 0.001
+//   [24] p2.m = 0.3
+//   [25] p2.mx = 0.0225
+//   [26] p2.my = 0.0
+//   [27] p2.mz = 0.0
+//   [28] p2.Jxx = 0.0
+//   [29] p2.Jxy = 0.0
+//   [30] p2.Jxz = 0.0
+//   [31] p2.Jyy = 0.00225
+//   [32] p2.Jyz = 0.0
+//   [33] p2.Jzz = 0.00225
+//   [34] p2.fv = 0.01
+//   [35] p2.fc = 0.02
+//   [36] p2.rotor = 0.0001
+//   [37] a2.m = 0.2
+//   [38] a2.mx = 0.020000000000000004
+//   [39] a2.my = 0.0
+//   [40] a2.mz = 0.0
+//   [41] a2.Jxx = 0.0
+//   [42] a2.Jxy = 0.0
+//   [43] a2.Jxz = 0.0
+//   [44] a2.Jyy = 0.002666666666666667
+//   [45] a2.Jyz = 0.0
+//   [46] a2.Jzz = 0.002666666666666667
+//   [47] a2.fv = 0.001
+//   [48] platform.m = 0.05
+//   [49] platform.joint.fv = 0.001
+inline constexpr int n_dynamic = 50;
+// The base parameters beta, in Yb's column order, as combinations of pi:
+//   [0] p1.mxR = p1.mx + 0.15 a1.m + 3.75 a2.Jzz + 0.15 platform.m
+//   [1] p1.my = p1.my
+//   [2] p1.JzzR = p1.Jzz + p1.rotor + 0.0225 a1.m + 0.5625 a2.Jzz + 0.0225 platform.m
+//   [3] p1.fv = p1.fv
+//   [4] p1.fc = p1.fc
+//   [5] a1.mxR = a1.mx + 5.0 a2.Jzz + 0.2 platform.m
+//   [6] a1.my = a1.my
+//   [7] a1.JzzR = a1.Jzz + a2.Jzz + 0.04 platform.m
+//   [8] a1.fv = a1.fv
+//   [9] p2.mxR = p2.mx + 0.15 a2.m - 3.75 a2.Jzz
+//   [10] p2.my = p2.my
+//   [11] p2.JzzR = p2.Jzz + p2.rotor + 0.0225 a2.m - 0.5625 a2.Jzz
+//   [12] p2.fv = p2.fv
+//   [13] p2.fc = p2.fc
+//   [14] a2.mxR = a2.mx - 5.0 a2.Jzz
+//   [15] a2.my = a2.my
+//   [16] a2.fv = a2.fv
+//   [17] platform.joint.fv = platform.joint.fv
+inline constexpr int n_base = 18;
+
+// The dynamic parameters pi[n_dynamic] (listed above) at the parameters p:
+// the values regressor()'s Y multiplies, Y pi = idm's gamma. invalid_input
+// for a non-finite parameter, then every pi entry is 0.
+Status dynamic_parameters(const Params& p, double* pi) noexcept;
+
+// Regressor of the dynamic parameters: Y[n_actuators * n_dynamic], row-major
+// (row = actuator, column = pi's entry), with gamma = Y pi wherever idm is ok;
+// the geometry is p's (p's inertial and friction entries are not read). The
+// same status as idm; on a non-ok status every Y entry is 0.
+Status regressor(const double* s, const double* sd, const double* sdd, const Params& p, double* Y) noexcept;
+
+// Regressor of the base parameters: Yb[n_actuators * n_base], row-major, with
+// gamma = Yb beta, beta the base parameters listed above (combinations of pi
+// at the file's geometry). Its columns are those of Y for the kept
+// parameters. The same status as idm; on a non-ok status every Yb entry is 0.
+Status regressor_base(const double* s, const double* sd, const double* sdd, const Params& p,
+                      double* Yb) noexcept;
+
 // Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
 // parameter-only subexpression of idm and fdm (and copies the parameters they
 // read bare); the overloads taking a Prepared read them instead of recomputing

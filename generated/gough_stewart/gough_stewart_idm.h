@@ -30,6 +30,8 @@
 #define KEDYN_GOUGH_STEWART_N_TWIST 6
 #define KEDYN_GOUGH_STEWART_N_JOINTS 6
 #define KEDYN_GOUGH_STEWART_N_PREPARED 21
+#define KEDYN_GOUGH_STEWART_N_DYNAMIC 73
+#define KEDYN_GOUGH_STEWART_N_BASE 57
 
 /* Offsets into s (state). */
 #define KEDYN_GOUGH_STEWART_S_S1_X 0 /* size 3 */
@@ -91,6 +93,11 @@ int kedyn_gough_stewart_from_pose(const double* pose, const double* twist, const
 int kedyn_gough_stewart_from_joints(const double* q, const double* qd, const double* qdd,
                                     const double* params, double* s, double* sd,
                                     double* sdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_dynamic_parameters(const double* params, double* pi) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_regressor(const double* s, const double* sd, const double* sdd, const double* params,
+                                  double* Y) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_regressor_base(const double* s, const double* sd, const double* sdd,
+                                       const double* params, double* Yb) KEDYN_GOUGH_STEWART_NOEXCEPT;
 /* Prepared parameters: kedyn_gough_stewart_prepare fills prepared[KEDYN_GOUGH_STEWART_N_PREPARED]
  * from params (NULL: the defaults) once; the _prepared functions take it in
  * place of params (NULL: the defaults' prepared values). */

@@ -242,6 +242,160 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
 
+// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic
+// parameters pi, in Y's column order, with their values at the file's defaults:
+//   [0] s1.m = 1.6
+//   [1] s1.mx = 0.32000000000000006
+//   [2] s1.J = 0.08900000000000001
+//   [3] s1.out.m = 0.9
+//   [4] s1.out.mx = -0.198
+//   [5] s1.out.J = 0.05856
+//   [6] s1.fv = 0.01
+//   [7] s1.d.fv = 15.0
+//   [8] s1.d.fc = 4.0
+//   [9] s1.rotor = 0.3
+//   [10] leg1.tip.fv = 0.01
+//   [11] s2.m = 1.6
+//   [12] s2.mx = 0.32000000000000006
+//   [13] s2.J = 0.08900000000000001
+//   [14] s2.out.m = 0.9
+//   [15] s2.out.mx = -0.198
+//   [16] s2.out.J = 0.05856
+//   [17] s2.fv = 0.01
+//   [18] s2.d.fv = 15.0
+//   [19] s2.d.fc = 4.0
+//   [20] s2.rotor = 0.3
+//   [21] leg2.tip.fv = 0.01
+//   [22] s3.m = 1.6
+//   [23] s3.mx = 0.32000000000000006
+//   [24] s3.J = 0.08900000000000001
+//   [25] s3.out.m = 0.9
+//   [26] s3.out.mx = -0.198
+//   [27] s3.out.J = 0.05856
+//   [28] s3.fv = 0.01
+//   [29] s3.d.fv = 15.0
+//   [30] s3.d.fc = 4.0
+//   [31] s3.rotor = 0.3
+//   [32] leg3.tip.fv = 0.01
+//   [33] s4.m = 1.6
+//   [34] s4.mx = 0.32000000000000006
+//   [35] s4.J = 0.08900000000000001
+//   [36] s4.out.m = 0.9
+//   [37] s4.out.mx = -0.198
+//   [38] s4.out.J = 0.05856
+//   [39] s4.fv = 0.01
+//   [40] s4.d.fv = 15.0
+//   [41] s4.d.fc = 4.0
+//   [42] s4.rotor = 0.3
+//   [43] leg4.tip.fv = 0.01
+//   [44] s5.m = 1.6
+//   [45] s5.mx = 0.32000000000000006
+//   [46] s5.J = 0.08900000000000001
+//   [47] s5.out.m = 0.9
+//   [48] s5.out.mx = -0.198
+//   [49] s5.out.J = 0.05856
+//   [50] s5.fv = 0.01
+//   [51] s5.d.fv = 15.0
+//   [52] s5.d.fc = 4.0
+//   [53] s5.rotor = 0.3
+//   [54] leg5.tip.fv = 0.01
+//   [55] s6.m = 1.6
+//   [56] s6.mx = 0.32000000000000006
+//   [57] s6.J = 0.08900000000000001
+//   [58] s6.out.m = 0.9
+//   [59] s6.out.mx = -0.198
+//   [60] s6.out.J = 0.05856
+//   [61] s6.fv = 0.01
+//   [62] s6.d.fv = 15.0
+//   [63] s6.d.fc = 4.0
+//   [64] s6.rotor = 0.3
+//   [65] leg6.tip.fv = 0.01
+//   [66] platform.m = 12.0
+//   [67] platform.Jxx = 0.45
+//   [68] platform.Jxy = 0.02
+//   [69] platform.Jxz = -0.015
+//   [70] platform.Jyy = 0.52
+//   [71] platform.Jyz = 0.01
+//   [72] platform.Jzz = 0.8
+inline constexpr int n_dynamic = 73;
+// The base parameters beta, in Yb's column order, as combinations of pi:
+//   [0] s1.mx = s1.mx
+//   [1] s1.JR = s1.J + s1.out.J
+//   [2] s1.out.mR = s1.out.m + s6.out.m + 4.53823607604 platform.Jxy - 2.62015182014 platform.Jyy + 5.01377961377 platform.Jzz
+//   [3] s1.out.mx = s1.out.mx
+//   [4] s1.fv = s1.fv
+//   [5] s1.d.fv = s1.d.fv
+//   [6] s1.d.fc = s1.d.fc
+//   [7] s1.rotor = s1.rotor
+//   [8] leg1.tip.fv = leg1.tip.fv
+//   [9] s2.mx = s2.mx
+//   [10] s2.JR = s2.J + s2.out.J
+//   [11] s2.out.mR = s2.out.m - s6.out.m - 4.53823607604 platform.Jxy + 21.3507220872 platform.Jyy - 10.6753610436 platform.Jzz
+//   [12] s2.out.mx = s2.out.mx
+//   [13] s2.fv = s2.fv
+//   [14] s2.d.fv = s2.d.fv
+//   [15] s2.d.fc = s2.d.fc
+//   [16] s2.rotor = s2.rotor
+//   [17] leg2.tip.fv = leg2.tip.fv
+//   [18] s3.mx = s3.mx
+//   [19] s3.JR = s3.J + s3.out.J
+//   [20] s3.out.mR = s3.out.m + s6.out.m - 23.9708739072 platform.Jyy + 15.6891406573 platform.Jzz
+//   [21] s3.out.mx = s3.out.mx
+//   [22] s3.fv = s3.fv
+//   [23] s3.d.fv = s3.d.fv
+//   [24] s3.d.fc = s3.d.fc
+//   [25] s3.rotor = s3.rotor
+//   [26] leg3.tip.fv = leg3.tip.fv
+//   [27] s4.mx = s4.mx
+//   [28] s4.JR = s4.J + s4.out.J
+//   [29] s4.out.mR = s4.out.m - s6.out.m + 16.2211496787 platform.Jxy + 14.6055887738 platform.Jyy - 7.30279438692 platform.Jzz
+//   [30] s4.out.mx = s4.out.mx
+//   [31] s4.fv = s4.fv
+//   [32] s4.d.fv = s4.d.fv
+//   [33] s4.d.fc = s4.d.fc
+//   [34] s4.rotor = s4.rotor
+//   [35] leg4.tip.fv = leg4.tip.fv
+//   [36] s5.mx = s5.mx
+//   [37] s5.JR = s5.J + s5.out.J
+//   [38] s5.out.mR = s5.out.m + s6.out.m - 16.2211496787 platform.Jxy - 9.36528513353 platform.Jyy + 8.38634627048 platform.Jzz
+//   [39] s5.out.mx = s5.out.mx
+//   [40] s5.fv = s5.fv
+//   [41] s5.d.fv = s5.d.fv
+//   [42] s5.d.fc = s5.d.fc
+//   [43] s5.rotor = s5.rotor
+//   [44] leg5.tip.fv = leg5.tip.fv
+//   [45] s6.mx = s6.mx
+//   [46] s6.JR = s6.J + s6.out.J
+//   [47] s6.out.mx = s6.out.mx
+//   [48] s6.fv = s6.fv
+//   [49] s6.d.fv = s6.d.fv
+//   [50] s6.d.fc = s6.d.fc
+//   [51] s6.rotor = s6.rotor
+//   [52] leg6.tip.fv = leg6.tip.fv
+//   [53] platform.mR = platform.m - 11.1111111111 platform.Jzz
+//   [54] platform.JxxR = platform.Jxx + platform.Jyy - platform.Jzz
+//   [55] platform.Jxz = platform.Jxz
+//   [56] platform.Jyz = platform.Jyz
+inline constexpr int n_base = 57;
+
+// The dynamic parameters pi[n_dynamic] (listed above) at the parameters p:
+// the values regressor()'s Y multiplies, Y pi = idm's gamma. invalid_input
+// for a non-finite parameter, then every pi entry is 0.
+Status dynamic_parameters(const Params& p, double* pi) noexcept;
+
+// Regressor of the dynamic parameters: Y[n_actuators * n_dynamic], row-major
+// (row = actuator, column = pi's entry), with gamma = Y pi wherever idm is ok;
+// the geometry is p's (p's inertial and friction entries are not read). The
+// same status as idm; on a non-ok status every Y entry is 0.
+Status regressor(const double* s, const double* sd, const double* sdd, const Params& p, double* Y) noexcept;
+
+// Regressor of the base parameters: Yb[n_actuators * n_base], row-major, with
+// gamma = Yb beta, beta the base parameters listed above (combinations of pi
+// at the file's geometry). Its columns are those of Y for the kept
+// parameters. The same status as idm; on a non-ok status every Yb entry is 0.
+Status regressor_base(const double* s, const double* sd, const double* sdd, const Params& p,
+                      double* Yb) noexcept;
+
 // Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
 // parameter-only subexpression of idm and fdm (and copies the parameters they
 // read bare); the overloads taking a Prepared read them instead of recomputing

@@ -30,6 +30,8 @@
 #define KEDYN_H4_N_TWIST 6
 #define KEDYN_H4_N_JOINTS 4
 #define KEDYN_H4_N_PREPARED 29
+#define KEDYN_H4_N_DYNAMIC 79
+#define KEDYN_H4_N_BASE 37
 
 /* Offsets into s (state). */
 #define KEDYN_H4_S_P1_X 0 /* size 3 */
@@ -79,6 +81,11 @@ int kedyn_h4_from_pose(const double* pose, const double* twist, const double* ac
                        double* s, double* sd, double* sdd) KEDYN_H4_NOEXCEPT;
 int kedyn_h4_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                          double* s, double* sd, double* sdd) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_dynamic_parameters(const double* params, double* pi) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_regressor(const double* s, const double* sd, const double* sdd, const double* params,
+                       double* Y) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_regressor_base(const double* s, const double* sd, const double* sdd, const double* params,
+                            double* Yb) KEDYN_H4_NOEXCEPT;
 /* Prepared parameters: kedyn_h4_prepare fills prepared[KEDYN_H4_N_PREPARED]
  * from params (NULL: the defaults) once; the _prepared functions take it in
  * place of params (NULL: the defaults' prepared values). */

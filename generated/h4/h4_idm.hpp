@@ -227,6 +227,146 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
 
+// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic
+// parameters pi, in Y's column order, with their values at the file's defaults:
+//   [0] p1.m = 0.45
+//   [1] p1.mx = 0.054
+//   [2] p1.my = 0.0
+//   [3] p1.mz = 0.0
+//   [4] p1.Jxx = 0.0
+//   [5] p1.Jxy = 0.0
+//   [6] p1.Jxz = 0.0
+//   [7] p1.Jyy = 0.009855000000000001
+//   [8] p1.Jyz = 0.0
+//   [9] p1.Jzz = 0.009855000000000001
+//   [10] p1.fv = 0.03
+//   [11] p1.fc = 0.08
+//   [12] p1.rotor = 0.0006
+//   [13] a1.m = 0.2
+//   [14] a1.mx = 0.08000000000000002
+//   [15] a1.J = 0.04266666666666667
+//   [16] a1.fv = 0.001
+//   [17] leg1.tip.fv = 0.001
+//   [18] p2.m = 0.45
+//   [19] p2.mx = 0.054
+//   [20] p2.my = 0.0
+//   [21] p2.mz = 0.0
+//   [22] p2.Jxx = 0.0
+//   [23] p2.Jxy = 0.0
+//   [24] p2.Jxz = 0.0
+//   [25] p2.Jyy = 0.009855000000000001
+//   [26] p2.Jyz = 0.0
+//   [27] p2.Jzz = 0.009855000000000001
+//   [28] p2.fv = 0.03
+//   [29] p2.fc = 0.08
+//   [30] p2.rotor = 0.0006
+//   [31] a2.m = 0.2
+//   [32] a2.mx = 0.08000000000000002
+//   [33] a2.J = 0.04266666666666667
+//   [34] a2.fv = 0.001
+//   [35] leg2.tip.fv = 0.001
+//   [36] p3.m = 0.45
+//   [37] p3.mx = 0.054
+//   [38] p3.my = 0.0
+//   [39] p3.mz = 0.0
+//   [40] p3.Jxx = 0.0
+//   [41] p3.Jxy = 0.0
+//   [42] p3.Jxz = 0.0
+//   [43] p3.Jyy = 0.009855000000000001
+//   [44] p3.Jyz = 0.0
+//   [45] p3.Jzz = 0.009855000000000001
+//   [46] p3.fv = 0.03
+//   [47] p3.fc = 0.08
+//   [48] p3.rotor = 0.0006
+//   [49] a3.m = 0.2
+//   [50] a3.mx = 0.08000000000000002
+//   [51] a3.J = 0.04266666666666667
+//   [52] a3.fv = 0.001
+//   [53] leg3.tip.fv = 0.001
+//   [54] p4.m = 0.45
+//   [55] p4.mx = 0.054
+//   [56] p4.my = 0.0
+//   [57] p4.mz = 0.0
+//   [58] p4.Jxx = 0.0
+//   [59] p4.Jxy = 0.0
+//   [60] p4.Jxz = 0.0
+//   [61] p4.Jyy = 0.009855000000000001
+//   [62] p4.Jyz = 0.0
+//   [63] p4.Jzz = 0.009855000000000001
+//   [64] p4.fv = 0.03
+//   [65] p4.fc = 0.08
+//   [66] p4.rotor = 0.0006
+//   [67] a4.m = 0.2
+//   [68] a4.mx = 0.08000000000000002
+//   [69] a4.J = 0.04266666666666667
+//   [70] a4.fv = 0.001
+//   [71] leg4.tip.fv = 0.001
+//   [72] nacelle.left.m = 0.25
+//   [73] nacelle.right.m = 0.25
+//   [74] nacelle.link1.m = 0.15
+//   [75] nacelle.link1.Jzz = 0.00017999999999999998
+//   [76] nacelle.tool.Jzz = 0.0002
+//   [77] nacelle.joint.fv = 0.002
+//   [78] nacelle.joint.fc = 0.005
+inline constexpr int n_dynamic = 79;
+// The base parameters beta, in Yb's column order, as combinations of pi:
+//   [0] p1.mxR = p1.mx + 0.3 a1.m + 0.46875 a2.J + 0.3 nacelle.right.m + 41.6666666667 nacelle.link1.Jzz + 41.6666666667 nacelle.tool.Jzz
+//   [1] p1.my = p1.my
+//   [2] p1.JzzR = p1.Jzz + p1.rotor + 0.09 a1.m + 0.140625 a2.J + 0.09 nacelle.right.m + 12.5 nacelle.link1.Jzz + 12.5 nacelle.tool.Jzz
+//   [3] p1.fv = p1.fv
+//   [4] p1.fc = p1.fc
+//   [5] a1.mxR = a1.mx + 1.25 a2.J + 0.8 nacelle.right.m + 111.111111111 nacelle.link1.Jzz + 111.111111111 nacelle.tool.Jzz
+//   [6] a1.JR = a1.J + a2.J + 0.64 nacelle.right.m + 88.8888888889 nacelle.link1.Jzz + 88.8888888889 nacelle.tool.Jzz
+//   [7] a1.fv = a1.fv
+//   [8] leg1.tip.fv = leg1.tip.fv
+//   [9] p2.mxR = p2.mx + 0.3 a2.m - 0.46875 a2.J
+//   [10] p2.my = p2.my
+//   [11] p2.JzzR = p2.Jzz + p2.rotor + 0.09 a2.m - 0.140625 a2.J
+//   [12] p2.fv = p2.fv
+//   [13] p2.fc = p2.fc
+//   [14] a2.mxR = a2.mx - 1.25 a2.J
+//   [15] a2.fv = a2.fv
+//   [16] leg2.tip.fv = leg2.tip.fv
+//   [17] p3.mxR = p3.mx + 0.3 a3.m + 0.46875 a4.J + 0.3 nacelle.left.m + 41.6666666667 nacelle.link1.Jzz + 41.6666666667 nacelle.tool.Jzz
+//   [18] p3.my = p3.my
+//   [19] p3.JzzR = p3.Jzz + p3.rotor + 0.09 a3.m + 0.140625 a4.J + 0.09 nacelle.left.m + 12.5 nacelle.link1.Jzz + 12.5 nacelle.tool.Jzz
+//   [20] p3.fv = p3.fv
+//   [21] p3.fc = p3.fc
+//   [22] a3.mxR = a3.mx + 1.25 a4.J + 0.8 nacelle.left.m + 111.111111111 nacelle.link1.Jzz + 111.111111111 nacelle.tool.Jzz
+//   [23] a3.JR = a3.J + a4.J + 0.64 nacelle.left.m + 88.8888888889 nacelle.link1.Jzz + 88.8888888889 nacelle.tool.Jzz
+//   [24] a3.fv = a3.fv
+//   [25] leg3.tip.fv = leg3.tip.fv
+//   [26] p4.mxR = p4.mx + 0.3 a4.m - 0.46875 a4.J
+//   [27] p4.my = p4.my
+//   [28] p4.JzzR = p4.Jzz + p4.rotor + 0.09 a4.m - 0.140625 a4.J
+//   [29] p4.fv = p4.fv
+//   [30] p4.fc = p4.fc
+//   [31] a4.mxR = a4.mx - 1.25 a4.J
+//   [32] a4.fv = a4.fv
+//   [33] leg4.tip.fv = leg4.tip.fv
+//   [34] nacelle.link1.mR = nacelle.link1.m - 277.777777778 nacelle.link1.Jzz - 277.777777778 nacelle.tool.Jzz
+//   [35] nacelle.joint.fv = nacelle.joint.fv
+//   [36] nacelle.joint.fc = nacelle.joint.fc
+inline constexpr int n_base = 37;
+
+// The dynamic parameters pi[n_dynamic] (listed above) at the parameters p:
+// the values regressor()'s Y multiplies, Y pi = idm's gamma. invalid_input
+// for a non-finite parameter, then every pi entry is 0.
+Status dynamic_parameters(const Params& p, double* pi) noexcept;
+
+// Regressor of the dynamic parameters: Y[n_actuators * n_dynamic], row-major
+// (row = actuator, column = pi's entry), with gamma = Y pi wherever idm is ok;
+// the geometry is p's (p's inertial and friction entries are not read). The
+// same status as idm; on a non-ok status every Y entry is 0.
+Status regressor(const double* s, const double* sd, const double* sdd, const Params& p, double* Y) noexcept;
+
+// Regressor of the base parameters: Yb[n_actuators * n_base], row-major, with
+// gamma = Yb beta, beta the base parameters listed above (combinations of pi
+// at the file's geometry). Its columns are those of Y for the kept
+// parameters. The same status as idm; on a non-ok status every Yb entry is 0.
+Status regressor_base(const double* s, const double* sd, const double* sdd, const Params& p,
+                      double* Yb) noexcept;
+
 // Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
 // parameter-only subexpression of idm and fdm (and copies the parameters they
 // read bare); the overloads taking a Prepared read them instead of recomputing

@@ -30,6 +30,8 @@
 #define KEDYN_ORTHOGLIDE_N_TWIST 3
 #define KEDYN_ORTHOGLIDE_N_JOINTS 3
 #define KEDYN_ORTHOGLIDE_N_PREPARED 17
+#define KEDYN_ORTHOGLIDE_N_DYNAMIC 28
+#define KEDYN_ORTHOGLIDE_N_BASE 17
 
 /* Offsets into s (state). */
 #define KEDYN_ORTHOGLIDE_S_S1_D 0 /* size 1 */
@@ -74,6 +76,11 @@ int kedyn_orthoglide_from_pose(const double* pose, const double* twist, const do
                                double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
 int kedyn_orthoglide_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                                  double* s, double* sd, double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_dynamic_parameters(const double* params, double* pi) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_regressor(const double* s, const double* sd, const double* sdd, const double* params,
+                               double* Y) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_regressor_base(const double* s, const double* sd, const double* sdd,
+                                    const double* params, double* Yb) KEDYN_ORTHOGLIDE_NOEXCEPT;
 /* Prepared parameters: kedyn_orthoglide_prepare fills prepared[KEDYN_ORTHOGLIDE_N_PREPARED]
  * from params (NULL: the defaults) once; the _prepared functions take it in
  * place of params (NULL: the defaults' prepared values). */

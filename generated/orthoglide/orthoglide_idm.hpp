@@ -188,6 +188,75 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
 
+// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic
+// parameters pi, in Y's column order, with their values at the file's defaults:
+//   [0] s1.out.m = 0.8
+//   [1] s1.d.fv = 2.0
+//   [2] s1.d.fc = 1.5
+//   [3] s1.rotor = 0.5
+//   [4] b1.m = 0.15
+//   [5] b1.mx = 0.02325
+//   [6] b1.J = 0.004804999999999999
+//   [7] b1.fv = 0.001
+//   [8] leg1.tip.fv = 0.001
+//   [9] s2.out.m = 0.8
+//   [10] s2.d.fv = 2.0
+//   [11] s2.d.fc = 1.5
+//   [12] s2.rotor = 0.5
+//   [13] b2.m = 0.15
+//   [14] b2.mx = 0.02325
+//   [15] b2.J = 0.004804999999999999
+//   [16] b2.fv = 0.001
+//   [17] leg2.tip.fv = 0.001
+//   [18] s3.out.m = 0.8
+//   [19] s3.d.fv = 2.0
+//   [20] s3.d.fc = 1.5
+//   [21] s3.rotor = 0.5
+//   [22] b3.m = 0.15
+//   [23] b3.mx = 0.02325
+//   [24] b3.J = 0.004804999999999999
+//   [25] b3.fv = 0.001
+//   [26] leg3.tip.fv = 0.001
+//   [27] platform.m = 0.4
+inline constexpr int n_dynamic = 28;
+// The base parameters beta, in Yb's column order, as combinations of pi:
+//   [0] s1.out.mR = s1.out.m + s1.rotor + b1.m + 10.4058272633 b2.J + 10.4058272633 b3.J + platform.m
+//   [1] s1.d.fv = s1.d.fv
+//   [2] s1.d.fc = s1.d.fc
+//   [3] b1.mxR = b1.mx + 3.22580645161 b2.J + 3.22580645161 b3.J + 0.31 platform.m
+//   [4] b1.JR = b1.J + b2.J + b3.J + 0.0961 platform.m
+//   [5] b1.fvR = b1.fv + leg1.tip.fv
+//   [6] s2.out.mR = s2.out.m + s2.rotor + b2.m - 10.4058272633 b2.J
+//   [7] s2.d.fv = s2.d.fv
+//   [8] s2.d.fc = s2.d.fc
+//   [9] b2.mxR = b2.mx - 3.22580645161 b2.J
+//   [10] b2.fvR = b2.fv + leg2.tip.fv
+//   [11] s3.out.mR = s3.out.m + b3.m - 10.4058272633 b3.J
+//   [12] s3.d.fv = s3.d.fv
+//   [13] s3.d.fc = s3.d.fc
+//   [14] s3.rotor = s3.rotor
+//   [15] b3.mxR = b3.mx - 3.22580645161 b3.J
+//   [16] b3.fvR = b3.fv + leg3.tip.fv
+inline constexpr int n_base = 17;
+
+// The dynamic parameters pi[n_dynamic] (listed above) at the parameters p:
+// the values regressor()'s Y multiplies, Y pi = idm's gamma. invalid_input
+// for a non-finite parameter, then every pi entry is 0.
+Status dynamic_parameters(const Params& p, double* pi) noexcept;
+
+// Regressor of the dynamic parameters: Y[n_actuators * n_dynamic], row-major
+// (row = actuator, column = pi's entry), with gamma = Y pi wherever idm is ok;
+// the geometry is p's (p's inertial and friction entries are not read). The
+// same status as idm; on a non-ok status every Y entry is 0.
+Status regressor(const double* s, const double* sd, const double* sdd, const Params& p, double* Y) noexcept;
+
+// Regressor of the base parameters: Yb[n_actuators * n_base], row-major, with
+// gamma = Yb beta, beta the base parameters listed above (combinations of pi
+// at the file's geometry). Its columns are those of Y for the kept
+// parameters. The same status as idm; on a non-ok status every Yb entry is 0.
+Status regressor_base(const double* s, const double* sd, const double* sdd, const Params& p,
+                      double* Yb) noexcept;
+
 // Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
 // parameter-only subexpression of idm and fdm (and copies the parameters they
 // read bare); the overloads taking a Prepared read them instead of recomputing

@@ -30,6 +30,8 @@
 #define KEDYN_QUATTRO_N_TWIST 6
 #define KEDYN_QUATTRO_N_JOINTS 4
 #define KEDYN_QUATTRO_N_PREPARED 30
+#define KEDYN_QUATTRO_N_DYNAMIC 81
+#define KEDYN_QUATTRO_N_BASE 37
 
 /* Offsets into s (state). */
 #define KEDYN_QUATTRO_S_P1_X 0 /* size 3 */
@@ -79,6 +81,11 @@ int kedyn_quattro_from_pose(const double* pose, const double* twist, const doubl
                             const double* params, double* s, double* sd, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
 int kedyn_quattro_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                               double* s, double* sd, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_dynamic_parameters(const double* params, double* pi) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_regressor(const double* s, const double* sd, const double* sdd, const double* params,
+                            double* Y) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_regressor_base(const double* s, const double* sd, const double* sdd, const double* params,
+                                 double* Yb) KEDYN_QUATTRO_NOEXCEPT;
 /* Prepared parameters: kedyn_quattro_prepare fills prepared[KEDYN_QUATTRO_N_PREPARED]
  * from params (NULL: the defaults) once; the _prepared functions take it in
  * place of params (NULL: the defaults' prepared values). */

@@ -30,6 +30,8 @@
 #define KEDYN_RRR3_N_TWIST 6
 #define KEDYN_RRR3_N_JOINTS 3
 #define KEDYN_RRR3_N_PREPARED 20
+#define KEDYN_RRR3_N_DYNAMIC 82
+#define KEDYN_RRR3_N_BASE 25
 
 /* Offsets into s (state). */
 #define KEDYN_RRR3_S_P1_X 0 /* size 3 */
@@ -75,6 +77,11 @@ int kedyn_rrr3_from_pose(const double* pose, const double* twist, const double* 
                          double* s, double* sd, double* sdd) KEDYN_RRR3_NOEXCEPT;
 int kedyn_rrr3_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
                            double* s, double* sd, double* sdd) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_dynamic_parameters(const double* params, double* pi) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_regressor(const double* s, const double* sd, const double* sdd, const double* params,
+                         double* Y) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_regressor_base(const double* s, const double* sd, const double* sdd, const double* params,
+                              double* Yb) KEDYN_RRR3_NOEXCEPT;
 /* Prepared parameters: kedyn_rrr3_prepare fills prepared[KEDYN_RRR3_N_PREPARED]
  * from params (NULL: the defaults) once; the _prepared functions take it in
  * place of params (NULL: the defaults' prepared values). */

@@ -196,6 +196,137 @@ Status from_joints(const double* q, const double* qd, const double* qdd, const P
 Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
                    double* sd, double* sdd, int& iterations) noexcept;
 
+// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic
+// parameters pi, in Y's column order, with their values at the file's defaults:
+//   [0] p1.m = 0.4
+//   [1] p1.mx = 0.04000000000000001
+//   [2] p1.my = 0.0
+//   [3] p1.mz = 0.0
+//   [4] p1.Jxx = 0.0
+//   [5] p1.Jxy = 0.0
+//   [6] p1.Jxz = 0.0
+//   [7] p1.Jyy = 0.005333333333333334
+//   [8] p1.Jyz = 0.0
+//   [9] p1.Jzz = 0.005333333333333334
+//   [10] p1.fv = 0.02
+//   [11] p1.fc = 0.03
+//   [12] p1.rotor = 0.0002
+//   [13] a1.m = 0.25
+//   [14] a1.mx = 0.025
+//   [15] a1.my = 0.0
+//   [16] a1.mz = 0.0
+//   [17] a1.Jxx = 0.0
+//   [18] a1.Jxy = 0.0
+//   [19] a1.Jxz = 0.0
+//   [20] a1.Jyy = 0.0033333333333333335
+//   [21] a1.Jyz = 0.0
+//   [22] a1.Jzz = 0.0033333333333333335
+//   [23] a1.fv = 0.002
+//   [24] leg1.tip.fv = 0.002
+//   [25] p2.m = 0.4
+//   [26] p2.mx = 0.04000000000000001
+//   [27] p2.my = 0.0
+//   [28] p2.mz = 0.0
+//   [29] p2.Jxx = 0.0
+//   [30] p2.Jxy = 0.0
+//   [31] p2.Jxz = 0.0
+//   [32] p2.Jyy = 0.005333333333333334
+//   [33] p2.Jyz = 0.0
+//   [34] p2.Jzz = 0.005333333333333334
+//   [35] p2.fv = 0.02
+//   [36] p2.fc = 0.03
+//   [37] p2.rotor = 0.0002
+//   [38] a2.m = 0.25
+//   [39] a2.mx = 0.025
+//   [40] a2.my = 0.0
+//   [41] a2.mz = 0.0
+//   [42] a2.Jxx = 0.0
+//   [43] a2.Jxy = 0.0
+//   [44] a2.Jxz = 0.0
+//   [45] a2.Jyy = 0.0033333333333333335
+//   [46] a2.Jyz = 0.0
+//   [47] a2.Jzz = 0.0033333333333333335
+//   [48] a2.fv = 0.002
+//   [49] leg2.tip.fv = 0.002
+//   [50] p3.m = 0.4
+//   [51] p3.mx = 0.04000000000000001
+//   [52] p3.my = 0.0
+//   [53] p3.mz = 0.0
+//   [54] p3.Jxx = 0.0
+//   [55] p3.Jxy = 0.0
+//   [56] p3.Jxz = 0.0
+//   [57] p3.Jyy = 0.005333333333333334
+//   [58] p3.Jyz = 0.0
+//   [59] p3.Jzz = 0.005333333333333334
+//   [60] p3.fv = 0.02
+//   [61] p3.fc = 0.03
+//   [62] p3.rotor = 0.0002
+//   [63] a3.m = 0.25
+//   [64] a3.mx = 0.025
+//   [65] a3.my = 0.0
+//   [66] a3.mz = 0.0
+//   [67] a3.Jxx = 0.0
+//   [68] a3.Jxy = 0.0
+//   [69] a3.Jxz = 0.0
+//   [70] a3.Jyy = 0.0033333333333333335
+//   [71] a3.Jyz = 0.0
+//   [72] a3.Jzz = 0.0033333333333333335
+//   [73] a3.fv = 0.002
+//   [74] leg3.tip.fv = 0.002
+//   [75] platform.m = 0.5
+//   [76] platform.Jxx = 0.0015
+//   [77] platform.Jxy = 0.0
+//   [78] platform.Jxz = 0.0
+//   [79] platform.Jyy = 0.0015
+//   [80] platform.Jyz = 0.0
+//   [81] platform.Jzz = 0.0015
+inline constexpr int n_dynamic = 82;
+// The base parameters beta, in Yb's column order, as combinations of pi:
+//   [0] p1.JzzR = p1.Jzz + p1.rotor + 0.04 a1.m + 5.33333333333 platform.Jzz
+//   [1] p1.fv = p1.fv
+//   [2] p1.fc = p1.fc
+//   [3] a1.mxR = a1.mx + 26.6666666667 platform.Jzz
+//   [4] a1.my = a1.my
+//   [5] a1.JzzR = a1.Jzz + 5.33333333333 platform.Jzz
+//   [6] a1.fv = a1.fv
+//   [7] leg1.tip.fv = leg1.tip.fv
+//   [8] p2.JzzR = p2.Jzz + p2.rotor + 0.04 a2.m + 5.33333333333 platform.Jzz
+//   [9] p2.fv = p2.fv
+//   [10] p2.fc = p2.fc
+//   [11] a2.mxR = a2.mx + 26.6666666667 platform.Jzz
+//   [12] a2.my = a2.my
+//   [13] a2.JzzR = a2.Jzz + 5.33333333333 platform.Jzz
+//   [14] a2.fv = a2.fv
+//   [15] leg2.tip.fv = leg2.tip.fv
+//   [16] p3.JzzR = p3.Jzz + p3.rotor + 0.04 a3.m + 5.33333333333 platform.Jzz
+//   [17] p3.fv = p3.fv
+//   [18] p3.fc = p3.fc
+//   [19] a3.mxR = a3.mx + 26.6666666667 platform.Jzz
+//   [20] a3.my = a3.my
+//   [21] a3.JzzR = a3.Jzz + 5.33333333333 platform.Jzz
+//   [22] a3.fv = a3.fv
+//   [23] leg3.tip.fv = leg3.tip.fv
+//   [24] platform.mR = platform.m - 400.0 platform.Jzz
+inline constexpr int n_base = 25;
+
+// The dynamic parameters pi[n_dynamic] (listed above) at the parameters p:
+// the values regressor()'s Y multiplies, Y pi = idm's gamma. invalid_input
+// for a non-finite parameter, then every pi entry is 0.
+Status dynamic_parameters(const Params& p, double* pi) noexcept;
+
+// Regressor of the dynamic parameters: Y[n_actuators * n_dynamic], row-major
+// (row = actuator, column = pi's entry), with gamma = Y pi wherever idm is ok;
+// the geometry is p's (p's inertial and friction entries are not read). The
+// same status as idm; on a non-ok status every Y entry is 0.
+Status regressor(const double* s, const double* sd, const double* sdd, const Params& p, double* Y) noexcept;
+
+// Regressor of the base parameters: Yb[n_actuators * n_base], row-major, with
+// gamma = Yb beta, beta the base parameters listed above (combinations of pi
+// at the file's geometry). Its columns are those of Y for the kept
+// parameters. The same status as idm; on a non-ok status every Yb entry is 0.
+Status regressor_base(const double* s, const double* sd, const double* sdd, const Params& p,
+                      double* Yb) noexcept;
+
 // Prepared parameters (docs/kernel-api.md): prepare(p) computes once every
 // parameter-only subexpression of idm and fdm (and copies the parameters they
 // read bare); the overloads taking a Prepared read them instead of recomputing

@@ -32,7 +32,8 @@ void add_leg_records(Derivation& d) {
 }
 
 std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOptions options) {
-  auto d = std::make_unique<Derivation>(m, direction, options);
+  auto d = std::make_unique<Derivation>(m, direction, options,
+                                        options.regressor ? dynamic_parameters(m) : nullptr);
   d->rows = retained_rows(m);
   if (direction == Direction::forward) {
     // The platform acceleration is the unknown: every result is split into
@@ -50,6 +51,10 @@ std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOp
       names.push_back(d->layout.xdd_name(r));
     }
     d->program.set_efforts(xdd, names);
+  }
+  if (direction == Direction::dynamic_parameters) {
+    for (const auto& prm : d->pi->list) d->solution.push_back(prm.expression);
+    return d;
   }
   if (direction == Direction::from_pose || direction == Direction::fj_finish) {
     derive_from_pose(*d);
@@ -76,7 +81,7 @@ std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOp
   derive_forces(*d);
   derive_dynamic_coordinates(*d);
   derive_solve(*d);
-  if (direction == Direction::inverse) derive_state_residuals(*d);
+  if (direction == Direction::inverse && !options.regressor) derive_state_residuals(*d);
   return d;
 }
 

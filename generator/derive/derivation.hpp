@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "derive/dynamic_parameters.hpp"
 #include "derive/layout.hpp"
 #include "derive/stage_program.hpp"
 #include "model/model.hpp"
@@ -81,22 +82,31 @@ struct PlatformState {
 //   accelerations  sdd from xdd (second-order kinematics)
 //   jacobian       J with q_dot = J X_dot, from s alone
 //   from_pose      (s, sd, sdd) from the platform's pose, twist and accel
+//   dynamic_parameters  pi from the parameters (derive/dynamic_parameters.hpp);
+//                  the regressor itself is `inverse` with options.regressor
 //   fj_*           from_joints' internal steps (from_joints.cpp): the joint
 //                  points of q, the guess's pose, a leg's closure and its
 //                  Jacobian, the Newton update, the velocity and acceleration
 //                  equations, and (s, sd, sdd) of the solution
-enum class Direction { inverse, forward, accelerations, jacobian, from_pose,
+enum class Direction { inverse, forward, accelerations, jacobian, from_pose, dynamic_parameters,
                        fj_joint_points, fj_guess, fj_closure, fj_update, fj_velocity, fj_acceleration, fj_finish };
 
 // What else a derivation takes in: the environment's wrench on the platform
-// (idm_wrench, fdm_wrench).
+// (idm_wrench, fdm_wrench); or, for the regressor, every dynamic parameter as
+// an unknown the equations are linear in (derive/dynamic_parameters.hpp).
 struct DeriveOptions {
   bool wrench = false;
+  bool regressor = false;
+  bool operator==(const DeriveOptions& o) const { return wrench == o.wrench && regressor == o.regressor; }
 };
 
 struct Derivation {
-  Derivation(const Model& m, Direction dir, DeriveOptions opt = {})
-      : model(m), layout(m), direction(dir), options(opt) {}
+  Derivation(const Model& m, Direction dir, DeriveOptions opt = {},
+             std::shared_ptr<const DynamicParameters> dynamic = nullptr)
+      : pi(std::move(dynamic)), model(pi ? pi->model : m), layout(model), direction(dir), options(opt) {}
+  // The regressor's dynamic parameters; then `model` is pi->model, the
+  // robot with its dynamic quantities replaced by their symbols.
+  std::shared_ptr<const DynamicParameters> pi;
   const Model& model;
   Layout layout;
   Direction direction;
@@ -115,8 +125,8 @@ struct Derivation {
   std::vector<ex> b;
   size_t lu_columns = 1;
   // The program's outputs: Gamma in actuator order (inverse), xdd (forward,
-  // n_xdd entries), sdd (accelerations), J row-major (jacobian); closed form
-  // unless lu_solve.
+  // n_xdd entries), sdd (accelerations), J row-major (jacobian), Y row-major
+  // (regressor: n_actuators x n_dynamic); closed form unless lu_solve.
   std::vector<ex> solution;
   bool lu_solve = false;               // r = k > 3: -A^-1 b by the kernel's LU (A, b above)
   Vec3 n{0, 0, 0};                     // plane normal (planar robots)

@@ -95,8 +95,12 @@ void derive_dynamic_coordinates(Derivation& d) {
     GiNaC::exmap zero;
     for (const auto& g : unknowns) zero[g] = 0;
     d.b[i] = P.intern("b_" + row, eq.subs(zero));
+    // The regressor's further unknowns are the dynamic parameters: their
+    // coefficients are B of A Gamma + B pi = 0 (solve.cpp splits them off).
+    const size_t efforts = d.pi ? d.gamma.size() : unknowns.size();
     for (size_t k = 0; k < unknowns.size(); ++k)
-      d.A[i][k] = P.intern(matrix + row + "_" + P.effort_names()[k], eq.diff(unknowns[k]));
+      d.A[i][k] = P.intern((k < efforts ? matrix : std::string("B_")) + row + "_" + P.effort_names()[k],
+                           eq.diff(unknowns[k]));
   }
 }
 

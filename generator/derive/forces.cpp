@@ -95,7 +95,15 @@ void derive_forces(Derivation& d) {
       d.gamma.emplace_back("Gamma_" + a.ident);
       names.push_back(a.ident);
     }
-    P.set_efforts(d.gamma, names);
+    // The regressor: the dynamic parameters are unknowns too, and every
+    // result splits into one coefficient per parameter (its column of Y).
+    std::vector<GiNaC::symbol> unknowns = d.gamma;
+    if (d.pi)
+      for (const auto& prm : d.pi->list) {
+        unknowns.push_back(prm.symbol);
+        names.push_back(dynamic_ident(prm.name));
+      }
+    P.set_efforts(unknowns, names);
   } else {
     for (size_t k = 0; k < d.layout.actuators().size(); ++k) d.gamma.push_back(d.layout.gamma(k));
   }
@@ -106,8 +114,18 @@ void derive_forces(Derivation& d) {
     for (auto& ps : es.parts) {
       const Part& part = *ps.part;
       const std::string suffix = es.element->name + (part.at_output ? "_out" : "");
-      ps.force = P.intern("f_" + suffix, part.mass * (m.gravity - ps.acc));
+      Vec3 force = part.mass * (m.gravity - ps.acc);
       Vec3 tau = inertia_torque(es, part);
+      if (d.pi) {
+        // The regressor's part sits at its attachment point O with first
+        // moments h: f gains -(omega_dot x h + omega x (omega x h)), the
+        // moment about O gains h x (g - O_ddot).
+        const Vec3 hb = d.pi->part_first_moment(part);
+        const Vec3 h = hb[0] * es.x + hb[1] * es.y + hb[2] * es.z;
+        force -= cross(es.omegad, h) + cross(es.omega, cross(es.omega, h));
+        tau += cross(h, m.gravity - ps.acc);
+      }
+      ps.force = P.intern("f_" + suffix, force);
       tau += cross(ps.ecc, ps.force);
       ps.torque = P.intern("tau_" + suffix, tau);
     }

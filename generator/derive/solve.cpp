@@ -34,23 +34,32 @@ ex determinant(const Matrix& a) {
          a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
 }
 
-// x = M^-1 rhs by Cramer's rule, M square (n <= 3), with one division by
-// det, preceded by the platform guard det^2 < thr^2 scale2 + floor unless
-// scale2 = 0 (the caller guards otherwise).
-std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& rhs, const ex& scale2,
-                       const std::string& name, const ex& floor = 0) {
+// x = M^-1 rhs for every right-hand side by Cramer's rule, M square (n <=
+// 3), with one division by det, preceded by the platform guard det^2 < thr^2
+// scale2 + floor unless scale2 = 0 (the caller guards otherwise).
+std::vector<std::vector<ex>> cramer_columns(StageProgram& P, const Matrix& M, const Matrix& columns,
+                                            const ex& scale2, const std::string& name, const ex& floor = 0) {
   const size_t n = M.size();
   const ex det = P.intern("det_" + name, determinant(M));
   const double thr2 = platform_singular_threshold * platform_singular_threshold;
   if (!scale2.is_zero()) P.add_guard(2, det * det, thr2 * scale2 + floor, "|det " + name + "| (unit columns) < 1e-9");
   const ex inv = P.intern("inv_det_" + name, 1 / det);
-  std::vector<ex> x(n);
-  for (size_t k = 0; k < n; ++k) {
-    Matrix Mk = M;
-    for (size_t i = 0; i < n; ++i) Mk[i][k] = rhs[i];
-    x[k] = determinant(Mk) * inv;
+  std::vector<std::vector<ex>> xs;
+  for (const auto& rhs : columns) {
+    std::vector<ex> x(n);
+    for (size_t k = 0; k < n; ++k) {
+      Matrix Mk = M;
+      for (size_t i = 0; i < n; ++i) Mk[i][k] = rhs[i];
+      x[k] = determinant(Mk) * inv;
+    }
+    xs.push_back(x);
   }
-  return x;
+  return xs;
+}
+
+std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& rhs, const ex& scale2,
+                       const std::string& name, const ex& floor = 0) {
+  return cramer_columns(P, M, {rhs}, scale2, name, floor).front();
 }
 
 // x = M^-1 rhs for a 4x4 M through its adjugate: the 2x2 minors of rows
@@ -153,36 +162,15 @@ void solve_forward(Derivation& d) {
     d.solution[d.rows[i]] = P.intern("xdd_" + P.effort_names()[i], x[i]);
 }
 
-}  // namespace
-
-void derive_solve(Derivation& d) {
+// Gamma = -A^-1 b for every column -b (k <= 3): Cramer's rule for a square
+// A; redundant actuation (k > r): the minimum-norm Gamma = A^T y with
+// (A A^T) y = -b, guarded on A D^-1 (unit columns).
+std::vector<std::vector<ex>> solve_columns(Derivation& d, const Matrix& columns) {
   StageProgram& P = d.program;
-  P.set_stage(Stage::solve);
-  if (d.direction == Direction::forward) return solve_forward(d);
   const size_t r = d.rows.size();
-  const size_t k = d.layout.actuators().size();
+  const size_t k = d.gamma.size();
   const auto& acts = d.layout.actuators();
-  if (r > k)
-    throw RobotFileError(d.model.file, d.model.robot_pos,
-                         fmt::format("the robot has {} actuators for {} motion directions: it is under-actuated "
-                                     "(a planar robot needs plane:)", k, r));
-  if (r > 3 && k > r)
-    throw RobotFileError(d.model.file, d.model.robot_pos,
-                         fmt::format("redundant actuation ({} actuators) with {} > 3 motion directions is not "
-                                     "supported yet", k, r));
-  if (r > 3) {
-    // A fixed-size LU with partial pivoting in the kernel (emit/): no closed form.
-    d.lu_solve = true;
-    return;
-  }
-  const std::vector<ex> minus_b = negated(d.b);
-  d.solution.assign(k, 0);
-  if (r == k) {
-    const std::vector<ex> x = cramer(P, d.A, minus_b, unit_column_scale2(P, d.A, "norm2_A_"), "A");
-    for (size_t c = 0; c < k; ++c) d.solution[c] = P.intern("Gamma_" + acts[c].ident, x[c]);
-    return;
-  }
-  // Redundant: Gamma = A^T y with (A A^T) y = -b. Guard on A D^-1 (unit columns).
+  if (r == k) return cramer_columns(P, d.A, columns, unit_column_scale2(P, d.A, "norm2_A_"), "A");
   std::vector<ex> inv_norm2(k);
   for (size_t c = 0; c < k; ++c) {
     ex n2 = 0;
@@ -203,14 +191,73 @@ void derive_solve(Derivation& d) {
   const ex detN = P.intern("det_AAt_unit", determinant(N));
   const double thr2 = platform_singular_threshold * platform_singular_threshold;
   P.add_guard(2, detN * detN, thr2, "|det A A^T| (unit columns of A) < 1e-9");
-  const std::vector<ex> y0 = cramer(P, M, minus_b, 0, "AAt");
-  std::vector<ex> y(r);
-  for (size_t i = 0; i < r; ++i) y[i] = P.intern(fmt::format("y_{}", i), y0[i]);
-  for (size_t c = 0; c < k; ++c) {
-    ex g = 0;
-    for (size_t i = 0; i < r; ++i) g += d.A[i][c] * y[i];
-    d.solution[c] = P.intern("Gamma_" + acts[c].ident, g);
+  std::vector<std::vector<ex>> gammas;
+  for (const auto& y0 : cramer_columns(P, M, columns, 0, "AAt")) {
+    std::vector<ex> y(r);
+    for (size_t i = 0; i < r; ++i) y[i] = P.intern(fmt::format("y_{}", i), y0[i]);
+    std::vector<ex> g(k);
+    for (size_t c = 0; c < k; ++c)
+      for (size_t i = 0; i < r; ++i) g[c] += d.A[i][c] * y[i];
+    gammas.push_back(g);
   }
+  return gammas;
+}
+
+// The regressor: A Gamma + B pi = 0, so Y = -A^-1 B, one solve per column
+// of B sharing A's factorisation (the kernel's LU when r > 3).
+void solve_regressor(Derivation& d) {
+  StageProgram& P = d.program;
+  const size_t r = d.rows.size(), k = d.gamma.size(), n = d.pi->list.size();
+  Matrix B(r);
+  for (size_t i = 0; i < r; ++i) {
+    B[i].assign(d.A[i].begin() + static_cast<long>(k), d.A[i].end());
+    d.A[i].resize(k);
+  }
+  if (r > 3) {
+    d.lu_solve = true;
+    d.lu_columns = n;
+    d.b.clear();
+    for (size_t i = 0; i < r; ++i) d.b.insert(d.b.end(), B[i].begin(), B[i].end());
+    return;
+  }
+  Matrix columns(n, std::vector<ex>(r));
+  for (size_t j = 0; j < n; ++j)
+    for (size_t i = 0; i < r; ++i) columns[j][i] = -B[i][j];
+  const std::vector<std::vector<ex>> x = solve_columns(d, columns);
+  const auto& acts = d.layout.actuators();
+  d.solution.assign(k * n, 0);
+  for (size_t a = 0; a < k; ++a)
+    for (size_t j = 0; j < n; ++j)
+      d.solution[a * n + j] = P.intern("Y_" + acts[a].ident + "_" + P.effort_names()[k + j], x[j][a]);
+}
+
+}  // namespace
+
+void derive_solve(Derivation& d) {
+  StageProgram& P = d.program;
+  P.set_stage(Stage::solve);
+  if (d.direction == Direction::forward) return solve_forward(d);
+  const size_t r = d.rows.size();
+  const size_t k = d.layout.actuators().size();
+  const auto& acts = d.layout.actuators();
+  if (r > k)
+    throw RobotFileError(d.model.file, d.model.robot_pos,
+                         fmt::format("the robot has {} actuators for {} motion directions: it is under-actuated "
+                                     "(a planar robot needs plane:)", k, r));
+  if (r > 3 && k > r)
+    throw RobotFileError(d.model.file, d.model.robot_pos,
+                         fmt::format("redundant actuation ({} actuators) with {} > 3 motion directions is not "
+                                     "supported yet", k, r));
+  if (d.pi) return solve_regressor(d);
+  if (r > 3) {
+    // A fixed-size LU with partial pivoting in the kernel (emit/): no closed form.
+    d.lu_solve = true;
+    return;
+  }
+  const std::vector<ex> minus_b = negated(d.b);
+  d.solution.assign(k, 0);
+  const std::vector<std::vector<ex>> x = solve_columns(d, {minus_b});
+  for (size_t c = 0; c < k; ++c) d.solution[c] = P.intern("Gamma_" + acts[c].ident, x[0][c]);
 }
 
 }  // namespace kedyn

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <map>
 #include <stdexcept>
@@ -397,8 +398,17 @@ std::vector<std::string> declared_args(const KernelFunctionSpec& f, bool c_abi) 
 }
 
 // The label of every entry of output array `out`, for the emitted comments.
-std::vector<std::string> output_labels(const Derivation& d, const std::string& out) {
+std::vector<std::string> output_labels(const Derivation& d, const std::string& out,
+                                       const BaseParameters* base = nullptr) {
   std::vector<std::string> labels;
+  if (out == "pi")
+    for (const auto& prm : d.pi->list) labels.push_back(prm.name);
+  if (out == "Y")
+    for (const auto& a : d.layout.actuators())
+      for (const auto& prm : d.pi->list) labels.push_back("d " + a.name + " / d " + prm.name);
+  if (out == "Yb")
+    for (const auto& a : d.layout.actuators())
+      for (const auto& b : base->list) labels.push_back("d " + a.name + " / d " + b.name);
   auto entries = [&](const std::vector<LayoutEntry>& table, bool acceleration) {
     for (const auto& e : table) {
       // p1.x_dot -> p1.x_ddot, platform.v -> platform.a, platform.omega -> platform.alpha
@@ -468,6 +478,32 @@ std::string from_joints_constants() {
       from_joints_max_iterations, cpp_double(from_joints_tolerance));
 }
 
+// n_dynamic and n_base, and what they count: the dynamic parameters with
+// their values at the file's defaults, the base parameters as combinations.
+std::string identification_constants(const std::vector<KernelFunction>& functions, const Derivation& d) {
+  const BaseParameters* base = nullptr;
+  for (const auto& f : functions)
+    if (f.base) base = f.base.get();
+  const auto& pi = d.pi->list;
+  std::string s = fmt::format(
+      "// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic\n"
+      "// parameters pi, in Y's column order, with their values at the file's defaults:\n");
+  for (size_t j = 0; j < pi.size(); ++j) s += fmt::format("//   [{}] {} = {}\n", j, pi[j].name, cpp_double(pi[j].value));
+  s += fmt::format("inline constexpr int n_dynamic = {};\n", pi.size());
+  if (base) {
+    s += "// The base parameters beta, in Yb's column order, as combinations of pi:\n";
+    for (size_t i = 0; i < base->list.size(); ++i) {
+      std::string sum;
+      for (const auto& [j, c] : base->list[i].combination)
+        sum += (sum.empty() ? "" : c < 0 ? " - " : " + ") +
+               (std::fabs(c) == 1 ? std::string() : cpp_double(std::fabs(c)) + " ") + pi[j].name;
+      s += fmt::format("//   [{}] {} = {}\n", i, base->list[i].name, sum);
+    }
+    s += fmt::format("inline constexpr int n_base = {};\n", base->list.size());
+  }
+  return s + "\n";
+}
+
 // A prepared overload's arguments: the Params replaced by the Prepared.
 std::vector<std::string> prepared_args(const KernelFunctionSpec& f, bool c_abi) {
   std::vector<std::string> out = declared_args(f, c_abi);
@@ -511,7 +547,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
     std::vector<OutputArray> outs;
     std::vector<std::string> labels;
     for (auto a = first_out; a != spec.args.end(); ++a) {
-      const std::vector<std::string> l = output_labels(*f.derivation, *a);
+      const std::vector<std::string> l = output_labels(*f.derivation, *a, f.base.get());
       labels.insert(labels.end(), l.begin(), l.end());
       outs.push_back({*a, array_size(*a), static_cast<int>(l.size())});
     }
@@ -544,6 +580,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       definitions += "\n" + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept {") +
                      "\n  int iterations = 0;\n  return " + call + "iterations);\n}\n";
     } else {
+      if (spec.direction == Direction::dynamic_parameters) declarations += identification_constants(functions, *f.derivation);
       declarations += spec.doc + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept;") + "\n\n";
       definitions += "\n" + signature(ret + " " + spec.name, declared_args(spec, false), " noexcept {") + "\n" +
                      body + "}\n";
@@ -614,7 +651,7 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
       std::vector<OutputArray> outs;
       std::vector<std::string> labels;
       for (auto a = first_out; a != spec.args.end(); ++a) {
-        const std::vector<std::string> l = output_labels(*f.derivation, *a);
+        const std::vector<std::string> l = output_labels(*f.derivation, *a, f.base.get());
         labels.insert(labels.end(), l.begin(), l.end());
         outs.push_back({*a, array_size(*a), static_cast<int>(l.size())});
       }
@@ -696,6 +733,11 @@ EmittedKernel emit_cpp(const std::vector<KernelFunction>& functions, const EmitO
   std::string size_macros;
   for (const auto& [what, n] : sizes) size_macros += fmt::format("#define KEDYN_{}_{} {}\n", NAME, what, n);
   if (!prepared.empty()) size_macros += fmt::format("#define KEDYN_{}_N_PREPARED {}\n", NAME, prepared.members.size());
+  for (const auto& f : functions) {
+    if (f.spec->direction == Direction::dynamic_parameters)
+      size_macros += fmt::format("#define KEDYN_{}_N_DYNAMIC {}\n", NAME, f.derivation->pi->list.size());
+    if (f.base) size_macros += fmt::format("#define KEDYN_{}_N_BASE {}\n", NAME, f.base->list.size());
+  }
 
   const std::string description = m.description.empty() ? m.robot : m.description;
   EmittedKernel k;

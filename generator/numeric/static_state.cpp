@@ -10,12 +10,6 @@ namespace kedyn {
 
 using namespace numeric_vec;
 
-AtDefaults::AtDefaults(const Model& m) {
-  for (const auto& prm : m.parameters) defaults[prm.symbol] = exact_from_double(prm.value);
-}
-
-double AtDefaults::operator()(const ex& e) const { return to_double(e.subs(defaults)); }
-
 std::array<V, 3> rotated(const V& axis, double angle, const std::array<V, 3>& R) {
   const double c = std::cos(angle), s = std::sin(angle);
   const V& k = axis;

@@ -9,17 +9,10 @@
 #include <string>
 
 #include "derive/derivation.hpp"
+#include "model/at_defaults.hpp"
 #include "slp/interpret.hpp"
 
 namespace kedyn {
-
-// The model's expressions at the parameters' default values.
-struct AtDefaults {
-  explicit AtDefaults(const Model& m);
-  GiNaC::exmap defaults;
-  double operator()(const ex& e) const;
-  std::array<double, 3> operator()(const Vec3& v) const { return {(*this)(v[0]), (*this)(v[1]), (*this)(v[2])}; }
-};
 
 // Q R, Q the rotation by `angle` about the unit `axis` (Rodrigues; the
 // generator may use trigonometry, kernels never do).

@@ -1,5 +1,7 @@
 #include "report/report.hpp"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "emit/from_joints_source.hpp"
@@ -54,6 +56,70 @@ std::string prepared_name(const std::vector<KernelFunction>& functions, const Pr
   return functions[f.function].spec->name + "_prepared";
 }
 
+// The regressor's parameters: pi with its defaults, beta as combinations of
+// pi, and how clearly the columns were told apart (docs/identification.md).
+const KernelFunction* base_function(const std::vector<KernelFunction>& functions) {
+  for (const auto& f : functions)
+    if (f.base) return &f;
+  return nullptr;
+}
+const Derivation* regressor_derivation(const std::vector<KernelFunction>& functions) {
+  for (const auto& f : functions)
+    if (f.derivation->pi) return f.derivation;
+  return nullptr;
+}
+
+std::string identification_json(const std::vector<KernelFunction>& functions) {
+  const Derivation* d = regressor_derivation(functions);
+  if (!d) return "";
+  const auto& pi = d->pi->list;
+  std::string s = "  \"dynamic_parameters\": [";
+  for (size_t j = 0; j < pi.size(); ++j)
+    s += fmt::format("{}\n    {{\"name\": {}, \"value\": {}}}", j ? "," : "", json_string(pi[j].name),
+                     fmt::format("{}", pi[j].value));
+  s += "\n  ],\n";
+  const KernelFunction* f = base_function(functions);
+  if (!f) return s;
+  const BaseParameters& b = *f->base;
+  s += "  \"base_parameters\": [";
+  for (size_t i = 0; i < b.list.size(); ++i) {
+    std::string combination;
+    for (const auto& [j, c] : b.list[i].combination)
+      combination += fmt::format("{}{}: {}", combination.empty() ? "" : ", ", json_string(pi[j].name), c);
+    s += fmt::format("{}\n    {{\"name\": {}, \"combination\": {{{}}}}}", i ? "," : "", json_string(b.list[i].name),
+                     combination);
+  }
+  s += "\n  ],\n";
+  std::string none;
+  for (size_t j : b.unidentifiable) none += (none.empty() ? "" : ", ") + json_string(pi[j].name);
+  s += fmt::format("  \"unidentifiable\": [{}],\n", none);
+  s += fmt::format(
+      "  \"base_parameters_found\": {{\"states\": {}, \"seed\": {}, \"zero_column\": {}, \"dependence\": {}, "
+      "\"smallest_kept\": {:.3g}, \"largest_regrouped\": {:.3g}}},\n",
+      b.states, base_seed, base_zero_column, base_dependence, b.smallest_kept, b.largest_regrouped);
+  return s;
+}
+
+std::string identification_markdown(const std::vector<KernelFunction>& functions) {
+  const Derivation* d = regressor_derivation(functions);
+  const KernelFunction* f = base_function(functions);
+  if (!d || !f) return "";
+  const auto& pi = d->pi->list;
+  const BaseParameters& b = *f->base;
+  std::string s = fmt::format(
+      "\n## Identification\n\n{} dynamic parameters, {} base parameters (gamma = Yb beta; {} not identifiable).\n\n"
+      "| base parameter | combination of the dynamic parameters |\n|---|---|\n",
+      pi.size(), b.list.size(), b.unidentifiable.size());
+  for (const auto& p : b.list) {
+    std::string sum;
+    for (const auto& [j, c] : p.combination)
+      sum += (sum.empty() ? "" : c < 0 ? " - " : " + ") + (std::fabs(c) == 1 ? std::string() : fmt::format("{} ", std::fabs(c))) +
+             pi[j].name;
+    s += fmt::format("| {} | {} |\n", p.name, sum);
+  }
+  return s;
+}
+
 }  // namespace
 
 std::string report_json(const std::vector<KernelFunction>& functions, const EmitOptions& o,
@@ -89,6 +155,7 @@ std::string report_json(const std::vector<KernelFunction>& functions, const Emit
   s += "],\n";
   s += fmt::format("  \"thresholds\": {{\"leg_singular\": {}, \"platform_singular\": {}}},\n",
                    leg_singular_threshold, platform_singular_threshold);
+  s += identification_json(functions);
   s += "  \"ops\": {\n";
   s += "    \"total\": " + json_counts(ops.total) + ",\n";
   s += fmt::format("    \"arithmetic\": {},\n", ops.total.arithmetic());
@@ -186,7 +253,8 @@ std::string report_markdown(const std::vector<KernelFunction>& functions, const 
                      fmt::arg("n_params", o.bake ? 0 : m.parameters.size()), fmt::arg("stage_rows", rows),
                      fmt::arg("arithmetic", ops.total.arithmetic()), fmt::arg("paper", paper),
                      fmt::arg("prepared_note", prepared_note),
-                     fmt::arg("function_rows", function_rows));
+                     fmt::arg("function_rows", function_rows),
+                     fmt::arg("identification", identification_markdown(functions)));
 }
 
 }  // namespace kedyn

@@ -37,10 +37,16 @@ add_library(kedyn_generator STATIC
   check/home_check.cpp
   check/sample_trajectory.cpp
   check/plot_svg.cpp
+  identify/samples_csv.cpp
+  identify/least_squares.cpp
+  identify/identify.cpp
+  identify/problem_from_kernel.cpp
   kernel_functions.cpp
   pipeline.cpp)
 target_include_directories(kedyn_generator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(kedyn_generator PUBLIC PkgConfig::GINAC fmt::fmt yaml-cpp)
+# identify/least_squares.cpp only: no public header of the library uses Eigen
+target_link_libraries(kedyn_generator PRIVATE Eigen3::Eigen)
 target_compile_definitions(kedyn_generator PRIVATE KEDYN_VERSION="${PROJECT_VERSION}")
 target_compile_options(kedyn_generator PRIVATE -Wall -Wextra)
 

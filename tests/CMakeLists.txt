@@ -18,6 +18,7 @@ kedyn_generator_test(test_lowering_values)
 kedyn_generator_test(test_home_check)
 kedyn_generator_test(test_expression_limits)
 kedyn_generator_test(test_plot_svg)
+kedyn_generator_test(test_identify)
 
 # The checked-in generated/ must equal what the generator emits now.
 foreach(robot_file ${KEDYN_ROBOT_FILES})

@@ -2,13 +2,15 @@
 //   kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]
 //   kedyn report   ROBOT.yaml [--bake] [--no-cse]
 //   kedyn check    ROBOT.yaml [--plot FILE.svg [--radius R] [--view auto|top|front|side]]
+//   kedyn identify ROBOT.yaml DATA.csv [--validate CHECK.csv] [-o RESULT.json] [--joints] [--unweighted]
 //   kedyn --version           (or kedyn version): "kedyn x.y.z", as in the emitted files
 // Exit codes:
 //   0  success
-//   1  bad robot file (FILE:LINE:COL: message on stderr)
+//   1  bad robot file (FILE:LINE:COL: message on stderr); for identify also a
+//      bad data file (the same form) or data that cannot give an estimate
 //   2  bad usage (with the usage text)
 //   3  an output could not be written (generate's files, check's --plot
-//      file); nothing of it is left behind
+//      file, identify's -o file); nothing of it is left behind
 //   4  internal error of kedyn (a bug: please report)
 #include <cstdio>
 #include <filesystem>
@@ -19,6 +21,8 @@
 #include <vector>
 
 #include "emit/emit_cpp.hpp"
+#include "identify/errors.hpp"
+#include "identify/identify.hpp"
 #include "model/error.hpp"
 #include "model/read_robot.hpp"
 #include "check/home_check.hpp"
@@ -33,8 +37,10 @@ constexpr const char* usage =
     "usage: kedyn generate ROBOT.yaml -o DIR [--bake] [--name N] [--no-cse]\n"
     "       kedyn report   ROBOT.yaml [--bake] [--no-cse]\n"
     "       kedyn check    ROBOT.yaml [--plot FILE.svg [--radius R] [--view auto|top|front|side]]\n"
+    "       kedyn identify ROBOT.yaml DATA.csv [--validate CHECK.csv] [-o RESULT.json] [--joints] [--unweighted]\n"
     "       kedyn --version\n"
-    "exit: 0 ok, 1 bad robot file, 2 bad usage, 3 an output could not be written, 4 internal error\n";
+    "exit: 0 ok, 1 bad robot file (identify: or bad data file, unusable fit), 2 bad usage,\n"
+    "      3 an output could not be written, 4 internal error\n";
 
 enum Exit { ok = 0, bad_robot_file = 1, usage_error = 2, write_failed = 3, internal_error = 4 };
 
@@ -110,9 +116,11 @@ int main(int argc, char** argv) {
     std::cout << kedyn::generator_version() << "\n";
     return ok;
   }
-  if (command != "generate" && command != "report" && command != "check")
+  if (command != "generate" && command != "report" && command != "check" && command != "identify")
     return bad_usage("unknown command '" + command + "'");
-  std::string robot_file, out_dir, plot_file;
+  std::string robot_file, out_dir, plot_file;  // out_dir: identify's RESULT.json
+  kedyn::IdentifyOptions identify_options;
+  std::string identify_option;  // the last of --validate, --joints, --unweighted
   kedyn::GenerateOptions options;
   kedyn::PlotOptions plot_options;
   std::string plot_option;  // --radius or --view, which need --plot
@@ -134,6 +142,14 @@ int main(int argc, char** argv) {
         if (!v) return bad_usage("--view must be auto, top, front or side, not '" + value + "'");
         plot_options.view = *v;
       }
+    } else if (a == "--validate") {
+      if (i + 1 >= args.size() || args[i + 1].empty()) return bad_usage(a + " needs a value");
+      identify_option = a;
+      identify_options.validate_file = args[++i];
+    } else if (a == "--joints" || a == "--unweighted") {
+      identify_option = a;
+      if (a == "--joints") identify_options.joints = true;
+      else identify_options.weighted = false;
     } else if (a == "--bake") {
       options.bake = true;
     } else if (a == "--no-cse") {
@@ -142,13 +158,18 @@ int main(int argc, char** argv) {
       return bad_usage("unknown option '" + a + "'");
     } else if (robot_file.empty()) {
       robot_file = a;
+    } else if (command == "identify" && identify_options.data_file.empty()) {
+      identify_options.data_file = a;
     } else {
       return bad_usage("unexpected argument '" + a + "'");
     }
   }
   if (robot_file.empty()) return bad_usage("missing ROBOT.yaml");
+  if (command == "identify" && identify_options.data_file.empty()) return bad_usage("missing DATA.csv");
   if (command == "generate" && out_dir.empty()) return bad_usage("generate needs -o DIR");
-  if (command != "generate" && !out_dir.empty()) return bad_usage("-o is only for generate");
+  if (command != "generate" && command != "identify" && !out_dir.empty())
+    return bad_usage("-o is only for generate and identify");
+  if (command != "identify" && !identify_option.empty()) return bad_usage(identify_option + " is only for identify");
   if (command != "check" && !plot_file.empty()) return bad_usage("--plot is only for check");
   if (!plot_option.empty() && plot_file.empty()) return bad_usage(plot_option + " needs --plot");
   if (!options.name.empty() && !std::regex_match(options.name, std::regex("[A-Za-z_][A-Za-z0-9_]*")))
@@ -162,6 +183,14 @@ int main(int argc, char** argv) {
     const kedyn::Generated g = kedyn::generate(model, options, source);
     const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.slp("idm"), &g.slp("fdm"));
     for (const auto& o : g.omitted) std::cerr << robot_file << ": warning: the kernel has no " << o << "\n";
+    if (command == "identify") {
+      const kedyn::IdentifyProblem problem = kedyn::identify_problem(g);
+      const kedyn::IdentifyOutcome result = kedyn::run_identify(problem, identify_options, std::cerr);
+      // the file first: a failed write prints no estimate
+      if (!out_dir.empty() && !write_file(out_dir, result.json)) return write_failed;
+      std::cout << result.summary;
+      return ok;
+    }
     if (command == "report") {
       std::cout << g.report_md;
       return ok;
@@ -192,6 +221,12 @@ int main(int argc, char** argv) {
     return ok;
   } catch (const kedyn::RobotFileError& e) {
     std::cerr << e.formatted() << "\n";
+    return bad_robot_file;
+  } catch (const kedyn::DataFileError& e) {
+    std::cerr << e.formatted() << "\n";
+    return bad_robot_file;
+  } catch (const kedyn::IdentifyError& e) {
+    std::cerr << e.what() << "\n";
     return bad_robot_file;
   } catch (const std::exception& e) {
     std::cerr << robot_file << ": internal error of kedyn (please report): " << e.what() << "\n";

@@ -58,6 +58,23 @@ if(EXISTS ${WORK}/out)
 endif()
 expect_exit(1 ${KEDYN} check ${WORK}/missing.yaml)
 
+# identify: its usage, and a bad robot file before any data is read.
+expect_exit(2 ${KEDYN} identify ${SRC}/robots/five_bar.yaml)
+if(NOT last_err MATCHES "missing DATA.csv")
+  message(FATAL_ERROR "unexpected message: ${last_err}")
+endif()
+expect_exit(2 ${KEDYN} identify ${SRC}/robots/five_bar.yaml a.csv b.csv)
+expect_exit(2 ${KEDYN} identify ${SRC}/robots/five_bar.yaml a.csv --validate)
+expect_exit(2 ${KEDYN} check ${SRC}/robots/five_bar.yaml --joints)
+if(NOT last_err MATCHES "--joints is only for identify")
+  message(FATAL_ERROR "unexpected message: ${last_err}")
+endif()
+expect_exit(2 ${KEDYN} report ${SRC}/robots/five_bar.yaml --validate x.csv)
+expect_exit(1 ${KEDYN} identify ${WORK}/broken.yaml ${WORK}/data.csv -o ${WORK}/result.json)
+if(NOT last_err MATCHES "broken.yaml:[0-9]+:[0-9]+: unknown key 'lenght'" OR EXISTS ${WORK}/result.json)
+  message(FATAL_ERROR "unexpected message or output: ${last_err}")
+endif()
+
 # An output that cannot be written: exit 3, "cannot write", nothing left behind.
 # (Tests run as root, which permission bits do not stop: -o under a regular
 # file cannot be created by anyone, and a name longer than the file system

@@ -353,6 +353,8 @@ TEST_CASE("CSV errors: FILE:LINE:COL and the message") {
   CHECK(csv_error("\na,b\n# none\n") == "f.csv:2:1: a header but no sample row");
   CHECK(csv_error("a,b, a\n1,2,3\n") == "f.csv:1:6: duplicated column 'a' (also column 1 of the header)");
   CHECK(csv_error("a,,b\n1,2,3\n") == "f.csv:1:3: empty column name in the header");
+  // columns count characters, not bytes
+  CHECK(csv_error("\u00fc,\u00fc\n1,2\n") == "f.csv:1:3: duplicated column '\u00fc' (also column 1 of the header)");
   const std::string missing = tmp().file("no_such_dir/none.csv");
   try {
     read_samples_csv(missing);

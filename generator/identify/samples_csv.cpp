@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <unordered_map>
 
 namespace kedyn {
@@ -118,8 +117,16 @@ Samples read_samples_csv(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) throw DataFileError(path, {}, "cannot read the file: it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataFileError(path, {}, std::string("cannot open the file: ") + std::strerror(errno));
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw DataFileError(path, {}, "cannot read the file");
+  // one read of the whole file: the parser then works on views of it
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > 0) {
+    text.resize(size_t(size));
+    in.seekg(0);
+    in.read(text.data(), size);
+  }
+  if (size < 0 || in.bad() || (size > 0 && in.gcount() != size)) throw DataFileError(path, {}, "cannot read the file");
   return parse_samples_csv(text, path);
 }
 

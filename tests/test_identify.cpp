@@ -541,3 +541,41 @@ TEST_CASE("a long file reports its progress every 10 %") {
   CHECK(l.find('\r') == std::string::npos);
   CHECK(r.data.regression.samples() == 20001);
 }
+
+TEST_CASE("least squares on small systems: scaling, condition, exactly determined") {
+  Regression r;
+  r.n_actuators = 1;
+  r.n_base = 2;
+  // columns of very different size but orthogonal: scaled, they are perfectly conditioned
+  r.phi = {1, 0, 0, 1e-3, 1, 0, 0, 2e-3};
+  r.gamma = {2, 3e-3, 2, 6e-3};
+  Fit f = fit_base_parameters(r, true);
+  CHECK(f.condition == Approx(1.0).epsilon(1e-12));
+  CHECK(f.estimate[0] == Approx(2.0).epsilon(1e-12));
+  CHECK(f.estimate[1] == Approx(3.0).epsilon(1e-12));
+  CHECK(f.inseparable.empty());
+
+  // two nearly parallel columns: condition far above 1e6, both named
+  r.phi = {1, 1, 1, 1 + 1e-9, 2, 2, 1, 1 - 1e-9};
+  f = fit_base_parameters(r, false);
+  CHECK(f.condition > 1e8);
+  CHECK(f.inseparable == std::vector<size_t>{0, 1});
+
+  // as many equations as unknowns: an exact solution, no σ² to give a std
+  r.phi = {1, 2, 3, 4};
+  r.gamma = {5, 6};
+  f = fit_base_parameters(r, true);
+  CHECK(f.estimate[0] == Approx(-4.0).epsilon(1e-12));
+  CHECK(f.estimate[1] == Approx(4.5).epsilon(1e-12));
+  CHECK(std::isnan(f.std[0]));
+  CHECK(std::isnan(f.std[1]));
+
+  // a column that is zero everywhere: infinitely ill-conditioned, and named
+  r.phi = {1, 0, 2, 0, 3, 0};
+  r.gamma = {1, 2, 3};
+  f = fit_base_parameters(r, true);
+  CHECK(std::isinf(f.condition));
+  CHECK(f.inseparable == std::vector<size_t>{1});
+  CHECK(f.estimate[0] == Approx(1.0).epsilon(1e-12));
+  CHECK(std::isinf(f.std[1]));
+}

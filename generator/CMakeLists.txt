@@ -26,6 +26,7 @@ add_library(kedyn_generator STATIC
   slp/lower.cpp
   slp/lu_solve.cpp
   numeric/static_state.cpp
+  numeric/from_joints_twin.cpp
   opt/dead_code.cpp
   opt/static_pivot_lu.cpp
   opt/hoist_parameters.cpp

@@ -80,6 +80,8 @@ kedyn_kernel_table_test(test_invalid_input)
 kedyn_kernel_table_test(test_from_pose)
 # from_joints: inverts from_pose, bounded Newton, statuses on bad readings.
 kedyn_kernel_table_test(test_from_joints)
+# The generator's numeric twin of from_joints gives the compiled kernel's results.
+kedyn_kernel_table_test(test_from_joints_twin)
 # No function of any kernel allocates.
 kedyn_kernel_table_test(test_no_alloc)
 # Prepared parameters: prepare() + the prepared idm, fdm equal the Params ones.

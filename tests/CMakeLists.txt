@@ -82,6 +82,14 @@ kedyn_kernel_table_test(test_from_pose)
 kedyn_kernel_table_test(test_from_joints)
 # The generator's numeric twin of from_joints gives the compiled kernel's results.
 kedyn_kernel_table_test(test_from_joints_twin)
+# ... also of the baked five-bar, and of a redundantly actuated test robot
+# (Gauss-Newton steps; no bundled robot has more actuators than freedoms),
+# generated outside the generated/ tree that the golden and compile tests read.
+set(kedyn_generated_dir ${KEDYN_GENERATED_DIR})
+set(KEDYN_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated_test_robots)
+kedyn_add_kernel(five_bar3 ${CMAKE_CURRENT_SOURCE_DIR}/robots/five_bar3.yaml)
+set(KEDYN_GENERATED_DIR ${kedyn_generated_dir})
+target_link_libraries(test_from_joints_twin PRIVATE kedyn_five_bar3 kedyn_five_bar_baked)
 # No function of any kernel allocates.
 kedyn_kernel_table_test(test_no_alloc)
 # Prepared parameters: prepare() + the prepared idm, fdm equal the Params ones.

@@ -71,7 +71,7 @@ endif()
 # `ctest -R` list); this target builds only what that part runs.
 if(KEDYN_BUILD_TESTS)
   add_custom_target(kedyn_sanitized_tests)
-  add_dependencies(kedyn_sanitized_tests kedyn test_reader test_slp test_invalid_input test_from_pose test_from_joints
+  add_dependencies(kedyn_sanitized_tests kedyn test_reader test_slp test_identify test_invalid_input test_from_pose test_from_joints
                   test_no_alloc)
   if(EXISTS ${CMAKE_SOURCE_DIR}/tests/physics/CMakeLists.txt)
     get_property(kedyn_physics_targets DIRECTORY tests/physics PROPERTY BUILDSYSTEM_TARGETS)

@@ -13,7 +13,7 @@ cmake --build build -j"$jobs"
 
 # CLN keeps its caches for the whole process: leaks at exit are not ours.
 export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-sanitized="physics|test_reader|test_slp|test_invalid_input|test_from_pose|test_from_joints|test_no_alloc|cli|example"
+sanitized="physics|test_reader|test_slp|test_identify:|test_invalid_input|test_from_pose|test_from_joints:|test_no_alloc|cli|example"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Debug -DKEDYN_SANITIZE=ON >/dev/null
 # Only what those tests run (target kedyn_sanitized_tests): the baked kernels,
 # the bench and the other tests are not rebuilt with the sanitizers (the

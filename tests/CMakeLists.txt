@@ -98,6 +98,8 @@ kedyn_kernel_table_test(test_prepared)
 # The regressor and the base parameters: Y pi = idm, Yb beta = idm, the rank, the seed.
 kedyn_kernel_table_test(test_regressor)
 target_link_libraries(test_regressor PRIVATE Eigen3::Eigen)
+# kedyn identify end to end: simulated CSV files of every robot, with and without noise, and --joints.
+kedyn_kernel_table_test(test_identify_robots)
 
 # find_package(kedyn) + kedyn_generate() in a downstream C++ project and in a
 # project(x C) one.

@@ -1,12 +1,14 @@
-// A smooth platform motion near home for every kind of platform, the
-// kernels' from_pose through the C ABI along it, and the joint coordinates
-// of a state read off it by their definition (docs/kernel-api.md): shared by
-// the front ends' kernel-table tests.
+// A smooth platform motion near home for every kind of platform, random
+// motions with large rates, the kernels' from_pose through the C ABI, and
+// the joint coordinates of a state read off it by their definition
+// (docs/kernel-api.md): shared by the front ends' and the identification's
+// kernel-table tests.
 #pragma once
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -43,8 +45,16 @@ inline V apply(const M& Q, const V& v) {
 }
 inline V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 
-// A smooth motion near home: ~1 cm of translation, a few degrees of turn.
-inline Motion motion_at(const Model& m, double t) {
+// A smooth motion near home: ~1 cm of translation, a few degrees of turn;
+// `rate` runs it faster (rates times rate, accelerations times rate^2).
+inline Motion motion_at_unit_rate(const Model& m, double t);
+inline Motion motion_at(const Model& m, double t, double rate = 1.0) {
+  Motion q = motion_at_unit_rate(m, rate * t);
+  for (double& v : q.twist) v *= rate;
+  for (double& a : q.accel) a *= rate * rate;
+  return q;
+}
+inline Motion motion_at_unit_rate(const Model& m, double t) {
   Motion q;
   const double w[3] = {1.3, 0.7, 1.1}, ph[3] = {0, 0.4, 1.2}, amp[3] = {0.012, 0.009, 0.011};
   V p = m.home.p, v{0, 0, 0}, a{0, 0, 0};
@@ -93,6 +103,57 @@ inline States from_pose(const KernelAbi& k, const Motion& q) {
   r.status = k.from_pose(q.pose.data(), q.twist.data(), q.accel.data(), k.params.data(), r.s.data(), r.sd.data(),
                          r.sdd.data());
   return r;
+}
+
+// A random motion near home with large rates and accelerations (m/s, rad/s, and per s).
+inline Motion random_motion(const Model& m, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Motion q;
+  V p = m.home.p, v, a;
+  for (int k = 0; k < 3; ++k) {
+    const bool out = m.planar() && k == m.plane_axis;
+    p[k] += out ? 0 : 0.015 * u(rng);
+    v[k] = out ? 0 : 1.5 * u(rng);
+    a[k] = out ? 0 : 20 * u(rng);
+  }
+  q.pose.assign(p.begin(), p.end());
+  q.twist.assign(v.begin(), v.end());
+  q.accel.assign(a.begin(), a.end());
+  V e{u(rng), u(rng), u(rng)};
+  if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
+  if (m.platform.kind == PlatformKind::nacelle)
+    for (int k = 0; k < 3; ++k) e[k] = to_double(m.platform.nacelle.axis[k]);
+  const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+  for (double& c : e) c /= n;
+  const double th = 0.15 * u(rng), thd = 2 * u(rng), thdd = 20 * u(rng);
+  const M Q = rotation(e, th);
+  if (m.platform.kind == PlatformKind::spatial) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        q.pose.push_back(Q[i][0] * m.home.R[0][j] + Q[i][1] * m.home.R[1][j] + Q[i][2] * m.home.R[2][j]);
+    // any angular velocity and acceleration (in the plane's normal for a planar robot)
+    for (int k = 0; k < 3; ++k) q.twist.push_back(m.planar() ? thd * e[k] : 2 * u(rng));
+    for (int k = 0; k < 3; ++k) q.accel.push_back(m.planar() ? thdd * e[k] : 20 * u(rng));
+  }
+  if (m.platform.kind == PlatformKind::nacelle) {
+    const V x = apply(Q, m.home.x), t_dir = cross(e, x);
+    for (int k = 0; k < 3; ++k) q.pose.push_back(x[k]);
+    for (int k = 0; k < 3; ++k) q.twist.push_back(thd * t_dir[k]);
+    for (int k = 0; k < 3; ++k) q.accel.push_back(thdd * t_dir[k] - thd * thd * x[k]);
+  }
+  return q;
+}
+
+// Consistent states: from_pose of random motions, the ones it reaches (count of them, else it throws).
+inline std::vector<States> random_states(const KernelAbi& k, const Model& m, int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<States> out;
+  for (int tries = 0; tries < 50 * count && static_cast<int>(out.size()) < count; ++tries) {
+    States st = from_pose(k, random_motion(m, rng));
+    if (st.status == 0) out.push_back(st);
+  }
+  if (static_cast<int>(out.size()) < count) throw std::runtime_error("random_states: too few reachable poses");
+  return out;
 }
 
 // d/dt at t, 8th-order central differences of f(t) (a vector).

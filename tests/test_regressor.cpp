@@ -35,57 +35,6 @@ using namespace platform_motion;
 
 namespace {
 
-// A random motion near home with large rates and accelerations (m/s, rad/s, and per s).
-Motion random_motion(const Model& m, std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Motion q;
-  V p = m.home.p, v, a;
-  for (int k = 0; k < 3; ++k) {
-    const bool out = m.planar() && k == m.plane_axis;
-    p[k] += out ? 0 : 0.015 * u(rng);
-    v[k] = out ? 0 : 1.5 * u(rng);
-    a[k] = out ? 0 : 20 * u(rng);
-  }
-  q.pose.assign(p.begin(), p.end());
-  q.twist.assign(v.begin(), v.end());
-  q.accel.assign(a.begin(), a.end());
-  V e{u(rng), u(rng), u(rng)};
-  if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
-  if (m.platform.kind == PlatformKind::nacelle)
-    for (int k = 0; k < 3; ++k) e[k] = to_double(m.platform.nacelle.axis[k]);
-  const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
-  for (double& c : e) c /= n;
-  const double th = 0.15 * u(rng), thd = 2 * u(rng), thdd = 20 * u(rng);
-  const M Q = rotation(e, th);
-  if (m.platform.kind == PlatformKind::spatial) {
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j)
-        q.pose.push_back(Q[i][0] * m.home.R[0][j] + Q[i][1] * m.home.R[1][j] + Q[i][2] * m.home.R[2][j]);
-    // any angular velocity and acceleration (in the plane's normal for a planar robot)
-    for (int k = 0; k < 3; ++k) q.twist.push_back(m.planar() ? thd * e[k] : 2 * u(rng));
-    for (int k = 0; k < 3; ++k) q.accel.push_back(m.planar() ? thdd * e[k] : 20 * u(rng));
-  }
-  if (m.platform.kind == PlatformKind::nacelle) {
-    const V x = apply(Q, m.home.x), t_dir = cross(e, x);
-    for (int k = 0; k < 3; ++k) q.pose.push_back(x[k]);
-    for (int k = 0; k < 3; ++k) q.twist.push_back(thd * t_dir[k]);
-    for (int k = 0; k < 3; ++k) q.accel.push_back(thdd * t_dir[k] - thd * thd * x[k]);
-  }
-  return q;
-}
-
-// Consistent states: from_pose of random motions, the ones it reaches.
-std::vector<States> random_states(const KernelAbi& k, const Model& m, int count, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::vector<States> out;
-  for (int tries = 0; tries < 50 * count && static_cast<int>(out.size()) < count; ++tries) {
-    States st = from_pose(k, random_motion(m, rng));
-    if (st.status == 0) out.push_back(st);
-  }
-  REQUIRE(static_cast<int>(out.size()) == count);
-  return out;
-}
-
 std::vector<double> pi_of(const KernelAbi& k, const std::vector<double>& params) {
   std::vector<double> pi(static_cast<size_t>(k.n_dynamic), 7.0);
   REQUIRE(k.dynamic_parameters(params.data(), pi.data()) == 0);

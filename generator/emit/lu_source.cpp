@@ -4,61 +4,22 @@
 
 namespace kedyn {
 
-std::string lu_solve_source(double threshold) {
-  return R"(// x = -A^-1 b by LU with partial pivoting, fixed size (the loops unroll).
-// Returns false, x untouched, when A with unit-norm columns has |det| < threshold.
-template <int n>
-inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n], double* x) noexcept {
-  double scale2 = 1.0;  // prod_c |a_c|^2
-  for (int c = 0; c < n; ++c) {
-    double s = A[0][c] * A[0][c];
-    for (int r = 1; r < n; ++r) s += A[r][c] * A[r][c];
-    scale2 *= s;
-  }
-  double det = 1.0;
-  for (int k = 0; k < n; ++k) {
-    int p = k;
-    for (int r = k + 1; r < n; ++r)
-      if (std::fabs(A[r][k]) > std::fabs(A[p][k])) p = r;
-    if (p != k) {
-      for (int c = k; c < n; ++c) {
-        const double t = A[k][c];
-        A[k][c] = A[p][c];
-        A[p][c] = t;
-      }
-      const double t = b[k];
-      b[k] = b[p];
-      b[p] = t;
-    }
-    if (A[k][k] == 0.0) return false;
-    det *= A[k][k];
-    const double inv = 1.0 / A[k][k];
-    A[k][k] = inv;
-    for (int r = k + 1; r < n; ++r) {
-      const double l = A[r][k] * inv;
-      for (int c = k + 1; c < n; ++c) A[r][c] -= l * A[k][c];
-      b[r] -= l * b[k];
-    }
-  }
-  if (!(det * det >= )" + cpp_double(threshold * threshold) + R"( * scale2)) return false;
-  double y[n];
-  for (int i = n - 1; i >= 0; --i) {
-    double s = b[i];
-    for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
-    y[i] = s * A[i][i];
-  }
-  for (int i = 0; i < n; ++i) x[i] = -y[i];
-  return true;
-}
-)";
-}
+namespace {
 
-std::string lu_solve_columns_source(double threshold) {
-  return R"(// The same with m right-hand sides, the columns of b, and one factorisation of A;
+// The pivoted LU's text for one right-hand side (b[n]) or m of them
+// (b[n][m], one factorisation of A): every line on A is the same in both.
+std::string lu_text(double threshold, bool columns) {
+  std::string s = columns ? R"(// The same with m right-hand sides, the columns of b, and one factorisation of A;
 // x is n x m, row-major (x[i * m + j]).
 template <int n, int m>
 inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n][m], double* x) noexcept {
-  double scale2 = 1.0;  // prod_c |a_c|^2
+)"
+                          : R"(// x = -A^-1 b by LU with partial pivoting, fixed size (the loops unroll).
+// Returns false, x untouched, when A with unit-norm columns has |det| < threshold.
+template <int n>
+inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n], double* x) noexcept {
+)";
+  s += R"(  double scale2 = 1.0;  // prod_c |a_c|^2
   for (int c = 0; c < n; ++c) {
     double s = A[0][c] * A[0][c];
     for (int r = 1; r < n; ++r) s += A[r][c] * A[r][c];
@@ -75,12 +36,18 @@ inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n][m], double* x) noexcep
         A[k][c] = A[p][c];
         A[p][c] = t;
       }
-      for (int j = 0; j < m; ++j) {
+)";
+  s += columns ? R"(      for (int j = 0; j < m; ++j) {
         const double t = b[k][j];
         b[k][j] = b[p][j];
         b[p][j] = t;
       }
-    }
+)"
+               : R"(      const double t = b[k];
+      b[k] = b[p];
+      b[p] = t;
+)";
+  s += R"(    }
     if (A[k][k] == 0.0) return false;
     det *= A[k][k];
     const double inv = 1.0 / A[k][k];
@@ -88,12 +55,11 @@ inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n][m], double* x) noexcep
     for (int r = k + 1; r < n; ++r) {
       const double l = A[r][k] * inv;
       for (int c = k + 1; c < n; ++c) A[r][c] -= l * A[k][c];
-      for (int j = 0; j < m; ++j) b[r][j] -= l * b[k][j];
-    }
-  }
-  if (!(det * det >= )" + cpp_double(threshold * threshold) + R"( * scale2)) return false;
-  double y[n];
-  for (int j = 0; j < m; ++j) {
+)";
+  s += columns ? "      for (int j = 0; j < m; ++j) b[r][j] -= l * b[k][j];\n" : "      b[r] -= l * b[k];\n";
+  s += "    }\n  }\n  if (!(det * det >= " + cpp_double(threshold * threshold) + " * scale2)) return false;\n";
+  s += "  double y[n];\n";
+  s += columns ? R"(  for (int j = 0; j < m; ++j) {
     for (int i = n - 1; i >= 0; --i) {
       double s = b[i][j];
       for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
@@ -101,10 +67,22 @@ inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n][m], double* x) noexcep
     }
     for (int i = 0; i < n; ++i) x[i * m + j] = -y[i];
   }
-  return true;
-}
+)"
+               : R"(  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
+    y[i] = s * A[i][i];
+  }
+  for (int i = 0; i < n; ++i) x[i] = -y[i];
 )";
+  return s + "  return true;\n}\n";
 }
+
+}  // namespace
+
+std::string lu_solve_source(double threshold) { return lu_text(threshold, false); }
+
+std::string lu_solve_columns_source(double threshold) { return lu_text(threshold, true); }
 
 OpCount lu_solve_ops(int n, int m) {
   // the factorisation once; each further column adds its elimination

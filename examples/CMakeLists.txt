@@ -27,8 +27,22 @@ set_target_properties(computed_torque_five_bar PROPERTIES CXX_STANDARD 17 CXX_ST
                       CXX_EXTENSIONS OFF)
 target_compile_options(computed_torque_five_bar PRIVATE -Wall -Wextra -Werror)
 
+add_executable(identify_five_bar identify_five_bar.cpp)
+target_link_libraries(identify_five_bar PRIVATE kedyn_five_bar)
+set_target_properties(identify_five_bar PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+                      CXX_EXTENSIONS OFF)
+target_compile_options(identify_five_bar PRIVATE -Wall -Wextra -Werror)
+
 if(kedyn_examples_in_tree AND KEDYN_BUILD_TESTS)
   add_test(NAME "example: computed torque five-bar"
            COMMAND computed_torque_five_bar --duration 0.5)
   set_tests_properties("example: computed torque five-bar" PROPERTIES LABELS example TIMEOUT 60)
+  # simulate -> kedyn identify -> predict (identify_five_bar.cmake); fails
+  # unless the identified model predicts the true torques well
+  add_test(NAME "example: identify five-bar"
+           COMMAND ${CMAKE_COMMAND} -DKEDYN=$<TARGET_FILE:kedyn> -DEXE=$<TARGET_FILE:identify_five_bar>
+                   -DROBOT=${CMAKE_SOURCE_DIR}/robots/five_bar.yaml
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/identify_five_bar.out
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/identify_five_bar.cmake)
+  set_tests_properties("example: identify five-bar" PROPERTIES LABELS example TIMEOUT 120)
 endif()

@@ -160,7 +160,7 @@ bool sample_trajectory(const Excitation& ex, const kb::Params& p, std::vector<Sa
   out.resize(static_cast<std::size_t>(n));
   for (long k = 0; k < n; ++k) {
     Sample& smp = out[static_cast<std::size_t>(k)];
-    smp.t = k / kRate;
+    smp.t = double(k) / kRate;
     double pose[kb::n_pose] = {0, 0, 0}, twist[kb::n_twist] = {0, 0, 0}, accel[kb::n_twist] = {0, 0, 0};
     for (int ax = 0; ax < 2; ++ax) {
       pose[ax] = kHome[ax];
@@ -628,7 +628,7 @@ Ticks nice_ticks(double lo, double hi, int target) {
   t.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(t.step) + 1e-9)));
   const long first = static_cast<long>(std::ceil(lo / t.step - 1e-9));
   const long last = static_cast<long>(std::floor(hi / t.step + 1e-9));
-  for (long k = first; k <= last && t.values.size() < 50; ++k) t.values.push_back(k * t.step);
+  for (long k = first; k <= last && t.values.size() < 50; ++k) t.values.push_back(double(k) * t.step);
   return t;
 }
 

@@ -44,6 +44,7 @@ inline V apply(const M& Q, const V& v) {
           Q[2][0] * v[0] + Q[2][1] * v[1] + Q[2][2] * v[2]};
 }
 inline V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+inline double dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 // A smooth motion near home: ~1 cm of translation, a few degrees of turn;
 // `rate` runs it faster (rates times rate, accelerations times rate^2).
@@ -144,6 +145,31 @@ inline Motion random_motion(const Model& m, std::mt19937& rng) {
   return q;
 }
 
+// A motion's pose moved by `dist` along a fixed direction and turned by `angle` (a guess near it).
+inline Motion perturbed(const Model& m, Motion q, double dist, double angle) {
+  V u{0.6, -0.5, 0.62};
+  if (m.planar()) u[m.plane_axis] = 0;
+  const double n = std::sqrt(dot(u, u));
+  for (int c = 0; c < 3; ++c) q.pose[c] += dist * u[c] / n;
+  V e{-0.2, 0.7, 0.68};
+  if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
+  if (m.platform.kind == PlatformKind::nacelle)
+    for (int c = 0; c < 3; ++c) e[c] = to_double(m.platform.nacelle.axis[c]);
+  const double ne = std::sqrt(dot(e, e));
+  for (double& c : e) c /= ne;
+  const M Q = rotation(e, angle);
+  if (m.platform.kind == PlatformKind::spatial)
+    for (int j = 0; j < 3; ++j) {
+      const V col = apply(Q, {q.pose[3 + j], q.pose[6 + j], q.pose[9 + j]});
+      for (int i = 0; i < 3; ++i) q.pose[3 + 3 * i + j] = col[i];
+    }
+  if (m.platform.kind == PlatformKind::nacelle) {
+    const V x = apply(Q, {q.pose[3], q.pose[4], q.pose[5]});
+    for (int c = 0; c < 3; ++c) q.pose[3 + c] = x[c];
+  }
+  return q;
+}
+
 // Consistent states: from_pose of random motions, the ones it reaches (count of them, else it throws).
 inline std::vector<States> random_states(const KernelAbi& k, const Model& m, int count, unsigned seed) {
   std::mt19937 rng(seed);
@@ -187,7 +213,6 @@ struct Joints {
   std::vector<double> q, qd, qdd;
 };
 
-inline double dot(const V& a, const V& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 inline std::vector<JointReading> joint_readings(const Model& m) {
   const Generated g = generate(m, {}, "x");

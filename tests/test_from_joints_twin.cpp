@@ -35,30 +35,6 @@ using namespace platform_motion;
 
 namespace {
 
-// The motion's pose moved by `dist` along a fixed direction and turned by `angle` (as test_from_joints).
-Motion perturbed(const Model& m, Motion q, double dist, double angle) {
-  V u{0.6, -0.5, 0.62};
-  if (m.planar()) u[m.plane_axis] = 0;
-  const double n = std::sqrt(dot(u, u));
-  for (int c = 0; c < 3; ++c) q.pose[c] += dist * u[c] / n;
-  V e{-0.2, 0.7, 0.68};
-  if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
-  if (m.platform.kind == PlatformKind::nacelle)
-    for (int c = 0; c < 3; ++c) e[c] = to_double(m.platform.nacelle.axis[c]);
-  const double ne = std::sqrt(dot(e, e));
-  for (double& c : e) c /= ne;
-  const M Q = rotation(e, angle);
-  if (m.platform.kind == PlatformKind::spatial)
-    for (int j = 0; j < 3; ++j) {
-      const V col = apply(Q, {q.pose[3 + j], q.pose[6 + j], q.pose[9 + j]});
-      for (int i = 0; i < 3; ++i) q.pose[3 + 3 * i + j] = col[i];
-    }
-  if (m.platform.kind == PlatformKind::nacelle) {
-    const V x = apply(Q, {q.pose[3], q.pose[4], q.pose[5]});
-    for (int c = 0; c < 3; ++c) q.pose[3 + c] = x[c];
-  }
-  return q;
-}
 
 struct Run {
   int status = -1, iterations = -1;  // -1: untouched

@@ -43,6 +43,15 @@ const Derivation& derivation_for(Generated& g, const Model& model, const KernelF
   return *g.derivations.back();
 }
 
+// Whether generate() derives the function (GenerateOptions::only).
+bool wanted(const GenerateOptions& o, const KernelFunctionSpec& spec) {
+  if (o.only.empty()) return true;
+  auto named = [&](const std::string& n) { return std::find(o.only.begin(), o.only.end(), n) != o.only.end(); };
+  if (spec.name == "idm" || named(spec.name)) return true;  // idm: the layout, the home check
+  if (!spec.group.empty() && named(spec.group)) return true;
+  return (spec.name == "regressor" || spec.name == "from_pose") && named("regressor_base");
+}
+
 }  // namespace
 
 const KernelFunction& Generated::function(const std::string& name) const {
@@ -59,7 +68,7 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
     return !group.empty() && std::find(omitted_groups.begin(), omitted_groups.end(), group) != omitted_groups.end();
   };
   for (const KernelFunctionSpec& spec : kernel_function_specs()) {
-    if (omitted(spec.group)) continue;
+    if (omitted(spec.group) || !wanted(options, spec)) continue;
     const Derivation* d = nullptr;
     try {
       d = &derivation_for(g, model, spec);
@@ -108,6 +117,8 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
     g.functions.push_back({&spec, d, std::move(program), ops, {}, nullptr});
   }
   g.derivation = g.derivations.front().get();
+  g.emit = {options.name.empty() ? model.robot : options.name, source, options.bake, options.cse};
+  if (!options.only.empty()) return g;
   // Prepared parameters for idm and fdm; a baked kernel has no parameters to prepare.
   if (!options.bake) {
     std::vector<size_t> prepared;
@@ -116,7 +127,6 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
         if (g.functions[i].spec->name == name) prepared.push_back(i);
     g.prepared = hoist_parameters(g.derivation->layout, g.functions, prepared);
   }
-  g.emit = {options.name.empty() ? model.robot : options.name, source, options.bake, options.cse};
   g.kernel = emit_cpp(g.functions, g.emit, g.prepared);
   g.report_json = report_json(g.functions, g.emit, g.prepared);
   g.report_md = report_markdown(g.functions, g.emit, g.prepared);

@@ -20,6 +20,12 @@ struct GenerateOptions {
   std::string name;  // defaults to the robot's name
   bool bake = false;
   bool cse = true;
+  // Empty: every function, the kernel's text and its report. Else only idm,
+  // the functions named here and what they are built from (a composite's
+  // steps; regressor and from_pose for regressor_base), for a caller that
+  // evaluates programs and emits nothing (kedyn check, kedyn identify): no
+  // prepared parameters, kernel text or report.
+  std::vector<std::string> only;
 };
 
 struct Generated {

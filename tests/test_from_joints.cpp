@@ -174,7 +174,9 @@ TEST_CASE("from_joints: the five-bar from a guess in its other assembly mode, an
   // The elbows P_i = E - la x_n,i; the other assembly mode mirrors E across P1 P2.
   const double la = k.params[2];
   REQUIRE(std::abs(la - 0.2) < 1e-12);  // p.la of robots/five_bar.yaml
-  const Generated g = generate(m, {}, "x");
+  GenerateOptions idm_only;
+  idm_only.only = {"idm"};
+  const Generated g = generate(m, idm_only, "x");
   const Layout& L = g.derivation->layout;
   const int x1 = L.state_offset("a1.x"), x2 = L.state_offset("a2.x");
   V E{motion_at(m, 0.0).pose[0], motion_at(m, 0.0).pose[1], 0};
@@ -240,7 +242,9 @@ TEST_CASE("zero: sets the direction a joint angle is measured from", "[from_join
   for (size_t at = text.find(act); at != std::string::npos; at = text.find(act, at + 1))
     text.replace(at, act.size(), "actuator: {mobility: joint, rotor_inertia: Irot, viscous: fv, coulomb: fc, zero: [1, 0, 0]}");
   const Model m = read_robot_text(text, "five_bar.yaml");
-  const Generated g = generate(m, {}, "five_bar.yaml");
+  GenerateOptions steps_only;
+  steps_only.only = {"from_joints"};
+  const Generated g = generate(m, steps_only, "five_bar.yaml");
   NumericInputs in;
   for (const auto& prm : m.parameters) in.params.push_back(prm.value);
   in.q = {0.3, 1.2};

@@ -63,7 +63,9 @@ TEST_CASE("from_pose at home picks the working mode of home: branches", "[from_p
   for (const KernelAbi& k : kernels()) {
     INFO(k.name);
     const Model m = model_of(k.name);
-    const Generated g = generate(m, {}, "x");
+    GenerateOptions idm_only;
+    idm_only.only = {"idm"};
+    const Generated g = generate(m, idm_only, "x");
     NumericInputs in;
     std::string why;
     int leg = -1;
@@ -81,7 +83,7 @@ TEST_CASE("from_pose at home picks the working mode of home: branches", "[from_p
     flipped.home.branches.assign(m.legs.size(), 1);
     for (size_t l = 0; l < m.legs.size(); ++l) flipped.home.branches[l] = m.home.branches.empty() ? 1 : m.home.branches[l];
     flipped.home.branches[0] = -flipped.home.branches[0];
-    const Generated gf = generate(flipped, {}, "x");
+    const Generated gf = generate(flipped, idm_only, "x");
     NumericInputs other;
     if (static_state_at(*gf.derivation, m.home.p, m.home.R, other, why, leg) &&
         gf.derivation->legs[0].rate != LegRate::strut)

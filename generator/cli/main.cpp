@@ -180,6 +180,9 @@ int main(int argc, char** argv) {
     const kedyn::Model model = kedyn::read_robot_file(robot_file, &warnings);
     for (const auto& w : warnings) std::cerr << w << "\n";
     const std::string source = fs::path(robot_file).filename().string();
+    // check and identify emit nothing: only what they evaluate is derived
+    if (command == "check") options.only = {"fdm"};
+    if (command == "identify") options.only = {"fdm", "regressor_base", "from_joints"};
     const kedyn::Generated g = kedyn::generate(model, options, source);
     const kedyn::HomeCheck home = kedyn::check_home(*g.derivation, g.slp("idm"), &g.slp("fdm"));
     for (const auto& o : g.omitted) std::cerr << robot_file << ": warning: the kernel has no " << o << "\n";

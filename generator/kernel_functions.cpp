@@ -104,6 +104,12 @@ const std::vector<KernelFunctionSpec>& kernel_function_specs() {
   return specs;
 }
 
+const KernelFunction* base_function(const std::vector<KernelFunction>& functions) {
+  for (const auto& f : functions)
+    if (f.base) return &f;
+  return nullptr;
+}
+
 std::string array_size(const std::string& arg) {
   if (arg == "s") return "n_state";
   if (arg == "sd" || arg == "sdd") return "n_rate";

@@ -67,6 +67,9 @@ struct PreparedKernel {
   bool empty() const { return functions.empty(); }
 };
 
+// The kernel's regressor_base (the function with base parameters), or null.
+const KernelFunction* base_function(const std::vector<KernelFunction>& functions);
+
 // In emission order; the first is the idm, whose derivation defines the layout.
 const std::vector<KernelFunctionSpec>& kernel_function_specs();
 

@@ -481,9 +481,8 @@ std::string from_joints_constants() {
 // n_dynamic and n_base, and what they count: the dynamic parameters with
 // their values at the file's defaults, the base parameters as combinations.
 std::string identification_constants(const std::vector<KernelFunction>& functions, const Derivation& d) {
-  const BaseParameters* base = nullptr;
-  for (const auto& f : functions)
-    if (f.base) base = f.base.get();
+  const KernelFunction* with_base = base_function(functions);
+  const BaseParameters* base = with_base ? with_base->base.get() : nullptr;
   const auto& pi = d.pi->list;
   std::string s = fmt::format(
       "// Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic\n"

@@ -15,9 +15,7 @@
 namespace kedyn {
 
 IdentifyProblem identify_problem(const Generated& g) {
-  const KernelFunction* base = nullptr;
-  for (const auto& f : g.functions)
-    if (f.base) base = &f;
+  const KernelFunction* base = base_function(g.functions);
   if (!base) throw IdentifyError("the robot has no base parameters (its file needs home:)");
   const Derivation& d = *base->derivation;
   IdentifyProblem pb;

@@ -5,6 +5,7 @@
 
 #include "model/at_defaults.hpp"
 #include "numeric/static_state.hpp"
+#include "numeric/vec.hpp"
 #include "slp/interpret.hpp"
 
 namespace kedyn {
@@ -17,7 +18,8 @@ std::vector<size_t> BaseParameters::columns() const {
 
 namespace {
 
-using V = std::array<double, 3>;
+using numeric_vec::V;
+using numeric_vec::cross;
 
 // Uniform numbers from a 64-bit generator of our own: the same on every
 // platform (the standard distributions are not).
@@ -36,8 +38,6 @@ class Uniform {
  private:
   std::uint64_t state_;
 };
-
-V cross(const V& a, const V& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 
 // A random vector of the platform's motion: in the plane of a planar robot.
 V random_vector(const Model& m, Uniform& u, double r, bool rotation) {

@@ -58,11 +58,6 @@ std::string prepared_name(const std::vector<KernelFunction>& functions, const Pr
 
 // The regressor's parameters: pi with its defaults, beta as combinations of
 // pi, and how clearly the columns were told apart (docs/identification.md).
-const KernelFunction* base_function(const std::vector<KernelFunction>& functions) {
-  for (const auto& f : functions)
-    if (f.base) return &f;
-  return nullptr;
-}
 const Derivation* regressor_derivation(const std::vector<KernelFunction>& functions) {
   for (const auto& f : functions)
     if (f.derivation->pi) return f.derivation;

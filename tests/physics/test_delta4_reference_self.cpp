@@ -10,7 +10,11 @@
 //     closed form of the spin as a cross-check), ω̇_s against differences of ω_s.
 //  4. Its Kane Γ obeys the power balance Γ·(q̇, φ̇) = dE/dt + P_friction,
 //     friction on and off, perturbed parameters, the shaft's spin energy in E.
-//  5. At rest its Γ is the statics of the potential energy (virtual work).
+//  5. At rest its Γ is the statics of the potential energy (virtual work);
+//     in motion it equals Lagrange's equations in X = (p, ψ) built from the
+//     energies alone: d/dt ∂T/∂Ẋ − ∂T/∂X + ∂V/∂X + ∂R/∂Ẋ + Coulomb = J_qᵀ Γ,
+//     every derivative by central differences (no accelerations, no partial
+//     velocities of the model).
 //  6. With I1a = I2a = 0 it is a plain strut plus a rotor: the motor torque
 //     is (Im + It) ψ̈ + (fv4 + fvt) ψ̇ + fc4 sign ψ̇, the spin terms gone.
 #include "delta4_model.hpp"
@@ -368,5 +372,107 @@ TEST_CASE("delta4 oracle: without axial inertia the shaft is a plain strut plus 
                 "max |Gamma_4| %.3e N m (%.1f%%), max |Gamma_4(I_a = 0)| %.3e N m\n",
                 speed, friction ? "on" : "off", max_gap, max_g4, 100 * max_gap / max_g4, max_g40);
     CHECK(max_gap > 0.01 * max_g4);
+  }
+}
+
+namespace {
+
+// T and V at a pose with the rates Ẋ replaced.
+Energies energies_at(const Desc& d, PoseMotion m, const Vec4& Xd) {
+  m.v = Xd.head<3>();
+  m.psid = Xd(3);
+  return energies(d, m);
+}
+
+// Lagrange's equations from the energies, by central differences.
+Vec4 lagrange_gamma(const Desc& d, const Trajectory& L, double t) {
+  const PoseMotion m = L.eval(t);
+  const Vec4 Xd = m.Xd();
+  // ∂T/∂Ẋ_k: T is quadratic in Ẋ, so a unit central difference is exact.
+  auto dT_dXd = [&](const PoseMotion& mm, const Vec4& xd, int k) {
+    const Vec4 e = Vec4::Unit(k);
+    return 0.5 * (energies_at(d, mm, xd + e).T - energies_at(d, mm, xd - e).T);
+  };
+  Vec4 F;
+  const double ht = 1e-3, hx = 1e-4;
+  for (int k = 0; k < 4; ++k) {
+    const double ddt = central_diff8([&](double tau) { const PoseMotion mt = L.eval(tau); return dT_dXd(mt, mt.Xd(), k); },
+                                     t, ht);
+    const double dTdX = central_diff8(
+        [&](double u) {
+          PoseMotion mu = m;
+          if (k < 3) mu.p(k) += u - t; else mu.psi += u - t;
+          return energies_at(d, mu, Xd).T;
+        },
+        t, hx);
+    const double dVdX = central_diff8(
+        [&](double u) {
+          PoseMotion mu = m;
+          if (k < 3) mu.p(k) += u - t; else mu.psi += u - t;
+          return energies(d, mu).V;
+        },
+        t, hx);
+    // Rayleigh: P_viscous = 2 R is quadratic in Ẋ.
+    const Desc dv = d.without_coulomb();
+    PoseMotion mp_ = m, mm_ = m;
+    const Vec4 e = Vec4::Unit(k);
+    mp_.v = (Xd + e).head<3>(); mp_.psid = Xd(3) + e(3);
+    mm_.v = (Xd - e).head<3>(); mm_.psid = Xd(3) - e(3);
+    const double dR = 0.25 * (dissipated_power(dv, kinematics(dv, mp_)) - dissipated_power(dv, kinematics(dv, mm_)));
+    F(k) = ddt - dTdX + dVdX + dR;
+  }
+  // Joint rates of the unit task rates: J_q, and the Coulomb terms.
+  Mat4 Jq;
+  for (int k = 0; k < 4; ++k) {
+    PoseMotion mk = m;
+    mk.v = Vec4::Unit(k).head<3>();
+    mk.psid = k == 3 ? 1.0 : 0.0;
+    State sk;
+    REQUIRE(inverse_kinematics(d, mk, sk));
+    Jq.col(k) = sk.actuator_rates();
+  }
+  State st;
+  REQUIRE(inverse_kinematics(d, m, st));
+  const Vec4 qd = st.actuator_rates();
+  for (int i = 0; i < 3; ++i) F += d.fc * sign0(qd(i)) * Jq.row(i).transpose();
+  F += d.fc4 * sign0(qd(3)) * Jq.row(3).transpose();
+  return Mat4(Jq.transpose()).partialPivLu().solve(F);
+}
+
+}  // namespace
+
+TEST_CASE("delta4 oracle: Kane's torques are Lagrange's equations from the energies", "[physics][delta4][oracle][lagrange]") {
+  std::mt19937 rng(4105);
+  struct Case {
+    const char* name;
+    Desc d;
+    Trajectory L;
+  };
+  Desc big = Desc{};
+  big.I1a = 2e-3;
+  big.I2a = 1e-3;
+  const Case cases[] = {{"defaults", Desc{}, Trajectory{}},
+                        {"friction off, fast", Desc{}.without_friction(), Trajectory{}.scaled_speed(2.0)},
+                        {"perturbed", perturbed(rng), Trajectory{}.scaled_speed(1.5)},
+                        {"large axial inertia", big, Trajectory{}.scaled_speed(1.5)}};
+  for (const Case& c : cases) {
+    double worst = 0.0, worst_motor = 0.0;
+    for (int k = 0; k < 40; ++k) {
+      const double t = 2.0 * pi * (k + 0.5) / 40;
+      State st;
+      REQUIRE(c.L.state(c.d, t, st));
+      double G[4];
+      REQUIRE(reference_idm(st, c.d, G) == 0);
+      const Vec4 GL = lagrange_gamma(c.d, c.L, t);
+      double scale = 0.0;
+      for (int j = 0; j < 3; ++j) scale = std::max(scale, std::abs(G[j]));
+      for (int j = 0; j < 3; ++j) worst = std::max(worst, std::abs(G[j] - GL(j)) / scale);
+      worst_motor = std::max(worst_motor, std::abs(G[3] - GL(3)) / std::max(std::abs(G[3]), 1e-3));
+    }
+    std::printf("[delta4 oracle] Lagrange from the energies (%s): arms %.2e, motor %.2e (relative)\n", c.name, worst,
+                worst_motor);
+    INFO(c.name);
+    CHECK(worst < 1e-8);
+    CHECK(worst_motor < 1e-7);
   }
 }

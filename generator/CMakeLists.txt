@@ -11,6 +11,7 @@ add_library(kedyn_generator STATIC
   derive/layout.cpp
   derive/stage_program.cpp
   derive/kinematics.cpp
+  derive/cardan.cpp
   derive/constraints.cpp
   derive/forces.cpp
   derive/dynamic_coordinates.cpp

@@ -70,7 +70,7 @@ std::vector<double> ddt(const F& f, double t, double h = 1e-3) {
 }  // namespace
 
 TEST_CASE("motion constraints of every robot match finite differences of its closures") {
-  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart", "h4", "quattro"}) {
+  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart", "h4", "quattro", "delta4"}) {
     INFO(robot);
     const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
     const Generated g = generate(m, {}, "x");

@@ -52,7 +52,7 @@ legs:
 }  // namespace
 
 TEST_CASE("every bundled robot closes and has full rank at home and near it") {
-  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart", "h4", "quattro"}) {
+  for (const char* robot : {"five_bar", "rrr3", "delta", "orthoglide", "gough_stewart", "h4", "quattro", "delta4"}) {
     INFO(robot);
     const Model m = read_robot_text(robot_text(robot), std::string(robot) + ".yaml");
     const Generated g = generate(m, {}, "x");
@@ -104,7 +104,7 @@ TEST_CASE("legs that do not fit the supported structures are errors naming the l
   // a ball joint cannot carry an actuator
   CHECK(home_error(replaced(robot_text("delta"), "joint: {kind: revolute, axis: [0, 1, 0]},\n         actuator",
                             "joint: {kind: spherical},\n         actuator")) ==
-        "robot.yaml:20:31: only a revolute joint can be actuated (element p1)");
+        "robot.yaml:20:31: only a revolute or cardan joint can be actuated (element p1)");
 }
 
 TEST_CASE("an under-actuated robot is an error") {

@@ -7,6 +7,7 @@
 
 #include "model/error.hpp"
 #include "model/exact.hpp"
+#include "derive/derivation.hpp"
 #include "model/read_robot.hpp"
 #include "test_support.hpp"
 
@@ -99,7 +100,7 @@ TEST_CASE("malformed files are located and explained") {
         "literal or --bake");
   CHECK(error_of(replaced(minimal, "type: bar, length: l, joint: {kind: revolute, axis: [0, 0, 1]}, actuator",
                           "type: spindle, length: l, joint: {kind: revolute, axis: [0, 0, 1]}, actuator")) ==
-        "robot.yaml:9:26: element type 'spindle' (self-rotation theta) is not supported yet; use bar or telescopic");
+        "robot.yaml:9:60: a spindle element is driven through cardans: give it joint: {kind: cardan, axis: [..]}");
   CHECK(error_of(replaced(minimal, "plane: [0, 0, 1]", "plane: [0, 1, 1]")) ==
         "robot.yaml:2:8: plane normal must be a coordinate axis (+-e_x, +-e_y or +-e_z)");
   CHECK(error_of(replaced(replaced(minimal, ", actuator: {mobility: joint}}", "}"), ", actuator: {mobility: joint}}", "}")) ==
@@ -294,7 +295,7 @@ TEST_CASE("a nacelle's non-unit axis and home x are normalised with a warning") 
 
 TEST_CASE("nacelle keys on another platform kind, and other kinds' keys on a nacelle, are errors") {
   const std::string delta = robot_text("delta");
-  for (const char* key : {"axis: [0, 0, 1]", "length: 0.1", "parts: {}", "links: []", "tool: {inertia: 0}"}) {
+  for (const char* key : {"axis: [0, 0, 1]", "length: 0.1", "parts: {}", "links: []"}) {
     INFO(key);
     const std::string name = std::string(key).substr(0, std::string(key).find(':'));
     CHECK(error_of(replaced(delta, "{kind: translating, mass: mP}",
@@ -331,4 +332,72 @@ TEST_CASE("an actuator's zero: is a unit direction perpendicular to its joint ax
         "robot.yaml:9:118: actuator zero must be a constant vector (no parameters)");
   CHECK(error_of(replaced(with_zero, "zero: [0, 2, 0]", "zeros: [0, 1, 0]")) ==
         "robot.yaml:9:112: unknown key 'zeros' in actuator (did you mean 'zero'?)");
+}
+
+// The 4-axis Delta (docs/robot-file.md, "The 4-axis Delta"): a tool on a
+// translating platform, turned by one screw leg through two cardans.
+TEST_CASE("the 4-axis Delta's tool, cardans and screw: read, and every misuse located") {
+  const std::string d4 = robot_text("delta4");
+  const Model m = read_robot_text(d4, "delta4.yaml");
+  REQUIRE(m.has_tool());
+  CHECK(m.turns_about_axis());
+  const Element& s4 = m.legs[3].elements[0];
+  CHECK(s4.cardan);
+  CHECK(s4.type == ElementType::telescopic);
+  CHECK(s4.joint.kind == JointKind::cardan);
+  CHECK(m.legs[3].tip.kind == JointKind::cardan);
+  CHECK(GiNaC::is_a<GiNaC::symbol>(s4.slide.viscous));
+  CHECK(GiNaC::is_a<GiNaC::symbol>(s4.parts[1].axial));
+  CHECK(m.home.t == std::array<double, 3>{1, 0, 0});
+
+  const std::string screw = "        type: screw          # telescopic and splined: x and d vary, its spin follows from the cardans\n";
+  const std::string leg4 = d4.substr(d4.find("  - name: leg4"));
+  CHECK(error_of(replaced(d4, "joint: {kind: cardan, axis: [0, 0, 1]}", "joint: {kind: universal}")) ==
+        "robot.yaml:59:23: a screw element is driven through cardans: give it joint: {kind: cardan, axis: [..]}");
+  CHECK(error_of(replaced(replaced(d4, screw, "        type: telescopic\n"), "{kind: cardan, axis", "{kind: cardan, axis")) ==
+        "robot.yaml:59:23: a cardan joint drives a screw or spindle element (type: screw or spindle), not a telescopic");
+  CHECK(error_of(replaced(d4, "    tip: {kind: cardan}      # to the tool, in phase with the base cardan\n", "")) ==
+        "robot.yaml:56:9: leg leg4: a screw turns the tool through a second cardan: give the leg tip: {kind: cardan}");
+  CHECK(error_of(replaced(d4, "tool: {axis: [0, 0, 1]", "tool: {axis: [0, 0, 0]")) ==
+        "robot.yaml:19:16: tool axis must not be zero");
+  CHECK(error_of(replaced(d4, "t: [1, 0, 0]", "t: [0.6, 0, 0.8]")) ==
+        "robot.yaml:20:29: home t must be perpendicular to the tool axis (t . axis = 0.8)");
+  CHECK(error_of(replaced(d4, "joint: {kind: cardan, axis: [0, 0, 1]}", "joint: {kind: cardan, axis: [0, 1, 0]}")) ==
+        "robot.yaml:59:16: the cardan motor's axis of s4 must be the tool axis (the cardans are in phase only between "
+        "parallel axes)");
+  CHECK(error_of(replaced(d4, "      - name: s4\n",
+                          "      - {name: f4, type: bar, length: 0.01, joint: {kind: fixed, direction: [0, 0, -1]}}\n"
+                          "      - name: s4\n")) ==
+        "robot.yaml:58:9: element s4 (joint: cardan) must be its leg's only element: the cardans join it to the base "
+        "motor and to the tool");
+  CHECK(error_of(replaced(d4, "  tool: {axis: [0, 0, 1], inertia: It, viscous: fvt}\n", "")) ==
+        "robot.yaml:54:17: a cardan tip drives a tool: it needs a translating platform with tool:");
+  CHECK(error_of(replaced(replaced(d4, leg4, ""), "branches: [-1, -1, -1, 1]", "branches: [-1, -1, -1]")) ==
+        "robot.yaml:17:3: a tool: needs exactly one leg that drives it (a screw or spindle with cardans)");
+  CHECK(error_of(replaced(replaced(d4, leg4, leg4 + replaced(replaced(leg4, "leg4", "leg5"), "s4", "s5")),
+                          "branches: [-1, -1, -1, 1]", "branches: [-1, -1, -1, 1, 1]")) ==
+        "robot.yaml:64:5: a tool is driven by exactly one cardan leg: legs leg4 and leg5 both are");
+  CHECK(error_of(replaced(d4, "inertia: {perp: I1p, axial: I1a}", "inertia: [[I1a, 0, 0], [0, I1p, 0], [0, 0, I1p]]")) ==
+        "robot.yaml:62:57: a shaft's parts are axisymmetric: inertia: {perp: .., axial: ..}");
+  CHECK(error_of(replaced(d4, "actuator: {mobility: joint, rotor_inertia: Im", "actuator: {mobility: d, rotor_inertia: Im")) ==
+        "robot.yaml:60:30: the motor of a cardan joint turns the tool: mobility joint (element s4)");
+  CHECK(error_of(replaced(d4, "joint: {kind: cardan, axis: [0, 0, 1]}", "joint: {kind: cardan, axis: [0, 0, 1], viscous: 0.1}")) ==
+        "robot.yaml:59:16: a cardan joint has no friction of its own: give the motor's under actuator:");
+  CHECK(error_of(replaced(d4, "kind: translating", "kind: spatial")) ==
+        "robot.yaml:19:3: tool: is for a translating platform (or, geared, for a nacelle)");
+  CHECK(error_of(replaced(d4, "        slide: {viscous: fvs}\n", "")) == "no error");
+  // a spindle (fixed length) would hold the tool cardan on a sphere: a located error of the leg structure
+  const std::string spindle = replaced(replaced(replaced(d4, screw, "        type: spindle\n        length: 0.65\n"),
+                                               "        slide: {viscous: fvs}\n", ""), "{at: output, mass: m2", "{at: input, mass: m2");
+  REQUIRE(error_of(spindle) == "no error");
+  try {
+    derive(read_robot_text(spindle, "robot.yaml"));
+    FAIL("a spindle leg derived");
+  } catch (const RobotFileError& e) {
+    CHECK(e.formatted() ==
+          "robot.yaml:52:5: leg leg4 does not fit the supported leg structures: its spindle s4 has a fixed length, which "
+          "would hold the tool cardan on a sphere about the base cardan; only a screw (telescopic) shaft leaves the "
+          "platform free (supported: fixed elements, then one revolute or slider rate, then a last element whose "
+          "direction is free)");
+  }
 }

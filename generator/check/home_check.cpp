@@ -52,7 +52,7 @@ NearHome near_home(const Derivation& d, const NumericInputs& home) {
     nh.leg_length = std::min(nh.leg_length, length);
   }
   nh.step = near_home_fraction * nh.leg_length;
-  if (m.platform.kind == PlatformKind::spatial || m.platform.kind == PlatformKind::nacelle) {
+  if (m.platform.kind == PlatformKind::spatial || m.turns_about_axis()) {
     double radius = 0;
     for (const Leg& leg : m.legs) {
       V b = num(leg.attach);
@@ -81,10 +81,10 @@ HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
       // nh.step, and a turn of up to nh.turn about n (plane) or a random axis
       for (int k = 0; k < 3; ++k)
         if (!m.planar() || k != m.plane_axis) p[k] += nh.step * u(rng);
-      if (m.platform.kind == PlatformKind::spatial || m.platform.kind == PlatformKind::nacelle) {
+      if (m.platform.kind == PlatformKind::spatial || m.turns_about_axis()) {
         V axis{u(rng), u(rng), u(rng)};
         if (m.planar()) axis = {0, 0, 0}, axis[m.plane_axis] = 1;
-        if (m.platform.kind == PlatformKind::nacelle) axis = AtDefaults(m)(m.platform.nacelle.axis);
+        if (m.turns_about_axis()) axis = AtDefaults(m)(m.turning_axis());
         const double n = std::sqrt(dot(axis, axis));
         turned = nh.turn * u(rng);
         axis = scale(1 / n, axis);
@@ -98,7 +98,7 @@ HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
     if (pose > 0) {
       const V offset = sub(p, m.home.p);
       const bool spatial = m.platform.kind == PlatformKind::spatial;
-      const bool nacelle = m.platform.kind == PlatformKind::nacelle;
+      const bool nacelle = m.turns_about_axis();
       where = fmt::format("at a pose near home, {:.3g} m{} from it (the near-home poses are seeded: each {}coordinate "
                           "of p within {:.3g} m of home, {:g}% of the shortest leg ({:.3g} m at home){})",
                           std::sqrt(dot(offset, offset)),
@@ -106,7 +106,8 @@ HomeCheck check_home(const Derivation& d, const Slp& idm, const Slp* fdm) {
                           m.planar() ? "in-plane " : "", nh.step,
                           100 * near_home_fraction, nh.leg_length,
                           spatial ? fmt::format(", R turned by up to {:.3g} degrees", nh.turn * degrees)
-                          : nacelle ? fmt::format(", x turned about the axis by up to {:.3g} degrees", nh.turn * degrees)
+                          : nacelle ? fmt::format(", {} turned about the axis by up to {:.3g} degrees",
+                                                  m.has_tool() ? "t" : "x", nh.turn * degrees)
                                     : "");
     }
     if (!static_state_at(d, p, R, in, why, failed_leg)) {

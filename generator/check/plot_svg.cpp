@@ -264,12 +264,12 @@ void draw_view(Svg& svg, const View& view, const Derivation& d, const RobotGeome
                                colour(leg.segments[j].actuator)));
       }
   // a nacelle's link joints and its tool, an arrow from p
-  if (g.platform == PlatformKind::nacelle) {
-    for (const auto& link : g.links)
-      for (const auto& J : link) {
-        const auto a = view.px(J);
-        svg.circle(a[0], a[1], 3.2, "class=\"nacelle-joint\" fill=\"#ffffff\" stroke=\"#1f4e79\" stroke-width=\"1.2\"");
-      }
+  for (const auto& link : g.links)
+    for (const auto& J : link) {
+      const auto a = view.px(J);
+      svg.circle(a[0], a[1], 3.2, "class=\"nacelle-joint\" fill=\"#ffffff\" stroke=\"#1f4e79\" stroke-width=\"1.2\"");
+    }
+  if (g.tool) {
     const auto a = view.px(g.p), b = view.px(g.tool_end);
     const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
     svg.line(a[0], a[1], b[0], b[1], "class=\"tool\" stroke=\"#c05800\" stroke-width=\"2\" stroke-linecap=\"round\"");
@@ -439,7 +439,7 @@ std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTraj
     for (const auto& leg : g.legs) pts.insert(pts.end(), leg.points.begin(), leg.points.end());
     pts.push_back(g.p);
     for (const auto& link : g.links) pts.insert(pts.end(), link.begin(), link.end());
-    if (g.platform == PlatformKind::nacelle) pts.push_back(g.tool_end);
+    if (g.tool) pts.push_back(g.tool_end);
     for (const auto& s : traj.samples) pts.push_back(s.p);
     double scale = 1e300;
     for (auto& v : views) {
@@ -482,6 +482,8 @@ std::string plot_svg(const Derivation& d, const RobotGeometry& g, const TestTraj
       x += 90;
       svg.line(x - 8, y - 4, x + 8, y - 4, "stroke=\"#1f4e79\" stroke-width=\"4\" stroke-linecap=\"round\"");
       svg.text(x + 12, y - 0.5, "nacelle link", "");
+    }
+    if (m.turns_about_axis()) {
       x += 100;
       svg.line(x - 8, y - 4, x + 8, y - 4, "stroke=\"#c05800\" stroke-width=\"2\"");
       svg.text(x + 12, y - 0.5, "tool", "");

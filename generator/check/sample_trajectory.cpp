@@ -89,6 +89,18 @@ RobotGeometry robot_geometry(const Derivation& d, const NumericInputs& in) {
     const double theta = std::atan2(dot(z, cross(xh, x)), dot(xh, x)), k = num(nc.tool_ratio);
     const Point3 dir = add(scale(std::cos(k * theta), th), scale(-std::sin(k * theta), xh));
     g.tool_end = add(g.p, scale(0.75 * 2 * half, dir));
+    g.tool = true;
+  }
+  if (m.has_tool()) {
+    // the tool's direction t, drawn from p at three times its legs' tip offsets
+    const Point3 t = read3(in.s, d.layout.state_offset("platform.t"));
+    double reach = 0;
+    for (const auto& tip : g.tips) {
+      const Point3 r = add(tip, scale(-1, g.p));
+      reach = std::max(reach, std::sqrt(dot(r, r)));
+    }
+    g.tool_end = add(g.p, scale(reach > 0 ? 3 * reach : 0.05, t));
+    g.tool = true;
   }
   return g;
 }
@@ -120,7 +132,7 @@ PlatformMotion trajectory_motion(const Model& m, const TestTrajectory& traj, dou
   mo.alpha = scale(-A * w * w * s, traj.rotation_axis);
   // a nacelle: x = R x_home turns at theta_dot = A w cos about z
   const double theta_dot = A * w * c, theta_ddot = -A * w * w * s;
-  mo.x = times(mo.R, m.home.x);
+  mo.x = times(mo.R, m.turning_home());
   const Point3 t_dir = cross(traj.rotation_axis, mo.x);
   mo.x_dot = scale(theta_dot, t_dir);
   mo.x_ddot = add(scale(theta_ddot, t_dir), scale(-theta_dot * theta_dot, mo.x));
@@ -147,9 +159,9 @@ bool trajectory_state(const Derivation& d, const TestTrajectory& traj, double t,
     } else if (e.name == "platform.R") {
       const int o = layout.rate_offset("platform.omega");
       for (int k = 0; k < 3; ++k) in.sd[o + k] = mo.omega[k], in.sdd[o + k] = mo.alpha[k];
-    } else if (e.name == "platform.x") {
-      // a nacelle: static_state_at put x = R x_home; its rates are analytic too
-      const int o = layout.rate_offset("platform.x_dot");
+    } else if (e.name == "platform.x" || e.name == "platform.t") {
+      // a nacelle (a tool): static_state_at put x = R x_home (t = R t_home); its rates are analytic too
+      const int o = layout.rate_offset(e.name + "_dot");
       for (int k = 0; k < 3; ++k) in.sd[o + k] = mo.x_dot[k], in.sdd[o + k] = mo.x_ddot[k];
     } else if (const LayoutEntry* r = find_entry(layout.rates(), e.name + "_dot")) {
       // central differences of the inverse kinematics (O(h^2))
@@ -204,9 +216,10 @@ TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n, dou
   }
   if (m.platform.kind == PlatformKind::spatial) traj.rotation_amplitude = 0.05;
   traj.radius = radius > 0 && std::isfinite(radius) ? radius : default_test_radius(d);
-  if (m.platform.kind == PlatformKind::nacelle) {
-    traj.rotation_axis = unit(AtDefaults(m)(m.platform.nacelle.axis));
-    traj.rotation_amplitude = nacelle_turn_amplitude(m, traj.radius);
+  if (m.turns_about_axis()) {
+    traj.rotation_axis = unit(AtDefaults(m)(m.turning_axis()));
+    // a tool turns without moving the legs' tips: half a radian
+    traj.rotation_amplitude = m.has_tool() ? 0.5 : nacelle_turn_amplitude(m, traj.radius);
   }
   const size_t n_act = d.layout.actuators().size();
   for (int i = 0; i <= n; ++i) {

@@ -53,6 +53,7 @@ struct RobotGeometry {
   std::vector<std::array<Point3, 2>> links;
   std::array<std::vector<Point3>, 2> parts;
   Point3 tool_end{0, 0, 0};
+  bool tool = false;  // a nacelle's tool, or a tool on a translating platform (its direction t)
 };
 
 // Joint points of every leg for a state `in` (its s; default parameters).

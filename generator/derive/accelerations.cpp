@@ -72,7 +72,7 @@ void derive_element_accelerations(Derivation& d) {
   if (m.platform.kind != PlatformKind::point) push(d.platform.a);
   if (m.platform.kind == PlatformKind::spatial)
     for (int c = 0; c < 3; ++c) d.solution.push_back(d.platform.alpha[c]);
-  if (m.platform.kind == PlatformKind::nacelle)
+  if (m.turns_about_axis())
     for (int c = 0; c < 3; ++c) d.solution.push_back(d.layout.xdd(3 + c));
 }
 

@@ -37,6 +37,9 @@ void derive_constraints(Derivation& d) {
     if (!d.model.planar() && le.joint.kind == JointKind::revolute)
       does_not_fit(d, l, "its last element " + le.name +
                              " turns about a revolute axis, so its direction cannot follow a spatial tip (use universal or spherical)");
+    if (le.cardan && !last.varying_d)
+      does_not_fit(d, l, "its spindle " + le.name + " has a fixed length, which would hold the tool cardan on a sphere "
+                         "about the base cardan; only a screw (telescopic) shaft leaves the platform free");
     int rates = last.varying_d ? 1 : 0;
     if (last.varying_d) {
       leg.rate = LegRate::strut;
@@ -92,6 +95,7 @@ void derive_constraints(Derivation& d) {
         leg.kappa = 1;  // x_n . x_n for a unit x_n: a strut has no leg singularity
         break;
     }
+    if (le.cardan) cardan_guards(d, last);
   }
 }
 

@@ -9,13 +9,13 @@ std::vector<int> retained_rows(const Model& m) {
   if (m.platform.kind == PlatformKind::spatial)
     for (int r = 0; r < 3; ++r)
       if (!m.planar() || r == m.plane_axis) rows.push_back(3 + r);
-  if (m.platform.kind == PlatformKind::nacelle) rows.push_back(nacelle_row);
+  if (m.turns_about_axis()) rows.push_back(axis_row);
   return rows;
 }
 
 std::string twist_name(const Model& m, int r) {
   static const char* axis[] = {"x", "y", "z"};
-  if (r == nacelle_row) return "theta_dot";
+  if (r == axis_row) return m.has_tool() ? "psi_dot" : "theta_dot";
   const char* what = r >= 3 ? "omega_" : m.platform.kind == PlatformKind::point ? "E_dot_" : "v_";
   return what + std::string(axis[r % 3]);
 }
@@ -41,10 +41,12 @@ std::unique_ptr<Derivation> derive(const Model& m, Direction direction, DeriveOp
     std::vector<GiNaC::symbol> xdd;
     std::vector<std::string> names;
     for (int r : d->rows) {
-      if (r == nacelle_row) {
-        // The nacelle's unknown is theta_ddot; x_ddot follows from it (solve.cpp).
-        xdd.emplace_back("theta_ddot");
-        names.push_back("theta_ddot");
+      if (r == axis_row) {
+        // The nacelle's unknown is theta_ddot, a tool's psi_ddot; x_ddot or
+        // t_ddot follows from it (solve.cpp).
+        const char* name = m.has_tool() ? "psi_ddot" : "theta_ddot";
+        xdd.emplace_back(name);
+        names.push_back(name);
         continue;
       }
       xdd.push_back(d->layout.xdd(r));

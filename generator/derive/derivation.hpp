@@ -47,6 +47,12 @@ struct ElementState {
   ex d_force = 0;          // actuator and friction forces along d (generalised force of d_dot)
   Vec3 F_x{0, 0, 0};       // dynamic coordinate of x_dot
   ex F_d = 0;              // dynamic coordinate of d_dot
+  // A cardan-driven shaft (cardan.cpp): its spin theta_dot = omega . x, set
+  // by the cardans, theta_dot = rho psi_dot + k . x_dot, and theta_ddot.
+  ex spin_d = 0, spin_dd = 0;
+  ex xt = 0, inv_s2 = 0;  // x . t and 1 / (1 - (x . t)^2)
+  ex rho = 0;
+  Vec3 k{0, 0, 0};
 };
 
 enum class LegRate { revolute, slider, strut };
@@ -68,6 +74,8 @@ struct PlatformState {
   // Nacelle (docs/method.md, "The articulated nacelle"): the axis z, the
   // links' direction x and its rates, t = z x x, x_h = t x z (x without its
   // z component), theta_dot = t . x_dot, theta_ddot = t . x_ddot.
+  // A tool (docs/method.md, "The cardan-driven shaft") likewise: x is the
+  // tool's direction t of the file, theta_dot its psi_dot.
   Vec3 z{0, 0, 0}, x, xd, xdd, t, xh;
   ex theta_d = 0, theta_dd = 0;
   Mat3 R;
@@ -116,7 +124,7 @@ struct Derivation {
   std::vector<LegState> legs;
   PlatformState platform;
   // Retained components of the twist: 0-2 v, 3-5 omega; a nacelle's
-  // rotation about its axis is row nacelle_row (theta_dot).
+  // rotation about its axis, or a tool's, is row axis_row (theta_dot, psi_dot).
   std::vector<int> rows;
   std::vector<GiNaC::symbol> gamma;    // actuator efforts, in actuator order
   std::vector<std::vector<ex>> A;      // rows x unknowns: A (inverse) or M (forward)
@@ -138,7 +146,7 @@ struct Derivation {
   std::vector<std::string> residual_names;
 };
 
-inline constexpr int nacelle_row = 6;
+inline constexpr int axis_row = 6;
 
 // Thresholds of the status checks (dimensionless, docs/kernel-api.md).
 inline constexpr double leg_singular_threshold = 1e-9;
@@ -177,6 +185,12 @@ Vec3 joint_point(const Derivation& d, int l, int order);
 // The platform's motion (d.platform) from the pose and the twist (or, for
 // fj_finish, X_dot), each leg's tip and tip velocity.
 void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3>& tip_velocities);
+
+// The cardan-driven shaft's spin (cardan.cpp): theta_dot and omega (order
+// 1), then theta_ddot and omega_dot (order 2); needs the platform's motion.
+void cardan_spin(Derivation& d, ElementState& es, int order);
+// Its leg singularity guards (x . z small, or x along t).
+void cardan_guards(Derivation& d, const ElementState& es);
 
 void derive_kinematics(Derivation& d);              // velocities; accelerations too when inverse
 void derive_constraints(Derivation& d);

@@ -67,7 +67,18 @@ void derive_dynamic_coordinates(Derivation& d) {
     const ElementState& last = d.elements[leg.last];
     const Vec3 trans = P.intern("F_xf_" + last.element->name, translational(leg.last));
     const Vec3 tau = P.intern("tau_total_" + last.element->name, torque_total(leg.last));
-    const Vec3 F_xn = P.intern("F_x_" + last.element->name, trans + cross(tau, last.x));
+    Vec3 F_xn = trans + cross(tau, last.x);
+    ex F_theta = 0;
+    if (last.element->cardan) {
+      // The shaft's spin theta_dot = rho psi_dot + k . x_dot carries its
+      // generalised force F_theta = x . sum tau = -I_a theta_ddot onto x_dot
+      // (k F_theta) and onto the tool's row (rho F_theta).
+      ex axial = 0;
+      for (const auto& ps : last.parts) axial += ps.part->axial;
+      F_theta = P.intern("F_theta_" + last.element->name, -axial * last.spin_dd);
+      F_xn += F_theta * last.k;
+    }
+    F_xn = P.intern("F_x_" + last.element->name, F_xn);
     // g . F_x_n; for a strut g = x_n and x_n . (tau x x_n) = 0.
     const ex gF = leg.rate == LegRate::strut ? dot(last.x, trans) : dot(leg.g, F_xn);
     const ex inv_d = P.intern("inv_d_" + last.element->name, 1 / last.d);
@@ -77,6 +88,7 @@ void derive_dynamic_coordinates(Derivation& d) {
     if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);
     if (m.platform.kind == PlatformKind::nacelle)
       leg_moment[l] = (m.legs[l].part * m.platform.nacelle.length / 2) * dot(d.platform.t, leg.w);
+    if (last.element->cardan) leg_moment[l] = last.rho * F_theta;
   }
 
   // Rows of the retained twist components: A Gamma + b = 0 (idm), or
@@ -88,10 +100,11 @@ void derive_dynamic_coordinates(Derivation& d) {
   static const char* axis[] = {"x", "y", "z"};
   for (size_t i = 0; i < d.rows.size(); ++i) {
     const int r = d.rows[i];
-    ex eq = r < 3 ? d.platform.force[r] : r == nacelle_row ? d.platform.moment : d.platform.torque[r - 3];
+    ex eq = r < 3 ? d.platform.force[r] : r == axis_row ? d.platform.moment : d.platform.torque[r - 3];
     for (size_t l = 0; l < d.legs.size(); ++l)
-      eq += r < 3 ? leg_force[l][r] : r == nacelle_row ? leg_moment[l] : leg_torque[l][r - 3];
-    const std::string row = r == nacelle_row ? std::string("theta") : std::string(r < 3 ? "f" : "t") + axis[r % 3];
+      eq += r < 3 ? leg_force[l][r] : r == axis_row ? leg_moment[l] : leg_torque[l][r - 3];
+    const std::string row = r == axis_row ? std::string(m.has_tool() ? "psi" : "theta")
+                                          : std::string(r < 3 ? "f" : "t") + axis[r % 3];
     GiNaC::exmap zero;
     for (const auto& g : unknowns) zero[g] = 0;
     d.b[i] = P.intern("b_" + row, eq.subs(zero));

@@ -59,6 +59,7 @@ class Builder {
     }
     const ex hx = add(base + ".mx", mass * r[0]);
     q.perp = add(base + ".J", J(1, 1));
+    if (e.cardan) q.axial = add(base + ".Ja", p.axial);  // a spinning shaft's axial inertia
     p = q;
     out_.first_moment[&p] = Vec3{hx, 0, 0};
   }
@@ -109,6 +110,7 @@ std::shared_ptr<const DynamicParameters> dynamic_parameters(const Model& origina
         }
         a.rotor_inertia = b.add(e.name + ".rotor", a.rotor_inertia);
       }
+      e.slide = b.friction(e.name + ".slide", e.slide, false);
     }
     leg.tip.friction = b.friction(leg.name + ".tip", leg.tip.friction, false);
   }
@@ -126,6 +128,10 @@ std::shared_ptr<const DynamicParameters> dynamic_parameters(const Model& origina
     pf.joint = b.friction("nacelle.joint", pf.joint, false);
   } else {
     pf.mass = b.add("platform.m", pf.mass);
+    if (m.has_tool()) {
+      pf.tool.inertia = b.add("tool.Jzz", pf.tool.inertia);
+      pf.tool.bearing = b.friction("tool", pf.tool.bearing, false);
+    }
     if (pf.kind == PlatformKind::point) pf.joint = b.friction("platform.joint", pf.joint, false);
     if (pf.kind == PlatformKind::spatial) {
       static const char* axis[] = {"x", "y", "z"};

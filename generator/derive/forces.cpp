@@ -11,6 +11,12 @@ namespace {
 
 // Inertia torque of a part, -(I_w omega_dot + omega x I_w omega).
 Vec3 inertia_torque(const ElementState& es, const Part& part) {
+  if (es.element->cardan) {
+    // A spinning shaft, I_w = I_p (1 - x x^T) + I_a x x^T: -(I_w omega_dot +
+    // omega x I_w omega) = -(I_p x cross x_ddot + I_a (theta_ddot x + theta_dot x_dot))
+    // for a unit x (the gyroscopic terms of I_p cancel those of omega_dot).
+    return -(part.perp * cross(es.x, es.xdd) + part.axial * (es.spin_dd * es.x + es.spin_d * es.xd));
+  }
   if (!part.full_inertia) {
     // Axisymmetric: omega and omega_dot are perpendicular to x for elements
     // without theta, so I_w omega = I_perp omega exactly and the gyroscopic
@@ -132,6 +138,8 @@ void derive_forces(Derivation& d) {
   }
 
   // Joints: actuator effort, rotor inertia and friction on relative rates.
+  // A cardan motor turns with the tool (psi_dot): its torque enters the tool's row.
+  ex cardan_motor = 0;
   size_t actuator = 0;
   for (size_t i = 0; i < d.elements.size(); ++i) {
     ElementState& es = d.elements[i];
@@ -147,6 +155,10 @@ void derive_forces(Derivation& d) {
 
     if (es.fixed) {
       // no joint rate
+    } else if (e.cardan) {
+      const PlatformState& pf = d.platform;
+      cardan_motor = P.intern("T_" + e.name, gamma[actuator] - e.actuator->rotor_inertia * pf.theta_dd +
+                                                  friction_about_axis(f, pf.theta_d));
     } else if (e.joint.kind == JointKind::revolute || m.planar()) {
       const ex rate = P.intern("qd_" + e.name, dot(es.z, w_rel));
       ex torque = friction_about_axis(f, rate);
@@ -167,8 +179,10 @@ void derive_forces(Derivation& d) {
 
     if (d_actuated) {
       const Actuator& a = *e.actuator;
-      ex force = gamma[actuator] - a.rotor_inertia * es.ddd + friction_about_axis(a.friction, es.dd);
+      ex force = gamma[actuator] - a.rotor_inertia * es.ddd + friction_about_axis(sum(a.friction, e.slide), es.dd);
       es.d_force = P.intern("F_act_" + e.name, force);
+    } else if (!e.slide.viscous.is_zero() || !e.slide.coulomb.is_zero()) {
+      es.d_force = P.intern("F_slide_" + e.name, friction_about_axis(e.slide, es.dd));
     }
     if (e.actuator) ++actuator;
   }
@@ -212,6 +226,14 @@ void derive_forces(Derivation& d) {
     }
     if (m.platform.kind == PlatformKind::nacelle) {
       nacelle_forces(d, external_force(d));
+    } else if (m.has_tool()) {
+      // The tool turns on the platform about z: its inertia and bearing
+      // friction, the motor that drives it, the environment's moment about z.
+      const Tool& tool = m.platform.tool;
+      pf.force = P.intern("f_platform", m.platform.mass * (m.gravity - pf.a) + external_force(d));
+      ex moment = cardan_motor - tool.inertia * pf.theta_dd + friction_about_axis(tool.bearing, pf.theta_d);
+      if (d.options.wrench) moment += d.layout.wrench(3);
+      pf.moment = P.intern("moment_tool", moment);
     } else {
       pf.force = P.intern("f_platform", m.platform.mass * (m.gravity - pf.a) + external_force(d));
       if (m.platform.kind == PlatformKind::spatial) {

@@ -33,7 +33,7 @@ void platform_rates(const Derivation& d, const std::vector<ex>& rates, Vec3& v, 
   v = omega = zero3();
   for (size_t c = 0; c < d.rows.size(); ++c) {
     const int r = d.rows[c];
-    if (r == nacelle_row) omega = rates[c] * d.model.platform.nacelle.axis;
+    if (r == axis_row) omega = rates[c] * d.model.platform.nacelle.axis;
     else (r < 3 ? v[r] : omega[r - 3]) = rates[c];
   }
 }

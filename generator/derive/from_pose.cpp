@@ -51,16 +51,38 @@ void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3
   for (size_t c = 0; c < d.rows.size() && from_dof_rates; ++c) {
     const int r = d.rows[c];
     const ex xd = d.layout.xdot(static_cast<int>(c)), xdd = d.layout.xddot(static_cast<int>(c));
-    if (r == nacelle_row) dof_theta_d = xd, dof_theta_dd = xdd;
+    if (r == axis_row) dof_theta_d = xd, dof_theta_dd = xdd;
     else if (r < 3) dof_v[r] = xd, dof_a[r] = xdd;
     else dof_omega[r - 3] = xd, dof_alpha[r - 3] = xdd;
   }
   pf.p = pose_vec(d, 0, 0);
   pf.v = from_dof_rates ? dof_v : pose_vec(d, 1, 0);
   pf.a = from_dof_rates ? dof_a : pose_vec(d, 2, 0);
+  // The direction x that turns about z (the nacelle's links, a tool's t):
+  // x_dot = theta_dot t, x_ddot = theta_ddot t - theta_dot^2 x_h (from_joints'
+  // X_dot), or theta_dot = t . x_dot and theta_ddot = t . x_ddot.
+  auto turning_direction = [&](bool nacelle) {
+    pf.z = nacelle ? m.platform.nacelle.axis : m.platform.tool.axis;
+    pf.x = pose_vec(d, 0, 3);
+    pf.t = P.intern(nacelle ? "t_nacelle" : "z_x_t_tool", cross(pf.z, pf.x));
+    pf.xh = P.intern(nacelle ? "x_h_nacelle" : "t_h_tool", cross(pf.t, pf.z));
+    if (from_dof_rates) {
+      pf.theta_d = dof_theta_d;
+      pf.theta_dd = dof_theta_dd;
+      pf.xd = P.intern(nacelle ? "xd_nacelle" : "td_tool", pf.theta_d * pf.t);
+      pf.xdd = P.intern(nacelle ? "xdd_nacelle" : "tdd_tool", pf.theta_dd * pf.t - (pf.theta_d * pf.theta_d) * pf.xh);
+    } else {
+      pf.xd = pose_vec(d, 1, 3);
+      pf.xdd = pose_vec(d, 2, 3);
+      pf.theta_d = P.intern(nacelle ? "theta_dot" : "psi_dot", dot(pf.t, pf.xd));
+      pf.theta_dd = P.intern(nacelle ? "theta_ddot" : "psi_ddot", dot(pf.t, pf.xdd));
+    }
+  };
   switch (m.platform.kind) {
     case PlatformKind::point:
+      break;
     case PlatformKind::translating:
+      if (m.has_tool()) turning_direction(false);  // the tips translate with p
       break;
     case PlatformKind::spatial:
       for (int i = 0; i < 3; ++i)
@@ -77,22 +99,7 @@ void platform_from_pose(Derivation& d, std::vector<Vec3>& tips, std::vector<Vec3
         d.legs[l].r = P.intern("r_" + m.legs[l].name, mul(pf.R, m.legs[l].attach));
       break;
     case PlatformKind::nacelle: {
-      pf.z = m.platform.nacelle.axis;
-      pf.x = pose_vec(d, 0, 3);
-      pf.t = P.intern("t_nacelle", cross(pf.z, pf.x));
-      pf.xh = P.intern("x_h_nacelle", cross(pf.t, pf.z));
-      if (from_dof_rates) {
-        // x turns about z: x_dot = theta_dot t, x_ddot = theta_ddot t - theta_dot^2 x_h
-        pf.theta_d = dof_theta_d;
-        pf.theta_dd = dof_theta_dd;
-        pf.xd = P.intern("xd_nacelle", pf.theta_d * pf.t);
-        pf.xdd = P.intern("xdd_nacelle", pf.theta_dd * pf.t - (pf.theta_d * pf.theta_d) * pf.xh);
-      } else {
-        pf.xd = pose_vec(d, 1, 3);
-        pf.xdd = pose_vec(d, 2, 3);
-        pf.theta_d = P.intern("theta_dot", dot(pf.t, pf.xd));
-        pf.theta_dd = P.intern("theta_ddot", dot(pf.t, pf.xdd));
-      }
+      turning_direction(true);
       pf.omega = pf.theta_d * pf.z;
       pf.alpha = pf.theta_dd * pf.z;
       const ex half = m.platform.nacelle.length / 2;
@@ -153,6 +160,9 @@ void add_element_records(Derivation& d) {
 
 int leg_actuator(const Derivation& d, int l) {
   const LegChain c = leg_chain(d, l);
+  if (d.elements[c.rate].element->cardan)
+    throw FrontEndUnavailable("leg " + d.model.legs[l].name + ": the encoders' front end of a cardan-driven tool is not "
+                              "supported yet");
   const auto& acts = d.layout.actuators();
   for (size_t k = 0; k < acts.size(); ++k)
     if (acts[k].element == d.elements[c.rate].element->name) return static_cast<int>(k);
@@ -283,7 +293,7 @@ void derive_from_pose(Derivation& d) {
       else
         for (int c = 0; c < 3; ++c) d.solution.push_back(order == 1 ? pf.omega[c] : pf.alpha[c]);
     }
-    if (m.platform.kind == PlatformKind::nacelle) push(order == 0 ? pf.x : order == 1 ? pf.xd : pf.xdd);
+    if (m.turns_about_axis()) push(order == 0 ? pf.x : order == 1 ? pf.xd : pf.xdd);
   }
 }
 

@@ -1,6 +1,6 @@
 // The Jacobian of the joint coordinates, q_dot = J X_dot (docs/method.md,
 // "The Jacobian"). X_dot holds the retained components of the platform twist
-// (point: E_dot; translating: v; spatial: v, omega; nacelle: v, theta_dot). Each leg's motion
+// (point: E_dot; translating: v, and a tool's psi_dot; spatial: v, omega; nacelle: v, theta_dot). Each leg's motion
 // constraint gives its scalar rate u = x_n . v_tip / kappa with
 // v_tip = C X_dot (the motion constraints), and an actuator's
 // joint rate is u itself, or for an actuated last element of a planar leg
@@ -26,7 +26,7 @@ void derive_jacobian(Derivation& d) {
   Vec3 v = zero3(), omega = zero3();
   for (size_t c = 0; c < d.rows.size(); ++c) {
     const int r = d.rows[c];
-    if (r == nacelle_row) omega = twist[c] * d.platform.z;  // the links turn at theta_dot about z
+    if (r == axis_row) omega = twist[c] * d.platform.z;  // the links turn at theta_dot about z
     else (r < 3 ? v[r] : omega[r - 3]) = twist[c];
   }
 
@@ -45,13 +45,17 @@ void derive_jacobian(Derivation& d) {
     const ElementState& es = d.elements[e];
     const LegState& leg = d.legs[es.leg];
     const ElementState& last = d.elements[leg.last];
+    // a tool turns, but the legs' tips translate with p
     const bool turning = m.platform.kind == PlatformKind::spatial || m.platform.kind == PlatformKind::nacelle;
     const Vec3 v_tip = turning ? v + cross(omega, leg.r) : v;
     // u = (C^T x_n / kappa) . X_dot
     const ex inv_kappa = P.intern("inv_kappa_" + m.legs[es.leg].name, 1 / leg.kappa);
     std::vector<ex> row = coefficients(dot(last.x, v_tip));
     for (auto& r : row) r *= inv_kappa;
-    if (e == leg.rate_element) {
+    if (es.element->cardan) {
+      // the motor turns with the tool: q_dot = psi_dot
+      for (size_t c = 0; c < row.size(); ++c) row[c] = d.rows[c] == axis_row ? 1 : 0;
+    } else if (e == leg.rate_element) {
       // base revolute (z . (x_k x u y_k) = u for a unit x_k perpendicular to z), slider or strut: q_dot = u
     } else if (e == leg.last && act.mobility == "joint") {
       // q_dot = z . (x_n x x_n_dot) - (u if the previous element turns), x_n_dot = (v_tip - g u) / d_n

@@ -60,11 +60,12 @@ void platform_acceleration_from_xdd(Derivation& d) {
   pf.alpha = zero3();
   for (size_t i = 0; i < d.rows.size(); ++i) {
     const int r = d.rows[i];
-    if (r == nacelle_row) {
-      // fdm: theta_ddot is the unknown; accelerations(): theta_ddot = t . x_ddot
+    if (r == axis_row) {
+      // fdm: theta_ddot is the unknown; accelerations(): theta_ddot = t . x_ddot (a tool's psi likewise)
       pf.theta_dd = d.direction == Direction::forward
                         ? ex(d.program.efforts()[i])
-                        : d.program.intern("theta_ddot", dot(pf.t, Vec3{d.layout.xdd(3), d.layout.xdd(4), d.layout.xdd(5)}));
+                        : d.program.intern(d.model.has_tool() ? "psi_ddot" : "theta_ddot",
+                                           dot(pf.t, Vec3{d.layout.xdd(3), d.layout.xdd(4), d.layout.xdd(5)}));
       pf.alpha = pf.theta_dd * pf.z;
       continue;
     }
@@ -97,6 +98,24 @@ void nacelle_kinematics(Derivation& d, bool inverse) {
   const ex half_length = nc.length / 2;
   for (size_t l = 0; l < d.legs.size(); ++l)
     d.legs[l].r = P.intern("r_" + m.legs[l].name, (m.legs[l].part * half_length) * pf.xh);
+}
+
+// A tool turning about z (docs/method.md, "The cardan-driven shaft"): its
+// direction t, psi_dot = z . (t x t_dot) = (z x t) . t_dot, psi_ddot =
+// (z x t) . t_ddot; kept in the nacelle's fields (x = t, t = z x t).
+void tool_kinematics(Derivation& d, bool inverse) {
+  StageProgram& P = d.program;
+  PlatformState& pf = d.platform;
+  pf.z = d.model.platform.tool.axis;
+  pf.x = input_vec(d, "platform.t", false, 0);
+  pf.xd = input_vec(d, "platform.t_dot", true, 1);
+  pf.t = P.intern("z_x_t_tool", cross(pf.z, pf.x));
+  pf.xh = P.intern("t_h_tool", cross(pf.t, pf.z));
+  pf.theta_d = P.intern("psi_dot", dot(pf.t, pf.xd));
+  if (inverse) {
+    pf.xdd = input_vec(d, "platform.t_dot", true, 2);
+    pf.theta_dd = P.intern("psi_ddot", dot(pf.t, pf.xdd));
+  }
 }
 
 // omega_dot = x cross x_ddot (eq. 13).
@@ -177,7 +196,15 @@ void derive_kinematics(Derivation& d) {
   // Platform motion.
   PlatformState& pf = d.platform;
   if (m.platform.kind == PlatformKind::nacelle) nacelle_kinematics(d, inverse);
+  if (m.has_tool()) tool_kinematics(d, inverse);
   if (!inverse) platform_acceleration_from_xdd(d);
+  // A tool's platform does not turn: keep its alpha (the tip accelerations') zero.
+  if (m.has_tool()) pf.alpha = zero3();
+  for (auto& es : d.elements)
+    if (es.element->cardan) {
+      cardan_spin(d, es, 1);
+      if (inverse) cardan_spin(d, es, 2);
+    }
   if (m.platform.kind != PlatformKind::point) {
     pf.v = input_vec(d, "platform.v", true, 1);
     if (inverse) pf.a = input_vec(d, "platform.v", true, 2);
@@ -202,7 +229,10 @@ void derive_kinematics(Derivation& d) {
 
 void derive_acceleration_kinematics(Derivation& d) {
   d.program.set_stage(Stage::kinematics);
-  for (auto& es : d.elements) angular_acceleration(d.program, es);
+  for (auto& es : d.elements) {
+    angular_acceleration(d.program, es);
+    if (es.element->cardan) cardan_spin(d, es, 2);
+  }
   point_accelerations(d);
 }
 

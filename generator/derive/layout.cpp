@@ -40,13 +40,17 @@ Layout::Layout(const Model& m) {
     add(state_, n_state_, "platform.x", 3);
     add(rates_, n_rate_, "platform.x_dot", 3);
   }
+  if (m.has_tool()) {
+    add(state_, n_state_, "platform.t", 3);
+    add(rates_, n_rate_, "platform.t_dot", 3);
+  }
   // Local names of the inputs: x_p1_x, xd_p1_x, xdd_p1_x, d_s1, R_01, ...
   auto locals = [](const LayoutEntry& e, const char* prefix_s, int k) {
     static const char* axes[] = {"x", "y", "z"};
     const std::string owner = e.name.substr(0, e.name.find('.'));
     const std::string what = e.name.substr(e.name.find('.') + 1);
     if (owner == "platform") {
-      std::string base = what == "R" ? "R" : what == "x" ? "x_nacelle" : what;
+      std::string base = what == "R" ? "R" : what == "x" ? "x_nacelle" : what == "t" ? "t_tool" : what;
       if (what == "R") return std::string(prefix_s) + "R_" + std::to_string(k / 3) + std::to_string(k % 3);
       return std::string(prefix_s) + base + "_" + axes[k];
     }
@@ -67,6 +71,9 @@ Layout::Layout(const Model& m) {
       if (e.name == "platform.x_dot") {
         rate_local = std::string("xd_nacelle_") + axes[k];
         acc_local = std::string("xdd_nacelle_") + axes[k];
+      } else if (e.name == "platform.t_dot") {
+        rate_local = std::string("td_tool_") + axes[k];
+        acc_local = std::string("tdd_tool_") + axes[k];
       } else if (owner == "platform") {
         const bool lin = e.name == "platform.v";
         rate_local = std::string(lin ? "v_" : "omega_") + axes[k];
@@ -90,20 +97,20 @@ Layout::Layout(const Model& m) {
     inputs_.push_back({gamma_.back(), InputArray::gamma, static_cast<int>(k), "Gamma_" + actuators_[k].ident});
   }
   static const char* axes[] = {"x", "y", "z"};
-  // xdd: a (E's for a point platform), then alpha (spatial) or x_ddot (nacelle)
+  // xdd: a (E's for a point platform), then alpha (spatial), x_ddot (nacelle) or t_ddot (tool)
   const PlatformKind kind = m.platform.kind;
-  const int n_xdd = kind == PlatformKind::spatial || kind == PlatformKind::nacelle ? 6 : 3;
+  const int n_xdd = kind == PlatformKind::spatial || m.turns_about_axis() ? 6 : 3;
   for (int k = 0; k < n_xdd; ++k) {
     const char* what = k < 3 ? (kind == PlatformKind::point ? "a_E_" : "a_")
-                             : kind == PlatformKind::nacelle ? "x_ddot_" : "alpha_";
+                             : kind == PlatformKind::nacelle ? "x_ddot_" : m.has_tool() ? "t_ddot_" : "alpha_";
     xdd_names_.push_back(what + std::string(axes[k % 3]));
     xdd_.emplace_back("xdd[" + std::to_string(k) + "]");
     inputs_.push_back({xdd_.back(), InputArray::xdd, k, xdd_names_.back()});
   }
-  // wrench: force (at E or p), then the moment about p (3) or about the nacelle axis (1)
-  const int n_wrench = kind == PlatformKind::point ? 3 : kind == PlatformKind::nacelle ? 4 : 6;
+  // wrench: force (at E or p), then the moment about p (3) or about the nacelle's or the tool's axis (1)
+  const int n_wrench = kind == PlatformKind::point ? 3 : m.turns_about_axis() ? 4 : 6;
   for (int k = 0; k < n_wrench; ++k) {
-    wrench_names_.push_back(k == 3 && kind == PlatformKind::nacelle ? std::string("m_ext_axis")
+    wrench_names_.push_back(k == 3 && m.turns_about_axis() ? std::string("m_ext_axis")
                                                                    : std::string(k < 3 ? "f_ext_" : "m_ext_") + axes[k % 3]);
     wrench_.emplace_back("wrench[" + std::to_string(k) + "]");
     inputs_.push_back({wrench_.back(), InputArray::wrench, k, wrench_names_.back()});
@@ -147,6 +154,7 @@ void Layout::add_pose_inputs(const Model& m) {
       break;
     case PlatformKind::translating:
       vec(pose_names, "p_"), vec(twist_names, "v_"), vec(accel_names, "a_");
+      if (m.has_tool()) vec(pose_names, "t_tool_"), vec(twist_names, "td_tool_"), vec(accel_names, "tdd_tool_");
       break;
     case PlatformKind::spatial:
       vec(pose_names, "p_"), vec(twist_names, "v_"), vec(accel_names, "a_");

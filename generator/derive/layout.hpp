@@ -49,8 +49,9 @@ class Layout {
   const std::vector<ActuatorInfo>& actuators() const { return actuators_; }
   int n_state() const { return n_state_; }
   int n_rate() const { return n_rate_; }
-  // Platform acceleration xdd: a (3), then alpha (3) for a spatial platform
-  // or x_ddot (3) for a nacelle; for a point platform the acceleration of E.
+  // Platform acceleration xdd: a (3), then alpha (3) for a spatial platform,
+  // x_ddot (3) for a nacelle or t_ddot (3) for a tool; for a point platform
+  // the acceleration of E.
   // World frame.
   int n_xdd() const { return static_cast<int>(xdd_.size()); }
   const std::vector<Input>& inputs() const { return inputs_; }
@@ -63,8 +64,8 @@ class Layout {
   GiNaC::symbol xdd(int index) const { return xdd_[index]; }
   const std::string& xdd_name(int index) const { return xdd_names_[index]; }  // a_x, ..., alpha_z
   // External wrench on the platform: force (3), then for a translating or
-  // spatial platform the moment about p (3), for a nacelle the moment about
-  // its axis (1). World frame.
+  // spatial platform the moment about p (3), for a nacelle or a tool the
+  // moment about its axis (1). World frame.
   int n_wrench() const { return static_cast<int>(wrench_.size()); }
   GiNaC::symbol wrench(int index) const { return wrench_[index]; }
   const std::string& wrench_name(int index) const { return wrench_names_[index]; }  // f_ext_x, ..., m_ext_z

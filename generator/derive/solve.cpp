@@ -4,6 +4,7 @@
 // minimum-norm Gamma = -A^T (A A^T)^-1 b for redundant actuation (k > r).
 // Before any division by det, a guard returns platform_singular when the
 // column-normalised A (A A^T if redundant) has |det| below the threshold.
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <map>
@@ -141,14 +142,16 @@ ex unit_column_scale2(StageProgram& P, const Matrix& M, const std::string& prefi
 void solve_forward(Derivation& d) {
   StageProgram& P = d.program;
   const size_t r = d.rows.size();
-  if (d.model.platform.kind == PlatformKind::nacelle) {
-    // (a, theta_ddot) in closed form, then x_ddot = theta_ddot t - theta_dot^2 x_h.
+  if (d.model.turns_about_axis()) {
+    // (a, theta_ddot) in closed form, then x_ddot = theta_ddot t - theta_dot^2 x_h
+    // (a tool: psi_ddot, then t_ddot likewise).
     const std::vector<ex> x = adjugate4(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M");
     const PlatformState& pf = d.platform;
+    const bool tool = d.model.has_tool();
     d.solution.clear();
     for (int i = 0; i < 3; ++i) d.solution.push_back(P.intern("xdd_" + P.effort_names()[i], x[i]));
-    const ex theta_dd = P.intern("xdd_theta_ddot", x[3]);
-    const Vec3 xdd = P.intern("xdd_x_ddot", theta_dd * pf.t - (pf.theta_d * pf.theta_d) * pf.xh);
+    const ex theta_dd = P.intern(tool ? "xdd_psi_ddot" : "xdd_theta_ddot", x[3]);
+    const Vec3 xdd = P.intern(tool ? "xdd_t_ddot" : "xdd_x_ddot", theta_dd * pf.t - (pf.theta_d * pf.theta_d) * pf.xh);
     for (int c = 0; c < 3; ++c) d.solution.push_back(xdd[c]);
     return;
   }
@@ -160,6 +163,76 @@ void solve_forward(Derivation& d) {
   d.solution.assign(d.layout.n_xdd(), 0);
   for (size_t i = 0; i < r; ++i)
     d.solution[d.rows[i]] = P.intern("xdd_" + P.effort_names()[i], x[i]);
+}
+
+// The independent square blocks of A (rows and unknowns that no non-zero
+// entry joins to the others), when there are several: a 4-axis Delta's A
+// is blockdiag(A_arms, 1), each block solved on its own in closed form.
+struct Block {
+  std::vector<size_t> rows, cols;
+};
+std::vector<Block> square_blocks(const Matrix& A) {
+  const size_t r = A.size(), k = r ? A[0].size() : 0;
+  std::vector<int> row_block(r, -1), col_block(k, -1);
+  std::vector<Block> blocks;
+  for (size_t start = 0; start < r; ++start) {
+    if (row_block[start] >= 0) continue;
+    const int b = static_cast<int>(blocks.size());
+    blocks.emplace_back();
+    std::vector<size_t> todo{start};
+    row_block[start] = b;
+    while (!todo.empty()) {
+      const size_t i = todo.back();
+      todo.pop_back();
+      blocks[b].rows.push_back(i);
+      for (size_t c = 0; c < k; ++c) {
+        if (A[i][c].is_zero() || col_block[c] >= 0) continue;
+        col_block[c] = b;
+        blocks[b].cols.push_back(c);
+        for (size_t j = 0; j < r; ++j)
+          if (row_block[j] < 0 && !A[j][c].is_zero()) row_block[j] = b, todo.push_back(j);
+      }
+    }
+  }
+  for (auto& blk : blocks) {
+    std::sort(blk.rows.begin(), blk.rows.end());
+    std::sort(blk.cols.begin(), blk.cols.end());
+    if (blk.rows.size() != blk.cols.size() || blk.rows.size() > 3) return {};
+  }
+  for (size_t c = 0; c < k; ++c)
+    if (col_block[c] < 0) return {};
+  return blocks.size() > 1 ? blocks : std::vector<Block>{};
+}
+
+// x = A^-1 rhs per column, block by block; a 1x1 block with a numeric
+// entry is one division and needs no guard.
+std::vector<std::vector<ex>> block_columns(StageProgram& P, const Matrix& A, const std::vector<Block>& blocks,
+                                           const Matrix& columns) {
+  std::vector<std::vector<ex>> xs(columns.size(), std::vector<ex>(A.empty() ? 0 : A[0].size()));
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const Block& blk = blocks[b];
+    Matrix M(blk.rows.size(), std::vector<ex>(blk.cols.size()));
+    for (size_t i = 0; i < blk.rows.size(); ++i)
+      for (size_t c = 0; c < blk.cols.size(); ++c) M[i][c] = A[blk.rows[i]][blk.cols[c]];
+    Matrix sub(columns.size(), std::vector<ex>(blk.rows.size()));
+    for (size_t j = 0; j < columns.size(); ++j)
+      for (size_t i = 0; i < blk.rows.size(); ++i) sub[j][i] = columns[j][blk.rows[i]];
+    std::vector<std::vector<ex>> x;
+    if (M.size() == 1 && GiNaC::is_a<GiNaC::numeric>(M[0][0])) {
+      for (const auto& rhs : sub) x.push_back({rhs[0] / M[0][0]});
+    } else {
+      ex scale2 = 1;
+      for (size_t c = 0; c < M.size(); ++c) {
+        ex n2 = 0;
+        for (size_t i = 0; i < M.size(); ++i) n2 += M[i][c] * M[i][c];
+        scale2 *= P.intern(fmt::format("norm2_A_{}", P.effort_names()[blk.cols[c]]), n2);
+      }
+      x = cramer_columns(P, M, sub, scale2, b == 0 ? std::string("A") : fmt::format("A{}", b + 1));
+    }
+    for (size_t j = 0; j < columns.size(); ++j)
+      for (size_t c = 0; c < blk.cols.size(); ++c) xs[j][blk.cols[c]] = x[j][c];
+  }
+  return xs;
 }
 
 // Gamma = -A^-1 b for every column -b (k <= 3): Cramer's rule for a square
@@ -213,7 +286,8 @@ void solve_regressor(Derivation& d) {
     B[i].assign(d.A[i].begin() + static_cast<long>(k), d.A[i].end());
     d.A[i].resize(k);
   }
-  if (r > 3) {
+  const std::vector<Block> blocks = k == r && r > 3 ? square_blocks(d.A) : std::vector<Block>{};
+  if (r > 3 && blocks.empty()) {
     d.lu_solve = true;
     d.lu_columns = n;
     d.b.clear();
@@ -223,7 +297,7 @@ void solve_regressor(Derivation& d) {
   Matrix columns(n, std::vector<ex>(r));
   for (size_t j = 0; j < n; ++j)
     for (size_t i = 0; i < r; ++i) columns[j][i] = -B[i][j];
-  const std::vector<std::vector<ex>> x = solve_columns(d, columns);
+  const std::vector<std::vector<ex>> x = blocks.empty() ? solve_columns(d, columns) : block_columns(P, d.A, blocks, columns);
   const auto& acts = d.layout.actuators();
   d.solution.assign(k * n, 0);
   for (size_t a = 0; a < k; ++a)
@@ -249,14 +323,16 @@ void derive_solve(Derivation& d) {
                          fmt::format("redundant actuation ({} actuators) with {} > 3 motion directions is not "
                                      "supported yet", k, r));
   if (d.pi) return solve_regressor(d);
-  if (r > 3) {
+  const std::vector<Block> blocks = k == r && r > 3 ? square_blocks(d.A) : std::vector<Block>{};
+  if (r > 3 && blocks.empty()) {
     // A fixed-size LU with partial pivoting in the kernel (emit/): no closed form.
     d.lu_solve = true;
     return;
   }
   const std::vector<ex> minus_b = negated(d.b);
   d.solution.assign(k, 0);
-  const std::vector<std::vector<ex>> x = solve_columns(d, {minus_b});
+  const std::vector<std::vector<ex>> x =
+      blocks.empty() ? solve_columns(d, {minus_b}) : block_columns(P, d.A, blocks, {minus_b});
   for (size_t c = 0; c < k; ++c) d.solution[c] = P.intern("Gamma_" + acts[c].ident, x[0][c]);
 }
 

@@ -84,6 +84,12 @@ void derive_state_residuals(Derivation& d) {
     add(d, "platform.x.axis", dot(pf.x, pf.z));
     add(d, "platform.x_dot", dot(pf.x, pf.xd));
   }
+  if (m.has_tool()) {
+    add(d, "platform.t.unit", dot(pf.x, pf.x) - 1);
+    add(d, "platform.t.axis", dot(pf.x, pf.z));
+    add(d, "platform.t_dot", dot(pf.x, pf.xd));
+    add(d, "platform.t_dot.axis", dot(pf.xd, pf.z));
+  }
   if (m.platform.kind == PlatformKind::spatial) {
     for (int i = 0; i < 3; ++i)
       for (int j = i; j < 3; ++j) {

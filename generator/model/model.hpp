@@ -23,7 +23,9 @@ struct SourcePos {
 };
 
 enum class ElementType { bar, telescopic };
-enum class JointKind { revolute, universal, spherical, fixed };
+// cardan: a base motor about axis z driving the element through a cardan
+// (docs/robot-file.md, "The 4-axis Delta"); as a tip, the second cardan.
+enum class JointKind { revolute, universal, spherical, fixed, cardan };
 enum class PlatformKind { point, translating, spatial, nacelle };
 enum class Mobility { joint, d };
 
@@ -68,6 +70,11 @@ struct Element {
   Joint joint;
   std::optional<Actuator> actuator;
   std::vector<Part> parts;
+  // type screw (telescopic) or spindle (bar) with joint cardan: its spin
+  // theta_dot follows from the two in-phase cardans and the tool direction
+  // (docs/method.md, "The cardan-driven shaft"); slide: friction on d_dot.
+  bool cardan = false;
+  Friction slide;
   SourcePos pos;
 };
 
@@ -110,6 +117,17 @@ struct Nacelle {
   ex tool_ratio = 1;
 };
 
+// A tool on a translating platform (docs/robot-file.md, "The 4-axis
+// Delta"): it turns about a platform-fixed axis z, driven by the one cardan
+// leg; its direction t (unit, perpendicular to z) is part of the pose.
+struct Tool {
+  bool present = false;
+  Vec3 axis{0, 0, 1};  // z, unit
+  ex inertia = 0;      // about z
+  Friction bearing;    // on psi_dot, between the tool and the platform
+  SourcePos pos;
+};
+
 struct Platform {
   PlatformKind kind = PlatformKind::point;
   ex mass = 0;
@@ -117,6 +135,7 @@ struct Platform {
   Friction joint;  // point platform: revolute about n between the legs' last elements;
                    // nacelle: every link revolute
   Nacelle nacelle;
+  Tool tool;  // translating only
   SourcePos pos;
 };
 
@@ -130,6 +149,7 @@ struct Home {
   std::array<double, 3> p{0, 0, 0};
   std::array<std::array<double, 3>, 3> R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
   std::array<double, 3> x{1, 0, 0};  // nacelle: the links' direction, unit and perpendicular to the axis
+  std::array<double, 3> t{1, 0, 0};  // tool: its direction, unit and perpendicular to the tool axis
   // Working mode per leg, +1 or -1 (home: branches): a revolute leg's rate
   // element turns to the left (+1) or right of the line from its joint to the
   // tip, seen along the joint axis; a slider takes its shorter (+1) or longer
@@ -152,6 +172,14 @@ struct Model {
   SourcePos robot_pos;
 
   bool planar() const { return plane_axis >= 0; }
+  // A rotation about a fixed axis besides the translation: the nacelle's
+  // links or the tool; one more row (axis_row) in the motion basis.
+  bool has_tool() const { return platform.kind == PlatformKind::translating && platform.tool.present; }
+  bool turns_about_axis() const { return platform.kind == PlatformKind::nacelle || has_tool(); }
+  // That axis, the direction that turns about it at home, and its state entry.
+  const Vec3& turning_axis() const { return has_tool() ? platform.tool.axis : platform.nacelle.axis; }
+  const std::array<double, 3>& turning_home() const { return has_tool() ? home.t : home.x; }
+  const char* turning_state() const { return has_tool() ? "platform.t" : "platform.x"; }
 };
 
 // Elements of all legs in file order, with their leg index.

@@ -293,8 +293,14 @@ class Reader {
     else if (kind == "nacelle") p.kind = PlatformKind::nacelle;
     else fail(map.get("kind"), "unknown platform kind '" + kind + "' (point, translating, spatial or nacelle)");
     if (p.kind == PlatformKind::nacelle) return read_nacelle(m, map);
-    for (const char* key : {"axis", "length", "parts", "links", "tool"})
+    for (const char* key : {"axis", "length", "parts", "links"})
       if (map.has(key)) fail(map.key_node(key), std::string(key) + ": is for a nacelle platform (kind: nacelle)");
+    if (map.has("tool")) {
+      if (p.kind != PlatformKind::translating)
+        fail(map.key_node("tool"), "tool: is for a translating platform (or, geared, for a nacelle)");
+      if (m.planar()) fail(map.key_node("tool"), "a tool turns in space: remove plane:");
+      read_tool(p.tool, map.get("tool"));
+    }
     if (map.has("mass")) p.mass = positive_expr(map.get("mass"), "platform mass", true);
     if (map.has("inertia")) {
       if (p.kind == PlatformKind::point) fail(map.get("inertia"), "a point platform has no inertia");
@@ -305,6 +311,16 @@ class Reader {
       const Map j(*this, map.get("joint"), "platform joint", {"viscous", "coulomb"});
       p.joint = friction(j, "platform joint");
     }
+  }
+
+  // tool: on a translating platform, turning about a platform-fixed axis.
+  void read_tool(Tool& tool, const YAML::Node& n) {
+    const Map t(*this, n, "tool", {"axis", "inertia", "viscous", "coulomb"});
+    tool.present = true;
+    tool.pos = pos_of(n);
+    tool.axis = unit_vec3(t.required("axis"), "tool axis");
+    if (t.has("inertia")) tool.inertia = positive_expr(t.get("inertia"), "tool inertia", true);
+    tool.bearing = friction(t, "tool");
   }
 
   // kind: nacelle: two translating parts, parallel links about one axis, a tool.
@@ -395,7 +411,14 @@ class Reader {
         if (kind == "revolute") leg.tip.kind = JointKind::revolute;
         else if (kind == "universal") leg.tip.kind = JointKind::universal;
         else if (kind == "spherical") leg.tip.kind = JointKind::spherical;
-        else fail(t.get("kind"), "unknown tip kind '" + kind + "' (revolute, universal or spherical)");
+        else if (kind == "cardan") leg.tip.kind = JointKind::cardan;
+        else fail(t.get("kind"), "unknown tip kind '" + kind + "' (revolute, universal, spherical or cardan)");
+        if (leg.tip.kind == JointKind::cardan) {
+          if (!m.has_tool()) fail(t.get("kind"), "a cardan tip drives a tool: it needs a translating platform with tool:");
+          if (t.has("viscous") || t.has("coulomb"))
+            fail(t.node(), "a cardan tip has no friction of its own (give the tool's bearing friction under tool:)");
+          if (t.has("axis")) fail(t.key_node("axis"), "a cardan tip takes no axis: it turns the tool about the tool axis");
+        }
         tip_axis = t.has("axis");
         if (tip_axis) leg.tip.axis = unit_vec3(t.get("axis"), "tip axis");
         else if (leg.tip.kind == JointKind::revolute && !m.planar()) fail(t.node(), "a revolute tip needs an axis");
@@ -418,23 +441,48 @@ class Reader {
         if (!element_names.insert(leg.elements.back().name).second)
           fail(en["name"], "duplicate element name '" + leg.elements.back().name + "' (element names are unique robot-wide)");
       }
+      check_cardan_leg(leg, elements);
       m.legs.push_back(std::move(leg));
     }
   }
 
+  // A screw or spindle (joint: cardan) is its leg's only element, and the
+  // leg ends in a cardan tip; a cardan tip needs such an element.
+  void check_cardan_leg(const Leg& leg, const YAML::Node& elements) const {
+    bool cardan = false;
+    for (size_t j = 0; j < leg.elements.size(); ++j) {
+      if (!leg.elements[j].cardan) continue;
+      cardan = true;
+      if (j > 0 || leg.elements.size() > 1)
+        fail(elements[j], "element " + leg.elements[j].name + " (joint: cardan) must be its leg's only element: the "
+                          "cardans join it to the base motor and to the tool");
+    }
+    if (cardan && leg.tip.kind != JointKind::cardan)
+      fail(elements[0], "leg " + leg.name + ": a " + std::string(leg.elements[0].type == ElementType::telescopic ? "screw" : "spindle") +
+                            " turns the tool through a second cardan: give the leg tip: {kind: cardan}");
+    if (!cardan && leg.tip.kind == JointKind::cardan)
+      fail(elements, "leg " + leg.name + ": a cardan tip needs a screw or spindle element with joint: {kind: cardan}");
+  }
+
   Element read_element(const Model& m, const YAML::Node& n) {
-    const Map map(*this, n, "element", {"name", "type", "length", "joint", "actuator", "parts"});
+    const Map map(*this, n, "element", {"name", "type", "length", "joint", "actuator", "parts", "slide"});
     Element e;
     e.pos = pos_of(n);
     e.name = identifier(map.required("name"), "element name");
     const std::string type = scalar(map.required("type"), "element type");
     if (type == "bar") e.type = ElementType::bar;
     else if (type == "telescopic") e.type = ElementType::telescopic;
-    else if (type == "spindle" || type == "screw")
-      fail(map.get("type"), "element type '" + type + "' (self-rotation theta) is not supported yet; use bar or telescopic");
-    else fail(map.get("type"), "unknown element type '" + type + "' (bar, telescopic)");
+    else if (type == "screw") e.type = ElementType::telescopic, e.cardan = true;
+    else if (type == "spindle") e.type = ElementType::bar, e.cardan = true;
+    else fail(map.get("type"), "unknown element type '" + type + "' (bar, telescopic, screw or spindle)");
     if (e.type == ElementType::bar) e.length = positive_expr(map.required("length"), "element " + e.name + " length", false);
-    else if (map.has("length")) fail(map.key_node("length"), "a telescopic element has a varying length: remove length:");
+    else if (map.has("length")) fail(map.key_node("length"), "a " + type + " element has a varying length: remove length:");
+    if (map.has("slide")) {
+      if (e.type != ElementType::telescopic)
+        fail(map.key_node("slide"), "slide: is the friction of a varying length (telescopic or screw element)");
+      const Map sl(*this, map.get("slide"), "slide", {"viscous", "coulomb"});
+      e.slide = friction(sl, "slide");
+    }
 
     const YAML::Node jn = map.required("joint");
     const Map j(*this, jn, "joint", {"kind", "axis", "direction", "viscous", "coulomb"});
@@ -444,8 +492,18 @@ class Reader {
     else if (kind == "universal") e.joint.kind = JointKind::universal;
     else if (kind == "spherical") e.joint.kind = JointKind::spherical;
     else if (kind == "fixed") e.joint.kind = JointKind::fixed;
-    else fail(j.get("kind"), "unknown joint kind '" + kind + "' (revolute, universal, spherical or fixed)");
-    if (e.joint.kind == JointKind::revolute) {
+    else if (kind == "cardan") e.joint.kind = JointKind::cardan;
+    else fail(j.get("kind"), "unknown joint kind '" + kind + "' (revolute, universal, spherical, fixed or cardan)");
+    if (e.cardan != (e.joint.kind == JointKind::cardan)) {
+      if (e.cardan) fail(j.get("kind"), "a " + type + " element is driven through cardans: give it joint: {kind: cardan, axis: [..]}");
+      fail(j.get("kind"), "a cardan joint drives a screw or spindle element (type: screw or spindle), not a " + type);
+    }
+    if (e.cardan) {
+      if (!m.has_tool()) fail(j.get("kind"), "a cardan joint turns a tool: it needs a translating platform with tool:");
+      e.joint.axis = unit_vec3(j.required("axis"), "cardan axis");
+      if (j.has("viscous") || j.has("coulomb"))
+        fail(jn, "a cardan joint has no friction of its own: give the motor's under actuator:");
+    } else if (e.joint.kind == JointKind::revolute) {
       if (j.has("axis")) e.joint.axis = unit_vec3(j.get("axis"), "joint axis");
       else if (m.planar()) { e.joint.axis = Vec3{0, 0, 0}; e.joint.axis[m.plane_axis] = 1; }
       else fail(jn, "a revolute joint needs an axis");
@@ -489,11 +547,14 @@ class Reader {
         fail(a.get("mobility"), "element " + e.name + " has a constant length: mobility d needs a telescopic element");
       if (act.mobility == Mobility::joint && e.joint.kind == JointKind::fixed)
         fail(a.get("mobility"), "element " + e.name + " has a fixed joint: nothing to actuate (use mobility d)");
-      if (act.mobility == Mobility::joint && e.joint.kind != JointKind::revolute)
-        fail(a.get("mobility"), "only a revolute joint can be actuated (element " + e.name + ")");
+      if (act.mobility == Mobility::joint && e.joint.kind != JointKind::revolute && !e.cardan)
+        fail(a.get("mobility"), "only a revolute or cardan joint can be actuated (element " + e.name + ")");
+      if (act.mobility == Mobility::d && e.cardan)
+        fail(a.get("mobility"), "the motor of a cardan joint turns the tool: mobility joint (element " + e.name + ")");
       if (a.has("rotor_inertia")) act.rotor_inertia = positive_expr(a.get("rotor_inertia"), "rotor_inertia", true);
       act.friction = friction(a, "actuator");
       if (a.has("zero")) {
+        if (e.cardan) fail(a.get("zero"), "a cardan motor's angle is the tool's: give home: t instead of zero:");
         if (act.mobility != Mobility::joint)
           fail(a.get("zero"), "zero: is the direction a joint angle is measured from; mobility d has none");
         const Vec3 zero = unit_vec3(a.get("zero"), "actuator zero");
@@ -544,6 +605,7 @@ class Reader {
         p.perp = positive_expr(i.required("perp"), "inertia perp", true);
         if (i.has("axial")) p.axial = positive_expr(i.get("axial"), "inertia axial", true);
       } else {
+        if (e.cardan) fail(in, "a shaft's parts are axisymmetric: inertia: {perp: .., axial: ..}");
         if (e.joint.kind != JointKind::revolute) fail(in, "a full inertia tensor needs a revolute element (its frame is x, z x x, z)");
         p.full_inertia = true;
         p.tensor = mat3(in, "inertia");
@@ -553,7 +615,7 @@ class Reader {
   }
 
   void read_home(Model& m, const YAML::Node& n) {
-    const Map map(*this, n, "home", {"p", "R", "x", "branches"});
+    const Map map(*this, n, "home", {"p", "R", "x", "t", "branches"});
     auto number = [&](const YAML::Node& c) { return at_defaults(expr(c, "home")); };
     const YAML::Node p = map.required("p");
     if (!p.IsSequence() || p.size() != 3) fail(p, "home p must be a list of 3 numbers");
@@ -576,20 +638,14 @@ class Reader {
       if (!x.IsSequence() || x.size() != 3) fail(x, "home x must be a list of 3 numbers");
       for (int k = 0; k < 3; ++k) m.home.x[k] = number(x[k]);
     }
-    if (m.platform.kind == PlatformKind::nacelle) {
-      // x unit (normalised; a warning when off by more than 1e-6, as for a direction) and perpendicular to the axis
-      const auto& x = m.home.x;
-      const double norm = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-      const YAML::Node where = map.has("x") ? map.get("x") : n;
-      if (norm == 0) fail(where, "home x must not be zero");
-      if (std::fabs(norm - 1) > 1e-6) warn(where, "home x is not a unit vector; it is normalised");
-      for (auto& c : m.home.x) c /= norm;
-      double along = 0;
-      for (int k = 0; k < 3; ++k) along += m.home.x[k] * at_defaults(m.platform.nacelle.axis[k]);
-      if (std::fabs(along) > 1e-9)
-        fail(where, fmt::format("home x{} must be perpendicular to the nacelle axis (x . axis = {:g})",
-                                map.has("x") ? "" : " (default [1, 0, 0])", along));
+    if (map.has("t")) {
+      if (!m.has_tool()) fail(map.key_node("t"), "home t needs a translating platform with tool:");
+      const YAML::Node t = map.get("t");
+      if (!t.IsSequence() || t.size() != 3) fail(t, "home t must be a list of 3 numbers");
+      for (int k = 0; k < 3; ++k) m.home.t[k] = number(t[k]);
     }
+    if (m.platform.kind == PlatformKind::nacelle) home_direction(map, n, "x", m.home.x, m.platform.nacelle.axis, "nacelle axis");
+    if (m.has_tool()) home_direction(map, n, "t", m.home.t, m.platform.tool.axis, "tool axis");
     if (map.has("branches")) {
       const YAML::Node b = map.get("branches");
       if (!b.IsSequence() || b.size() != m.legs.size())
@@ -603,7 +659,46 @@ class Reader {
     m.home.given = true;
   }
 
+  // home x (nacelle) or t (tool): unit (normalised; a warning when off by
+  // more than 1e-6, as for a direction) and perpendicular to the axis.
+  void home_direction(const Map& map, const YAML::Node& n, const char* key, std::array<double, 3>& v,
+                      const Vec3& axis, const char* axis_name) const {
+    const double norm = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const YAML::Node where = map.has(key) ? map.get(key) : n;
+    if (norm == 0) fail(where, fmt::format("home {} must not be zero", key));
+    if (std::fabs(norm - 1) > 1e-6) warn(where, fmt::format("home {} is not a unit vector; it is normalised", key));
+    for (auto& c : v) c /= norm;
+    double along = 0;
+    for (int k = 0; k < 3; ++k) along += v[k] * at_defaults(axis[k]);
+    if (std::fabs(along) > 1e-9)
+      fail(where, fmt::format("home {}{} must be perpendicular to the {} ({} . axis = {:g})", key,
+                              map.has(key) ? "" : " (default [1, 0, 0])", axis_name, key, along));
+  }
+
+  // The tool and its one cardan leg: the motor axis is the tool axis.
+  void check_tool(const Model& m, const Map& top) const {
+    if (!m.has_tool()) return;
+    const Leg* driver = nullptr;
+    for (const auto& leg : m.legs) {
+      if (leg.tip.kind != JointKind::cardan) continue;
+      if (driver)
+        fail(leg.pos, "a tool is driven by exactly one cardan leg: legs " + driver->name + " and " + leg.name + " both are");
+      driver = &leg;
+    }
+    if (!driver) fail(top.get("platform"), "a tool: needs exactly one leg that drives it (a screw or spindle with cardans)");
+    const Element& e = driver->elements[0];
+    double cross2 = 0, along = 0;
+    const Vec3& z = m.platform.tool.axis;
+    for (int k = 0; k < 3; ++k) along += to_double(z[k] * e.joint.axis[k]);
+    cross2 = 1 - along * along;
+    if (along < 0 || cross2 > 1e-12)
+      fail(e.joint.pos, "the cardan motor's axis of " + e.name + " must be the tool axis (the cardans are in phase "
+                        "only between parallel axes)");
+    if (!e.actuator) fail(e.pos, "element " + e.name + " turns the tool: it needs actuator: {mobility: joint}");
+  }
+
   void check_model(const Model& m, const Map& top) const {
+    check_tool(m, top);
     if (m.platform.kind == PlatformKind::point && m.legs.size() < 2)
       fail(top.get("legs"), "a point platform needs at least two legs");
     if (m.platform.kind == PlatformKind::point && m.planar() == false && m.platform.joint.viscous != 0)

@@ -70,13 +70,13 @@ void random_motion(const Model& m, Uniform& u, NumericInputs& in) {
     append(in.twist, random_vector(m, u, 1.0, true));
     append(in.accel, random_vector(m, u, 10.0, true));
   }
-  if (m.platform.kind == PlatformKind::nacelle) {
+  if (m.turns_about_axis()) {
     const AtDefaults at(m);
-    const V z = at(m.platform.nacelle.axis);
+    const V z = at(m.turning_axis());
     const auto R = rotated(z, u(-0.3, 0.3), {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}});
     V x{0, 0, 0};
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) x[i] += R[i][j] * m.home.x[j];
+      for (int j = 0; j < 3; ++j) x[i] += R[i][j] * m.turning_home()[j];
     const V t = cross(z, x);
     const double w = u(-1, 1), alpha = u(-10, 10);
     append(in.pose, x);

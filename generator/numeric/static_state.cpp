@@ -48,10 +48,11 @@ bool static_state_at(const Derivation& d, const V& p, const std::array<V, 3>& R,
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) in.s[o + 3 * i + j] = R[i][j];
   }
-  // A nacelle's pose (p, x) is (p, R x_home), R a turn about its axis.
-  const V x_nacelle{dot(R[0], m.home.x), dot(R[1], m.home.x), dot(R[2], m.home.x)};
-  if (m.platform.kind == PlatformKind::nacelle) {
-    const int o = d.layout.state_offset("platform.x");
+  // A nacelle's pose (p, x) is (p, R x_home), R a turn about its axis; a tool's (p, t) likewise.
+  const auto& home_dir = m.turning_home();
+  const V x_nacelle{dot(R[0], home_dir), dot(R[1], home_dir), dot(R[2], home_dir)};
+  if (m.turns_about_axis()) {
+    const int o = d.layout.state_offset(m.turning_state());
     for (int k = 0; k < 3; ++k) in.s[o + k] = x_nacelle[k];
   }
   for (size_t l = 0; l < d.legs.size(); ++l) {

@@ -135,10 +135,8 @@ inline constexpr double platform_singular_threshold = 1e-09;
 //   [42] leg4.closure_dot_y
 //   [43] leg4.closure_dot_z
 //   [44] platform.t.unit
-//   [45] platform.t.axis
-//   [46] platform.t_dot
-//   [47] platform.t_dot.axis
-inline constexpr int n_residuals = 48;
+//   [45] platform.t_dot
+inline constexpr int n_residuals = 46;
 
 // Platform acceleration xdd (world frame): a_x, a_y, a_z, t_ddot_x, t_ddot_y, t_ddot_z.
 inline constexpr int n_xdd = 6;
@@ -357,11 +355,7 @@ struct Prepared {
   double ma = NAN;
   double la_sq = NAN;
   double m1 = NAN;
-  double I1p = NAN;
-  double I1a = NAN;
   double m2 = NAN;
-  double I2p = NAN;
-  double I2a = NAN;
   double fc = NAN;
   double fv = NAN;
   double Irot = NAN;
@@ -374,7 +368,8 @@ struct Prepared {
   double fvt = NAN;
   double It = NAN;
   double inv_d_a1 = NAN;
-  double I1a_plus_I2a = NAN;
+  double I2a_plus_I1a = NAN;
+  double I2p_plus_I1p = NAN;
   double la = NAN;
   double lp_inv_d_a1 = NAN;
   double half_inv_d_a1 = NAN;
@@ -384,7 +379,7 @@ struct Prepared {
   double It_plus_Im = NAN;
   double half_la_acc_S_a1_y_by_a_y_ma = NAN;
 };
-inline constexpr int n_prepared = 37;
+inline constexpr int n_prepared = 34;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -8,6 +8,8 @@
 // that is theta_dot = rho psi_dot + k . x_dot with rho = (x . z) / s2 and
 // k = (x . t) (t cross x) / s2, s2 = 1 - (x . t)^2. Differentiating the
 // constraint gives theta_ddot with the same s2. No angle, no trigonometry.
+// The generalised force of the spin, F_theta = -I_a theta_ddot, goes onto
+// x_dot (k F_theta) and onto the tool's row (rho F_theta), dynamic_coordinates.cpp.
 #include "derive/derivation.hpp"
 #include "derive/vec3.hpp"
 
@@ -19,27 +21,26 @@ void cardan_spin(Derivation& d, ElementState& es, int order) {
   const std::string& name = es.element->name;
   const Vec3& t = pf.x;  // the tool's direction (the tool cardan's pin)
   const Vec3& z = pf.z;
+  // es.omega = x cross x_dot and es.omega_dot = x cross x_ddot stay the parts
+  // perpendicular to x: the spin enters the inertia torques alone (forces.cpp).
   if (order == 1) {
-    const ex xt = es.xt = P.intern("xt_" + name, dot(es.x, t));
-    const ex inv_s2 = es.inv_s2 = P.intern("inv_s2_" + name, 1 / (1 - xt * xt));
-    es.rho = P.intern("rho_" + name, dot(es.x, z) * inv_s2);
-    es.k = P.intern("k_" + name, (xt * inv_s2) * cross(t, es.x));
-    es.spin_d = P.intern("spin_d_" + name, es.rho * pf.theta_d + dot(es.k, es.xd));
-    es.omega = P.intern("omega_spin_" + name, es.omega + es.spin_d * es.x);
+    es.xt = P.intern("xt_" + name, dot(es.x, t));
+    es.inv_s2 = P.intern("inv_s2_" + name, 1 / (1 - es.xt * es.xt));
+    es.rho = P.intern("rho_" + name, dot(es.x, z) * es.inv_s2);
+    es.t_cross_x = P.intern("t_x_" + name, cross(t, es.x));
+    // (x . t) t . (x cross x_dot) = (x . t) x_dot . (t cross x)
+    es.spin_d = P.intern("spin_d_" + name, es.rho * pf.theta_d + (es.xt * es.inv_s2) * dot(es.omega, t));
     return;
   }
-  // theta_ddot s2 = psi_ddot (x . z) - (x cross x_ddot) . n - theta_dot (x_dot . n)
-  //                 - (omega - psi_dot z) . n_dot,
-  // with (x cross x_ddot) . n = -(x . t) t . (x cross x_ddot), x_dot . n = -(x . t)(x_dot . t)
-  // (x unit, x . x_dot = 0) and n_dot = x_dot - (x_dot . t + x . t_dot) t - (x . t) t_dot.
+  // The constraint differentiated, with x and t unit, x . x_dot = 0, t and t_dot perpendicular to z:
+  //   s2 theta_ddot = psi_ddot (x . z) + psi_dot (x_dot . z) + (x . t) (x_ddot . (t cross x) + omega . t_dot)
+  //                   + (d/dt x . t) (omega . t + 2 theta_dot (x . t)),  d/dt x . t = x_dot . t + x . t_dot.
   const Vec3& td = pf.xd;
-  const ex& xt = es.xt;
-  const Vec3 x_cross_xdd = cross(es.x, es.xdd);
-  const Vec3 n_dot = es.xd - (dot(es.xd, t) + dot(es.x, td)) * t - xt * td;
-  const ex s2_spin_dd = pf.theta_dd * dot(es.x, z) + xt * dot(t, x_cross_xdd) + (es.spin_d * xt) * dot(es.xd, t) -
-                        dot(es.omega - pf.theta_d * z, n_dot);
+  const ex xt_dot = P.intern("xt_dot_" + name, dot(es.xd, t) + dot(es.x, td));
+  const ex s2_spin_dd = pf.theta_dd * dot(es.x, z) + pf.theta_d * dot(es.xd, z) +
+                        es.xt * (dot(es.xdd, es.t_cross_x) + dot(es.omega, td)) +
+                        xt_dot * (dot(es.omega, t) + 2 * es.spin_d * es.xt);
   es.spin_dd = P.intern("spin_dd_" + name, s2_spin_dd * es.inv_s2);
-  es.omegad = P.intern("omegad_spin_" + name, x_cross_xdd + es.spin_dd * es.x + es.spin_d * es.xd);
 }
 
 void cardan_guards(Derivation& d, const ElementState& es) {

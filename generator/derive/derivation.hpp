@@ -52,7 +52,7 @@ struct ElementState {
   ex spin_d = 0, spin_dd = 0;
   ex xt = 0, inv_s2 = 0;  // x . t and 1 / (1 - (x . t)^2)
   ex rho = 0;
-  Vec3 k{0, 0, 0};
+  Vec3 t_cross_x{0, 0, 0};  // k = (x . t) inv_s2 (t cross x)
 };
 
 enum class LegRate { revolute, slider, strut };

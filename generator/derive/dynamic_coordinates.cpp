@@ -70,13 +70,20 @@ void derive_dynamic_coordinates(Derivation& d) {
     Vec3 F_xn = trans + cross(tau, last.x);
     ex F_theta = 0;
     if (last.element->cardan) {
-      // The shaft's spin theta_dot = rho psi_dot + k . x_dot carries its
-      // generalised force F_theta = x . sum tau = -I_a theta_ddot onto x_dot
-      // (k F_theta) and onto the tool's row (rho F_theta).
-      ex axial = 0;
-      for (const auto& ps : last.parts) axial += ps.part->axial;
-      F_theta = P.intern("F_theta_" + last.element->name, -axial * last.spin_dd);
-      F_xn += F_theta * last.k;
+      // A spinning shaft, I_w = I_p (1 - x x^T) + I_a x x^T, summed over its
+      // parts: tau = -(I_w omega_dot + omega x I_w omega) = -I_p x cross
+      // x_ddot - I_a (theta_ddot x + theta_dot x_dot) for a unit x (the
+      // gyroscopic terms of I_p cancel those of omega_dot). So tau x x =
+      // -I_p x_ddot_perp + I_a theta_dot (x cross x_dot), and its spin's
+      // generalised force F_theta = x . tau = -I_a theta_ddot goes onto x_dot
+      // as k F_theta, onto the tool's row as rho F_theta.
+      ex perp = 0, axial = 0;
+      for (const auto& ps : last.parts) perp += ps.part->perp, axial += ps.part->axial;
+      const std::string& name = last.element->name;
+      const ex x_xdd = P.intern("x_xdd_" + name, dot(last.x, last.xdd));
+      F_theta = P.intern("F_theta_" + name, -axial * last.spin_dd);
+      const ex k_F_theta = P.intern("kF_theta_" + name, (last.xt * last.inv_s2) * F_theta);
+      F_xn += -perp * (last.xdd - x_xdd * last.x) + (axial * last.spin_d) * last.omega + k_F_theta * last.t_cross_x;
     }
     F_xn = P.intern("F_x_" + last.element->name, F_xn);
     // g . F_x_n; for a strut g = x_n and x_n . (tau x x_n) = 0.

@@ -12,10 +12,9 @@ namespace {
 // Inertia torque of a part, -(I_w omega_dot + omega x I_w omega).
 Vec3 inertia_torque(const ElementState& es, const Part& part) {
   if (es.element->cardan) {
-    // A spinning shaft, I_w = I_p (1 - x x^T) + I_a x x^T: -(I_w omega_dot +
-    // omega x I_w omega) = -(I_p x cross x_ddot + I_a (theta_ddot x + theta_dot x_dot))
-    // for a unit x (the gyroscopic terms of I_p cancel those of omega_dot).
-    return -(part.perp * cross(es.x, es.xdd) + part.axial * (es.spin_dd * es.x + es.spin_d * es.xd));
+    // A spinning shaft: its parts' inertia torques, summed over the parts,
+    // enter its dynamic coordinates directly (dynamic_coordinates.cpp).
+    return zero3();
   }
   if (!part.full_inertia) {
     // Axisymmetric: omega and omega_dot are perpendicular to x for elements

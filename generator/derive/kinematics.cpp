@@ -106,9 +106,12 @@ void nacelle_kinematics(Derivation& d, bool inverse) {
 void tool_kinematics(Derivation& d, bool inverse) {
   StageProgram& P = d.program;
   PlatformState& pf = d.platform;
+  // t and t_dot without their z components (none in a consistent state): for
+  // a coordinate axis z that is free, and nothing of them along z enters.
   pf.z = d.model.platform.tool.axis;
-  pf.x = input_vec(d, "platform.t", false, 0);
-  pf.xd = input_vec(d, "platform.t_dot", true, 1);
+  auto across = [&](const Vec3& v) { return v - dot(v, pf.z) * pf.z; };
+  pf.x = across(input_vec(d, "platform.t", false, 0));
+  pf.xd = across(input_vec(d, "platform.t_dot", true, 1));
   pf.t = P.intern("z_x_t_tool", cross(pf.z, pf.x));
   pf.xh = P.intern("t_h_tool", cross(pf.t, pf.z));
   pf.theta_d = P.intern("psi_dot", dot(pf.t, pf.xd));

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "delta4_idm.hpp"
 #include "delta_idm.hpp"
 #include "five_bar_idm.hpp"
 #include "gough_stewart_idm.hpp"
@@ -89,6 +90,7 @@ inline const std::vector<KernelAbi>& kernels() {
   static const std::vector<KernelAbi> k = {
       KEDYN_KERNEL_ROW(five_bar, FIVE_BAR),         KEDYN_KERNEL_ROW(rrr3, RRR3), KEDYN_KERNEL_ROW(delta, DELTA),
       KEDYN_KERNEL_ROW(orthoglide, ORTHOGLIDE),     KEDYN_KERNEL_ROW(gough_stewart, GOUGH_STEWART),
-      KEDYN_KERNEL_ROW(h4, H4),                     KEDYN_KERNEL_ROW(quattro, QUATTRO)};
+      KEDYN_KERNEL_ROW(h4, H4),                     KEDYN_KERNEL_ROW(quattro, QUATTRO),
+      KEDYN_KERNEL_ROW(delta4, DELTA4)};
   return k;
 }

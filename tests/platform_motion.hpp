@@ -72,8 +72,8 @@ inline Motion motion_at_unit_rate(const Model& m, double t) {
   const double th = 0.06 * std::sin(0.9 * t), thd = 0.054 * std::cos(0.9 * t), thdd = -0.0486 * std::sin(0.9 * t);
   V e{0.3, -0.5, 0.8};
   if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
-  if (m.platform.kind == PlatformKind::nacelle)
-    for (int k = 0; k < 3; ++k) e[k] = to_double(m.platform.nacelle.axis[k]);
+  if (m.turns_about_axis())
+    for (int k = 0; k < 3; ++k) e[k] = to_double(m.turning_axis()[k]);
   const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
   for (double& c : e) c /= n;
   const M Q = rotation(e, th);
@@ -84,8 +84,8 @@ inline Motion motion_at_unit_rate(const Model& m, double t) {
     for (int k = 0; k < 3; ++k) q.twist.push_back(thd * e[k]);
     for (int k = 0; k < 3; ++k) q.accel.push_back(thdd * e[k]);
   }
-  if (m.platform.kind == PlatformKind::nacelle) {
-    const V x = apply(Q, m.home.x), t_dir = cross(e, x);
+  if (m.turns_about_axis()) {  // the nacelle's x, or a tool's t
+    const V x = apply(Q, m.turning_home()), t_dir = cross(e, x);
     for (int k = 0; k < 3; ++k) q.pose.push_back(x[k]);
     for (int k = 0; k < 3; ++k) q.twist.push_back(thd * t_dir[k]);
     for (int k = 0; k < 3; ++k) q.accel.push_back(thdd * t_dir[k] - thd * thd * x[k]);
@@ -122,8 +122,8 @@ inline Motion random_motion(const Model& m, std::mt19937& rng) {
   q.accel.assign(a.begin(), a.end());
   V e{u(rng), u(rng), u(rng)};
   if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
-  if (m.platform.kind == PlatformKind::nacelle)
-    for (int k = 0; k < 3; ++k) e[k] = to_double(m.platform.nacelle.axis[k]);
+  if (m.turns_about_axis())
+    for (int k = 0; k < 3; ++k) e[k] = to_double(m.turning_axis()[k]);
   const double n = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
   for (double& c : e) c /= n;
   const double th = 0.15 * u(rng), thd = 2 * u(rng), thdd = 20 * u(rng);
@@ -136,8 +136,8 @@ inline Motion random_motion(const Model& m, std::mt19937& rng) {
     for (int k = 0; k < 3; ++k) q.twist.push_back(m.planar() ? thd * e[k] : 2 * u(rng));
     for (int k = 0; k < 3; ++k) q.accel.push_back(m.planar() ? thdd * e[k] : 20 * u(rng));
   }
-  if (m.platform.kind == PlatformKind::nacelle) {
-    const V x = apply(Q, m.home.x), t_dir = cross(e, x);
+  if (m.turns_about_axis()) {  // the nacelle's x, or a tool's t
+    const V x = apply(Q, m.turning_home()), t_dir = cross(e, x);
     for (int k = 0; k < 3; ++k) q.pose.push_back(x[k]);
     for (int k = 0; k < 3; ++k) q.twist.push_back(thd * t_dir[k]);
     for (int k = 0; k < 3; ++k) q.accel.push_back(thdd * t_dir[k] - thd * thd * x[k]);
@@ -153,8 +153,8 @@ inline Motion perturbed(const Model& m, Motion q, double dist, double angle) {
   for (int c = 0; c < 3; ++c) q.pose[c] += dist * u[c] / n;
   V e{-0.2, 0.7, 0.68};
   if (m.planar()) e = {0, 0, 0}, e[m.plane_axis] = 1;
-  if (m.platform.kind == PlatformKind::nacelle)
-    for (int c = 0; c < 3; ++c) e[c] = to_double(m.platform.nacelle.axis[c]);
+  if (m.turns_about_axis())
+    for (int c = 0; c < 3; ++c) e[c] = to_double(m.turning_axis()[c]);
   const double ne = std::sqrt(dot(e, e));
   for (double& c : e) c /= ne;
   const M Q = rotation(e, angle);
@@ -163,7 +163,7 @@ inline Motion perturbed(const Model& m, Motion q, double dist, double angle) {
       const V col = apply(Q, {q.pose[3 + j], q.pose[6 + j], q.pose[9 + j]});
       for (int i = 0; i < 3; ++i) q.pose[3 + 3 * i + j] = col[i];
     }
-  if (m.platform.kind == PlatformKind::nacelle) {
+  if (m.turns_about_axis()) {
     const V x = apply(Q, {q.pose[3], q.pose[4], q.pose[5]});
     for (int c = 0; c < 3; ++c) q.pose[3 + c] = x[c];
   }
@@ -226,8 +226,12 @@ inline std::vector<JointReading> joint_readings(const Model& m) {
   for (const auto& a : L.actuators()) {
     JointReading r;
     r.angle = a.mobility == "joint";
-    r.s_offset = L.state_offset(a.element + (r.angle ? ".x" : ".d"));
-    r.rate_offset = L.rate_offset(a.element + (r.angle ? ".x_dot" : ".d_dot"));
+    // a cardan motor's angle is the tool's: t = cos q t_home + sin q (z x t_home)
+    bool cardan = false;
+    for (const auto& l : m.legs)
+      for (const auto& e : l.elements) cardan = cardan || (e.name == a.element && e.cardan);
+    r.s_offset = cardan ? L.state_offset("platform.t") : L.state_offset(a.element + (r.angle ? ".x" : ".d"));
+    r.rate_offset = cardan ? L.rate_offset("platform.t_dot") : L.rate_offset(a.element + (r.angle ? ".x_dot" : ".d_dot"));
     for (const auto& l : m.legs)
       for (const auto& e : l.elements)
         if (e.name == a.element) {

@@ -133,8 +133,14 @@ TEST_CASE("identify recovers the base parameters of every robot from its own tor
                                            write_csv(dir / "check.csv", pb, check, false, 0.0, 2u), false);
     REQUIRE(exact.fit.estimate.size() == beta.size());
     double worst = 0;
-    for (size_t i = 0; i < beta.size(); ++i)
-      worst = std::max(worst, std::fabs(exact.fit.estimate[i] - beta[i]) / std::max(std::fabs(beta[i]), 1e-6));
+    size_t worst_i = 0;
+    for (size_t i = 0; i < beta.size(); ++i) {
+      // a parameter that is 0 at the defaults (a first moment across an arm) is judged
+      // against 1e-5 (10 g mm, or kg m^2): its estimate's error is rounding, ~1e-14
+      const double e = std::fabs(exact.fit.estimate[i] - beta[i]) / std::max(std::fabs(beta[i]), 1e-5);
+      if (e > worst) worst = e, worst_i = i;
+    }
+    INFO("worst: " << pb.base[worst_i].name << " = " << beta[worst_i]);
     CHECK(worst < 1e-8);
     REQUIRE(exact.validation);
     for (double r : exact.validation->rms_rel) CHECK(r < 1e-8);

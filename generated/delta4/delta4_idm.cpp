@@ -15,10 +15,61 @@ namespace kedyn::delta4 {
 namespace {
 // sign(v) with sign(0) = 0, for Coulomb friction.
 inline double kd_sign(double v) noexcept { return static_cast<double>((v > 0.0) - (v < 0.0)); }
+// x = -A^-1 b by LU with partial pivoting, fixed size (the loops unroll).
+// Returns false, x untouched, when A with unit-norm columns has |det| < threshold.
+template <int n>
+inline bool kd_lu_solve(double (&A)[n][n], double (&b)[n], double* x) noexcept {
+  double scale2 = 1.0;  // prod_c |a_c|^2
+  for (int c = 0; c < n; ++c) {
+    double s = A[0][c] * A[0][c];
+    for (int r = 1; r < n; ++r) s += A[r][c] * A[r][c];
+    scale2 *= s;
+  }
+  double det = 1.0;
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int r = k + 1; r < n; ++r)
+      if (std::fabs(A[r][k]) > std::fabs(A[p][k])) p = r;
+    if (p != k) {
+      for (int c = k; c < n; ++c) {
+        const double t = A[k][c];
+        A[k][c] = A[p][c];
+        A[p][c] = t;
+      }
+      const double t = b[k];
+      b[k] = b[p];
+      b[p] = t;
+    }
+    if (A[k][k] == 0.0) return false;
+    det *= A[k][k];
+    const double inv = 1.0 / A[k][k];
+    A[k][k] = inv;
+    for (int r = k + 1; r < n; ++r) {
+      const double l = A[r][k] * inv;
+      for (int c = k + 1; c < n; ++c) A[r][c] -= l * A[k][c];
+      b[r] -= l * b[k];
+    }
+  }
+  if (!(det * det >= 1e-18 * scale2)) return false;
+  double y[n];
+  for (int i = n - 1; i >= 0; --i) {
+    double s = b[i];
+    for (int c = i + 1; c < n; ++c) s -= A[i][c] * y[c];
+    y[i] = s * A[i][i];
+  }
+  for (int i = 0; i < n; ++i) x[i] = -y[i];
+  return true;
+}
 // A non-ok status writes zeros, never NaN or Inf.
 inline Status kd_fail(double* out, int n, Status status) noexcept {
   for (int k = 0; k < n; ++k) out[k] = 0.0;
   return status;
+}
+// from_joints' joint points: P, P_dot, P_ddot of each leg.
+constexpr int kd_n_joint_points = 36;
+// from_joints' non-ok return: s, sd and sdd zeroed.
+inline Status kd_fail_state(double* s, double* sd, double* sdd, Status status) noexcept {
+  return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, status)));
 }
 // The C ABI's prepared array as a Prepared (NULL: prepare() of the defaults).
 inline Prepared kd_prepared(const double* a) noexcept {
@@ -246,8 +297,8 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t8 = p.lp * p.lp;
   const double t9 = acc_S_a1_x * p.ma;
@@ -407,6 +458,7 @@ void check_state(const double* s, const double* sd, const Params& p, double* res
   const double p_z = s[24];
   const double t_tool_x = s[25];
   const double t_tool_y = s[26];
+  const double t_tool_z = s[27];
   const double xd_p1_x = sd[0];
   const double xd_p1_y = sd[1];
   const double xd_p1_z = sd[2];
@@ -434,6 +486,7 @@ void check_state(const double* s, const double* sd, const Params& p, double* res
   const double v_z = sd[24];
   const double td_tool_x = sd[25];
   const double td_tool_y = sd[26];
+  const double td_tool_z = sd[27];
   // --- residuals of the measured state ---
   const double res_p1_unit = x_p1_y * x_p1_y + x_p1_x * x_p1_x + x_p1_z * x_p1_z - 1.0;
   const double res_p1_x_dot = x_p1_z * xd_p1_z + x_p1_y * xd_p1_y + x_p1_x * xd_p1_x;
@@ -477,8 +530,8 @@ void check_state(const double* s, const double* sd, const Params& p, double* res
   const double res_leg4_closure_dot_x = -(xd_s4_x * d_s4 - v_x + x_s4_x * dd_s4);
   const double res_leg4_closure_dot_y = -(x_s4_y * dd_s4 - v_y + xd_s4_y * d_s4);
   const double res_leg4_closure_dot_z = v_z - (x_s4_z * dd_s4 + xd_s4_z * d_s4);
-  const double res_platform_t_unit = t_tool_x * t_tool_x + t_tool_y * t_tool_y - 1.0;
-  const double res_platform_t_dot = t_tool_y * td_tool_y + t_tool_x * td_tool_x;
+  const double res_platform_t_unit = t_tool_x * t_tool_x + t_tool_y * t_tool_y + t_tool_z * t_tool_z - 1.0;
+  const double res_platform_t_dot = t_tool_y * td_tool_y + t_tool_x * td_tool_x + t_tool_z * td_tool_z;
   // --- outputs ---
   residual[0] = res_p1_unit;  // p1.unit
   residual[1] = res_p1_x_dot;  // p1.x_dot
@@ -525,7 +578,9 @@ void check_state(const double* s, const double* sd, const Params& p, double* res
   residual[42] = res_leg4_closure_dot_y;  // leg4.closure_dot_y
   residual[43] = res_leg4_closure_dot_z;  // leg4.closure_dot_z
   residual[44] = res_platform_t_unit;  // platform.t.unit
-  residual[45] = res_platform_t_dot;  // platform.t_dot
+  residual[45] = t_tool_z;  // platform.t.axis
+  residual[46] = res_platform_t_dot;  // platform.t_dot
+  residual[47] = td_tool_z;  // platform.t_dot.axis
 }
 
 Status fdm(const double* s, const double* sd, const double* gamma, const Params& p, double* xdd) noexcept {
@@ -638,8 +693,8 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double t7 = x_s4_z * x_s4_z;
-  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t8 = x_p1_x * p.lp;
@@ -1354,8 +1409,8 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double a_rel_leg1_x = a_x + xd2_p1 * (x_p1_x * p.lp);
@@ -1633,8 +1688,8 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t8 = p.lp * p.lp;
   const double t9 = acc_S_a1_x * p.ma;
@@ -1885,8 +1940,8 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double t7 = x_s4_z * x_s4_z;
-  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t8 = x_p1_x * p.lp;
@@ -2569,8 +2624,8 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- Jacobian: q_dot = J X_dot, row i = (C_i^T x_n / kappa)^T (eq. 37-43) ---
   const double inv_kappa_leg1 = 1.0 / kappa_leg1;
   const double J_p1_tau_v_x = x_a1_x * inv_kappa_leg1;
@@ -2723,8 +2778,9 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   const double kappa_hat_leg3 = x_a3_z * y_p3_z - (0.866025403784439 * (x_p3_z * x_a3_y) + 0.5 * (x_p3_z * x_a3_x));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!(1.0 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  const double xt_s4 = t_tool_y * x_s4_y + x_s4_z * t_tool_z + t_tool_x * x_s4_x;
+  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   const double t28 = (x_a1_z * v_z + x_a1_y * v_y - t7 * v_x) / t27;
   const double inv_d_a1 = 1.0 / p.la;
   const double xd_a1_x = inv_d_a1 * (v_x + t8 * t28);
@@ -2901,6 +2957,699 @@ Status from_pose(const double* pose, const double* twist, const double* accel, c
   sdd[26] = tdd_tool_y;  // platform.t_ddot[1]
   sdd[27] = tdd_tool_z;  // platform.t_ddot[2]
   return Status::ok;
+}
+
+static Status fj_joint_points(const double* q, const double* qd, const double* qdd, const Params& p,
+                              double* joint_points) noexcept {
+  // --- inputs ---
+  const double q_p1 = q[0];
+  const double q_p2 = q[1];
+  const double q_p3 = q[2];
+  const double q_s4 = q[3];
+  const double qd_p1 = qd[0];
+  const double qd_p2 = qd[1];
+  const double qd_p3 = qd[2];
+  const double qd_s4 = qd[3];
+  const double qdd_p1 = qdd[0];
+  const double qdd_p2 = qdd[1];
+  const double qdd_p3 = qdd[2];
+  const double qdd_s4 = qdd[3];
+  // --- joint points P of the joint coordinates q: a revolute's x = cos q zero + sin q (z x zero) ---
+  const double cos_q_p1 = std::cos(q_p1);
+  const double sin_q_p1 = std::sin(q_p1);
+  const double x_p1_x = cos_q_p1 * 0.979844334099767 - sin_q_p1 * 0.19976256138872517;
+  const double t0 = cos_q_p1 * 0.19976256138872517 + sin_q_p1 * 0.979844334099767;
+  const double t1 = x_p1_x * p.lp;
+  const double P_leg1_x = t1 + 0.2;
+  const double t2 = t0 * p.lp;
+  const double P_leg1_z = -t2;
+  const double Pd_leg1_x = -(t2 * qd_p1);
+  const double Pd_leg1_z = -(t1 * qd_p1);
+  const double t3 = p.lp * (qd_p1 * qd_p1);
+  const double Pdd_leg1_x = -(x_p1_x * t3 + t2 * qdd_p1);
+  const double Pdd_leg1_z = t0 * t3 - t1 * qdd_p1;
+  const double cos_q_p2 = std::cos(q_p2);
+  const double sin_q_p2 = std::sin(q_p2);
+  const double x_p2_x = sin_q_p2 * 0.09988128069436292 - cos_q_p2 * 0.4899221670498834;
+  const double x_p2_y = cos_q_p2 * 0.8485700850846453 - sin_q_p2 * 0.1729994528876851;
+  const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
+  const double t4 = p.lp * x_p2_x;
+  const double P_leg2_x = t4 - 0.1;
+  const double t5 = p.lp * x_p2_y;
+  const double P_leg2_y = t5 + 0.173205080756888;
+  const double t6 = p.lp * (sin_q_p2 * 0.9798443340997675 + cos_q_p2 * 0.19976256138872583);
+  const double P_leg2_z = -t6;
+  const double t7 = t6 * qd_p2;
+  const double Pd_leg2_x = 0.5 * t7;
+  const double Pd_leg2_y = -(0.866025403784439 * t7);
+  const double t8 = p.lp * y_p2_z;
+  const double Pd_leg2_z = qd_p2 * t8;
+  const double t9 = t6 * qdd_p2;
+  const double t10 = qd_p2 * qd_p2;
+  const double Pdd_leg2_x = 0.5 * t9 - t4 * t10;
+  const double Pdd_leg2_y = -(t5 * t10 + 0.866025403784439 * t9);
+  const double Pdd_leg2_z = t6 * t10 + t8 * qdd_p2;
+  const double cos_q_p3 = std::cos(q_p3);
+  const double sin_q_p3 = std::sin(q_p3);
+  const double x_p3_x = 0.09988128069436292 * sin_q_p3 - 0.4899221670498834 * cos_q_p3;
+  const double x_p3_y = 0.1729994528876851 * sin_q_p3 - 0.8485700850846453 * cos_q_p3;
+  const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
+  const double t11 = p.lp * x_p3_x;
+  const double P_leg3_x = t11 - 0.1;
+  const double t12 = p.lp * x_p3_y;
+  const double P_leg3_y = t12 - 0.173205080756888;
+  const double t13 = p.lp * (0.9798443340997675 * sin_q_p3 + 0.19976256138872583 * cos_q_p3);
+  const double P_leg3_z = -t13;
+  const double t14 = t13 * qd_p3;
+  const double Pd_leg3_x = 0.5 * t14;
+  const double Pd_leg3_y = 0.866025403784439 * t14;
+  const double t15 = p.lp * y_p3_z;
+  const double Pd_leg3_z = qd_p3 * t15;
+  const double t16 = qd_p3 * qd_p3;
+  const double t17 = t13 * qdd_p3;
+  const double Pdd_leg3_x = 0.5 * t17 - t11 * t16;
+  const double Pdd_leg3_y = 0.866025403784439 * t17 - t12 * t16;
+  const double Pdd_leg3_z = t13 * t16 + t15 * qdd_p3;
+  const double cos_q_s4 = std::cos(q_s4);
+  const double sin_q_s4 = std::sin(q_s4);
+  const double Pd_leg4_x = -(sin_q_s4 * qd_s4);
+  const double Pd_leg4_y = cos_q_s4 * qd_s4;
+  const double t18 = qd_s4 * qd_s4;
+  const double Pdd_leg4_x = -(cos_q_s4 * t18 + sin_q_s4 * qdd_s4);
+  const double Pdd_leg4_y = cos_q_s4 * qdd_s4 - sin_q_s4 * t18;
+  // --- outputs ---
+  joint_points[0] = P_leg1_x;  // leg leg1 P_x
+  joint_points[1] = 0.0;  // leg leg1 P_y
+  joint_points[2] = P_leg1_z;  // leg leg1 P_z
+  joint_points[3] = Pd_leg1_x;  // leg leg1 P_dot_x
+  joint_points[4] = 0.0;  // leg leg1 P_dot_y
+  joint_points[5] = Pd_leg1_z;  // leg leg1 P_dot_z
+  joint_points[6] = Pdd_leg1_x;  // leg leg1 P_ddot_x
+  joint_points[7] = 0.0;  // leg leg1 P_ddot_y
+  joint_points[8] = Pdd_leg1_z;  // leg leg1 P_ddot_z
+  joint_points[9] = P_leg2_x;  // leg leg2 P_x
+  joint_points[10] = P_leg2_y;  // leg leg2 P_y
+  joint_points[11] = P_leg2_z;  // leg leg2 P_z
+  joint_points[12] = Pd_leg2_x;  // leg leg2 P_dot_x
+  joint_points[13] = Pd_leg2_y;  // leg leg2 P_dot_y
+  joint_points[14] = Pd_leg2_z;  // leg leg2 P_dot_z
+  joint_points[15] = Pdd_leg2_x;  // leg leg2 P_ddot_x
+  joint_points[16] = Pdd_leg2_y;  // leg leg2 P_ddot_y
+  joint_points[17] = Pdd_leg2_z;  // leg leg2 P_ddot_z
+  joint_points[18] = P_leg3_x;  // leg leg3 P_x
+  joint_points[19] = P_leg3_y;  // leg leg3 P_y
+  joint_points[20] = P_leg3_z;  // leg leg3 P_z
+  joint_points[21] = Pd_leg3_x;  // leg leg3 P_dot_x
+  joint_points[22] = Pd_leg3_y;  // leg leg3 P_dot_y
+  joint_points[23] = Pd_leg3_z;  // leg leg3 P_dot_z
+  joint_points[24] = Pdd_leg3_x;  // leg leg3 P_ddot_x
+  joint_points[25] = Pdd_leg3_y;  // leg leg3 P_ddot_y
+  joint_points[26] = Pdd_leg3_z;  // leg leg3 P_ddot_z
+  joint_points[27] = cos_q_s4;  // leg leg4 P_x
+  joint_points[28] = sin_q_s4;  // leg leg4 P_y
+  joint_points[29] = 0.0;  // leg leg4 P_z
+  joint_points[30] = Pd_leg4_x;  // leg leg4 P_dot_x
+  joint_points[31] = Pd_leg4_y;  // leg leg4 P_dot_y
+  joint_points[32] = 0.0;  // leg leg4 P_dot_z
+  joint_points[33] = Pdd_leg4_x;  // leg leg4 P_ddot_x
+  joint_points[34] = Pdd_leg4_y;  // leg leg4 P_ddot_y
+  joint_points[35] = 0.0;  // leg leg4 P_ddot_z
+  return Status::ok;
+}
+
+static void fj_guess(const double* s, const Params& p, double* guess) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = s[22];
+  const double p_y = s[23];
+  const double p_z = s[24];
+  const double t_tool_x = s[25];
+  const double t_tool_y = s[26];
+  const double t_tool_z = s[27];
+  // --- outputs ---
+  guess[0] = p_x;  // p_x
+  guess[1] = p_y;  // p_y
+  guess[2] = p_z;  // p_z
+  guess[3] = t_tool_x;  // t_tool_x
+  guess[4] = t_tool_y;  // t_tool_y
+  guess[5] = t_tool_z;  // t_tool_z
+}
+
+static void fj_closure(const double* pose, const double* q, const double* joint_points, const Params& p,
+                       double* K, double* rho) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double t_tool_x = pose[3];
+  const double t_tool_y = pose[4];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double P_leg4_x = joint_points[27];
+  const double P_leg4_y = joint_points[28];
+  // --- closures rho = (|B - P|^2 - l^2) / (2 l^2) and their Jacobian K ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg2_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double rho_leg1 = inv_l2_leg1 * (w_leg1_z * w_leg1_z + w_leg1_x * w_leg1_x + w_leg1_y * w_leg1_y) * 0.5 - 0.5;
+  const double K_leg1_v_x = w_leg1_x * inv_l2_leg1;
+  const double K_leg1_v_y = w_leg1_y * inv_l2_leg1;
+  const double K_leg1_v_z = w_leg1_z * inv_l2_leg1;
+  const double rho_leg2 = 0.5 * (inv_l2_leg1 * (w_leg2_z * w_leg2_z + w_leg2_y * w_leg2_y + w_leg2_x * w_leg2_x)) - 0.5;
+  const double K_leg2_v_x = w_leg2_x * inv_l2_leg1;
+  const double K_leg2_v_y = w_leg2_y * inv_l2_leg1;
+  const double K_leg2_v_z = w_leg2_z * inv_l2_leg1;
+  const double rho_leg3 = 0.5 * (inv_l2_leg1 * (w_leg3_z * w_leg3_z + w_leg3_x * w_leg3_x + w_leg3_y * w_leg3_y)) - 0.5;
+  const double K_leg3_v_x = w_leg3_x * inv_l2_leg1;
+  const double K_leg3_v_y = w_leg3_y * inv_l2_leg1;
+  const double K_leg3_v_z = w_leg3_z * inv_l2_leg1;
+  const double rho_leg4 = t_tool_y * P_leg4_x - t_tool_x * P_leg4_y;
+  // --- outputs ---
+  K[0] = K_leg1_v_x;  // closure of p1 / d v_x
+  K[1] = K_leg1_v_y;  // closure of p1 / d v_y
+  K[2] = K_leg1_v_z;  // closure of p1 / d v_z
+  K[3] = 0.0;  // closure of p1 / d psi_dot
+  K[4] = K_leg2_v_x;  // closure of p2 / d v_x
+  K[5] = K_leg2_v_y;  // closure of p2 / d v_y
+  K[6] = K_leg2_v_z;  // closure of p2 / d v_z
+  K[7] = 0.0;  // closure of p2 / d psi_dot
+  K[8] = K_leg3_v_x;  // closure of p3 / d v_x
+  K[9] = K_leg3_v_y;  // closure of p3 / d v_y
+  K[10] = K_leg3_v_z;  // closure of p3 / d v_z
+  K[11] = 0.0;  // closure of p3 / d psi_dot
+  K[12] = 0.0;  // closure of s4 / d v_x
+  K[13] = 0.0;  // closure of s4 / d v_y
+  K[14] = 0.0;  // closure of s4 / d v_z
+  K[15] = 1.0;  // closure of s4 / d psi_dot
+  rho[0] = rho_leg1;  // closure of p1
+  rho[1] = rho_leg2;  // closure of p2
+  rho[2] = rho_leg3;  // closure of p3
+  rho[3] = rho_leg4;  // closure of s4
+}
+
+static void fj_update(const double* pose, const double* delta, const Params& p, double* pose_next) noexcept {
+  (void)p;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double t_tool_x = pose[3];
+  const double t_tool_y = pose[4];
+  const double t_tool_z = pose[5];
+  const double delta_v_x = delta[0];
+  const double delta_v_y = delta[1];
+  const double delta_v_z = delta[2];
+  const double delta_psi_dot = delta[3];
+  // --- Newton update: p + delta_v; R turned by Cayley(delta_omega), x about z ---
+  const double t0 = delta_psi_dot * delta_psi_dot;
+  const double inv_1_h2 = 4.0 / (t0 + 4.0);
+  const double t1 = t0 - 4.0;
+  // --- outputs ---
+  pose_next[0] = p_x + delta_v_x;  // p_x
+  pose_next[1] = p_y + delta_v_y;  // p_y
+  pose_next[2] = p_z + delta_v_z;  // p_z
+  pose_next[3] = -(inv_1_h2 * (t_tool_x * t1) * 0.25 + inv_1_h2 * (delta_psi_dot * t_tool_y));  // t_tool_x
+  pose_next[4] = inv_1_h2 * (delta_psi_dot * t_tool_x) - 0.25 * (inv_1_h2 * (t1 * t_tool_y));  // t_tool_y
+  pose_next[5] = -(0.25 * (inv_1_h2 * (t1 * t_tool_z)));  // t_tool_z
+}
+
+static void fj_velocity(const double* pose, const double* q, const double* qd, const double* joint_points,
+                        const Params& p, double* b) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double qd_s4 = qd[3];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  // --- velocity equations K X_dot + b = 0 ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg2_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double b_v_leg1 = -(inv_l2_leg1 * (w_leg1_x * Pd_leg1_x + w_leg1_y * Pd_leg1_y + w_leg1_z * Pd_leg1_z));
+  const double b_v_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pd_leg2_y + w_leg2_z * Pd_leg2_z + w_leg2_x * Pd_leg2_x));
+  const double b_v_leg3 = -(inv_l2_leg1 * (w_leg3_z * Pd_leg3_z + w_leg3_x * Pd_leg3_x + w_leg3_y * Pd_leg3_y));
+  // --- outputs ---
+  b[0] = b_v_leg1;  // closure of p1
+  b[1] = b_v_leg2;  // closure of p2
+  b[2] = b_v_leg3;  // closure of p3
+  b[3] = -qd_s4;  // closure of s4
+}
+
+static void fj_acceleration(const double* pose, const double* q, const double* qd, const double* qdd,
+                            const double* joint_points, const double* xdot, const Params& p,
+                            double* b) noexcept {
+  (void)q;
+  (void)qd;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double qdd_s4 = qdd[3];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double Pd_leg1_x = joint_points[3];
+  const double Pd_leg1_y = joint_points[4];
+  const double Pd_leg1_z = joint_points[5];
+  const double Pdd_leg1_x = joint_points[6];
+  const double Pdd_leg1_y = joint_points[7];
+  const double Pdd_leg1_z = joint_points[8];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double Pd_leg2_x = joint_points[12];
+  const double Pd_leg2_y = joint_points[13];
+  const double Pd_leg2_z = joint_points[14];
+  const double Pdd_leg2_x = joint_points[15];
+  const double Pdd_leg2_y = joint_points[16];
+  const double Pdd_leg2_z = joint_points[17];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double Pd_leg3_x = joint_points[21];
+  const double Pd_leg3_y = joint_points[22];
+  const double Pd_leg3_z = joint_points[23];
+  const double Pdd_leg3_x = joint_points[24];
+  const double Pdd_leg3_y = joint_points[25];
+  const double Pdd_leg3_z = joint_points[26];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  // --- acceleration equations K X_ddot + b = 0 ---
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double w_leg1_x = tip_leg1_x - P_leg1_x;
+  const double w_leg1_y = p_y - P_leg1_y;
+  const double w_leg1_z = p_z - P_leg1_z;
+  const double w_leg2_x = tip_leg2_x - P_leg2_x;
+  const double w_leg2_y = tip_leg2_y - P_leg2_y;
+  const double w_leg2_z = p_z - P_leg2_z;
+  const double w_leg3_x = tip_leg2_x - P_leg3_x;
+  const double w_leg3_y = tip_leg3_y - P_leg3_y;
+  const double w_leg3_z = p_z - P_leg3_z;
+  const double inv_l2_leg1 = 1.0 / (p.la * p.la);
+  const double w_dot_leg1_x = X_dot_v_x - Pd_leg1_x;
+  const double w_dot_leg1_y = X_dot_v_y - Pd_leg1_y;
+  const double w_dot_leg1_z = X_dot_v_z - Pd_leg1_z;
+  const double b_a_leg1 = inv_l2_leg1 * (w_dot_leg1_z * w_dot_leg1_z + w_dot_leg1_x * w_dot_leg1_x - w_leg1_y * Pdd_leg1_y - w_leg1_z * Pdd_leg1_z - w_leg1_x * Pdd_leg1_x + w_dot_leg1_y * w_dot_leg1_y);
+  const double w_dot_leg2_x = X_dot_v_x - Pd_leg2_x;
+  const double w_dot_leg2_y = X_dot_v_y - Pd_leg2_y;
+  const double w_dot_leg2_z = X_dot_v_z - Pd_leg2_z;
+  const double b_a_leg2 = -(inv_l2_leg1 * (w_leg2_y * Pdd_leg2_y + w_leg2_x * Pdd_leg2_x - w_dot_leg2_x * w_dot_leg2_x - w_dot_leg2_y * w_dot_leg2_y - w_dot_leg2_z * w_dot_leg2_z + w_leg2_z * Pdd_leg2_z));
+  const double w_dot_leg3_x = X_dot_v_x - Pd_leg3_x;
+  const double w_dot_leg3_y = X_dot_v_y - Pd_leg3_y;
+  const double w_dot_leg3_z = X_dot_v_z - Pd_leg3_z;
+  const double b_a_leg3 = inv_l2_leg1 * (w_dot_leg3_x * w_dot_leg3_x - w_leg3_z * Pdd_leg3_z - w_leg3_y * Pdd_leg3_y + w_dot_leg3_z * w_dot_leg3_z + w_dot_leg3_y * w_dot_leg3_y - w_leg3_x * Pdd_leg3_x);
+  // --- outputs ---
+  b[0] = b_a_leg1;  // closure of p1
+  b[1] = b_a_leg2;  // closure of p2
+  b[2] = b_a_leg3;  // closure of p3
+  b[3] = -qdd_s4;  // closure of s4
+}
+
+static Status fj_finish(const double* pose, const double* q, const double* joint_points, const double* xdot,
+                        const double* xddot, const Params& p, double* s, double* sd, double* sdd) noexcept {
+  (void)q;
+  // --- inputs ---
+  const double p_x = pose[0];
+  const double p_y = pose[1];
+  const double p_z = pose[2];
+  const double t_tool_x = pose[3];
+  const double t_tool_y = pose[4];
+  const double t_tool_z = pose[5];
+  const double P_leg1_x = joint_points[0];
+  const double P_leg1_y = joint_points[1];
+  const double P_leg1_z = joint_points[2];
+  const double P_leg2_x = joint_points[9];
+  const double P_leg2_y = joint_points[10];
+  const double P_leg2_z = joint_points[11];
+  const double P_leg3_x = joint_points[18];
+  const double P_leg3_y = joint_points[19];
+  const double P_leg3_z = joint_points[20];
+  const double X_dot_v_x = xdot[0];
+  const double X_dot_v_y = xdot[1];
+  const double X_dot_v_z = xdot[2];
+  const double X_dot_psi_dot = xdot[3];
+  const double X_ddot_v_x = xddot[0];
+  const double X_ddot_v_y = xddot[1];
+  const double X_ddot_v_z = xddot[2];
+  const double X_ddot_psi_dot = xddot[3];
+  // --- every element from the joint points, then the rates and accelerations by projection on x_n (eq. 37-46, 33) ---
+  const double td_tool_x = -(t_tool_y * X_dot_psi_dot);
+  const double td_tool_y = X_dot_psi_dot * t_tool_x;
+  const double t0 = X_dot_psi_dot * X_dot_psi_dot;
+  const double tdd_tool_x = -(t_tool_y * X_ddot_psi_dot + t_tool_x * t0);
+  const double tdd_tool_y = t_tool_x * X_ddot_psi_dot - t_tool_y * t0;
+  const double tip_leg1_x = 0.05 + p_x;
+  const double tip_leg2_x = p_x - 0.025;
+  const double tip_leg2_y = p_y + 0.0433012701892219;
+  const double tip_leg3_y = p_y - 0.0433012701892219;
+  const double tip_leg4_z = p_z + 0.03;
+  const double arm_leg1_x = P_leg1_x - 0.2;
+  const double x_p1_x = arm_leg1_x / p.lp;
+  const double x_p1_y = P_leg1_y / p.lp;
+  const double x_p1_z = P_leg1_z / p.lp;
+  const double t1 = (P_leg1_x - tip_leg1_x) / p.la;
+  const double x_a1_x = -t1;
+  const double x_a1_y = (p_y - P_leg1_y) / p.la;
+  const double x_a1_z = (p_z - P_leg1_z) / p.la;
+  const double arm_leg2_x = P_leg2_x + 0.1;
+  const double arm_leg2_y = P_leg2_y - 0.173205080756888;
+  const double x_p2_x = arm_leg2_x / p.lp;
+  const double x_p2_y = arm_leg2_y / p.lp;
+  const double x_p2_z = P_leg2_z / p.lp;
+  const double t2 = (P_leg2_x - tip_leg2_x) / p.la;
+  const double x_a2_x = -t2;
+  const double t3 = (P_leg2_y - tip_leg2_y) / p.la;
+  const double x_a2_y = -t3;
+  const double x_a2_z = (p_z - P_leg2_z) / p.la;
+  const double arm_leg3_x = 0.1 + P_leg3_x;
+  const double arm_leg3_y = 0.173205080756888 + P_leg3_y;
+  const double x_p3_x = arm_leg3_x / p.lp;
+  const double x_p3_y = arm_leg3_y / p.lp;
+  const double x_p3_z = P_leg3_z / p.lp;
+  const double t4 = (P_leg3_x - tip_leg2_x) / p.la;
+  const double x_a3_x = -t4;
+  const double t5 = (P_leg3_y - tip_leg3_y) / p.la;
+  const double x_a3_y = -t5;
+  const double x_a3_z = (p_z - P_leg3_z) / p.la;
+  const double w_ik_leg4_z = tip_leg4_z + 0.02;
+  const double w2_ik_leg4 = p_x * p_x + p_y * p_y + w_ik_leg4_z * w_ik_leg4_z;
+  if (!(w2_ik_leg4 >= 1e-30)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::unreachable)));  // leg leg4: its tip is on its base
+  const double d_s4 = std::sqrt(w2_ik_leg4);
+  const double x_s4_x = p_x / d_s4;
+  const double x_s4_y = p_y / d_s4;
+  const double x_s4_z = w_ik_leg4_z / d_s4;
+  const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
+  const double y_p3_z = x_p3_y * 0.866025403784439 + x_p3_x * 0.5;
+  const double t6 = x_p1_x * x_a1_z + x_p1_z * t1;
+  const double t7 = p.lp * t6;
+  if (!(t6 * t6 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_a2_z * y_p2_z + 0.5 * (x_p2_z * t2) - 0.866025403784439 * (x_p2_z * t3);
+  const double kappa_leg2 = p.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = 0.866025403784439 * (x_p3_z * t5) + 0.5 * (x_p3_z * t4) + x_a3_z * y_p3_z;
+  const double kappa_leg3 = p.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  const double xt_s4 = t_tool_y * x_s4_y + x_s4_z * t_tool_z + t_tool_x * x_s4_x;
+  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(s, n_state, kd_fail(sd, n_rate, kd_fail(sdd, n_rate, Status::leg_singular)));  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  const double t8 = (x_a1_y * X_dot_v_y - t1 * X_dot_v_x + x_a1_z * X_dot_v_z) / t7;
+  const double inv_d_a1 = 1.0 / p.la;
+  const double t9 = p.lp * x_p1_z;
+  const double xd_a1_x = inv_d_a1 * (X_dot_v_x + t8 * t9);
+  const double xd_a1_y = X_dot_v_y * inv_d_a1;
+  const double t10 = p.lp * x_p1_x;
+  const double xd_a1_z = inv_d_a1 * (X_dot_v_z - t8 * t10);
+  const double t11 = x_p1_z * t8;
+  const double xd_p1_x = -t11;
+  const double xd_p1_z = x_p1_x * t8;
+  const double u_leg2 = (x_a2_z * X_dot_v_z - (t3 * X_dot_v_y + t2 * X_dot_v_x)) / kappa_leg2;
+  const double t12 = X_dot_v_x * 2.0;
+  const double t13 = p.lp * x_p2_z;
+  const double t14 = u_leg2 * t13;
+  const double xd_a2_x = 0.5 * (inv_d_a1 * (t12 + t14));
+  const double xd_a2_y = xd_a1_y - 0.866025403784439 * (inv_d_a1 * t14);
+  const double t15 = p.lp * y_p2_z;
+  const double t16 = inv_d_a1 * (u_leg2 * t15 - X_dot_v_z);
+  const double xd_a2_z = -t16;
+  const double t17 = x_p2_z * u_leg2;
+  const double t18 = 0.5 * t17;
+  const double xd_p2_x = -t18;
+  const double xd_p2_y = 0.866025403784439 * t17;
+  const double xd_p2_z = y_p2_z * u_leg2;
+  const double u_leg3 = (x_a3_z * X_dot_v_z - (t4 * X_dot_v_x + t5 * X_dot_v_y)) / kappa_leg3;
+  const double t19 = p.lp * x_p3_z;
+  const double t20 = u_leg3 * t19;
+  const double xd_a3_x = 0.5 * (inv_d_a1 * (t12 + t20));
+  const double xd_a3_y = xd_a1_y + 0.866025403784439 * (inv_d_a1 * t20);
+  const double t21 = p.lp * y_p3_z;
+  const double t22 = inv_d_a1 * (u_leg3 * t21 - X_dot_v_z);
+  const double xd_a3_z = -t22;
+  const double t23 = x_p3_z * u_leg3;
+  const double t24 = 0.5 * t23;
+  const double xd_p3_x = -t24;
+  const double t25 = 0.866025403784439 * t23;
+  const double xd_p3_y = -t25;
+  const double xd_p3_z = y_p3_z * u_leg3;
+  const double u_leg4 = x_s4_z * X_dot_v_z + x_s4_x * X_dot_v_x + x_s4_y * X_dot_v_y;
+  const double inv_d_s4 = 1.0 / d_s4;
+  const double t26 = inv_d_s4 * (x_s4_x * u_leg4 - X_dot_v_x);
+  const double xd_s4_x = -t26;
+  const double t27 = inv_d_s4 * (x_s4_y * u_leg4 - X_dot_v_y);
+  const double xd_s4_y = -t27;
+  const double t28 = inv_d_s4 * (x_s4_z * u_leg4 - X_dot_v_z);
+  const double xd_s4_z = -t28;
+  const double xd2_p1 = t11 * t11 + xd_p1_z * xd_p1_z;
+  const double a_rel_leg1_x = X_ddot_v_x + t10 * xd2_p1;
+  const double a_rel_leg1_y = xd2_p1 * (p.lp * x_p1_y) + X_ddot_v_y;
+  const double a_rel_leg1_z = t9 * xd2_p1 + X_ddot_v_z;
+  const double xd2_a1 = xd_a1_y * xd_a1_y + xd_a1_z * xd_a1_z + xd_a1_x * xd_a1_x;
+  const double t29 = 1.0 / t7 * (x_a1_y * a_rel_leg1_y + x_a1_z * a_rel_leg1_z + p.la * xd2_a1 - t1 * a_rel_leg1_x);
+  const double xdd_a1_x = inv_d_a1 * (a_rel_leg1_x + t9 * t29);
+  const double xdd_a1_y = inv_d_a1 * a_rel_leg1_y;
+  const double xdd_a1_z = inv_d_a1 * (a_rel_leg1_z - t10 * t29);
+  const double xdd_p1_x = -(x_p1_z * t29 + x_p1_x * xd2_p1);
+  const double xdd_p1_y = -(x_p1_y * xd2_p1);
+  const double xdd_p1_z = x_p1_x * t29 - x_p1_z * xd2_p1;
+  const double xd2_p2 = xd_p2_y * xd_p2_y + t18 * t18 + xd_p2_z * xd_p2_z;
+  const double a_rel_leg2_x = X_ddot_v_x + xd2_p2 * (p.lp * x_p2_x);
+  const double a_rel_leg2_y = X_ddot_v_y + xd2_p2 * (p.lp * x_p2_y);
+  const double a_rel_leg2_z = X_ddot_v_z + t13 * xd2_p2;
+  const double xd2_a2 = xd_a2_y * xd_a2_y + xd_a2_x * xd_a2_x + t16 * t16;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_z * a_rel_leg2_z - (t2 * a_rel_leg2_x + t3 * a_rel_leg2_y) + p.la * xd2_a2);
+  const double t30 = t13 * udd_leg2;
+  const double xdd_a2_x = 0.5 * (inv_d_a1 * (t30 + 2.0 * a_rel_leg2_x));
+  const double xdd_a2_y = inv_d_a1 * a_rel_leg2_y - 0.866025403784439 * (inv_d_a1 * t30);
+  const double xdd_a2_z = inv_d_a1 * (a_rel_leg2_z - t15 * udd_leg2);
+  const double t31 = x_p2_z * udd_leg2;
+  const double xdd_p2_x = -(0.5 * t31 + x_p2_x * xd2_p2);
+  const double xdd_p2_y = 0.866025403784439 * t31 - x_p2_y * xd2_p2;
+  const double xdd_p2_z = y_p2_z * udd_leg2 - x_p2_z * xd2_p2;
+  const double xd2_p3 = xd_p3_z * xd_p3_z + t24 * t24 + t25 * t25;
+  const double a_rel_leg3_x = X_ddot_v_x + xd2_p3 * (p.lp * x_p3_x);
+  const double a_rel_leg3_y = X_ddot_v_y + xd2_p3 * (p.lp * x_p3_y);
+  const double a_rel_leg3_z = X_ddot_v_z + t19 * xd2_p3;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_y * xd_a3_y + t22 * t22;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (x_a3_z * a_rel_leg3_z + p.la * xd2_a3 - t5 * a_rel_leg3_y - t4 * a_rel_leg3_x);
+  const double t32 = t19 * udd_leg3;
+  const double xdd_a3_x = 0.5 * (inv_d_a1 * (t32 + 2.0 * a_rel_leg3_x));
+  const double xdd_a3_y = inv_d_a1 * a_rel_leg3_y + 0.866025403784439 * (inv_d_a1 * t32);
+  const double xdd_a3_z = inv_d_a1 * (a_rel_leg3_z - t21 * udd_leg3);
+  const double t33 = x_p3_z * udd_leg3;
+  const double xdd_p3_x = -(0.5 * t33 + x_p3_x * xd2_p3);
+  const double xdd_p3_y = -(x_p3_y * xd2_p3 + 0.866025403784439 * t33);
+  const double xdd_p3_z = y_p3_z * udd_leg3 - x_p3_z * xd2_p3;
+  const double a_rel_leg4_x = X_ddot_v_x + 2.0 * (u_leg4 * t26);
+  const double a_rel_leg4_y = X_ddot_v_y + 2.0 * (u_leg4 * t27);
+  const double a_rel_leg4_z = X_ddot_v_z + 2.0 * (u_leg4 * t28);
+  const double xd2_s4 = t28 * t28 + t27 * t27 + t26 * t26;
+  const double udd_leg4 = x_s4_z * a_rel_leg4_z + d_s4 * xd2_s4 + x_s4_x * a_rel_leg4_x + x_s4_y * a_rel_leg4_y;
+  const double xdd_s4_x = inv_d_s4 * (a_rel_leg4_x - x_s4_x * udd_leg4);
+  const double xdd_s4_y = inv_d_s4 * (a_rel_leg4_y - x_s4_y * udd_leg4);
+  const double xdd_s4_z = inv_d_s4 * (a_rel_leg4_z - x_s4_z * udd_leg4);
+  // --- outputs ---
+  s[0] = x_p1_x;  // p1.x[0]
+  s[1] = x_p1_y;  // p1.x[1]
+  s[2] = x_p1_z;  // p1.x[2]
+  s[3] = x_a1_x;  // a1.x[0]
+  s[4] = x_a1_y;  // a1.x[1]
+  s[5] = x_a1_z;  // a1.x[2]
+  s[6] = x_p2_x;  // p2.x[0]
+  s[7] = x_p2_y;  // p2.x[1]
+  s[8] = x_p2_z;  // p2.x[2]
+  s[9] = x_a2_x;  // a2.x[0]
+  s[10] = x_a2_y;  // a2.x[1]
+  s[11] = x_a2_z;  // a2.x[2]
+  s[12] = x_p3_x;  // p3.x[0]
+  s[13] = x_p3_y;  // p3.x[1]
+  s[14] = x_p3_z;  // p3.x[2]
+  s[15] = x_a3_x;  // a3.x[0]
+  s[16] = x_a3_y;  // a3.x[1]
+  s[17] = x_a3_z;  // a3.x[2]
+  s[18] = x_s4_x;  // s4.x[0]
+  s[19] = x_s4_y;  // s4.x[1]
+  s[20] = x_s4_z;  // s4.x[2]
+  s[21] = d_s4;  // s4.d
+  s[22] = p_x;  // platform.p[0]
+  s[23] = p_y;  // platform.p[1]
+  s[24] = p_z;  // platform.p[2]
+  s[25] = t_tool_x;  // platform.t[0]
+  s[26] = t_tool_y;  // platform.t[1]
+  s[27] = t_tool_z;  // platform.t[2]
+  sd[0] = xd_p1_x;  // p1.x_dot[0]
+  sd[1] = 0.0;  // p1.x_dot[1]
+  sd[2] = xd_p1_z;  // p1.x_dot[2]
+  sd[3] = xd_a1_x;  // a1.x_dot[0]
+  sd[4] = xd_a1_y;  // a1.x_dot[1]
+  sd[5] = xd_a1_z;  // a1.x_dot[2]
+  sd[6] = xd_p2_x;  // p2.x_dot[0]
+  sd[7] = xd_p2_y;  // p2.x_dot[1]
+  sd[8] = xd_p2_z;  // p2.x_dot[2]
+  sd[9] = xd_a2_x;  // a2.x_dot[0]
+  sd[10] = xd_a2_y;  // a2.x_dot[1]
+  sd[11] = xd_a2_z;  // a2.x_dot[2]
+  sd[12] = xd_p3_x;  // p3.x_dot[0]
+  sd[13] = xd_p3_y;  // p3.x_dot[1]
+  sd[14] = xd_p3_z;  // p3.x_dot[2]
+  sd[15] = xd_a3_x;  // a3.x_dot[0]
+  sd[16] = xd_a3_y;  // a3.x_dot[1]
+  sd[17] = xd_a3_z;  // a3.x_dot[2]
+  sd[18] = xd_s4_x;  // s4.x_dot[0]
+  sd[19] = xd_s4_y;  // s4.x_dot[1]
+  sd[20] = xd_s4_z;  // s4.x_dot[2]
+  sd[21] = u_leg4;  // s4.d_dot
+  sd[22] = X_dot_v_x;  // platform.v[0]
+  sd[23] = X_dot_v_y;  // platform.v[1]
+  sd[24] = X_dot_v_z;  // platform.v[2]
+  sd[25] = td_tool_x;  // platform.t_dot[0]
+  sd[26] = td_tool_y;  // platform.t_dot[1]
+  sd[27] = 0.0;  // platform.t_dot[2]
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = xdd_p1_z;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = xdd_a1_z;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = xdd_p2_z;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = xdd_a2_z;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = xdd_p3_z;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = xdd_a3_z;  // a3.x_ddot[2]
+  sdd[18] = xdd_s4_x;  // s4.x_ddot[0]
+  sdd[19] = xdd_s4_y;  // s4.x_ddot[1]
+  sdd[20] = xdd_s4_z;  // s4.x_ddot[2]
+  sdd[21] = udd_leg4;  // s4.d_ddot
+  sdd[22] = X_ddot_v_x;  // platform.a[0]
+  sdd[23] = X_ddot_v_y;  // platform.a[1]
+  sdd[24] = X_ddot_v_z;  // platform.a[2]
+  sdd[25] = tdd_tool_x;  // platform.t_ddot[0]
+  sdd[26] = tdd_tool_y;  // platform.t_ddot[1]
+  sdd[27] = 0.0;  // platform.t_ddot[2]
+  return Status::ok;
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept {
+  // --- every input finite, else invalid_input ---
+  double input_sum = 0.0;
+  for (int i = 0; i < n_joints; ++i) input_sum += q[i] + qd[i] + qdd[i];
+  input_sum += p.g0 + p.lp + p.la + p.mp + p.ma + p.mP + p.Irot + p.fv + p.fc + p.fs + p.It + p.fvt + p.Im + p.fv4 + p.fc4 + p.fvs + p.m1 + p.c1 + p.I1p + p.I1a + p.m2 + p.c2 + p.I2p + p.I2a;
+  if (!(input_sum - input_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  // --- each leg's joint point from its joint coordinate (cos, sin of the joint angles) ---
+  double joint_points[kd_n_joint_points];
+  const Status points = fj_joint_points(q, qd, qdd, p, joint_points);
+  if (points != Status::ok) return kd_fail_state(s, sd, sdd, points);
+  // --- Newton on the closures rho_i = (|B_i - P_i|^2 - l_i^2) / (2 l_i^2), from the pose held in s ---
+  double pose[n_pose];
+  fj_guess(s, p, pose);
+  double pose_sum = 0.0;
+  for (int i = 0; i < n_pose; ++i) pose_sum += pose[i];
+  if (!(pose_sum - pose_sum == 0.0)) return kd_fail_state(s, sd, sdd, Status::invalid_input);
+  double K[16], rho[4];
+  for (iterations = 0;; ++iterations) {
+    fj_closure(pose, q, joint_points, p, K, rho);
+    double residual = 0.0;
+    for (int i = 0; i < n_joints; ++i)
+      if (!(std::fabs(rho[i]) <= residual)) residual = std::fabs(rho[i]);  // NaN propagates
+    if (residual < from_joints_tolerance) break;
+    if (iterations == from_joints_max_iterations || !(residual < 1e300)) return kd_fail_state(s, sd, sdd, Status::not_converged);
+    double A[4][4], b[4];
+    for (int i = 0; i < 4; ++i) {
+      for (int c = 0; c < 4; ++c) A[i][c] = K[i * 4 + c];
+      b[i] = rho[i];
+    }
+    double delta[4];
+    if (!kd_lu_solve(A, b, delta)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+    fj_update(pose, delta, p, pose);
+  }
+  // --- rates: K X_dot + b_v = 0, then accelerations: K X_ddot + b_a = 0 (the closures differentiated) ---
+  double b_rates[4], xdot[4], xddot[4];
+  fj_velocity(pose, q, qd, joint_points, p, b_rates);
+  {
+    double A[4][4], b[4];
+    for (int i = 0; i < 4; ++i) {
+      for (int c = 0; c < 4; ++c) A[i][c] = K[i * 4 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xdot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  fj_acceleration(pose, q, qd, qdd, joint_points, xdot, p, b_rates);
+  {
+    double A[4][4], b[4];
+    for (int i = 0; i < 4; ++i) {
+      for (int c = 0; c < 4; ++c) A[i][c] = K[i * 4 + c];
+      b[i] = b_rates[i];
+    }
+    if (!kd_lu_solve(A, b, xddot)) return kd_fail_state(s, sd, sdd, Status::platform_singular);
+  }
+  // --- every element's state at the solution ---
+  return fj_finish(pose, q, joint_points, xdot, xddot, p, s, sd, sdd);
+}
+
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept {
+  int iterations = 0;
+  return from_joints(q, qd, qdd, p, s, sd, sdd, iterations);
 }
 
 Status dynamic_parameters(const Params& p, double* pi) noexcept {
@@ -3155,8 +3904,8 @@ Status regressor(const double* s, const double* sd, const double* sdd, const Par
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(Y, n_actuators * n_dynamic, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(Y, n_actuators * n_dynamic, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(Y, n_actuators * n_dynamic, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(Y, n_actuators * n_dynamic, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(Y, n_actuators * n_dynamic, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t8 = x_p1_z * omega_p1_x - x_p1_x * omega_p1_z;
   const double t9 = x_p1_z * omegad_p1_x;
@@ -4416,8 +5165,8 @@ Status regressor_base(const double* s, const double* sd, const double* sdd, cons
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(Yb, n_actuators * n_base, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(Yb, n_actuators * n_base, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(Yb, n_actuators * n_base, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(Yb, n_actuators * n_base, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(Yb, n_actuators * n_base, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double tau_p1_y_by_p1_mx = x_p1_x * p.g0;
   const double tau_p1_y_by_p1_my = x_p1_z * p.g0;
@@ -5233,8 +5982,8 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t8 = acc_S_a1_x * pr.ma;
   const double t9 = pr.ma * (acc_S_a1_z + pr.g0);
@@ -5469,8 +6218,8 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
   if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double t7 = x_s4_z * x_s4_z;
-  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // cardan s4: |x . z| < 1e-9 (shaft perpendicular to the motor axis)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // cardan s4: 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)
+  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t8 = x_p1_x * pr.lp;
@@ -6353,6 +7102,38 @@ extern "C" int kedyn_delta4_from_pose(const double* pose, const double* twist, c
     p.I2a = params[23];
   }
   return static_cast<int>(kedyn::delta4::from_pose(pose, twist, accel, p, s, sd, sdd));
+}
+
+extern "C" int kedyn_delta4_from_joints(const double* q, const double* qd, const double* qdd,
+                                        const double* params, double* s, double* sd, double* sdd) noexcept {
+  kedyn::delta4::Params p;
+  if (params != nullptr) {
+    p.g0 = params[0];
+    p.lp = params[1];
+    p.la = params[2];
+    p.mp = params[3];
+    p.ma = params[4];
+    p.mP = params[5];
+    p.Irot = params[6];
+    p.fv = params[7];
+    p.fc = params[8];
+    p.fs = params[9];
+    p.It = params[10];
+    p.fvt = params[11];
+    p.Im = params[12];
+    p.fv4 = params[13];
+    p.fc4 = params[14];
+    p.fvs = params[15];
+    p.m1 = params[16];
+    p.c1 = params[17];
+    p.I1p = params[18];
+    p.I1a = params[19];
+    p.m2 = params[20];
+    p.c2 = params[21];
+    p.I2p = params[22];
+    p.I2a = params[23];
+  }
+  return static_cast<int>(kedyn::delta4::from_joints(q, qd, qdd, p, s, sd, sdd));
 }
 
 extern "C" int kedyn_delta4_dynamic_parameters(const double* params, double* pi) noexcept {

@@ -22,7 +22,7 @@
 #define KEDYN_DELTA4_N_RATE 28
 #define KEDYN_DELTA4_N_ACTUATORS 4
 #define KEDYN_DELTA4_N_PARAMS 24
-#define KEDYN_DELTA4_N_RESIDUALS 46
+#define KEDYN_DELTA4_N_RESIDUALS 48
 #define KEDYN_DELTA4_N_XDD 6
 #define KEDYN_DELTA4_N_WRENCH 4
 #define KEDYN_DELTA4_N_DOF 4
@@ -79,6 +79,8 @@ int kedyn_delta4_fdm_wrench(const double* s, const double* sd, const double* gam
 int kedyn_delta4_jacobian(const double* s, const double* params, double* J) KEDYN_DELTA4_NOEXCEPT;
 int kedyn_delta4_from_pose(const double* pose, const double* twist, const double* accel, const double* params,
                            double* s, double* sd, double* sdd) KEDYN_DELTA4_NOEXCEPT;
+int kedyn_delta4_from_joints(const double* q, const double* qd, const double* qdd, const double* params,
+                             double* s, double* sd, double* sdd) KEDYN_DELTA4_NOEXCEPT;
 int kedyn_delta4_dynamic_parameters(const double* params, double* pi) KEDYN_DELTA4_NOEXCEPT;
 int kedyn_delta4_regressor(const double* s, const double* sd, const double* sdd, const double* params,
                            double* Y) KEDYN_DELTA4_NOEXCEPT;

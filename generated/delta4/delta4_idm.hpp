@@ -135,8 +135,10 @@ inline constexpr double platform_singular_threshold = 1e-09;
 //   [42] leg4.closure_dot_y
 //   [43] leg4.closure_dot_z
 //   [44] platform.t.unit
-//   [45] platform.t_dot
-inline constexpr int n_residuals = 46;
+//   [45] platform.t.axis
+//   [46] platform.t_dot
+//   [47] platform.t_dot.axis
+inline constexpr int n_residuals = 48;
 
 // Platform acceleration xdd (world frame): a_x, a_y, a_z, t_ddot_x, t_ddot_y, t_ddot_z.
 inline constexpr int n_xdd = 6;
@@ -207,6 +209,29 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept;
 // non-ok status s, sd and sdd are 0.
 Status from_pose(const double* pose, const double* twist, const double* accel, const Params& p, double* s,
                  double* sd, double* sdd) noexcept;
+
+// from_joints: q, qd, qdd hold n_joints entries in gamma's order. Newton stops
+// when every closure's relative residual is below from_joints_tolerance, and
+// fails with not_converged after from_joints_max_iterations steps.
+inline constexpr int from_joints_max_iterations = 8;
+inline constexpr double from_joints_tolerance = 1e-12;
+
+// Encoder front end: the element states s[n_state], sd[n_rate], sdd[n_rate]
+// of the joint coordinates q[n_joints] and their rates qd, qdd (a revolute
+// actuator's angle from its zero: direction, a slider's travel, a strut's
+// length). s holds on entry a nearby state: Newton's method on the legs'
+// closures starts from its pose, for at most from_joints_max_iterations
+// steps, then the rates and accelerations solve the closures' velocity and
+// acceleration equations. not_converged when the closures' relative
+// residual is not below from_joints_tolerance, platform_singular when
+// their Jacobian is singular, invalid_input for a non-finite q, qd, qdd,
+// parameter or guess; on a non-ok status s, sd and sdd are 0. It evaluates
+// cos and sin of the revolute joint angles, once per call.
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd) noexcept;
+// The same, with the number of Newton iterations it took.
+Status from_joints(const double* q, const double* qd, const double* qdd, const Params& p, double* s,
+                   double* sd, double* sdd, int& iterations) noexcept;
 
 // Identification (docs/identification.md): gamma = Y pi = Yb beta. The dynamic
 // parameters pi, in Y's column order, with their values at the file's defaults:

@@ -50,8 +50,12 @@ void cardan_guards(Derivation& d, const ElementState& es) {
   // A horizontal shaft locks the base cardan (x . z -> 0); x along t would
   // leave the spin undetermined (s2 -> 0, never on a Delta).
   const ex xz = P.intern("xz_" + name, dot(es.x, d.platform.z));
-  P.add_guard(1, xz * xz, thr2, "cardan " + name + ": |x . z| < 1e-9 (shaft perpendicular to the motor axis)");
-  P.add_guard(1, 1 - es.xt * es.xt, thr2, "cardan " + name + ": 1 - (x . t)^2 < 1e-18 (shaft along the tool direction)");
+  // "leg NAME: " first, as every leg guard (the home check names the leg from it)
+  const std::string leg = "leg " + d.model.legs[es.leg].name + ": ";
+  P.add_guard(1, xz * xz, thr2, leg + "shaft " + name + " perpendicular to the motor axis (|x . z| < 1e-9)");
+  // (from_pose has no spin: it computes x . t here)
+  const ex xt = es.xt.is_zero() ? P.intern("xt_" + name, dot(es.x, d.platform.x)) : es.xt;
+  P.add_guard(1, 1 - xt * xt, thr2, leg + "shaft " + name + " along the tool direction (1 - (x . t)^2 < 1e-18)");
 }
 
 }  // namespace kedyn

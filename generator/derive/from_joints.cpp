@@ -33,7 +33,8 @@ void platform_rates(const Derivation& d, const std::vector<ex>& rates, Vec3& v, 
   v = omega = zero3();
   for (size_t c = 0; c < d.rows.size(); ++c) {
     const int r = d.rows[c];
-    if (r == axis_row) omega = rates[c] * d.model.platform.nacelle.axis;
+    // the nacelle's links turn the tips about z; a tool turns alone
+    if (r == axis_row) omega = d.model.has_tool() ? zero3() : rates[c] * d.model.platform.nacelle.axis;
     else (r < 3 ? v[r] : omega[r - 3]) = rates[c];
   }
 }
@@ -101,7 +102,19 @@ void derive_joint_points(Derivation& d) {
     const ex q = d.layout.q(a), qd = d.layout.qd(a), qdd = d.layout.qdd(a);
     const ElementState& k = d.elements[c.rate];
     Vec3 point = c.offset, rate = zero3(), acc = zero3();
-    switch (c.kind) {
+    if (k.element->cardan) {
+      // The motor's angle is the tool's: t_q = cos q t_home + sin q (z x t_home), in the
+      // joint point's slots with its rates (t_q turns at q_dot about z).
+      const Vec3& z = d.model.platform.tool.axis;
+      const auto& th = d.model.home.t;
+      const Vec3 t0{th[0], th[1], th[2]};
+      const ex cq = P.intern("cos_q_" + k.element->name, GiNaC::cos(q));
+      const ex sq = P.intern("sin_q_" + k.element->name, GiNaC::sin(q));
+      point = P.intern("t_q_" + k.element->name, cq * t0 + sq * cross(z, t0));
+      const Vec3 turn = P.intern("z_x_t_q_" + k.element->name, cross(z, point));
+      rate = qd * turn;
+      acc = qdd * turn - (qd * qd) * point;
+    } else switch (c.kind) {
       case LegRate::strut:
         P.add_guard(unreachable_status, q, tiny_length, "leg " + name + ": its strut length is not positive");
         break;
@@ -170,6 +183,10 @@ std::vector<Closure> closures(Derivation& d) {
     const LegChain c = leg_chain(d, l);
     const int a = leg_actuator(d, l);
     Closure cl;
+    if (d.elements[c.rate].element->cardan) {  // not a distance: tool_closure() below
+      out.push_back(cl);
+      continue;
+    }
     cl.w = P.intern("w_" + d.model.legs[l].name, tips[l] - joint_point(d, l, 0));
     cl.r = d.legs[l].r;
     const bool strut = c.kind == LegRate::strut;
@@ -189,6 +206,8 @@ std::vector<ex> coefficients(const ex& f, const std::vector<ex>& rates) {
   return c;
 }
 
+bool cardan_leg(const Derivation& d, size_t l) { return d.elements[d.legs[l].last].element->cardan; }
+
 void derive_closure(Derivation& d) {
   StageProgram& P = d.program;
   const std::vector<Closure> cls = closures(d);
@@ -199,6 +218,15 @@ void derive_closure(Derivation& d) {
   for (size_t l = 0; l < cls.size(); ++l) {
     const Closure& c = cls[l];
     const std::string& name = d.model.legs[l].name;
+    if (cardan_leg(d, l)) {
+      // The tool at the motor's angle: rho = z . (t_q x t) = sin(psi - q), d rho / d psi = 1 there.
+      const Vec3 t_q = joint_point(d, static_cast<int>(l), 0);
+      rho.push_back(P.intern("rho_" + name, dot(d.platform.z, cross(t_q, d.platform.x))));
+      for (size_t j = 0; j < d.rows.size(); ++j)
+        d.solution.push_back(P.intern(fmt::format("K_{}_{}", name, twist_name(d.model, d.rows[j])),
+                                      d.rows[j] == axis_row ? 1 : 0));
+      continue;
+    }
     const ex inv_len2 = P.intern("inv_l2_" + name, 1 / (c.len * c.len));
     rho.push_back(P.intern("rho_" + name, (dot(c.w, c.w) * inv_len2 - 1) / 2));
     const std::vector<ex> row = coefficients(dot(c.w, v + cross(omega, c.r)), xdot);
@@ -232,13 +260,14 @@ void derive_update(Derivation& d) {
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) d.solution.push_back(R[i][j]);
   }
-  if (m.platform.kind == PlatformKind::nacelle) {
+  if (m.turns_about_axis()) {
     // x <- ((1 - h^2) x + 2 h t) / (1 + h^2), h = delta_theta / 2, t = z x x: x turned about z
+    // (a tool's t likewise, by delta_psi)
     Vec3 x;
     for (int c = 0; c < 3; ++c) x[c] = L.pose(3 + c);
     const ex h = P.intern("h", delta.back() / 2);
     const ex inv = P.intern("inv_1_h2", 1 / (1 + h * h));
-    const Vec3 t = P.intern("t_nacelle", cross(m.platform.nacelle.axis, x));
+    const Vec3 t = P.intern(m.has_tool() ? "z_x_t_tool" : "t_nacelle", cross(m.turning_axis(), x));
     const Vec3 turned = ((1 - h * h) * inv) * x + (2 * h * inv) * t;
     for (int c = 0; c < 3; ++c) d.solution.push_back(turned[c]);
   }
@@ -256,6 +285,11 @@ void derive_rate_equations(Derivation& d, bool acceleration) {
     const int l = static_cast<int>(li);
     const Closure& c = cls[li];
     const std::string& name = d.model.legs[l].name;
+    if (cardan_leg(d, li)) {  // psi_dot = q_dot, psi_ddot = q_ddot
+      const int a = leg_actuator(d, l);
+      d.solution.push_back(acceleration ? -ex(d.layout.qdd(a)) : -ex(d.layout.qd(a)));
+      continue;
+    }
     const ex inv_len2 = P.intern("inv_l2_" + name, 1 / (c.len * c.len));
     const Vec3 pd = joint_point(d, l, 1), pdd = joint_point(d, l, 2);
     if (!acceleration) {

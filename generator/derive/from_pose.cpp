@@ -160,9 +160,6 @@ void add_element_records(Derivation& d) {
 
 int leg_actuator(const Derivation& d, int l) {
   const LegChain c = leg_chain(d, l);
-  if (d.elements[c.rate].element->cardan)
-    throw FrontEndUnavailable("leg " + d.model.legs[l].name + ": the encoders' front end of a cardan-driven tool is not "
-                              "supported yet");
   const auto& acts = d.layout.actuators();
   for (size_t k = 0; k < acts.size(); ++k)
     if (acts[k].element == d.elements[c.rate].element->name) return static_cast<int>(k);
@@ -182,8 +179,9 @@ void leg_inverse_kinematics(Derivation& d, int l, const Vec3& tip) {
   const LegChain chain = leg_chain(d, l);
   const int rate = chain.rate;
   ElementState& last = d.elements[leg.last];
-  if (d.direction == Direction::fj_finish) {
+  if (d.direction == Direction::fj_finish && !last.element->cardan) {
     // from_joints: the joint point P (start of the last element) is known, and q
+    // (a cardan shaft's q is the tool's angle: its length and direction follow from the tip below)
     const Vec3 point = joint_point(d, l, 0);
     const ex q = d.layout.q(leg_actuator(d, l));
     const Vec3 along_last = tip - point;

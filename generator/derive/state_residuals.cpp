@@ -85,10 +85,14 @@ void derive_state_residuals(Derivation& d) {
     add(d, "platform.x_dot", dot(pf.x, pf.xd));
   }
   if (m.has_tool()) {
-    add(d, "platform.t.unit", dot(pf.x, pf.x) - 1);
-    add(d, "platform.t.axis", dot(pf.x, pf.z));
-    add(d, "platform.t_dot", dot(pf.x, pf.xd));
-    add(d, "platform.t_dot.axis", dot(pf.xd, pf.z));
+    // the state's own t and t_dot (the kinematics uses them without their z components)
+    const int o = d.layout.state_offset("platform.t"), r = d.layout.rate_offset("platform.t_dot");
+    const Vec3 t{d.layout.s(o), d.layout.s(o + 1), d.layout.s(o + 2)};
+    const Vec3 td{d.layout.sd(r), d.layout.sd(r + 1), d.layout.sd(r + 2)};
+    add(d, "platform.t.unit", dot(t, t) - 1);
+    add(d, "platform.t.axis", dot(t, pf.z));
+    add(d, "platform.t_dot", dot(t, td));
+    add(d, "platform.t_dot.axis", dot(td, pf.z));
   }
   if (m.platform.kind == PlatformKind::spatial) {
     for (int i = 0; i < 3; ++i)

@@ -651,3 +651,47 @@ TEST_CASE("a nacelle's test trajectory turns x about the axis, unit and perpendi
     }
   }
 }
+
+TEST_CASE("a 4-axis Delta is drawn with its shaft and its tool's direction, and its test path turns t") {
+  const Model m = read_robot_text(robot_text("delta4"), "delta4.yaml");
+  const Generated g = generate(m, {}, "x");
+  const Derivation& d = *g.derivation;
+  const std::string svg = plot_svg(d, g.slp("idm"));
+  const XmlCheck x = check_xml(svg);
+  INFO(x.why);
+  REQUIRE(x.ok);
+  // two views: four legs each (the shaft is leg4's one segment), one rigid platform, one tool arrow
+  CHECK(count(x, "polyline", "leg") == 4 * 2);
+  CHECK(count(x, "polygon", "platform") == 2);
+  CHECK(count(x, "line", "tool") == 2);
+  CHECK(count(x, "line", "nacelle-link") == 0);
+  CHECK(svg.find(">tool</text>") != std::string::npos);
+  const TestTrajectory traj = sample_trajectory(d, g.slp("idm"));
+  CHECK(traj.rotation_axis == Point3{0, 0, 1});
+  CHECK(traj.rotation_amplitude == 0.5);
+  for (const auto& s : traj.samples) CHECK(s.status == 0);
+  const int ot = d.layout.state_offset("platform.t"), otd = d.layout.rate_offset("platform.t_dot");
+  const double h = 1e-5;
+  for (double t : {0.1, 0.25, 0.6}) {
+    INFO(t);
+    NumericInputs in, minus, plus;
+    REQUIRE(trajectory_state(d, traj, t, in));
+    REQUIRE(trajectory_state(d, traj, t - h, minus));
+    REQUIRE(trajectory_state(d, traj, t + h, plus));
+    const Point3 tt{in.s[ot], in.s[ot + 1], in.s[ot + 2]};
+    const double psi = std::atan2(tt[1], tt[0]);  // t_home = e_x
+    CHECK(psi == Approx(0.5 * std::sin(2 * 3.14159265358979323846 * t / traj.period)).margin(1e-12));
+    for (int k = 0; k < 3; ++k)
+      CHECK(in.sd[otd + k] == Approx((plus.s[ot + k] - minus.s[ot + k]) / (2 * h)).margin(1e-6));
+    const Interpretation r = interpret(g.slp("check_state"), d.layout, in);
+    for (double v : r.gamma) CHECK(std::abs(v) < 1e-6);
+    // the tool's marker points along t; the shaft runs from its base cardan to the tool cardan p + attach
+    const RobotGeometry geo = robot_geometry(d, in);
+    const Point3 dir{geo.tool_end[0] - geo.p[0], geo.tool_end[1] - geo.p[1], geo.tool_end[2] - geo.p[2]};
+    CHECK(std::atan2(dir[1], dir[0]) == Approx(psi).margin(1e-12));
+    CHECK(std::fabs(dir[2]) < 1e-12);
+    const auto& shaft = geo.legs[3].points;
+    REQUIRE(shaft.size() == 2);
+    CHECK(shaft[1][2] == Approx(geo.p[2] + 0.03).margin(1e-12));
+  }
+}

@@ -261,6 +261,7 @@ class Reader {
       m.home.pos = pos_of(top.key_node("home"));
       read_home(m, top.get("home"));
     }
+    if (m.has_tool() && !m.home.given) default_tool_direction(m);
     check_model(m, top);
     return m;
   }
@@ -673,6 +674,19 @@ class Reader {
     if (std::fabs(along) > 1e-9)
       fail(where, fmt::format("home {}{} must be perpendicular to the {} ({} . axis = {:g})", key,
                               map.has(key) ? "" : " (default [1, 0, 0])", axis_name, key, along));
+  }
+
+  // Without home:, t at home (the motor angle's zero) is e_x, or e_y for an
+  // axis near e_x, made perpendicular to the tool axis.
+  void default_tool_direction(Model& m) const {
+    const Vec3& z = m.platform.tool.axis;
+    const double zc[3] = {at_defaults(z[0]), at_defaults(z[1]), at_defaults(z[2])};
+    std::array<double, 3> e{1, 0, 0};
+    if (std::fabs(zc[0]) > 0.9) e = {0, 1, 0};
+    const double along = e[0] * zc[0] + e[1] * zc[1] + e[2] * zc[2];
+    double norm = 0;
+    for (int c = 0; c < 3; ++c) e[c] -= along * zc[c], norm += e[c] * e[c];
+    for (int c = 0; c < 3; ++c) m.home.t[c] = e[c] / std::sqrt(norm);
   }
 
   // The tool and its one cardan leg: the motor axis is the tool axis.

@@ -25,6 +25,7 @@ add_library(kedyn_generator STATIC
   derive/dynamic_parameters.cpp
   derive/evaluate.cpp
   slp/interpret.cpp
+  slp/finite_check.cpp
   slp/slp.cpp
   slp/lower.cpp
   slp/lu_solve.cpp

@@ -74,7 +74,8 @@ TEST_CASE("from_pose at home picks the working mode of home: branches", "[from_p
     q.pose.assign(m.home.p.begin(), m.home.p.end());
     if (m.platform.kind == PlatformKind::spatial)
       for (const auto& row : m.home.R) q.pose.insert(q.pose.end(), row.begin(), row.end());
-    if (m.platform.kind == PlatformKind::nacelle) q.pose.insert(q.pose.end(), m.home.x.begin(), m.home.x.end());
+    if (m.turns_about_axis()) q.pose.insert(q.pose.end(), m.turning_home().begin(), m.turning_home().end());
+    REQUIRE(static_cast<int>(q.pose.size()) == k.n_pose);
     const States st = from_pose(k, q);
     REQUIRE(st.status == 0);
     CHECK(max_abs_diff(st.s, in.s) < 1e-12);

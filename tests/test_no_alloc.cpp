@@ -36,8 +36,9 @@ std::vector<Sample> samples(const KernelAbi& k) {
       smp.pose.push_back(m.home.p[c] + ((m.planar() && c == m.plane_axis) ? 0.0 : 0.005 * std::sin(phase + c)));
     if (m.platform.kind == kedyn::PlatformKind::spatial)
       for (const auto& row : m.home.R) smp.pose.insert(smp.pose.end(), row.begin(), row.end());
-    if (m.platform.kind == kedyn::PlatformKind::nacelle)
-      smp.pose.insert(smp.pose.end(), m.home.x.begin(), m.home.x.end());
+    if (m.turns_about_axis())  // the nacelle's x, or a tool's t
+      smp.pose.insert(smp.pose.end(), m.turning_home().begin(), m.turning_home().end());
+    REQUIRE(static_cast<int>(smp.pose.size()) == k.n_pose);
     smp.twist.assign(static_cast<size_t>(k.n_twist), 0.0);
     smp.accel.assign(static_cast<size_t>(k.n_twist), 0.0);
     for (int c = 0; c < 3; ++c) {

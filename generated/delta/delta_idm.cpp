@@ -159,16 +159,18 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double a_x = sdd[18];
   const double a_y = sdd[19];
   const double a_z = sdd[20];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
-      x_p2_z)) + (x_a2_x + x_a2_y + (x_a2_z + x_p3_x) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y))) + (x_a3_z +
-      xd_p1_x + xd_p1_y + (xd_p1_z + xd_a1_x) + (xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y)) + (xd_p2_z +
-      xd_a2_x + (xd_a2_y + xd_a2_z) + (xd_p3_x + xd_p3_y + (xd_p3_z + xd_a3_x)))) + (xd_a3_y + xd_a3_z +
-      xdd_p1_x + (xdd_p1_y + xdd_p1_z) + (xdd_a1_x + xdd_a1_y + (xdd_a1_z + xdd_p2_x)) + (xdd_p2_y +
-      xdd_p2_z + (xdd_a2_x + xdd_a2_y) + (xdd_a2_z + xdd_p3_x + (xdd_p3_y + xdd_p3_z))) + (xdd_a3_x +
-      xdd_a3_y + (xdd_a3_z + a_x) + (a_y + a_z + (p.g0 + p.lp)) + (p.la + p.mp + (p.ma + p.mP) + (p.Irot +
-      p.fv + (p.fc + p.fs)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
+        x_p2_z)) + (x_a2_x + x_a2_y + (x_a2_z + x_p3_x) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y))) + (x_a3_z +
+        xd_p1_x + xd_p1_y + (xd_p1_z + xd_a1_x) + (xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y)) + (xd_p2_z +
+        xd_a2_x + (xd_a2_y + xd_a2_z) + (xd_p3_x + xd_p3_y + (xd_p3_z + xd_a3_x)))) + (xd_a3_y + xd_a3_z +
+        xdd_p1_x + (xdd_p1_y + xdd_p1_z) + (xdd_a1_x + xdd_a1_y + (xdd_a1_z + xdd_p2_x)) + (xdd_p2_y +
+        xdd_p2_z + (xdd_a2_x + xdd_a2_y) + (xdd_a2_z + xdd_p3_x + (xdd_p3_y + xdd_p3_z))) + (xdd_a3_x +
+        xdd_a3_y + (xdd_a3_z + a_x) + (a_y + a_z + (p.g0 + p.lp)) + (p.la + p.mp + (p.ma + p.mP) + (p.Irot +
+        p.fv + (p.fc + p.fs)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -233,13 +235,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t0 = p.lp * p.lp;
   const double t1 = acc_S_a1_x * p.ma;
@@ -335,7 +337,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t33 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
   const double t34 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
   const double det_A = w_leg1_x_by_p1_tau * t32 + w_leg3_x_by_p3_tau * t33 + w_leg2_x_by_p2_tau * t34;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double t35 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
   const double t36 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
@@ -343,6 +345,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t37 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
   const double Gamma_p2_tau = -(inv_det_A * (b_fx * t34 - w_leg3_x_by_p3_tau * t37 - w_leg1_x_by_p1_tau * t36));
   const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t37 + w_leg1_x_by_p1_tau * t35 + b_fx * t33));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -509,14 +514,16 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
-      x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + x_a3_x + (x_a3_y + x_a3_z +
-      xd_p1_x) + (xd_p1_y + xd_p1_z + xd_a1_x + (xd_a1_y + xd_a1_z + xd_p2_x))) + (xd_p2_y + xd_p2_z +
-      xd_a2_x + (xd_a2_y + xd_a2_z + xd_p3_x) + (xd_p3_y + xd_p3_z + xd_a3_x + (xd_a3_y + xd_a3_z +
-      Gamma_p1_tau)) + (Gamma_p2_tau + Gamma_p3_tau + p.g0 + (p.lp + p.la + p.mp) + (p.ma + p.mP + p.Irot +
-      (p.fv + p.fc + p.fs))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+        x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + x_a3_x + (x_a3_y + x_a3_z +
+        xd_p1_x) + (xd_p1_y + xd_p1_z + xd_a1_x + (xd_a1_y + xd_a1_z + xd_p2_x))) + (xd_p2_y + xd_p2_z +
+        xd_a2_x + (xd_a2_y + xd_a2_z + xd_p3_x) + (xd_p3_y + xd_p3_z + xd_a3_x + (xd_a3_y + xd_a3_z +
+        Gamma_p1_tau)) + (Gamma_p2_tau + Gamma_p3_tau + p.g0 + (p.lp + p.la + p.mp) + (p.ma + p.mP + p.Irot +
+        (p.fv + p.fc + p.fs))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -541,13 +548,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t0 = x_p1_x * p.lp;
@@ -1030,7 +1037,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t168 = M_fy_a_z * M_fz_a_x - M_fy_a_x * M_fz_a_z;
   const double t169 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t170 = M_fx_a_x * t167 - M_fx_a_y * t168 + M_fx_a_z * t169;
-  if (!(t170 * t170 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t170 * t170 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t171 = 1.0 / t170;
   const double t172 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t173 = b_fy * M_fz_a_z - M_fy_a_z * b_fz;
@@ -1038,6 +1045,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t174 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
   const double xdd_a_y = t171 * (M_fx_a_x * t173 + b_fx * t168 - M_fx_a_z * t174);
   const double xdd_a_z = t171 * (M_fx_a_y * t174 - M_fx_a_x * t172 - b_fx * t169);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -1087,26 +1097,28 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double a_x = xdd[0];
   const double a_y = xdd[1];
   const double a_z = xdd[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y + x_a1_z) + (x_p2_x + x_p2_y + x_p2_z +
-      (x_a2_x + x_a2_y)) + (x_a2_z + x_p3_x + x_p3_y + (x_p3_z + x_a3_x) + (x_a3_y + x_a3_z + xd_p1_x +
-      (xd_p1_y + xd_p1_z))) + (xd_a1_x + xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y) + (xd_p2_z + xd_a2_x +
-      xd_a2_y + (xd_a2_z + xd_p3_x)) + (xd_p3_y + xd_p3_z + xd_a3_x + (xd_a3_y + xd_a3_z) + (a_x + a_y + a_z +
-      (p.lp + p.la))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y + x_a1_z) + (x_p2_x + x_p2_y +
+        x_p2_z + (x_a2_x + x_a2_y)) + (x_a2_z + x_p3_x + x_p3_y + (x_p3_z + x_a3_x) + (x_a3_y + x_a3_z +
+        xd_p1_x + (xd_p1_y + xd_p1_z))) + (xd_a1_x + xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y) + (xd_p2_z +
+        xd_a2_x + xd_a2_y + (xd_a2_z + xd_p3_x)) + (xd_p3_y + xd_p3_z + xd_a3_x + (xd_a3_y + xd_a3_z) + (a_x +
+        a_y + a_z + (p.lp + p.la))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
   const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double a_rel_leg1_x = a_x + xd2_p1 * (x_p1_x * p.lp);
@@ -1154,6 +1166,11 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xdd_p3_x = -(0.5 * t5 + x_p3_x * xd2_p3);
   const double xdd_p3_y = -(0.866025403784439 * t5 + x_p3_y * xd2_p3);
   const double xdd_p3_z = y_p3_z * udd_leg3 - x_p3_z * xd2_p3;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + xdd_p1_z + (xdd_a1_x + xdd_a1_y + xdd_a1_z) + (xdd_p2_x +
+      xdd_p2_y + xdd_p2_z + (xdd_a2_x + xdd_a2_y)) + (xdd_a2_z + xdd_p3_x + xdd_p3_y + (xdd_p3_z + xdd_a3_x) +
+      (xdd_a3_y + xdd_a3_z + a_x + (a_y + a_z)));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- outputs ---
   sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
   sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
@@ -1242,16 +1259,18 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
-      x_p2_z)) + (x_a2_x + x_a2_y + x_a2_z + (x_p3_x + x_p3_y) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z))) +
-      (xd_p1_x + xd_p1_y + xd_p1_z + (xd_a1_x + xd_a1_y) + (xd_a1_z + xd_p2_x + (xd_p2_y + xd_p2_z)) +
-      (xd_a2_x + xd_a2_y + (xd_a2_z + xd_p3_x) + (xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y)))) + (xd_a3_z +
-      xdd_p1_x + xdd_p1_y + (xdd_p1_z + xdd_a1_x) + (xdd_a1_y + xdd_a1_z + (xdd_p2_x + xdd_p2_y)) +
-      (xdd_p2_z + xdd_a2_x + xdd_a2_y + (xdd_a2_z + xdd_p3_x) + (xdd_p3_y + xdd_p3_z + (xdd_a3_x +
-      xdd_a3_y))) + (xdd_a3_z + a_x + a_y + (a_z + f_ext_x) + (f_ext_y + f_ext_z + (p.g0 + p.lp)) + (p.la +
-      p.mp + (p.ma + p.mP) + (p.Irot + p.fv + (p.fc + p.fs)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
+        x_p2_z)) + (x_a2_x + x_a2_y + x_a2_z + (x_p3_x + x_p3_y) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z))) +
+        (xd_p1_x + xd_p1_y + xd_p1_z + (xd_a1_x + xd_a1_y) + (xd_a1_z + xd_p2_x + (xd_p2_y + xd_p2_z)) +
+        (xd_a2_x + xd_a2_y + (xd_a2_z + xd_p3_x) + (xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y)))) + (xd_a3_z +
+        xdd_p1_x + xdd_p1_y + (xdd_p1_z + xdd_a1_x) + (xdd_a1_y + xdd_a1_z + (xdd_p2_x + xdd_p2_y)) +
+        (xdd_p2_z + xdd_a2_x + xdd_a2_y + (xdd_a2_z + xdd_p3_x) + (xdd_p3_y + xdd_p3_z + (xdd_a3_x +
+        xdd_a3_y))) + (xdd_a3_z + a_x + a_y + (a_z + f_ext_x) + (f_ext_y + f_ext_z + (p.g0 + p.lp)) + (p.la +
+        p.mp + (p.ma + p.mP) + (p.Irot + p.fv + (p.fc + p.fs)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -1316,13 +1335,13 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t0 = p.lp * p.lp;
   const double t1 = acc_S_a1_x * p.ma;
@@ -1421,7 +1440,7 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t33 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
   const double t34 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
   const double det_A = w_leg1_x_by_p1_tau * t32 + w_leg3_x_by_p3_tau * t33 + w_leg2_x_by_p2_tau * t34;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double t35 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
   const double t36 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
@@ -1429,6 +1448,9 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t37 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
   const double Gamma_p2_tau = -(inv_det_A * (b_fx * t34 - w_leg3_x_by_p3_tau * t37 - w_leg1_x_by_p1_tau * t36));
   const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t37 + w_leg1_x_by_p1_tau * t35 + b_fx * t33));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -1481,14 +1503,16 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
-      x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y) + (x_a3_z +
-      xd_p1_x + xd_p1_y) + (xd_p1_z + xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x + xd_p2_y))) + (xd_p2_z +
-      xd_a2_x + (xd_a2_y + xd_a2_z) + (xd_p3_x + xd_p3_y + xd_p3_z) + (xd_a3_x + xd_a3_y + xd_a3_z +
-      (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau)) + (f_ext_x + f_ext_y + (f_ext_z + p.g0) + (p.lp + p.la +
-      p.mp) + (p.ma + p.mP + p.Irot + (p.fv + p.fc + p.fs))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+        x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y) + (x_a3_z +
+        xd_p1_x + xd_p1_y) + (xd_p1_z + xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x + xd_p2_y))) + (xd_p2_z +
+        xd_a2_x + (xd_a2_y + xd_a2_z) + (xd_p3_x + xd_p3_y + xd_p3_z) + (xd_a3_x + xd_a3_y + xd_a3_z +
+        (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau)) + (f_ext_x + f_ext_y + (f_ext_z + p.g0) + (p.lp + p.la +
+        p.mp) + (p.ma + p.mP + p.Irot + (p.fv + p.fc + p.fs))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -1513,13 +1537,13 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t0 = x_p1_x * p.lp;
@@ -2003,7 +2027,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t168 = M_fy_a_z * M_fz_a_x - M_fy_a_x * M_fz_a_z;
   const double t169 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t170 = M_fx_a_x * t167 - M_fx_a_y * t168 + M_fx_a_z * t169;
-  if (!(t170 * t170 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t170 * t170 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t171 = 1.0 / t170;
   const double t172 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t173 = b_fy * M_fz_a_z - M_fy_a_z * b_fz;
@@ -2011,6 +2035,9 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t174 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
   const double xdd_a_y = t171 * (M_fx_a_x * t173 + b_fx * t168 - M_fx_a_z * t174);
   const double xdd_a_z = t171 * (M_fx_a_y * t174 - M_fx_a_x * t172 - b_fx * t169);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -4663,15 +4690,17 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double a_x = sdd[18];
   const double a_y = sdd[19];
   const double a_z = sdd[20];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + (x_p2_x + x_p2_y)) +
-      (x_p2_z + x_a2_x + (x_a2_y + x_a2_z) + (x_p3_x + x_p3_y + x_p3_z)) + (x_a3_x + x_a3_y + (x_a3_z +
-      xd_p1_x) + (xd_p1_y + xd_p1_z + xd_a1_x) + (xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y) + (xd_p2_z +
-      xd_a2_x + xd_a2_y))) + (xd_a2_z + xd_p3_x + (xd_p3_y + xd_p3_z) + (xd_a3_x + xd_a3_y + (xd_a3_z +
-      xdd_p1_x)) + (xdd_p1_y + xdd_p1_z + (xdd_a1_x + xdd_a1_y) + (xdd_a1_z + xdd_p2_x + xdd_p2_y)) +
-      (xdd_p2_z + xdd_a2_x + (xdd_a2_y + xdd_a2_z) + (xdd_p3_x + xdd_p3_y + xdd_p3_z) + (xdd_a3_x + xdd_a3_y +
-      (xdd_a3_z + a_x) + (a_y + a_z + pr.param_sum_idm))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + (x_p2_x + x_p2_y)) +
+        (x_p2_z + x_a2_x + (x_a2_y + x_a2_z) + (x_p3_x + x_p3_y + x_p3_z)) + (x_a3_x + x_a3_y + (x_a3_z +
+        xd_p1_x) + (xd_p1_y + xd_p1_z + xd_a1_x) + (xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y) + (xd_p2_z +
+        xd_a2_x + xd_a2_y))) + (xd_a2_z + xd_p3_x + (xd_p3_y + xd_p3_z) + (xd_a3_x + xd_a3_y + (xd_a3_z +
+        xdd_p1_x)) + (xdd_p1_y + xdd_p1_z + (xdd_a1_x + xdd_a1_y) + (xdd_a1_z + xdd_p2_x + xdd_p2_y)) +
+        (xdd_p2_z + xdd_a2_x + (xdd_a2_y + xdd_a2_z) + (xdd_p3_x + xdd_p3_y + xdd_p3_z) + (xdd_a3_x +
+        xdd_a3_y + (xdd_a3_z + a_x) + (a_y + a_z + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -4736,13 +4765,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = pr.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t0 = acc_S_a1_x * pr.ma;
   const double t1 = pr.ma * (acc_S_a1_z + pr.g0);
@@ -4835,7 +4864,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double t31 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
   const double t32 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
   const double det_A = w_leg1_x_by_p1_tau * t30 + w_leg3_x_by_p3_tau * t31 + w_leg2_x_by_p2_tau * t32;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double t33 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
   const double t34 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
@@ -4843,6 +4872,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double t35 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
   const double Gamma_p2_tau = -(inv_det_A * (b_fx * t32 - w_leg3_x_by_p3_tau * t35 - w_leg1_x_by_p1_tau * t34));
   const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t35 + w_leg1_x_by_p1_tau * t33 + b_fx * t31));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -4891,13 +4923,15 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
-      (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + x_a3_z +
-      (xd_p1_x + xd_p1_y))) + (xd_p1_z + xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z +
-      xd_a2_x + (xd_a2_y + xd_a2_z)) + (xd_p3_x + xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z +
-      Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
+        (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + x_a3_z +
+        (xd_p1_x + xd_p1_y))) + (xd_p1_z + xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z +
+        xd_a2_x + (xd_a2_y + xd_a2_z)) + (xd_p3_x + xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z +
+        Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -4922,13 +4956,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t0 = x_p1_x * pr.lp;
@@ -5403,7 +5437,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t163 = M_fy_a_z * M_fz_a_x - M_fy_a_x * M_fz_a_z;
   const double t164 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t165 = M_fx_a_x * t162 - M_fx_a_y * t163 + M_fx_a_z * t164;
-  if (!(t165 * t165 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t165 * t165 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t166 = 1.0 / t165;
   const double t167 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t168 = b_fy * M_fz_a_z - M_fy_a_z * b_fz;
@@ -5411,6 +5445,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t169 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
   const double xdd_a_y = t166 * (M_fx_a_x * t168 + b_fx * t163 - M_fx_a_z * t169);
   const double xdd_a_z = t166 * (M_fx_a_y * t169 - M_fx_a_x * t167 - b_fx * t164);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + (xdd_a_z + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y

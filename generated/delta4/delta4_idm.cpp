@@ -190,19 +190,21 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double a_z = sdd[24];
   const double tdd_tool_x = sdd[25];
   const double tdd_tool_y = sdd[26];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
-      x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + x_a3_x + (x_a3_y + x_a3_z + x_s4_x) +
-      (x_s4_y + x_s4_z + d_s4 + (t_tool_x + t_tool_y + xd_p1_x))) + (xd_p1_y + xd_p1_z + (xd_a1_x + xd_a1_y) +
-      (xd_a1_z + xd_p2_x + xd_p2_y) + (xd_p2_z + xd_a2_x + xd_a2_y + (xd_a2_z + xd_p3_x + xd_p3_y)) +
-      (xd_p3_z + xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x + xd_s4_y) + (xd_s4_z + dd_s4 + td_tool_x +
-      (td_tool_y + xdd_p1_x + xdd_p1_y)))) + (xdd_p1_z + xdd_a1_x + (xdd_a1_y + xdd_a1_z) + (xdd_p2_x +
-      xdd_p2_y + xdd_p2_z) + (xdd_a2_x + xdd_a2_y + xdd_a2_z + (xdd_p3_x + xdd_p3_y + xdd_p3_z)) + (xdd_a3_x +
-      xdd_a3_y + xdd_a3_z + (xdd_s4_x + xdd_s4_y + xdd_s4_z) + (ddd_s4 + a_x + a_y + (a_z + tdd_tool_x +
-      tdd_tool_y))) + (p.g0 + p.lp + p.la + (p.mp + p.ma + p.mP) + (p.Irot + p.fv + p.fc + (p.fs + p.It +
-      p.fvt)) + (p.Im + p.fv4 + p.fc4 + (p.fvs + p.m1 + p.c1) + (p.I1p + p.I1a + p.m2 + (p.c2 + p.I2p +
-      p.I2a)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+        x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + x_a3_x + (x_a3_y + x_a3_z +
+        x_s4_x) + (x_s4_y + x_s4_z + d_s4 + (t_tool_x + t_tool_y + xd_p1_x))) + (xd_p1_y + xd_p1_z +
+        (xd_a1_x + xd_a1_y) + (xd_a1_z + xd_p2_x + xd_p2_y) + (xd_p2_z + xd_a2_x + xd_a2_y + (xd_a2_z +
+        xd_p3_x + xd_p3_y)) + (xd_p3_z + xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x + xd_s4_y) + (xd_s4_z +
+        dd_s4 + td_tool_x + (td_tool_y + xdd_p1_x + xdd_p1_y)))) + (xdd_p1_z + xdd_a1_x + (xdd_a1_y +
+        xdd_a1_z) + (xdd_p2_x + xdd_p2_y + xdd_p2_z) + (xdd_a2_x + xdd_a2_y + xdd_a2_z + (xdd_p3_x +
+        xdd_p3_y + xdd_p3_z)) + (xdd_a3_x + xdd_a3_y + xdd_a3_z + (xdd_s4_x + xdd_s4_y + xdd_s4_z) + (ddd_s4 +
+        a_x + a_y + (a_z + tdd_tool_x + tdd_tool_y))) + (p.g0 + p.lp + p.la + (p.mp + p.ma + p.mP) + (p.Irot +
+        p.fv + p.fc + (p.fs + p.It + p.fvt)) + (p.Im + p.fv4 + p.fc4 + (p.fvs + p.m1 + p.c1) + (p.I1p +
+        p.I1a + p.m2 + (p.c2 + p.I2p + p.I2a)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -290,15 +292,15 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
-  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t8 = p.lp * p.lp;
   const double t9 = acc_S_a1_x * p.ma;
@@ -405,27 +407,31 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double b_fx = w_leg1_x + (w_leg3_x + (w_leg2_x + (w_leg4_x - p.mP * a_x)));
   const double b_fy = w_leg1_y + (w_leg3_y + (w_leg2_y + (w_leg4_y - p.mP * a_y)));
   const double b_fz = w_leg1_z + (w_leg3_z + (w_leg2_z + (w_leg4_z - p.mP * (p.g0 + a_z))));
+  const double t47 = psi_ddot * p.Im + p.fc4 * kd_sign(psi_dot) + psi_dot * p.fv4 + psi_dot * p.fvt + psi_ddot * p.It + t3 * F_theta_s4;
   // --- solve Gamma = -A^+ b (eq. 59) ---
   const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau + w_leg1_z_by_p1_tau * w_leg1_z_by_p1_tau;
   const double norm2_A_p2_tau = w_leg2_z_by_p2_tau * w_leg2_z_by_p2_tau + w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
   const double norm2_A_p3_tau = w_leg3_x_by_p3_tau * w_leg3_x_by_p3_tau + w_leg3_y_by_p3_tau * w_leg3_y_by_p3_tau + w_leg3_z_by_p3_tau * w_leg3_z_by_p3_tau;
-  const double t47 = w_leg2_y_by_p2_tau * w_leg3_z_by_p3_tau - w_leg2_z_by_p2_tau * w_leg3_y_by_p3_tau;
-  const double t48 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
-  const double t49 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
-  const double det_A = w_leg1_x_by_p1_tau * t47 + w_leg3_x_by_p3_tau * t48 + w_leg2_x_by_p2_tau * t49;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  const double t48 = w_leg2_y_by_p2_tau * w_leg3_z_by_p3_tau - w_leg2_z_by_p2_tau * w_leg3_y_by_p3_tau;
+  const double t49 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
+  const double t50 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
+  const double det_A = w_leg1_x_by_p1_tau * t48 + w_leg3_x_by_p3_tau * t49 + w_leg2_x_by_p2_tau * t50;
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
-  const double t50 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
-  const double t51 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
-  const double Gamma_p1_tau = inv_det_A * (w_leg3_x_by_p3_tau * t50 - b_fx * t47 - w_leg2_x_by_p2_tau * t51);
-  const double t52 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
-  const double Gamma_p2_tau = -(inv_det_A * (b_fx * t49 - w_leg3_x_by_p3_tau * t52 - w_leg1_x_by_p1_tau * t51));
-  const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t52 + w_leg1_x_by_p1_tau * t50 + b_fx * t48));
+  const double t51 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
+  const double t52 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
+  const double Gamma_p1_tau = inv_det_A * (w_leg3_x_by_p3_tau * t51 - b_fx * t48 - w_leg2_x_by_p2_tau * t52);
+  const double t53 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
+  const double Gamma_p2_tau = -(inv_det_A * (b_fx * t50 - w_leg3_x_by_p3_tau * t53 - w_leg1_x_by_p1_tau * t52));
+  const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t53 + w_leg1_x_by_p1_tau * t51 + b_fx * t49));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + t47);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
   gamma[2] = Gamma_p3_tau;  // p3.tau
-  gamma[3] = psi_ddot * p.Im + p.fc4 * kd_sign(psi_dot) + psi_dot * p.fv4 + psi_dot * p.fvt + psi_ddot * p.It + t3 * F_theta_s4;  // s4.tau
+  gamma[3] = t47;  // s4.tau
   return Status::ok;
 }
 
@@ -637,16 +643,18 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
   const double Gamma_s4_tau = gamma[3];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
-      (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + (x_a3_z +
-      x_s4_x))) + (x_s4_y + x_s4_z + d_s4 + (t_tool_x + t_tool_y) + (xd_p1_x + xd_p1_y + xd_p1_z + (xd_a1_x +
-      xd_a1_y)) + (xd_a1_z + xd_p2_x + xd_p2_y + (xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z + (xd_p3_x +
-      xd_p3_y)))) + (xd_p3_z + xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x) + (xd_s4_y + xd_s4_z + dd_s4 +
-      (td_tool_x + td_tool_y)) + (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau + (Gamma_s4_tau + p.g0) + (p.lp +
-      p.la + (p.mp + p.ma))) + (p.mP + p.Irot + p.fv + (p.fc + p.fs) + (p.It + p.fvt + p.Im + (p.fv4 +
-      p.fc4)) + (p.fvs + p.m1 + p.c1 + (p.I1p + p.I1a) + (p.m2 + p.c2 + (p.I2p + p.I2a)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
+        (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + (x_a3_z +
+        x_s4_x))) + (x_s4_y + x_s4_z + d_s4 + (t_tool_x + t_tool_y) + (xd_p1_x + xd_p1_y + xd_p1_z +
+        (xd_a1_x + xd_a1_y)) + (xd_a1_z + xd_p2_x + xd_p2_y + (xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z +
+        (xd_p3_x + xd_p3_y)))) + (xd_p3_z + xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x) + (xd_s4_y + xd_s4_z +
+        dd_s4 + (td_tool_x + td_tool_y)) + (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau + (Gamma_s4_tau +
+        p.g0) + (p.lp + p.la + (p.mp + p.ma))) + (p.mP + p.Irot + p.fv + (p.fc + p.fs) + (p.It + p.fvt +
+        p.Im + (p.fv4 + p.fc4)) + (p.fvs + p.m1 + p.c1 + (p.I1p + p.I1a) + (p.m2 + p.c2 + (p.I2p + p.I2a)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -685,16 +693,16 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double t7 = x_s4_z * x_s4_z;
-  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t8 = x_p1_x * p.lp;
@@ -1313,7 +1321,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double C_M_32 = M_fz_a_y * m2_M_01_03 - (M_fz_a_x * m2_M_01_13 - t221 * m2_M_01_01);
   const double C_M_33 = M_fz_a_x * m2_M_01_12 + M_fz_a_z * m2_M_01_01 - M_fz_a_y * m2_M_01_02;
   const double det_M = M_fx_a_x * C_M_00 - t220 * C_M_03 + M_fx_a_z * C_M_02 - M_fx_a_y * t230;
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_psi_ddot)))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_psi_ddot)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_x = -(inv_det_M * (b_fx * C_M_00 - t222 * C_M_30 + b_fz * C_M_20 + b_fy * C_M_10));
   const double xdd_a_y = -(inv_det_M * (b_fy * C_M_11 + t222 * (M_fz_a_z * m2_M_01_03 - M_fz_a_x * m2_M_01_23 + t221 * m2_M_01_02) + b_fz * C_M_21 - b_fx * t230));
@@ -1322,6 +1330,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t232 = psi_dot * psi_dot;
   const double xdd_t_ddot_x = t_tool_y * t231 - t_tool_x * t232;
   const double xdd_t_ddot_y = -(t_tool_x * t231 + t_tool_y * t232);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z + (xdd_t_ddot_x + xdd_t_ddot_y);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -1387,14 +1398,16 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double t_ddot_x = xdd[3];
   const double t_ddot_y = xdd[4];
   const double t_ddot_z = xdd[5];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
-      x_p2_z + (x_a2_x + x_a2_y) + (x_a2_z + x_p3_x + x_p3_y)) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z) +
-      (x_s4_x + x_s4_y + x_s4_z) + (d_s4 + t_tool_x + t_tool_y + (xd_p1_x + xd_p1_y + xd_p1_z))) + (xd_a1_x +
-      xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z + (xd_p3_x +
-      xd_p3_y) + (xd_p3_z + xd_a3_x + xd_a3_y)) + (xd_a3_z + xd_s4_x + (xd_s4_y + xd_s4_z) + (dd_s4 + a_x +
-      a_y) + (a_z + t_ddot_x + t_ddot_y + (t_ddot_z + p.lp + p.la))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+        x_p2_z + (x_a2_x + x_a2_y) + (x_a2_z + x_p3_x + x_p3_y)) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z) +
+        (x_s4_x + x_s4_y + x_s4_z) + (d_s4 + t_tool_x + t_tool_y + (xd_p1_x + xd_p1_y + xd_p1_z))) +
+        (xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z +
+        (xd_p3_x + xd_p3_y) + (xd_p3_z + xd_a3_x + xd_a3_y)) + (xd_a3_z + xd_s4_x + (xd_s4_y + xd_s4_z) +
+        (dd_s4 + a_x + a_y) + (a_z + t_ddot_x + t_ddot_y + (t_ddot_z + p.lp + p.la))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
   const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
@@ -1402,15 +1415,15 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
-  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - xt_s4 * xt_s4) >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double a_rel_leg1_x = a_x + xd2_p1 * (x_p1_x * p.lp);
@@ -1467,6 +1480,12 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xdd_s4_x = inv_d_s4 * (a_rel_leg4_x - x_s4_x * udd_leg4);
   const double xdd_s4_y = inv_d_s4 * (a_rel_leg4_y - x_s4_y * udd_leg4);
   const double xdd_s4_z = inv_d_s4 * (a_rel_leg4_z - x_s4_z * udd_leg4);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + (xdd_p1_z + xdd_a1_x) + (xdd_a1_y + xdd_a1_z + (xdd_p2_x +
+      xdd_p2_y)) + (xdd_p2_z + xdd_a2_x + (xdd_a2_y + xdd_a2_z) + (xdd_p3_x + xdd_p3_y + xdd_p3_z)) +
+      (xdd_a3_x + xdd_a3_y + (xdd_a3_z + xdd_s4_x) + (xdd_s4_y + xdd_s4_z + (udd_leg4 + t_tool_x)) +
+      (t_tool_y + a_x + (a_y + a_z) + (t_ddot_x + t_ddot_y + t_ddot_z)));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- outputs ---
   sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
   sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
@@ -1581,19 +1600,21 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
   const double m_ext_axis = wrench[3];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
-      x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y) + (x_a3_z +
-      x_s4_x + x_s4_y) + (x_s4_z + d_s4 + t_tool_x + (t_tool_y + xd_p1_x + xd_p1_y))) + (xd_p1_z + xd_a1_x +
-      (xd_a1_y + xd_a1_z) + (xd_p2_x + xd_p2_y + xd_p2_z) + (xd_a2_x + xd_a2_y + xd_a2_z + (xd_p3_x +
-      xd_p3_y + xd_p3_z)) + (xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x) + (xd_s4_y + xd_s4_z + dd_s4) +
-      (td_tool_x + td_tool_y + xdd_p1_x + (xdd_p1_y + xdd_p1_z + xdd_a1_x)))) + (xdd_a1_y + xdd_a1_z +
-      (xdd_p2_x + xdd_p2_y) + (xdd_p2_z + xdd_a2_x + xdd_a2_y) + (xdd_a2_z + xdd_p3_x + xdd_p3_y + (xdd_p3_z +
-      xdd_a3_x + xdd_a3_y)) + (xdd_a3_z + xdd_s4_x + (xdd_s4_y + xdd_s4_z) + (ddd_s4 + a_x + a_y) + (a_z +
-      tdd_tool_x + tdd_tool_y + (f_ext_x + f_ext_y + f_ext_z))) + (m_ext_axis + p.g0 + (p.lp + p.la) + (p.mp +
-      p.ma + p.mP) + (p.Irot + p.fv + p.fc + (p.fs + p.It + p.fvt)) + (p.Im + p.fv4 + p.fc4 + (p.fvs + p.m1 +
-      p.c1) + (p.I1p + p.I1a + p.m2 + (p.c2 + p.I2p + p.I2a)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+        x_p2_z + x_a2_x + (x_a2_y + x_a2_z + x_p3_x)) + (x_p3_y + x_p3_z + (x_a3_x + x_a3_y) + (x_a3_z +
+        x_s4_x + x_s4_y) + (x_s4_z + d_s4 + t_tool_x + (t_tool_y + xd_p1_x + xd_p1_y))) + (xd_p1_z + xd_a1_x +
+        (xd_a1_y + xd_a1_z) + (xd_p2_x + xd_p2_y + xd_p2_z) + (xd_a2_x + xd_a2_y + xd_a2_z + (xd_p3_x +
+        xd_p3_y + xd_p3_z)) + (xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x) + (xd_s4_y + xd_s4_z + dd_s4) +
+        (td_tool_x + td_tool_y + xdd_p1_x + (xdd_p1_y + xdd_p1_z + xdd_a1_x)))) + (xdd_a1_y + xdd_a1_z +
+        (xdd_p2_x + xdd_p2_y) + (xdd_p2_z + xdd_a2_x + xdd_a2_y) + (xdd_a2_z + xdd_p3_x + xdd_p3_y +
+        (xdd_p3_z + xdd_a3_x + xdd_a3_y)) + (xdd_a3_z + xdd_s4_x + (xdd_s4_y + xdd_s4_z) + (ddd_s4 + a_x +
+        a_y) + (a_z + tdd_tool_x + tdd_tool_y + (f_ext_x + f_ext_y + f_ext_z))) + (m_ext_axis + p.g0 + (p.lp +
+        p.la) + (p.mp + p.ma + p.mP) + (p.Irot + p.fv + p.fc + (p.fs + p.It + p.fvt)) + (p.Im + p.fv4 +
+        p.fc4 + (p.fvs + p.m1 + p.c1) + (p.I1p + p.I1a + p.m2 + (p.c2 + p.I2p + p.I2a)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -1681,15 +1702,15 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
-  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t8 = p.lp * p.lp;
   const double t9 = acc_S_a1_x * p.ma;
@@ -1808,7 +1829,7 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t48 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
   const double t49 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
   const double det_A = w_leg1_x_by_p1_tau * t47 + w_leg3_x_by_p3_tau * t48 + w_leg2_x_by_p2_tau * t49;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double t50 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
   const double t51 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
@@ -1816,11 +1837,15 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t52 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
   const double Gamma_p2_tau = -(inv_det_A * (b_fx * t49 - w_leg3_x_by_p3_tau * t52 - w_leg1_x_by_p1_tau * t51));
   const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t52 + w_leg1_x_by_p1_tau * t50 + b_fx * t48));
+  const double t53 = t3 * F_theta_s4 - moment_tool;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + t53);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
   gamma[2] = Gamma_p3_tau;  // p3.tau
-  gamma[3] = t3 * F_theta_s4 - moment_tool;  // s4.tau
+  gamma[3] = t53;  // s4.tau
   return Status::ok;
 }
 
@@ -1883,17 +1908,19 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
   const double m_ext_axis = wrench[3];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
-      (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + x_a3_z +
-      (x_s4_x + x_s4_y))) + (x_s4_z + d_s4 + t_tool_x + (t_tool_y + xd_p1_x) + (xd_p1_y + xd_p1_z + xd_a1_x +
-      (xd_a1_y + xd_a1_z)) + (xd_p2_x + xd_p2_y + xd_p2_z + (xd_a2_x + xd_a2_y) + (xd_a2_z + xd_p3_x +
-      xd_p3_y + (xd_p3_z + xd_a3_x)))) + (xd_a3_y + xd_a3_z + xd_s4_x + (xd_s4_y + xd_s4_z) + (dd_s4 +
-      td_tool_x + td_tool_y + (Gamma_p1_tau + Gamma_p2_tau)) + (Gamma_p3_tau + Gamma_s4_tau + f_ext_x +
-      (f_ext_y + f_ext_z) + (m_ext_axis + p.g0 + p.lp + (p.la + p.mp))) + (p.ma + p.mP + p.Irot + (p.fv +
-      p.fc) + (p.fs + p.It + p.fvt + (p.Im + p.fv4)) + (p.fc4 + p.fvs + p.m1 + (p.c1 + p.I1p) + (p.I1a +
-      p.m2 + p.c2 + (p.I2p + p.I2a)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
+        (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + x_a3_z +
+        (x_s4_x + x_s4_y))) + (x_s4_z + d_s4 + t_tool_x + (t_tool_y + xd_p1_x) + (xd_p1_y + xd_p1_z +
+        xd_a1_x + (xd_a1_y + xd_a1_z)) + (xd_p2_x + xd_p2_y + xd_p2_z + (xd_a2_x + xd_a2_y) + (xd_a2_z +
+        xd_p3_x + xd_p3_y + (xd_p3_z + xd_a3_x)))) + (xd_a3_y + xd_a3_z + xd_s4_x + (xd_s4_y + xd_s4_z) +
+        (dd_s4 + td_tool_x + td_tool_y + (Gamma_p1_tau + Gamma_p2_tau)) + (Gamma_p3_tau + Gamma_s4_tau +
+        f_ext_x + (f_ext_y + f_ext_z) + (m_ext_axis + p.g0 + p.lp + (p.la + p.mp))) + (p.ma + p.mP + p.Irot +
+        (p.fv + p.fc) + (p.fs + p.It + p.fvt + (p.Im + p.fv4)) + (p.fc4 + p.fvs + p.m1 + (p.c1 + p.I1p) +
+        (p.I1a + p.m2 + p.c2 + (p.I2p + p.I2a)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -1932,16 +1959,16 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double t7 = x_s4_z * x_s4_z;
-  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t8 = x_p1_x * p.lp;
@@ -2562,7 +2589,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double C_M_32 = M_fz_a_y * m2_M_01_03 - (M_fz_a_x * m2_M_01_13 - t221 * m2_M_01_01);
   const double C_M_33 = M_fz_a_x * m2_M_01_12 + M_fz_a_z * m2_M_01_01 - M_fz_a_y * m2_M_01_02;
   const double det_M = M_fx_a_x * C_M_00 - t220 * C_M_03 + M_fx_a_z * C_M_02 - M_fx_a_y * t229;
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_psi_ddot)))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_psi_ddot)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_x = -(inv_det_M * (b_fx * C_M_00 + b_psi * C_M_30 + b_fz * C_M_20 + b_fy * C_M_10));
   const double xdd_a_y = -(inv_det_M * (b_fy * C_M_11 - b_psi * (M_fz_a_z * m2_M_01_03 - M_fz_a_x * m2_M_01_23 + t221 * m2_M_01_02) + b_fz * C_M_21 - b_fx * t229));
@@ -2571,6 +2598,9 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t231 = psi_dot * psi_dot;
   const double xdd_t_ddot_x = t_tool_y * t230 - t_tool_x * t231;
   const double xdd_t_ddot_y = -(t_tool_x * t230 + t_tool_y * t231);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z + (xdd_t_ddot_x + xdd_t_ddot_y);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -5877,17 +5907,19 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double a_z = sdd[24];
   const double tdd_tool_x = sdd[25];
   const double tdd_tool_y = sdd[26];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
-      (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + (x_a3_z +
-      x_s4_x))) + (x_s4_y + x_s4_z + d_s4 + (t_tool_x + t_tool_y) + (xd_p1_x + xd_p1_y + xd_p1_z + (xd_a1_x +
-      xd_a1_y)) + (xd_a1_z + xd_p2_x + xd_p2_y + (xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z + (xd_p3_x +
-      xd_p3_y)))) + (xd_p3_z + xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x) + (xd_s4_y + xd_s4_z + dd_s4 +
-      (td_tool_x + td_tool_y)) + (xdd_p1_x + xdd_p1_y + xdd_p1_z + (xdd_a1_x + xdd_a1_y) + (xdd_a1_z +
-      xdd_p2_x + (xdd_p2_y + xdd_p2_z))) + (xdd_a2_x + xdd_a2_y + xdd_a2_z + (xdd_p3_x + xdd_p3_y) +
-      (xdd_p3_z + xdd_a3_x + xdd_a3_y + (xdd_a3_z + xdd_s4_x)) + (xdd_s4_y + xdd_s4_z + ddd_s4 + (a_x + a_y) +
-      (a_z + tdd_tool_x + (tdd_tool_y + pr.param_sum_idm)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
+        (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + (x_a3_z +
+        x_s4_x))) + (x_s4_y + x_s4_z + d_s4 + (t_tool_x + t_tool_y) + (xd_p1_x + xd_p1_y + xd_p1_z +
+        (xd_a1_x + xd_a1_y)) + (xd_a1_z + xd_p2_x + xd_p2_y + (xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z +
+        (xd_p3_x + xd_p3_y)))) + (xd_p3_z + xd_a3_x + xd_a3_y + (xd_a3_z + xd_s4_x) + (xd_s4_y + xd_s4_z +
+        dd_s4 + (td_tool_x + td_tool_y)) + (xdd_p1_x + xdd_p1_y + xdd_p1_z + (xdd_a1_x + xdd_a1_y) +
+        (xdd_a1_z + xdd_p2_x + (xdd_p2_y + xdd_p2_z))) + (xdd_a2_x + xdd_a2_y + xdd_a2_z + (xdd_p3_x +
+        xdd_p3_y) + (xdd_p3_z + xdd_a3_x + xdd_a3_y + (xdd_a3_z + xdd_s4_x)) + (xdd_s4_y + xdd_s4_z + ddd_s4 +
+        (a_x + a_y) + (a_z + tdd_tool_x + (tdd_tool_y + pr.param_sum_idm)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -5975,15 +6007,15 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = pr.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
-  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
-  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(x_s4_z * x_s4_z >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t1) >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t8 = acc_S_a1_x * pr.ma;
   const double t9 = pr.ma * (acc_S_a1_z + pr.g0);
@@ -6085,27 +6117,31 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double b_fx = w_leg1_x + (w_leg3_x + (w_leg2_x + (w_leg4_x - pr.mP * a_x)));
   const double b_fy = w_leg1_y + (w_leg3_y + (w_leg2_y + (w_leg4_y - pr.mP * a_y)));
   const double b_fz = w_leg1_z + (w_leg3_z + (w_leg2_z + (w_leg4_z - pr.mP * (pr.g0 + a_z))));
+  const double t43 = psi_ddot * pr.Im + pr.fc4 * kd_sign(psi_dot) + psi_dot * pr.fv4 + psi_dot * pr.fvt + psi_ddot * pr.It + t3 * F_theta_s4;
   // --- solve Gamma = -A^+ b (eq. 59) ---
   const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau + w_leg1_z_by_p1_tau * w_leg1_z_by_p1_tau;
   const double norm2_A_p2_tau = w_leg2_z_by_p2_tau * w_leg2_z_by_p2_tau + w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
   const double norm2_A_p3_tau = w_leg3_x_by_p3_tau * w_leg3_x_by_p3_tau + w_leg3_y_by_p3_tau * w_leg3_y_by_p3_tau + w_leg3_z_by_p3_tau * w_leg3_z_by_p3_tau;
-  const double t43 = w_leg2_y_by_p2_tau * w_leg3_z_by_p3_tau - w_leg2_z_by_p2_tau * w_leg3_y_by_p3_tau;
-  const double t44 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
-  const double t45 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
-  const double det_A = w_leg1_x_by_p1_tau * t43 + w_leg3_x_by_p3_tau * t44 + w_leg2_x_by_p2_tau * t45;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  const double t44 = w_leg2_y_by_p2_tau * w_leg3_z_by_p3_tau - w_leg2_z_by_p2_tau * w_leg3_y_by_p3_tau;
+  const double t45 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
+  const double t46 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
+  const double det_A = w_leg1_x_by_p1_tau * t44 + w_leg3_x_by_p3_tau * t45 + w_leg2_x_by_p2_tau * t46;
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
-  const double t46 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
-  const double t47 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
-  const double Gamma_p1_tau = inv_det_A * (w_leg3_x_by_p3_tau * t46 - b_fx * t43 - w_leg2_x_by_p2_tau * t47);
-  const double t48 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
-  const double Gamma_p2_tau = -(inv_det_A * (b_fx * t45 - w_leg3_x_by_p3_tau * t48 - w_leg1_x_by_p1_tau * t47));
-  const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t48 + w_leg1_x_by_p1_tau * t46 + b_fx * t44));
+  const double t47 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
+  const double t48 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
+  const double Gamma_p1_tau = inv_det_A * (w_leg3_x_by_p3_tau * t47 - b_fx * t44 - w_leg2_x_by_p2_tau * t48);
+  const double t49 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
+  const double Gamma_p2_tau = -(inv_det_A * (b_fx * t46 - w_leg3_x_by_p3_tau * t49 - w_leg1_x_by_p1_tau * t48));
+  const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t49 + w_leg1_x_by_p1_tau * t47 + b_fx * t45));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau + (t43 + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
   gamma[2] = Gamma_p3_tau;  // p3.tau
-  gamma[3] = psi_ddot * pr.Im + pr.fc4 * kd_sign(psi_dot) + psi_dot * pr.fv4 + psi_dot * pr.fvt + psi_ddot * pr.It + t3 * F_theta_s4;  // s4.tau
+  gamma[3] = t43;  // s4.tau
   return Status::ok;
 }
 
@@ -6163,15 +6199,17 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
   const double Gamma_s4_tau = gamma[3];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
-      x_p2_z + (x_a2_x + x_a2_y) + (x_a2_z + x_p3_x + x_p3_y)) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z) +
-      (x_s4_x + x_s4_y + x_s4_z) + (d_s4 + t_tool_x + t_tool_y + (xd_p1_x + xd_p1_y + xd_p1_z))) + (xd_a1_x +
-      xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z + xd_p3_x +
-      (xd_p3_y + xd_p3_z + xd_a3_x)) + (xd_a3_y + xd_a3_z + (xd_s4_x + xd_s4_y) + (xd_s4_z + dd_s4 +
-      td_tool_x) + (td_tool_y + Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + Gamma_s4_tau +
-      pr.param_sum_idm))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + x_p2_x) + (x_p2_y +
+        x_p2_z + (x_a2_x + x_a2_y) + (x_a2_z + x_p3_x + x_p3_y)) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z) +
+        (x_s4_x + x_s4_y + x_s4_z) + (d_s4 + t_tool_x + t_tool_y + (xd_p1_x + xd_p1_y + xd_p1_z))) +
+        (xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z + xd_a2_x) + (xd_a2_y + xd_a2_z +
+        xd_p3_x + (xd_p3_y + xd_p3_z + xd_a3_x)) + (xd_a3_y + xd_a3_z + (xd_s4_x + xd_s4_y) + (xd_s4_z +
+        dd_s4 + td_tool_x) + (td_tool_y + Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + Gamma_s4_tau +
+        pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -6210,16 +6248,16 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double t7 = x_s4_z * x_s4_z;
-  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
-  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
+  if (!(t7 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 perpendicular to the motor axis (|x . z| < 1e-9)
+  if (!((1.0 - t0) >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: shaft s4 along the tool direction (1 - (x . t)^2 < 1e-18)
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t8 = x_p1_x * pr.lp;
@@ -6828,7 +6866,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double C_M_32 = M_fz_a_y * m2_M_01_03 - (M_fz_a_x * m2_M_01_13 - t214 * m2_M_01_01);
   const double C_M_33 = M_fz_a_x * m2_M_01_12 + M_fz_a_z * m2_M_01_01 - M_fz_a_y * m2_M_01_02;
   const double det_M = M_fx_a_x * C_M_00 - t213 * C_M_03 + M_fx_a_z * C_M_02 - M_fx_a_y * t223;
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_psi_ddot)))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_psi_ddot)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_x = -(inv_det_M * (b_fx * C_M_00 - t215 * C_M_30 + b_fz * C_M_20 + b_fy * C_M_10));
   const double xdd_a_y = -(inv_det_M * (b_fy * C_M_11 + t215 * (M_fz_a_z * m2_M_01_03 - M_fz_a_x * m2_M_01_23 + t214 * m2_M_01_02) + b_fz * C_M_21 - b_fx * t223));
@@ -6837,6 +6875,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t225 = psi_dot * psi_dot;
   const double xdd_t_ddot_x = t_tool_y * t224 - t_tool_x * t225;
   const double xdd_t_ddot_y = -(t_tool_x * t224 + t_tool_y * t225);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z + (xdd_t_ddot_x + xdd_t_ddot_y + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y

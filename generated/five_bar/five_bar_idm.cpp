@@ -123,12 +123,14 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double xdd_p2_y = sdd[7];
   const double xdd_a2_x = sdd[9];
   const double xdd_a2_y = sdd[10];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
-      xd_p1_x)) + (xd_p1_y + xd_a1_x + (xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xdd_p1_x))) +
-      (xdd_p1_y + xdd_a1_x + xdd_a1_y + (xdd_p2_x + xdd_p2_y) + (xdd_a2_x + xdd_a2_y + (p.g0 + p.lp)) +
-      (p.la + p.mp + (p.ma + p.mE) + (p.Irot + p.fv + (p.fc + p.fp))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+        xd_p1_x)) + (xd_p1_y + xd_a1_x + (xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xdd_p1_x))) +
+        (xdd_p1_y + xdd_a1_x + xdd_a1_y + (xdd_p2_x + xdd_p2_y) + (xdd_a2_x + xdd_a2_y + (p.g0 + p.lp)) +
+        (p.la + p.mp + (p.ma + p.mE) + (p.Irot + p.fv + (p.fc + p.fp))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -157,10 +159,10 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t2 = p.lp * p.lp;
   const double t3 = acc_S_a1_x * p.ma;
@@ -202,10 +204,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau;
   const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
   const double det_A = w_leg1_x_by_p1_tau * w_leg2_y_by_p2_tau - w_leg1_y_by_p1_tau * w_leg2_x_by_p2_tau;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
   const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -278,11 +283,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double xd_a2_y = sd[10];
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
-      xd_p1_x + (xd_p1_y + xd_a1_x) + (xd_a1_y + xd_p2_x + xd_p2_y)) + (xd_a2_x + xd_a2_y + (Gamma_p1_tau +
-      Gamma_p2_tau) + (p.g0 + p.lp + p.la) + (p.mp + p.ma + (p.mE + p.Irot) + (p.fv + p.fc + p.fp)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
+        xd_p1_x + (xd_p1_y + xd_a1_x) + (xd_a1_y + xd_p2_x + xd_p2_y)) + (xd_a2_x + xd_a2_y + (Gamma_p1_tau +
+        Gamma_p2_tau) + (p.g0 + p.lp + p.la) + (p.mp + p.ma + (p.mE + p.Irot) + (p.fv + p.fc + p.fp)));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -291,10 +298,10 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t0 = x_p1_x * p.lp;
@@ -455,10 +462,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double norm2_M_a_E_x = t53 * t53 + M_fy_a_E_x * M_fy_a_E_x;
   const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t54 * t54;
   const double det_M = t54 * M_fy_a_E_x - t53 * M_fy_a_E_y;
-  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t54 * b_fy));
   const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t53 * b_fy);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_E_x + xdd_a_E_y;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_E_x;  // platform a_E_x
   xdd[1] = xdd_a_E_y;  // platform a_E_y
@@ -487,18 +497,20 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xd_a2_y = sd[10];
   const double a_E_x = xdd[0];
   const double a_E_y = xdd[1];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + x_a2_y +
-      (xd_p1_x + xd_p1_y)) + (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + a_E_x + a_E_y +
-      (p.lp + p.la)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + x_a2_y +
+        (xd_p1_x + xd_p1_y)) + (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + a_E_x + a_E_y +
+        (p.lp + p.la)));
+    return input_sum - input_sum == 0.0;
+  };
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double a_rel_leg1_x = a_E_x + xd2_p1 * (x_p1_x * p.lp);
@@ -523,6 +535,10 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xdd_a2_y = inv_d_a1 * (a_rel_leg2_y - x_p2_x * t1);
   const double xdd_p2_x = -(x_p2_y * udd_leg2 + x_p2_x * xd2_p2);
   const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + (xdd_a1_x + xdd_a1_y) + (xdd_p2_x + xdd_p2_y + (xdd_a2_x +
+      xdd_a2_y));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- outputs ---
   sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
   sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
@@ -568,12 +584,14 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double xdd_a2_y = sdd[10];
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
-      xd_p1_x)) + (xd_p1_y + xd_a1_x + xd_a1_y + (xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xdd_p1_x +
-      xdd_p1_y))) + (xdd_a1_x + xdd_a1_y + xdd_p2_x + (xdd_p2_y + xdd_a2_x) + (xdd_a2_y + f_ext_x + (f_ext_y +
-      p.g0)) + (p.lp + p.la + p.mp + (p.ma + p.mE) + (p.Irot + p.fv + (p.fc + p.fp))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+        xd_p1_x)) + (xd_p1_y + xd_a1_x + xd_a1_y + (xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xdd_p1_x +
+        xdd_p1_y))) + (xdd_a1_x + xdd_a1_y + xdd_p2_x + (xdd_p2_y + xdd_a2_x) + (xdd_a2_y + f_ext_x +
+        (f_ext_y + p.g0)) + (p.lp + p.la + p.mp + (p.ma + p.mE) + (p.Irot + p.fv + (p.fc + p.fp))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -602,10 +620,10 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t2 = p.lp * p.lp;
   const double t3 = acc_S_a1_x * p.ma;
@@ -649,10 +667,13 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau;
   const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
   const double det_A = w_leg1_x_by_p1_tau * w_leg2_y_by_p2_tau - w_leg1_y_by_p1_tau * w_leg2_x_by_p2_tau;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
   const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -682,12 +703,14 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double Gamma_p2_tau = gamma[1];
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + (x_a2_x + x_a2_y)) +
-      (xd_p1_x + xd_p1_y + (xd_a1_x + xd_a1_y) + (xd_p2_x + xd_p2_y + xd_a2_x)) + (xd_a2_y + Gamma_p1_tau +
-      (Gamma_p2_tau + f_ext_x) + (f_ext_y + p.g0 + (p.lp + p.la)) + (p.mp + p.ma + (p.mE + p.Irot) + (p.fv +
-      p.fc + p.fp)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + (x_a2_x + x_a2_y)) +
+        (xd_p1_x + xd_p1_y + (xd_a1_x + xd_a1_y) + (xd_p2_x + xd_p2_y + xd_a2_x)) + (xd_a2_y + Gamma_p1_tau +
+        (Gamma_p2_tau + f_ext_x) + (f_ext_y + p.g0 + (p.lp + p.la)) + (p.mp + p.ma + (p.mE + p.Irot) + (p.fv +
+        p.fc + p.fp)));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -696,10 +719,10 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t0 = x_p1_x * p.lp;
@@ -861,10 +884,13 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double norm2_M_a_E_x = t53 * t53 + M_fy_a_E_x * M_fy_a_E_x;
   const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t54 * t54;
   const double det_M = t54 * M_fy_a_E_x - t53 * M_fy_a_E_y;
-  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t54 * b_fy));
   const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t53 * b_fy);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_E_x + xdd_a_E_y;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_E_x;  // platform a_E_x
   xdd[1] = xdd_a_E_y;  // platform a_E_y
@@ -2089,11 +2115,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double xdd_p2_y = sdd[7];
   const double xdd_a2_x = sdd[9];
   const double xdd_a2_y = sdd[10];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
-      xd_p1_x + xd_p1_y + (xd_a1_x + xd_a1_y + xd_p2_x)) + (xd_p2_y + xd_a2_x + xd_a2_y + (xdd_p1_x +
-      xdd_p1_y + xdd_a1_x) + (xdd_a1_y + xdd_p2_x + xdd_p2_y + (xdd_a2_x + xdd_a2_y + pr.param_sum_idm)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
+        xd_p1_x + xd_p1_y + (xd_a1_x + xd_a1_y + xd_p2_x)) + (xd_p2_y + xd_a2_x + xd_a2_y + (xdd_p1_x +
+        xdd_p1_y + xdd_a1_x) + (xdd_a1_y + xdd_p2_x + xdd_p2_y + (xdd_a2_x + xdd_a2_y + pr.param_sum_idm)));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -2122,10 +2150,10 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = pr.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t2 = acc_S_a1_x * pr.ma;
   const double t3 = pr.ma * (acc_S_a1_y + pr.g0);
@@ -2164,10 +2192,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau;
   const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
   const double det_A = w_leg1_x_by_p1_tau * w_leg2_y_by_p2_tau - w_leg1_y_by_p1_tau * w_leg2_x_by_p2_tau;
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
   const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + pr.param_sum_idm;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -2194,11 +2225,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double xd_a2_y = sd[10];
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + x_a2_y +
-      (xd_p1_x + xd_p1_y)) + (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + Gamma_p1_tau +
-      (Gamma_p2_tau + pr.param_sum_idm)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + x_a2_y +
+        (xd_p1_x + xd_p1_y)) + (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + Gamma_p1_tau +
+        (Gamma_p2_tau + pr.param_sum_idm)));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -2207,10 +2240,10 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
   const double t0 = x_p1_x * pr.lp;
@@ -2367,10 +2400,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double norm2_M_a_E_x = t50 * t50 + M_fy_a_E_x * M_fy_a_E_x;
   const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t51 * t51;
   const double det_M = t51 * M_fy_a_E_x - t50 * M_fy_a_E_y;
-  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t51 * b_fy));
   const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t50 * b_fy);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_E_x + xdd_a_E_y + pr.param_sum_idm;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_E_x;  // platform a_E_x
   xdd[1] = xdd_a_E_y;  // platform a_E_y

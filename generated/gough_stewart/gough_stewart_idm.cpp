@@ -2531,15 +2531,6 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double alpha_x = xdd[3];
   const double alpha_y = xdd[4];
   const double alpha_z = xdd[5];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_s1_x + x_s1_y + (x_s1_z + d_s1) + (x_s2_x + x_s2_y + (x_s2_z + d_s2)) + (x_s3_x +
-      x_s3_y + (x_s3_z + d_s3) + (x_s4_x + x_s4_y + (x_s4_z + d_s4))) + (x_s5_x + x_s5_y + (x_s5_z + d_s5) +
-      (x_s6_x + x_s6_y + (x_s6_z + d_s6)) + (R_00 + R_01 + (R_10 + R_11) + (R_20 + R_21 + (xd_s1_x +
-      xd_s1_y)))) + (xd_s1_z + dd_s1 + (xd_s2_x + xd_s2_y) + (xd_s2_z + dd_s2 + (xd_s3_x + xd_s3_y)) +
-      (xd_s3_z + dd_s3 + (xd_s4_x + xd_s4_y) + (xd_s4_z + dd_s4 + (xd_s5_x + xd_s5_y))) + (xd_s5_z + dd_s5 +
-      (xd_s6_x + xd_s6_y) + (xd_s6_z + dd_s6 + (omega_x + omega_y)) + (omega_z + a_x + (a_y + a_z) +
-      (alpha_x + alpha_y + alpha_z))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- kinematics: element velocities (eq. 11-15) ---
   const double t0 = R_01 * 0.222943447643;
   const double t1 = R_00 * 0.200739181908;
@@ -2663,6 +2654,12 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xdd_s6_x = inv_d_s6 * (a_rel_leg6_x - x_s6_x * udd_leg6);
   const double xdd_s6_y = -(inv_d_s6 * (t42 + x_s6_y * udd_leg6));
   const double xdd_s6_z = inv_d_s6 * (a_rel_leg6_z - x_s6_z * udd_leg6);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_s1_x + xdd_s1_y + (xdd_s1_z + udd_leg1) + (xdd_s2_x + xdd_s2_y + (xdd_s2_z +
+      udd_leg2)) + (xdd_s3_x + xdd_s3_y + (xdd_s3_z + udd_leg3) + (xdd_s4_x + xdd_s4_y + xdd_s4_z)) +
+      (udd_leg4 + xdd_s5_x + (xdd_s5_y + xdd_s5_z) + (udd_leg5 + xdd_s6_x + (xdd_s6_y + xdd_s6_z)) +
+      (udd_leg6 + a_x + (a_y + a_z) + (alpha_x + alpha_y + alpha_z)));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- outputs ---
   sdd[0] = xdd_s1_x;  // s1.x_ddot[0]
   sdd[1] = xdd_s1_y;  // s1.x_ddot[1]

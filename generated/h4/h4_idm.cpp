@@ -732,16 +732,18 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
   const double Gamma_p4_tau = gamma[3];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
-      x_p2_z)) + (x_a2_x + x_a2_y + x_a2_z + (x_p3_x + x_p3_y) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z))) +
-      (x_p4_x + x_p4_y + x_p4_z + (x_a4_x + x_a4_y) + (x_a4_z + x_nacelle_x + (x_nacelle_y + xd_p1_x)) +
-      (xd_p1_y + xd_p1_z + xd_a1_x + (xd_a1_y + xd_a1_z) + (xd_p2_x + xd_p2_y + (xd_p2_z + xd_a2_x)))) +
-      (xd_a2_y + xd_a2_z + xd_p3_x + (xd_p3_y + xd_p3_z) + (xd_a3_x + xd_a3_y + (xd_a3_z + xd_p4_x)) +
-      (xd_p4_y + xd_p4_z + xd_a4_x + (xd_a4_y + xd_a4_z) + (xd_nacelle_x + xd_nacelle_y + (Gamma_p1_tau +
-      Gamma_p2_tau))) + (Gamma_p3_tau + Gamma_p4_tau + p.g0 + (p.lp + p.la) + (p.Ln + p.mp + (p.ma +
-      p.mpart)) + (p.mc + p.It + (p.Irot + p.fv) + (p.fc + p.fs + (p.fn + p.fcn)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + (x_p2_y +
+        x_p2_z)) + (x_a2_x + x_a2_y + x_a2_z + (x_p3_x + x_p3_y) + (x_p3_z + x_a3_x + (x_a3_y + x_a3_z))) +
+        (x_p4_x + x_p4_y + x_p4_z + (x_a4_x + x_a4_y) + (x_a4_z + x_nacelle_x + (x_nacelle_y + xd_p1_x)) +
+        (xd_p1_y + xd_p1_z + xd_a1_x + (xd_a1_y + xd_a1_z) + (xd_p2_x + xd_p2_y + (xd_p2_z + xd_a2_x)))) +
+        (xd_a2_y + xd_a2_z + xd_p3_x + (xd_p3_y + xd_p3_z) + (xd_a3_x + xd_a3_y + (xd_a3_z + xd_p4_x)) +
+        (xd_p4_y + xd_p4_z + xd_a4_x + (xd_a4_y + xd_a4_z) + (xd_nacelle_x + xd_nacelle_y + (Gamma_p1_tau +
+        Gamma_p2_tau))) + (Gamma_p3_tau + Gamma_p4_tau + p.g0 + (p.lp + p.la) + (p.Ln + p.mp + (p.ma +
+        p.mpart)) + (p.mc + p.It + (p.Irot + p.fv) + (p.fc + p.fs + (p.fn + p.fcn)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -777,16 +779,16 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_z * x_a2_y - x_p2_y * x_a2_z;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_z - x_p3_z * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double kappa_hat_leg4 = x_p4_y * x_a4_z - x_p4_z * x_a4_y;
   const double kappa_leg4 = p.lp * kappa_hat_leg4;
-  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: |x_a4 . y_p4| < 1e-9
+  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: |x_a4 . y_p4| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t4 = theta_dot * theta_dot;
   const double acc_tip_leg3_x = r_leg1_x * t4;
@@ -1490,7 +1492,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double C_M_32 = M_fz_a_y * m2_M_01_03 - (M_fz_a_x * m2_M_01_13 + M_fz_theta_ddot * m2_M_01_01);
   const double C_M_33 = M_fz_a_x * m2_M_01_12 + M_fz_a_z * m2_M_01_01 - M_fz_a_y * m2_M_01_02;
   const double det_M = M_fx_a_x * C_M_00 + M_fx_a_z * C_M_02 + M_fx_a_y * C_M_01 + M_fx_theta_ddot * C_M_03;
-  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_theta_ddot))) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_theta_ddot))) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_x = -(inv_det_M * (b_fx * C_M_00 + b_theta * C_M_30 + b_fz * C_M_20 + b_fy * C_M_10));
   const double xdd_a_y = -(inv_det_M * (b_fy * C_M_11 + b_fz * C_M_21 + b_theta * C_M_31 + b_fx * C_M_01));
@@ -1498,6 +1500,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t224 = inv_det_M * (b_fx * C_M_03 + b_fy * C_M_13 + b_theta * C_M_33 - b_fz * (M_theta_a_x * m2_M_01_12 - M_theta_a_y * m2_M_01_02 + M_theta_a_z * m2_M_01_01));
   const double xdd_x_ddot_x = x_nacelle_y * t224 - t172;
   const double xdd_x_ddot_y = -(t173 + x_nacelle_x * t224);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z + (xdd_x_ddot_x + xdd_x_ddot_y);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -1569,15 +1574,17 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double x_ddot_x = xdd[3];
   const double x_ddot_y = xdd[4];
   const double x_ddot_z = xdd[5];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + (x_p2_x + x_p2_y)) +
-      (x_p2_z + x_a2_x + (x_a2_y + x_a2_z) + (x_p3_x + x_p3_y + (x_p3_z + x_a3_x))) + (x_a3_y + x_a3_z +
-      (x_p4_x + x_p4_y) + (x_p4_z + x_a4_x + (x_a4_y + x_a4_z)) + (x_nacelle_x + x_nacelle_y + (xd_p1_x +
-      xd_p1_y) + (xd_p1_z + xd_a1_x + xd_a1_y))) + (xd_a1_z + xd_p2_x + (xd_p2_y + xd_p2_z) + (xd_a2_x +
-      xd_a2_y + (xd_a2_z + xd_p3_x)) + (xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z + xd_p4_x +
-      xd_p4_y)) + (xd_p4_z + xd_a4_x + (xd_a4_y + xd_a4_z) + (xd_nacelle_x + xd_nacelle_y + (a_x + a_y)) +
-      (a_z + x_ddot_x + (x_ddot_y + x_ddot_z) + (p.lp + p.la + p.Ln))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + (x_p2_x + x_p2_y)) +
+        (x_p2_z + x_a2_x + (x_a2_y + x_a2_z) + (x_p3_x + x_p3_y + (x_p3_z + x_a3_x))) + (x_a3_y + x_a3_z +
+        (x_p4_x + x_p4_y) + (x_p4_z + x_a4_x + (x_a4_y + x_a4_z)) + (x_nacelle_x + x_nacelle_y + (xd_p1_x +
+        xd_p1_y) + (xd_p1_z + xd_a1_x + xd_a1_y))) + (xd_a1_z + xd_p2_x + (xd_p2_y + xd_p2_z) + (xd_a2_x +
+        xd_a2_y + (xd_a2_z + xd_p3_x)) + (xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z + xd_p4_x +
+        xd_p4_y)) + (xd_p4_z + xd_a4_x + (xd_a4_y + xd_a4_z) + (xd_nacelle_x + xd_nacelle_y + (a_x + a_y)) +
+        (a_z + x_ddot_x + (x_ddot_y + x_ddot_z) + (p.lp + p.la + p.Ln))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double theta_dot = x_nacelle_x * xd_nacelle_y - x_nacelle_y * xd_nacelle_x;
   const double r_leg1_x = x_nacelle_x * p.Ln * 0.5;
@@ -1586,16 +1593,16 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_z * x_a2_y - x_p2_y * x_a2_z;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_z - x_p3_z * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double kappa_hat_leg4 = x_p4_y * x_a4_z - x_p4_z * x_a4_y;
   const double kappa_leg4 = p.lp * kappa_hat_leg4;
-  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg4: |x_a4 . y_p4| < 1e-9
+  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: |x_a4 . y_p4| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t0 = r_leg1_y * theta_ddot;
   const double t1 = theta_dot * theta_dot;
@@ -1665,6 +1672,12 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xdd_p4_x = -(x_p4_x * xd2_p4);
   const double xdd_p4_y = -(x_p4_z * udd_leg4 + x_p4_y * xd2_p4);
   const double xdd_p4_z = x_p4_y * udd_leg4 - x_p4_z * xd2_p4;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + (xdd_p1_z + xdd_a1_x) + (xdd_a1_y + xdd_a1_z + (xdd_p2_x +
+      xdd_p2_y)) + (xdd_p2_z + xdd_a2_x + (xdd_a2_y + xdd_a2_z) + (xdd_p3_x + xdd_p3_y + xdd_p3_z)) +
+      (xdd_a3_x + xdd_a3_y + (xdd_a3_z + xdd_p4_x) + (xdd_p4_y + xdd_p4_z + (xdd_a4_x + xdd_a4_y)) +
+      (xdd_a4_z + a_x + (a_y + a_z) + (x_ddot_x + x_ddot_y + x_ddot_z)));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- outputs ---
   sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
   sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
@@ -2122,17 +2135,19 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
   const double m_ext_axis = wrench[3];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
-      (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + (x_a3_z +
-      x_p4_x))) + (x_p4_y + x_p4_z + x_a4_x + (x_a4_y + x_a4_z) + (x_nacelle_x + x_nacelle_y + xd_p1_x +
-      (xd_p1_y + xd_p1_z)) + (xd_a1_x + xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y) + (xd_p2_z + xd_a2_x +
-      (xd_a2_y + xd_a2_z)))) + (xd_p3_x + xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z + xd_p4_x +
-      xd_p4_y + (xd_p4_z + xd_a4_x)) + (xd_a4_y + xd_a4_z + xd_nacelle_x + (xd_nacelle_y + Gamma_p1_tau) +
-      (Gamma_p2_tau + Gamma_p3_tau + (Gamma_p4_tau + f_ext_x))) + (f_ext_y + f_ext_z + m_ext_axis + (p.g0 +
-      p.lp) + (p.la + p.Ln + (p.mp + p.ma)) + (p.mpart + p.mc + p.It + (p.Irot + p.fv) + (p.fc + p.fs +
-      (p.fn + p.fcn)))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
+        (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + (x_a3_z +
+        x_p4_x))) + (x_p4_y + x_p4_z + x_a4_x + (x_a4_y + x_a4_z) + (x_nacelle_x + x_nacelle_y + xd_p1_x +
+        (xd_p1_y + xd_p1_z)) + (xd_a1_x + xd_a1_y + xd_a1_z + (xd_p2_x + xd_p2_y) + (xd_p2_z + xd_a2_x +
+        (xd_a2_y + xd_a2_z)))) + (xd_p3_x + xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z + xd_p4_x +
+        xd_p4_y + (xd_p4_z + xd_a4_x)) + (xd_a4_y + xd_a4_z + xd_nacelle_x + (xd_nacelle_y + Gamma_p1_tau) +
+        (Gamma_p2_tau + Gamma_p3_tau + (Gamma_p4_tau + f_ext_x))) + (f_ext_y + f_ext_z + m_ext_axis + (p.g0 +
+        p.lp) + (p.la + p.Ln + (p.mp + p.ma)) + (p.mpart + p.mc + p.It + (p.Irot + p.fv) + (p.fc + p.fs +
+        (p.fn + p.fcn)))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -2168,16 +2183,16 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_z * x_a2_y - x_p2_y * x_a2_z;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_z - x_p3_z * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double kappa_hat_leg4 = x_p4_y * x_a4_z - x_p4_z * x_a4_y;
   const double kappa_leg4 = p.lp * kappa_hat_leg4;
-  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: |x_a4 . y_p4| < 1e-9
+  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: |x_a4 . y_p4| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t4 = theta_dot * theta_dot;
   const double acc_tip_leg3_x = r_leg1_x * t4;
@@ -2884,7 +2899,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double C_M_32 = M_fz_a_y * m2_M_01_03 - (M_fz_a_x * m2_M_01_13 + M_fz_theta_ddot * m2_M_01_01);
   const double C_M_33 = M_fz_a_x * m2_M_01_12 + M_fz_a_z * m2_M_01_01 - M_fz_a_y * m2_M_01_02;
   const double det_M = M_fx_a_x * C_M_00 + M_fx_a_z * C_M_02 + M_fx_a_y * C_M_01 + M_fx_theta_ddot * C_M_03;
-  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_theta_ddot))) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_theta_ddot))) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_x = -(inv_det_M * (b_fx * C_M_00 + b_theta * C_M_30 + b_fz * C_M_20 + b_fy * C_M_10));
   const double xdd_a_y = -(inv_det_M * (b_fy * C_M_11 + b_fz * C_M_21 + b_theta * C_M_31 + b_fx * C_M_01));
@@ -2892,6 +2907,9 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t224 = inv_det_M * (b_fx * C_M_03 + b_fy * C_M_13 + b_theta * C_M_33 - b_fz * (M_theta_a_x * m2_M_01_12 - M_theta_a_y * m2_M_01_02 + M_theta_a_z * m2_M_01_01));
   const double xdd_x_ddot_x = x_nacelle_y * t224 - t172;
   const double xdd_x_ddot_y = -(t173 + x_nacelle_x * t224);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z + (xdd_x_ddot_x + xdd_x_ddot_y);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -7037,15 +7055,17 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
   const double Gamma_p4_tau = gamma[3];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + (x_p2_x + x_p2_y)) +
-      (x_p2_z + x_a2_x + (x_a2_y + x_a2_z) + (x_p3_x + x_p3_y + x_p3_z)) + (x_a3_x + x_a3_y + (x_a3_z +
-      x_p4_x) + (x_p4_y + x_p4_z + x_a4_x) + (x_a4_y + x_a4_z + (x_nacelle_x + x_nacelle_y) + (xd_p1_x +
-      xd_p1_y + xd_p1_z))) + (xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z + xd_a2_x) +
-      (xd_a2_y + xd_a2_z + (xd_p3_x + xd_p3_y) + (xd_p3_z + xd_a3_x + xd_a3_y)) + (xd_a3_z + xd_p4_x +
-      (xd_p4_y + xd_p4_z) + (xd_a4_x + xd_a4_y + xd_a4_z) + (xd_nacelle_x + xd_nacelle_y + (Gamma_p1_tau +
-      Gamma_p2_tau) + (Gamma_p3_tau + Gamma_p4_tau + pr.param_sum_idm))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + (x_p2_x + x_p2_y)) +
+        (x_p2_z + x_a2_x + (x_a2_y + x_a2_z) + (x_p3_x + x_p3_y + x_p3_z)) + (x_a3_x + x_a3_y + (x_a3_z +
+        x_p4_x) + (x_p4_y + x_p4_z + x_a4_x) + (x_a4_y + x_a4_z + (x_nacelle_x + x_nacelle_y) + (xd_p1_x +
+        xd_p1_y + xd_p1_z))) + (xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z + xd_a2_x) +
+        (xd_a2_y + xd_a2_z + (xd_p3_x + xd_p3_y) + (xd_p3_z + xd_a3_x + xd_a3_y)) + (xd_a3_z + xd_p4_x +
+        (xd_p4_y + xd_p4_z) + (xd_a4_x + xd_a4_y + xd_a4_z) + (xd_nacelle_x + xd_nacelle_y + (Gamma_p1_tau +
+        Gamma_p2_tau) + (Gamma_p3_tau + Gamma_p4_tau + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
   const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
@@ -7081,16 +7101,16 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
   const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_z * x_a2_y - x_p2_y * x_a2_z;
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_z - x_p3_z * x_a3_x;
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   const double kappa_hat_leg4 = x_p4_y * x_a4_z - x_p4_z * x_a4_y;
   const double kappa_leg4 = pr.lp * kappa_hat_leg4;
-  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg4: |x_a4 . y_p4| < 1e-9
+  if (!(kappa_hat_leg4 * kappa_hat_leg4 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg4: |x_a4 . y_p4| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t4 = theta_dot * theta_dot;
   const double acc_tip_leg3_x = r_leg1_x * t4;
@@ -7784,7 +7804,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double C_M_32 = M_fz_a_y * m2_M_01_03 - (M_fz_a_x * m2_M_01_13 + M_fz_theta_ddot * m2_M_01_01);
   const double C_M_33 = M_fz_a_x * m2_M_01_12 + M_fz_a_z * m2_M_01_01 - M_fz_a_y * m2_M_01_02;
   const double det_M = M_fx_a_x * C_M_00 + M_fx_a_z * C_M_02 + M_fx_a_y * C_M_01 + M_fx_theta_ddot * C_M_03;
-  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_theta_ddot))) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * (norm2_M_a_y * norm2_M_theta_ddot))) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double inv_det_M = 1.0 / det_M;
   const double xdd_a_x = -(inv_det_M * (b_fx * C_M_00 + b_theta * C_M_30 + b_fz * C_M_20 + b_fy * C_M_10));
   const double xdd_a_y = -(inv_det_M * (b_fy * C_M_11 + b_fz * C_M_21 + b_theta * C_M_31 + b_fx * C_M_01));
@@ -7792,6 +7812,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t217 = inv_det_M * (b_fx * C_M_03 + b_fy * C_M_13 + b_theta * C_M_33 - b_fz * (M_theta_a_x * m2_M_01_12 - M_theta_a_y * m2_M_01_02 + M_theta_a_z * m2_M_01_01));
   const double xdd_x_ddot_x = x_nacelle_y * t217 - t167;
   const double xdd_x_ddot_y = -(t168 + x_nacelle_x * t217);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z + (xdd_x_ddot_x + xdd_x_ddot_y + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y

@@ -134,13 +134,15 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double a_x = sdd[12];
   const double a_y = sdd[13];
   const double a_z = sdd[14];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y + x_b3_z +
-      (dd_s1 + xd_b1_x + xd_b1_y)) + (xd_b1_z + dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z + dd_s3) + (xd_b3_x +
-      xd_b3_y + xd_b3_z + (ddd_s1 + xdd_b1_x))) + (xdd_b1_y + xdd_b1_z + ddd_s2 + (xdd_b2_x + xdd_b2_y +
-      xdd_b2_z) + (ddd_s3 + xdd_b3_x + xdd_b3_y + (xdd_b3_z + a_x)) + (a_y + a_z + p.g0 + (p.L + p.mc +
-      p.mb) + (p.mP + p.mrot + p.fv + (p.fc + p.fu))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y +
+        x_b3_z + (dd_s1 + xd_b1_x + xd_b1_y)) + (xd_b1_z + dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z + dd_s3) +
+        (xd_b3_x + xd_b3_y + xd_b3_z + (ddd_s1 + xdd_b1_x))) + (xdd_b1_y + xdd_b1_z + ddd_s2 + (xdd_b2_x +
+        xdd_b2_y + xdd_b2_z) + (ddd_s3 + xdd_b3_x + xdd_b3_y + (xdd_b3_z + a_x)) + (a_y + a_z + p.g0 + (p.L +
+        p.mc + p.mb) + (p.mP + p.mrot + p.fv + (p.fc + p.fu))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -175,9 +177,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double acc_S_b3_x = acc_A_leg3_tip_x * 0.5;
   const double acc_S_b3_y = acc_A_leg3_tip_y * 0.5;
   const double acc_S_b3_z = xdd_b3_z * p.L * 0.5 - ddd_s3;
-  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
-  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
-  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t0 = acc_S_b1_x * p.mb;
   const double t1 = p.L * p.L;
@@ -239,7 +241,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t24 = w_leg2_y_by_s2_force * t22 - w_leg2_z_by_s2_force * t21;
   const double t25 = w_leg1_y_by_s1_force * t22 - w_leg1_z_by_s1_force * t21;
   const double det_A = w_leg2_x_by_s2_force * t25 - (t20 * t23 + w_leg1_x_by_s1_force * t24);
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double t26 = w_leg2_y_by_s2_force * b_fz - w_leg2_z_by_s2_force * b_fy;
   const double t27 = t21 * b_fz - t22 * b_fy;
@@ -247,6 +249,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t28 = w_leg1_y_by_s1_force * b_fz - w_leg1_z_by_s1_force * b_fy;
   const double Gamma_s2_force = -(inv_det_A * (w_leg1_x_by_s1_force * t27 + b_fx * t25 - t20 * t28));
   const double Gamma_s3_force = inv_det_A * (w_leg2_x_by_s2_force * t28 - b_fx * t23 - w_leg1_x_by_s1_force * t26);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_s1_force + Gamma_s2_force + Gamma_s3_force;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_s1_force;  // s1.force
   gamma[1] = Gamma_s2_force;  // s2.force
@@ -364,12 +369,14 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_s1_force = gamma[0];
   const double Gamma_s2_force = gamma[1];
   const double Gamma_s3_force = gamma[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + (x_b3_y +
-      x_b3_z)) + (dd_s1 + xd_b1_x + (xd_b1_y + xd_b1_z) + (dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z))) + (dd_s3 +
-      xd_b3_x + (xd_b3_y + xd_b3_z) + (Gamma_s1_force + Gamma_s2_force + (Gamma_s3_force + p.g0)) + (p.L +
-      p.mc + (p.mb + p.mP) + (p.mrot + p.fv + (p.fc + p.fu))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + (x_b3_y +
+        x_b3_z)) + (dd_s1 + xd_b1_x + (xd_b1_y + xd_b1_z) + (dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z))) +
+        (dd_s3 + xd_b3_x + (xd_b3_y + xd_b3_z) + (Gamma_s1_force + Gamma_s2_force + (Gamma_s3_force + p.g0)) +
+        (p.L + p.mc + (p.mb + p.mP) + (p.mrot + p.fv + (p.fc + p.fu))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -380,9 +387,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double omega_b3_x = x_b3_y * xd_b3_z - x_b3_z * xd_b3_y;
   const double omega_b3_y = x_b3_z * xd_b3_x - xd_b3_z * x_b3_x;
   const double omega_b3_z = xd_b3_y * x_b3_x - x_b3_y * xd_b3_x;
-  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
-  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
-  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
   const double xd2_b1 = xd_b1_z * xd_b1_z + xd_b1_y * xd_b1_y + xd_b1_x * xd_b1_x;
   const double inv_kappa_leg1 = 1.0 / x_b1_x;
   const double udd_leg1 = xd2_b1 * (inv_kappa_leg1 * p.L);
@@ -605,7 +612,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t79 = M_fy_a_z * M_fz_a_x + M_fy_a_x * t77;
   const double t80 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t81 = M_fx_a_x * t78 - M_fx_a_y * t79 + M_fx_a_z * t80;
-  if (!(t81 * t81 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t81 * t81 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t82 = 1.0 / t81;
   const double t83 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t84 = b_fy * t77 + M_fy_a_z * b_fz;
@@ -613,6 +620,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t85 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
   const double xdd_a_y = t82 * (b_fx * t79 - M_fx_a_x * t84 - M_fx_a_z * t85);
   const double xdd_a_z = t82 * (M_fx_a_y * t85 - M_fx_a_x * t83 - b_fx * t80);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -644,14 +654,16 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double a_x = xdd[0];
   const double a_y = xdd[1];
   const double a_z = xdd[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y + x_b3_z +
-      (xd_b1_x + xd_b1_y)) + (xd_b1_z + xd_b2_x + xd_b2_y + (xd_b2_z + xd_b3_x + xd_b3_y) + (xd_b3_z + a_x +
-      a_y + (a_z + p.L)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
-  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
-  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
-  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y +
+        x_b3_z + (xd_b1_x + xd_b1_y)) + (xd_b1_z + xd_b2_x + xd_b2_y + (xd_b2_z + xd_b3_x + xd_b3_y) +
+        (xd_b3_z + a_x + a_y + (a_z + p.L)));
+    return input_sum - input_sum == 0.0;
+  };
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
   // --- kinematics: element velocities (eq. 11-15) ---
   const double xd2_b1 = xd_b1_z * xd_b1_z + xd_b1_y * xd_b1_y + xd_b1_x * xd_b1_x;
   const double inv_kappa_leg1 = 1.0 / x_b1_x;
@@ -669,6 +681,10 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double t0 = 1.0 / x_b3_z * (x_b3_x * a_x + x_b3_y * a_y + x_b3_z * a_z + p.L * xd2_b3);
   const double udd_leg3 = -t0;
   const double xdd_b3_z = inv_d_b1 * (a_z - t0);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = udd_leg1 + xdd_b1_x + xdd_b1_y + (xdd_b1_z + udd_leg2 + xdd_b2_x) + (xdd_b2_y +
+      udd_leg3 + xdd_b3_z + (a_x + a_y + a_z));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- outputs ---
   sdd[0] = udd_leg1;  // s1.d_ddot
   sdd[1] = xdd_b1_x;  // b1.x_ddot[0]
@@ -730,13 +746,15 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y + x_b3_z +
-      (dd_s1 + xd_b1_x + xd_b1_y)) + (xd_b1_z + dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z + dd_s3) + (xd_b3_x +
-      xd_b3_y + xd_b3_z + (ddd_s1 + xdd_b1_x + xdd_b1_y))) + (xdd_b1_z + ddd_s2 + xdd_b2_x + (xdd_b2_y +
-      xdd_b2_z + ddd_s3) + (xdd_b3_x + xdd_b3_y + xdd_b3_z + (a_x + a_y + a_z)) + (f_ext_x + f_ext_y +
-      f_ext_z + (p.g0 + p.L + p.mc) + (p.mb + p.mP + p.mrot + (p.fv + p.fc + p.fu))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y +
+        x_b3_z + (dd_s1 + xd_b1_x + xd_b1_y)) + (xd_b1_z + dd_s2 + xd_b2_x + (xd_b2_y + xd_b2_z + dd_s3) +
+        (xd_b3_x + xd_b3_y + xd_b3_z + (ddd_s1 + xdd_b1_x + xdd_b1_y))) + (xdd_b1_z + ddd_s2 + xdd_b2_x +
+        (xdd_b2_y + xdd_b2_z + ddd_s3) + (xdd_b3_x + xdd_b3_y + xdd_b3_z + (a_x + a_y + a_z)) + (f_ext_x +
+        f_ext_y + f_ext_z + (p.g0 + p.L + p.mc) + (p.mb + p.mP + p.mrot + (p.fv + p.fc + p.fu))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -771,9 +789,9 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double acc_S_b3_x = acc_A_leg3_tip_x * 0.5;
   const double acc_S_b3_y = acc_A_leg3_tip_y * 0.5;
   const double acc_S_b3_z = xdd_b3_z * p.L * 0.5 - ddd_s3;
-  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
-  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
-  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t0 = acc_S_b1_x * p.mb;
   const double t1 = p.L * p.L;
@@ -838,7 +856,7 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t24 = w_leg2_y_by_s2_force * t22 - w_leg2_z_by_s2_force * t21;
   const double t25 = w_leg1_y_by_s1_force * t22 - w_leg1_z_by_s1_force * t21;
   const double det_A = w_leg2_x_by_s2_force * t25 - (t20 * t23 + w_leg1_x_by_s1_force * t24);
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double t26 = w_leg2_y_by_s2_force * b_fz - w_leg2_z_by_s2_force * b_fy;
   const double t27 = t21 * b_fz - t22 * b_fy;
@@ -846,6 +864,9 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t28 = w_leg1_y_by_s1_force * b_fz - w_leg1_z_by_s1_force * b_fy;
   const double Gamma_s2_force = -(inv_det_A * (w_leg1_x_by_s1_force * t27 + b_fx * t25 - t20 * t28));
   const double Gamma_s3_force = inv_det_A * (w_leg2_x_by_s2_force * t28 - b_fx * t23 - w_leg1_x_by_s1_force * t26);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_s1_force + Gamma_s2_force + Gamma_s3_force;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_s1_force;  // s1.force
   gamma[1] = Gamma_s2_force;  // s2.force
@@ -883,12 +904,14 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double f_ext_z = wrench[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + (x_b3_y +
-      x_b3_z)) + (dd_s1 + xd_b1_x + xd_b1_y + (xd_b1_z + dd_s2) + (xd_b2_x + xd_b2_y + (xd_b2_z + dd_s3))) +
-      (xd_b3_x + xd_b3_y + xd_b3_z + (Gamma_s1_force + Gamma_s2_force) + (Gamma_s3_force + f_ext_x +
-      (f_ext_y + f_ext_z)) + (p.g0 + p.L + p.mc + (p.mb + p.mP) + (p.mrot + p.fv + (p.fc + p.fu))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + (x_b3_y +
+        x_b3_z)) + (dd_s1 + xd_b1_x + xd_b1_y + (xd_b1_z + dd_s2) + (xd_b2_x + xd_b2_y + (xd_b2_z + dd_s3))) +
+        (xd_b3_x + xd_b3_y + xd_b3_z + (Gamma_s1_force + Gamma_s2_force) + (Gamma_s3_force + f_ext_x +
+        (f_ext_y + f_ext_z)) + (p.g0 + p.L + p.mc + (p.mb + p.mP) + (p.mrot + p.fv + (p.fc + p.fu))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -899,9 +922,9 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double omega_b3_x = x_b3_y * xd_b3_z - x_b3_z * xd_b3_y;
   const double omega_b3_y = x_b3_z * xd_b3_x - xd_b3_z * x_b3_x;
   const double omega_b3_z = xd_b3_y * x_b3_x - x_b3_y * xd_b3_x;
-  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
-  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
-  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
   const double xd2_b1 = xd_b1_z * xd_b1_z + xd_b1_y * xd_b1_y + xd_b1_x * xd_b1_x;
   const double inv_kappa_leg1 = 1.0 / x_b1_x;
   const double udd_leg1 = xd2_b1 * (inv_kappa_leg1 * p.L);
@@ -1125,7 +1148,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t79 = M_fy_a_z * M_fz_a_x + M_fy_a_x * t77;
   const double t80 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t81 = M_fx_a_x * t78 - M_fx_a_y * t79 + M_fx_a_z * t80;
-  if (!(t81 * t81 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t81 * t81 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t82 = 1.0 / t81;
   const double t83 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t84 = b_fy * t77 + M_fy_a_z * b_fz;
@@ -1133,6 +1156,9 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t85 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
   const double xdd_a_y = t82 * (b_fx * t79 - M_fx_a_x * t84 - M_fx_a_z * t85);
   const double xdd_a_z = t82 * (M_fx_a_y * t85 - M_fx_a_x * t83 - b_fx * t80);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -2642,13 +2668,15 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double a_x = sdd[12];
   const double a_y = sdd[13];
   const double a_z = sdd[14];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + x_b3_y +
-      (x_b3_z + dd_s1)) + (xd_b1_x + xd_b1_y + xd_b1_z + (dd_s2 + xd_b2_x) + (xd_b2_y + xd_b2_z + (dd_s3 +
-      xd_b3_x))) + (xd_b3_y + xd_b3_z + ddd_s1 + (xdd_b1_x + xdd_b1_y) + (xdd_b1_z + ddd_s2 + (xdd_b2_x +
-      xdd_b2_y)) + (xdd_b2_z + ddd_s3 + xdd_b3_x + (xdd_b3_y + xdd_b3_z) + (a_x + a_y + (a_z +
-      pr.param_sum_idm))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + x_b3_y +
+        (x_b3_z + dd_s1)) + (xd_b1_x + xd_b1_y + xd_b1_z + (dd_s2 + xd_b2_x) + (xd_b2_y + xd_b2_z + (dd_s3 +
+        xd_b3_x))) + (xd_b3_y + xd_b3_z + ddd_s1 + (xdd_b1_x + xdd_b1_y) + (xdd_b1_z + ddd_s2 + (xdd_b2_x +
+        xdd_b2_y)) + (xdd_b2_z + ddd_s3 + xdd_b3_x + (xdd_b3_y + xdd_b3_z) + (a_x + a_y + (a_z +
+        pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -2683,9 +2711,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double acc_S_b3_x = acc_A_leg3_tip_x * 0.5;
   const double acc_S_b3_y = acc_A_leg3_tip_y * 0.5;
   const double acc_S_b3_z = xdd_b3_z * pr.half_L - ddd_s3;
-  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
-  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
-  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t0 = acc_S_b1_x * pr.mb;
   const double t1 = acc_S_b2_y * pr.mb;
@@ -2745,7 +2773,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double t23 = w_leg2_y_by_s2_force * t21 - w_leg2_z_by_s2_force * t20;
   const double t24 = w_leg1_y_by_s1_force * t21 - w_leg1_z_by_s1_force * t20;
   const double det_A = w_leg2_x_by_s2_force * t24 - (t19 * t22 + w_leg1_x_by_s1_force * t23);
-  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
   const double t25 = w_leg2_y_by_s2_force * b_fz - w_leg2_z_by_s2_force * b_fy;
   const double t26 = t20 * b_fz - t21 * b_fy;
@@ -2753,6 +2781,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double t27 = w_leg1_y_by_s1_force * b_fz - w_leg1_z_by_s1_force * b_fy;
   const double Gamma_s2_force = -(inv_det_A * (w_leg1_x_by_s1_force * t26 + b_fx * t24 - t19 * t27));
   const double Gamma_s3_force = inv_det_A * (w_leg2_x_by_s2_force * t27 - b_fx * t22 - w_leg1_x_by_s1_force * t25);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_s1_force + Gamma_s2_force + (Gamma_s3_force + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_s1_force;  // s1.force
   gamma[1] = Gamma_s2_force;  // s2.force
@@ -2786,11 +2817,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double Gamma_s1_force = gamma[0];
   const double Gamma_s2_force = gamma[1];
   const double Gamma_s3_force = gamma[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_b1_x + x_b1_y + (x_b1_z + x_b2_x) + (x_b2_y + x_b2_z + x_b3_x) + (x_b3_y +
-      x_b3_z + dd_s1 + (xd_b1_x + xd_b1_y + xd_b1_z)) + (dd_s2 + xd_b2_x + xd_b2_y + (xd_b2_z + dd_s3 +
-      xd_b3_x) + (xd_b3_y + xd_b3_z + Gamma_s1_force + (Gamma_s2_force + Gamma_s3_force + pr.param_sum_idm)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + (x_b1_z + x_b2_x) + (x_b2_y + x_b2_z + x_b3_x) + (x_b3_y +
+        x_b3_z + dd_s1 + (xd_b1_x + xd_b1_y + xd_b1_z)) + (dd_s2 + xd_b2_x + xd_b2_y + (xd_b2_z + dd_s3 +
+        xd_b3_x) + (xd_b3_y + xd_b3_z + Gamma_s1_force + (Gamma_s2_force + Gamma_s3_force + pr.param_sum_idm)));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
   const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
@@ -2801,9 +2834,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double omega_b3_x = x_b3_y * xd_b3_z - x_b3_z * xd_b3_y;
   const double omega_b3_y = x_b3_z * xd_b3_x - xd_b3_z * x_b3_x;
   const double omega_b3_z = xd_b3_y * x_b3_x - x_b3_y * xd_b3_x;
-  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_b1 . x_s1| < 1e-9
-  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_b2 . x_s2| < 1e-9
-  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
   const double xd2_b1 = xd_b1_z * xd_b1_z + xd_b1_y * xd_b1_y + xd_b1_x * xd_b1_x;
   const double inv_kappa_leg1 = 1.0 / x_b1_x;
   const double udd_leg1 = xd2_b1 * (inv_kappa_leg1 * pr.L);
@@ -3019,7 +3052,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t75 = M_fy_a_z * M_fz_a_x + M_fy_a_x * t73;
   const double t76 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
   const double t77 = M_fx_a_x * t74 - M_fx_a_y * t75 + M_fx_a_z * t76;
-  if (!(t77 * t77 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t77 * t77 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t78 = 1.0 / t77;
   const double t79 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
   const double t80 = b_fy * t73 + M_fy_a_z * b_fz;
@@ -3027,6 +3060,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t81 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
   const double xdd_a_y = t78 * (b_fx * t75 - M_fx_a_x * t80 - M_fx_a_z * t81);
   const double xdd_a_z = t78 * (M_fx_a_y * t81 - M_fx_a_x * t79 - b_fx * t76);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + (xdd_a_z + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y

@@ -145,14 +145,16 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double a_x = sdd[18];
   const double a_y = sdd[19];
   const double alpha_z = sdd[23];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
-      x_p3_x + (x_p3_y + x_a3_x) + (x_a3_y + R_00 + R_01)) + (R_10 + R_11 + (xd_p1_x + xd_p1_y) + (xd_a1_x +
-      xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xd_p3_x) + (xd_p3_y + xd_a3_x + xd_a3_y))) +
-      (omega_z + xdd_p1_x + (xdd_p1_y + xdd_a1_x) + (xdd_a1_y + xdd_p2_x + xdd_p2_y) + (xdd_a2_x + xdd_a2_y +
-      (xdd_p3_x + xdd_p3_y) + (xdd_a3_x + xdd_a3_y + a_x)) + (a_y + alpha_z + (p.lp + p.la) + (p.mp + p.ma +
-      p.mP) + (p.IP + p.Irot + p.fv + (p.fc + p.fe + p.ft))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
+        x_p3_x + (x_p3_y + x_a3_x) + (x_a3_y + R_00 + R_01)) + (R_10 + R_11 + (xd_p1_x + xd_p1_y) + (xd_a1_x +
+        xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xd_p3_x) + (xd_p3_y + xd_a3_x + xd_a3_y))) +
+        (omega_z + xdd_p1_x + (xdd_p1_y + xdd_a1_x) + (xdd_a1_y + xdd_p2_x + xdd_p2_y) + (xdd_a2_x +
+        xdd_a2_y + (xdd_p3_x + xdd_p3_y) + (xdd_a3_x + xdd_a3_y + a_x)) + (a_y + alpha_z + (p.lp + p.la) +
+        (p.mp + p.ma + p.mP) + (p.IP + p.Irot + p.fv + (p.fc + p.fe + p.ft))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -195,13 +197,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t6 = p.lp * p.lp;
   const double t7 = acc_S_a1_x * p.ma;
@@ -272,7 +274,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t31 = w_leg3_y_by_p3_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p3_tau;
   const double t32 = w_leg2_y_by_p2_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p2_tau;
   const double t33 = w_leg1_x_by_p1_tau * t30 - w_leg2_x_by_p2_tau * t31 + w_leg3_x_by_p3_tau * t32;
-  if (!(t33 * t33 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(t33 * t33 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double t34 = 1.0 / t33;
   const double t35 = w_leg2_y_by_p2_tau * b_tz - b_fy * A_tz_p2_tau;
   const double t36 = w_leg3_y_by_p3_tau * b_tz - b_fy * A_tz_p3_tau;
@@ -280,6 +282,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t37 = b_fy * A_tz_p1_tau - w_leg1_y_by_p1_tau * b_tz;
   const double Gamma_p2_tau = -(t34 * (w_leg1_x_by_p1_tau * t36 + w_leg3_x_by_p3_tau * t37 + t29 * t31));
   const double Gamma_p3_tau = t34 * (w_leg1_x_by_p1_tau * t35 + w_leg2_x_by_p2_tau * t37 + t29 * t32);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -422,13 +427,15 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y + x_p3_x +
-      (x_p3_y + x_a3_x)) + (x_a3_y + R_00 + R_01 + (R_10 + R_11 + xd_p1_x) + (xd_p1_y + xd_a1_x + xd_a1_y +
-      (xd_p2_x + xd_p2_y))) + (xd_a2_x + xd_a2_y + xd_p3_x + (xd_p3_y + xd_a3_x + xd_a3_y) + (omega_z +
-      Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + p.lp)) + (p.la + p.mp + p.ma + (p.mP + p.IP) + (p.Irot +
-      p.fv + p.fc + (p.fe + p.ft))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y +
+        x_p3_x + (x_p3_y + x_a3_x)) + (x_a3_y + R_00 + R_01 + (R_10 + R_11 + xd_p1_x) + (xd_p1_y + xd_a1_x +
+        xd_a1_y + (xd_p2_x + xd_p2_y))) + (xd_a2_x + xd_a2_y + xd_p3_x + (xd_p3_y + xd_a3_x + xd_a3_y) +
+        (omega_z + Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + p.lp)) + (p.la + p.mp + p.ma + (p.mP +
+        p.IP) + (p.Irot + p.fv + p.fc + (p.fe + p.ft))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -447,13 +454,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t6 = omega_z * omega_z;
   const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
@@ -786,7 +793,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t128 = M_fy_a_x * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_x;
   const double t129 = M_fy_a_y * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_y;
   const double t130 = M_fx_alpha_z * t127 - t126 * t128 + t125 * t129;
-  if (!(t130 * t130 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t130 * t130 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t131 = 1.0 / t130;
   const double t132 = b_fy * M_tz_a_y - M_fy_a_y * b_tz;
   const double t133 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
@@ -794,6 +801,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t134 = b_fy * M_tz_a_x - M_fy_a_x * b_tz;
   const double xdd_a_y = -(t131 * (M_fx_alpha_z * t134 - (t124 * t128 + t125 * t133)));
   const double xdd_alpha_z = t131 * (t125 * t132 - t126 * t134 + t124 * t127);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_alpha_z;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -839,12 +849,14 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double a_x = xdd[0];
   const double a_y = xdd[1];
   const double alpha_z = xdd[5];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
-      x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + xd_p1_x))) + (xd_p1_y + xd_a1_x +
-      xd_a1_y + (xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xd_p3_x + xd_p3_y)) + (xd_a3_x + xd_a3_y +
-      (omega_z + a_x) + (a_y + alpha_z + (p.lp + p.la))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+        x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + xd_p1_x))) + (xd_p1_y +
+        xd_a1_x + xd_a1_y + (xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xd_p3_x + xd_p3_y)) + (xd_a3_x +
+        xd_a3_y + (omega_z + a_x) + (a_y + alpha_z + (p.lp + p.la))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double t0 = R_00 * 0.0433012701892219;
   const double t1 = R_01 * 0.025;
@@ -857,13 +869,13 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t6 = omega_z * omega_z;
   const double acc_tip_leg1_x = a_x - (R_11 * alpha_z * 0.05 + 0.05 * (R_01 * t6));
@@ -906,6 +918,10 @@ Status accelerations(const double* s, const double* sd, const double* xdd, const
   const double xdd_a3_y = inv_d_a1 * (a_rel_leg3_y - t9 * udd_leg3);
   const double xdd_p3_x = -(x_p3_y * udd_leg3 + x_p3_x * xd2_p3);
   const double xdd_p3_y = x_p3_x * udd_leg3 - x_p3_y * xd2_p3;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + (xdd_a1_x + xdd_a1_y) + (xdd_p2_x + xdd_p2_y + (xdd_a2_x +
+      xdd_a2_y)) + (xdd_p3_x + xdd_p3_y + (xdd_a3_x + xdd_a3_y) + (a_x + a_y + alpha_z));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
   // --- outputs ---
   sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
   sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
@@ -984,15 +1000,17 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double m_ext_z = wrench[5];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + (x_a2_x + x_a2_y)) +
-      (x_p3_x + x_p3_y + (x_a3_x + x_a3_y) + (R_00 + R_01 + R_10)) + (R_11 + xd_p1_x + (xd_p1_y + xd_a1_x) +
-      (xd_a1_y + xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xd_p3_x + xd_p3_y) + (xd_a3_x + xd_a3_y +
-      omega_z))) + (xdd_p1_x + xdd_p1_y + (xdd_a1_x + xdd_a1_y) + (xdd_p2_x + xdd_p2_y + (xdd_a2_x +
-      xdd_a2_y)) + (xdd_p3_x + xdd_p3_y + (xdd_a3_x + xdd_a3_y) + (a_x + a_y + alpha_z)) + (f_ext_x +
-      f_ext_y + (m_ext_z + p.lp) + (p.la + p.mp + p.ma) + (p.mP + p.IP + (p.Irot + p.fv) + (p.fc + p.fe +
-      p.ft))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + (x_a2_x + x_a2_y)) +
+        (x_p3_x + x_p3_y + (x_a3_x + x_a3_y) + (R_00 + R_01 + R_10)) + (R_11 + xd_p1_x + (xd_p1_y + xd_a1_x) +
+        (xd_a1_y + xd_p2_x + xd_p2_y) + (xd_a2_x + xd_a2_y + (xd_p3_x + xd_p3_y) + (xd_a3_x + xd_a3_y +
+        omega_z))) + (xdd_p1_x + xdd_p1_y + (xdd_a1_x + xdd_a1_y) + (xdd_p2_x + xdd_p2_y + (xdd_a2_x +
+        xdd_a2_y)) + (xdd_p3_x + xdd_p3_y + (xdd_a3_x + xdd_a3_y) + (a_x + a_y + alpha_z)) + (f_ext_x +
+        f_ext_y + (m_ext_z + p.lp) + (p.la + p.mp + p.ma) + (p.mP + p.IP + (p.Irot + p.fv) + (p.fc + p.fe +
+        p.ft))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -1035,13 +1053,13 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = p.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t6 = p.lp * p.lp;
   const double t7 = acc_S_a1_x * p.ma;
@@ -1115,7 +1133,7 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t30 = w_leg3_y_by_p3_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p3_tau;
   const double t31 = w_leg2_y_by_p2_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p2_tau;
   const double t32 = w_leg1_x_by_p1_tau * t29 - w_leg2_x_by_p2_tau * t30 + w_leg3_x_by_p3_tau * t31;
-  if (!(t32 * t32 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(t32 * t32 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double t33 = 1.0 / t32;
   const double t34 = w_leg2_y_by_p2_tau * b_tz - b_fy * A_tz_p2_tau;
   const double t35 = w_leg3_y_by_p3_tau * b_tz - b_fy * A_tz_p3_tau;
@@ -1123,6 +1141,9 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t36 = b_fy * A_tz_p1_tau - w_leg1_y_by_p1_tau * b_tz;
   const double Gamma_p2_tau = -(t33 * (w_leg1_x_by_p1_tau * t35 + w_leg3_x_by_p3_tau * t36 - b_fx * t30));
   const double Gamma_p3_tau = t33 * (w_leg1_x_by_p1_tau * t34 + w_leg2_x_by_p2_tau * t36 - b_fx * t31);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -1168,13 +1189,15 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double f_ext_x = wrench[0];
   const double f_ext_y = wrench[1];
   const double m_ext_z = wrench[5];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y + x_p3_x +
-      (x_p3_y + x_a3_x + x_a3_y)) + (R_00 + R_01 + R_10 + (R_11 + xd_p1_x + xd_p1_y) + (xd_a1_x + xd_a1_y +
-      xd_p2_x + (xd_p2_y + xd_a2_x))) + (xd_a2_y + xd_p3_x + xd_p3_y + (xd_a3_x + xd_a3_y + omega_z) +
-      (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau + (f_ext_x + f_ext_y + m_ext_z)) + (p.lp + p.la + p.mp +
-      (p.ma + p.mP + p.IP) + (p.Irot + p.fv + p.fc + (p.fe + p.ft))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y +
+        x_p3_x + (x_p3_y + x_a3_x + x_a3_y)) + (R_00 + R_01 + R_10 + (R_11 + xd_p1_x + xd_p1_y) + (xd_a1_x +
+        xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x))) + (xd_a2_y + xd_p3_x + xd_p3_y + (xd_a3_x + xd_a3_y +
+        omega_z) + (Gamma_p1_tau + Gamma_p2_tau + Gamma_p3_tau + (f_ext_x + f_ext_y + m_ext_z)) + (p.lp +
+        p.la + p.mp + (p.ma + p.mP + p.IP) + (p.Irot + p.fv + p.fc + (p.fe + p.ft))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -1193,13 +1216,13 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t6 = omega_z * omega_z;
   const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
@@ -1533,7 +1556,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t127 = M_fy_a_x * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_x;
   const double t128 = M_fy_a_y * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_y;
   const double t129 = M_fx_alpha_z * t126 - t125 * t127 + t124 * t128;
-  if (!(t129 * t129 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t129 * t129 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t130 = 1.0 / t129;
   const double t131 = b_fy * M_tz_a_y - M_fy_a_y * b_tz;
   const double t132 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
@@ -1541,6 +1564,9 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t133 = b_fy * M_tz_a_x - M_fy_a_x * b_tz;
   const double xdd_a_y = -(t130 * (b_fx * t127 - t124 * t132 + M_fx_alpha_z * t133));
   const double xdd_alpha_z = t130 * (t124 * t131 - t125 * t133 - b_fx * t126);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + xdd_alpha_z;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y
@@ -1569,10 +1595,12 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double R_01 = s[22];
   const double R_10 = s[24];
   const double R_11 = s[25];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
-      x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + p.lp)));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(J, n_actuators * n_dof, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+        x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + p.lp)));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: joint-axis normals y = z x x (eq. 11) ---
   const double t0 = R_00 * 0.0433012701892219;
   const double t1 = R_01 * 0.025;
@@ -1583,13 +1611,13 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * p.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = p.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = p.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(J, n_actuators * n_dof, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- Jacobian: q_dot = J X_dot, row i = (C_i^T x_n / kappa)^T (eq. 37-43) ---
   const double inv_kappa_leg1 = 1.0 / kappa_leg1;
   const double J_p1_tau_v_x = x_a1_x * inv_kappa_leg1;
@@ -1603,6 +1631,11 @@ Status jacobian(const double* s, const Params& p, double* J) noexcept {
   const double J_p3_tau_v_x = x_a3_x * inv_kappa_leg3;
   const double J_p3_tau_v_y = x_a3_y * inv_kappa_leg3;
   const double J_p3_tau_omega_z = -(inv_kappa_leg3 * (x_a3_x * r_leg3_y - x_a3_y * r_leg3_x));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = J_p1_tau_v_x + J_p1_tau_v_y + (J_p1_tau_omega_z + J_p2_tau_v_x) + (J_p2_tau_v_y +
+      J_p2_tau_omega_z + (J_p3_tau_v_x + J_p3_tau_v_y)) + (J_p3_tau_omega_z + x_p1_x + (x_p1_y + x_p2_x) +
+      (x_p2_y + x_p3_x + (x_p3_y + p.lp)));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(J, n_actuators * n_dof, Status::invalid_input);
   // --- outputs ---
   J[0] = J_p1_tau_v_x;  // d p1.tau / d v_x
   J[1] = J_p1_tau_v_y;  // d p1.tau / d v_y
@@ -3872,13 +3905,15 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double a_x = sdd[18];
   const double a_y = sdd[19];
   const double alpha_z = sdd[23];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y + x_p3_x +
-      (x_p3_y + x_a3_x + x_a3_y)) + (R_00 + R_01 + R_10 + (R_11 + xd_p1_x + xd_p1_y) + (xd_a1_x + xd_a1_y +
-      xd_p2_x + (xd_p2_y + xd_a2_x))) + (xd_a2_y + xd_p3_x + xd_p3_y + (xd_a3_x + xd_a3_y + omega_z) +
-      (xdd_p1_x + xdd_p1_y + xdd_a1_x + (xdd_a1_y + xdd_p2_x)) + (xdd_p2_y + xdd_a2_x + xdd_a2_y + (xdd_p3_x +
-      xdd_p3_y + xdd_a3_x) + (xdd_a3_y + a_x + a_y + (alpha_z + pr.param_sum_idm))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y +
+        x_p3_x + (x_p3_y + x_a3_x + x_a3_y)) + (R_00 + R_01 + R_10 + (R_11 + xd_p1_x + xd_p1_y) + (xd_a1_x +
+        xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x))) + (xd_a2_y + xd_p3_x + xd_p3_y + (xd_a3_x + xd_a3_y +
+        omega_z) + (xdd_p1_x + xdd_p1_y + xdd_a1_x + (xdd_a1_y + xdd_p2_x)) + (xdd_p2_y + xdd_a2_x +
+        xdd_a2_y + (xdd_p3_x + xdd_p3_y + xdd_a3_x) + (xdd_a3_y + a_x + a_y + (alpha_z + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
@@ -3921,13 +3956,13 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = pr.lp * kappa_hat_leg1;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
   const double t6 = acc_S_a1_x * pr.ma;
   const double t7 = acc_S_a1_y * pr.ma;
@@ -3995,7 +4030,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double t29 = w_leg3_y_by_p3_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p3_tau;
   const double t30 = w_leg2_y_by_p2_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p2_tau;
   const double t31 = w_leg1_x_by_p1_tau * t28 - w_leg2_x_by_p2_tau * t29 + w_leg3_x_by_p3_tau * t30;
-  if (!(t31 * t31 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, Status::platform_singular);  // |det A| (unit columns) < 1e-9
+  if (!(t31 * t31 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double t32 = 1.0 / t31;
   const double t33 = w_leg2_y_by_p2_tau * b_tz - b_fy * A_tz_p2_tau;
   const double t34 = w_leg3_y_by_p3_tau * b_tz - b_fy * A_tz_p3_tau;
@@ -4003,6 +4038,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double t35 = b_fy * A_tz_p1_tau - w_leg1_y_by_p1_tau * b_tz;
   const double Gamma_p2_tau = -(t32 * (w_leg1_x_by_p1_tau * t34 + w_leg3_x_by_p3_tau * t35 + t27 * t29));
   const double Gamma_p3_tau = t32 * (w_leg1_x_by_p1_tau * t33 + w_leg2_x_by_p2_tau * t35 + t27 * t30);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = Gamma_p1_tau;  // p1.tau
   gamma[1] = Gamma_p2_tau;  // p2.tau
@@ -4044,12 +4082,14 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double Gamma_p1_tau = gamma[0];
   const double Gamma_p2_tau = gamma[1];
   const double Gamma_p3_tau = gamma[2];
-  // --- every input finite, else invalid_input ---
-  const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
-      x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + xd_p1_x))) + (xd_p1_y + xd_a1_x +
-      (xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xd_p3_x)) + (xd_p3_y + xd_a3_x + (xd_a3_y +
-      omega_z) + (Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm))));
-  if (!(input_sum - input_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+        x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + xd_p1_x))) + (xd_p1_y +
+        xd_a1_x + (xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xd_p3_x)) + (xd_p3_y + xd_a3_x +
+        (xd_a3_y + omega_z) + (Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
   // --- kinematics: element velocities (eq. 11-15) ---
   const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
   const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
@@ -4068,13 +4108,13 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   // --- motion constraints by projection on x_n (eq. 37-46) ---
   const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
   const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
-  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
   const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
   const double kappa_leg2 = pr.lp * kappa_hat_leg2;
-  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
   const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
   const double kappa_leg3 = pr.lp * kappa_hat_leg3;
-  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, Status::leg_singular);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
   // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
   const double t6 = omega_z * omega_z;
   const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
@@ -4402,7 +4442,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t124 = M_fy_a_x * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_x;
   const double t125 = M_fy_a_y * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_y;
   const double t126 = M_fx_alpha_z * t123 - t122 * t124 + t121 * t125;
-  if (!(t126 * t126 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, Status::platform_singular);  // |det M| (unit columns) < 1e-9
+  if (!(t126 * t126 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
   const double t127 = 1.0 / t126;
   const double t128 = b_fy * M_tz_a_y - M_fy_a_y * b_tz;
   const double t129 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
@@ -4410,6 +4450,9 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t130 = b_fy * M_tz_a_x - M_fy_a_x * b_tz;
   const double xdd_a_y = -(t127 * (M_fx_alpha_z * t130 - (t120 * t124 + t121 * t129)));
   const double xdd_alpha_z = t127 * (t121 * t128 - t122 * t130 + t120 * t123);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + (xdd_alpha_z + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = xdd_a_x;  // platform a_x
   xdd[1] = xdd_a_y;  // platform a_y

@@ -11,6 +11,7 @@
 #include "emit/templates.inc"
 #include "emit/from_joints_source.hpp"
 #include "emit/lu_source.hpp"
+#include "slp/finite_check.hpp"
 
 #ifndef KEDYN_VERSION
 #define KEDYN_VERSION "0.0.0"
@@ -38,13 +39,16 @@ class Printer {
   // `members`: the names of Prepared's members, for a prepared program's inputs.
   Printer(const Derivation& d, const Slp& p, const char* banner = nullptr,
           const std::vector<std::string>* members = nullptr)
-      : d_(d), p_(p), banner_(banner), members_(members) {
+      : d_(d), p_(p), banner_(banner), members_(members), check_(plan_finite_check(p)) {
     uses_.assign(p.nodes.size(), 0);
     for (const Node& n : p.nodes) {
       if (n.a >= 0) ++uses_[n.a];
       if (n.b >= 0) ++uses_[n.b];
     }
     for (int o : p.outputs) ++uses_[o];
+    // the results' test reads every result by name
+    if (results_check())
+      for (int o : p.outputs) ++uses_[o];
     for (int o : p.lu.A) ++uses_[o];
     for (int o : p.lu.b) ++uses_[o];
     for (const auto& g : p.guards) ++uses_[g.lhs], ++uses_[g.rhs];
@@ -93,7 +97,12 @@ class Printer {
       if (!used[param]) out += "  (void)" + param + ";\n";
     if (!inputs_.empty()) out += "  // --- inputs ---\n";
     for (const auto& [k, line] : inputs_) out += line;
-    if (p_.finite_inputs) out += finite_check();
+    if (check_.mode == FiniteCheck::Mode::inputs) out += finite_check();
+    if (results_check() && !p_.guards.empty())
+      out += "  // a failing check tests every input first: a NaN or an infinity reads invalid_input\n"
+             "  const auto inputs_finite = [&]() noexcept {\n" +
+             sum_text("    ", "const double input_sum = ", keyed_terms(check_.all_inputs)) +
+             "    return input_sum - input_sum == 0.0;\n  };\n";
 
     int stage = -1;
     size_t g = 0;
@@ -102,8 +111,11 @@ class Printer {
       for (; g < p_.guards.size() && p_.guards[g].before_node == static_cast<int>(i); ++g) {
         const GuardStmt& gs = p_.guards[g];
         // !(a >= b) rather than a < b: a NaN input fails the check too
+        const std::string status = results_check() ? fmt::format("inputs_finite() ? Status::{} : Status::invalid_input",
+                                                                 status_name(gs.status))
+                                                   : "Status::" + std::string(status_name(gs.status));
         out += fmt::format("  if (!({} >= {})) return {};  // {}\n", expr(gs.lhs, 2), expr(gs.rhs, 2),
-                           fail(status_name(gs.status)), gs.description);
+                           fail_with(status), gs.description);
       }
       if (i == p_.nodes.size()) break;
       const Node& n = p_.nodes[i];
@@ -123,6 +135,19 @@ class Printer {
                        : "  // --- solve Gamma = -A^-1 b: LU with partial pivoting (eq. 59) ---\n";
       out += pivoted_lu(out_array, "  ");
     }
+    if (results_check()) {
+      // the results (and the inputs that reach none of them) summed: non-finite if any input is
+      std::vector<std::pair<long, std::string>> terms;
+      for (size_t k = 0; k < check_.terms.size(); ++k) {
+        const int node = check_.terms[k];
+        terms.emplace_back(p_.nodes[node].op == Op::input ? 1000000000L + input_key(node) : static_cast<long>(k),
+                           name_[node]);
+      }
+      std::sort(terms.begin(), terms.end());
+      out += "  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---\n" +
+             sum_text("  ", "const double result_sum = ", terms) +
+             fmt::format("  if (!(result_sum - result_sum == 0.0)) return {};\n", fail("invalid_input"));
+    }
     if (!p_.outputs.empty()) out += "  // --- outputs ---\n";
     if (!p_.outputs.empty() && labels.size() != p_.outputs.size())
       throw std::logic_error(fmt::format("emit: {} outputs but {} labels", p_.outputs.size(), labels.size()));
@@ -138,11 +163,13 @@ class Printer {
   }
 
   // "return" of a non-ok status: every output array zeroed.
-  std::string fail(const std::string& status) const {
-    std::string call = "Status::" + status;
+  std::string fail(const std::string& status) const { return fail_with("Status::" + status); }
+  std::string fail_with(const std::string& status_expr) const {
+    std::string call = status_expr;
     for (auto o = outs_.rbegin(); o != outs_.rend(); ++o) call = fmt::format("kd_fail({}, {}, {})", o->name, o->size, call);
     return call;
   }
+  bool results_check() const { return check_.mode == FiniteCheck::Mode::results; }
 
   static const char* status_name(int status) {
     switch (status) {
@@ -158,40 +185,51 @@ class Printer {
   // invalid_input unless every input read is finite: a NaN or an infinity
   // makes their sum non-finite (so does a sum that overflows, ~1e308).
   // Summed as a balanced tree, so the check adds little latency.
-  std::string finite_check() const {
-    // layout order, the parameters last
+  // Layout order, the parameters last; of a prepared program's members only
+  // prepare()'s sum of the parameters (plan_finite_check: the prepared values
+  // themselves may overflow where the Params function's would).
+  long input_key(int node) const {
+    if (p_.is_prepared_input(p_.nodes[node])) return 100L * 100000;
+    const Input& in = d_.layout.inputs()[p_.nodes[node].input];
+    const long array = in.array == InputArray::param ? 100 : static_cast<long>(in.array);
+    return array * 100000 + in.index;
+  }
+  std::vector<std::pair<long, std::string>> keyed_terms(const std::vector<int>& nodes) const {
     std::vector<std::pair<long, std::string>> keyed;
-    for (size_t i = 0; i < p_.nodes.size(); ++i)
-      if (p_.is_prepared_input(p_.nodes[i])) {
-        // of the members, only prepare()'s sum of the parameters: the prepared values themselves may
-        // overflow where the Params function's would (docs/kernel-api.md, "Prepared parameters")
-        if (p_.nodes[i].input - p_.prepared_base == p_.finite_member) keyed.emplace_back(100L * 100000, name_[i]);
-      } else if (p_.nodes[i].op == Op::input) {
-        const Input& in = d_.layout.inputs()[p_.nodes[i].input];
-        const long array = in.array == InputArray::param ? 100 : static_cast<long>(in.array);
-        keyed.emplace_back(array * 100000 + in.index, name_[i]);
-      }
+    for (int i : nodes) keyed.emplace_back(input_key(i), name_[i]);
     std::sort(keyed.begin(), keyed.end());
+    return keyed;
+  }
+
+  std::string finite_check() const {
+    const std::string sum = sum_text("  ", "const double input_sum = ", keyed_terms(check_.all_inputs));
+    if (sum.empty()) return "";
+    return "  // --- every input finite, else invalid_input ---\n" + sum +
+           fmt::format("  if (!(input_sum - input_sum == 0.0)) return {};\n", fail("invalid_input"));
+  }
+
+  // "  <head>a + b + (c + d) ...;": a balanced sum of the terms in their
+  // order, wrapped at the additions at 110 columns.
+  static std::string sum_text(const std::string& indent, const std::string& head,
+                              const std::vector<std::pair<long, std::string>>& keyed) {
+    const std::string continuation = indent + "    ";
     std::vector<std::string> terms;
     for (const auto& [key, term] : keyed) terms.push_back(term);
     if (terms.empty()) return "";
     std::string sum = balanced_sum(terms, 0, terms.size());
-    // wrap at the additions, 110 columns
-    std::string wrapped, line = "  const double input_sum = ";
+    std::string wrapped, line = indent + head;
     size_t start = 0;
     while (start < sum.size()) {
       size_t next = sum.find(" + ", start);
       const std::string piece = sum.substr(start, next == std::string::npos ? std::string::npos : next + 3 - start);
-      if (line.size() + piece.size() > 111 && line.size() > 8) {
+      if (line.size() + piece.size() > 111 && line.size() > continuation.size() + 2) {
         wrapped += line.substr(0, line.find_last_not_of(' ') + 1) + "\n";
-        line = "      ";
+        line = continuation;
       }
       line += piece;
       start = next == std::string::npos ? sum.size() : next + 3;
     }
-    wrapped += line + ";\n";
-    return "  // --- every input finite, else invalid_input ---\n" + wrapped +
-           fmt::format("  if (!(input_sum - input_sum == 0.0)) return {};\n", fail("invalid_input"));
+    return wrapped + line + ";\n";
   }
 
   // a + b + (c + d) ...: a balanced tree, left-associative where unparenthesised.
@@ -334,6 +372,7 @@ class Printer {
   const Slp& p_;
   const char* banner_;
   const std::vector<std::string>* members_;
+  FiniteCheck check_;
   std::vector<int> uses_;
   std::vector<std::string> name_;
   std::vector<std::pair<int, std::string>> inputs_;

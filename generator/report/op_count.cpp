@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "emit/lu_source.hpp"
+#include "slp/finite_check.hpp"
 
 namespace kedyn {
 
@@ -33,16 +34,13 @@ OpReport count_ops(const Slp& p) {
     }
   }
   for (const auto& g : p.guards) ++r.stages[static_cast<int>(p.nodes[g.lhs].stage)].cmp;
-  if (p.finite_inputs) {
-    // n - 1 additions sum the n inputs, one subtraction and one comparison test the sum (v - v == 0)
-    // (a prepared program sums its other inputs and one member, prepare()'s sum of the parameters)
-    const int n = static_cast<int>(std::count_if(p.nodes.begin(), p.nodes.end(), [&p](const Node& node) {
-      return node.op == Op::input && (!p.is_prepared_input(node) || node.input - p.prepared_base == p.finite_member);
-    }));
-    if (n > 0) {
-      r.stages[static_cast<int>(Stage::kinematics)].add += n;
-      ++r.stages[static_cast<int>(Stage::kinematics)].cmp;
-    }
+  // The finite check (slp/finite_check.hpp): n terms cost n - 1 additions,
+  // one subtraction and one comparison (v - v == 0): every input read, or the
+  // results and the inputs that reach none of them.
+  const FiniteCheck check = plan_finite_check(p);
+  if (!check.terms.empty()) {
+    r.stages[static_cast<int>(Stage::kinematics)].add += static_cast<int>(check.terms.size());
+    ++r.stages[static_cast<int>(Stage::kinematics)].cmp;
   }
   // The pivoted LU runs only as the fast path's fallback; its bound check is one comparison per multiplier.
   if (p.lu.fast()) r.stages[static_cast<int>(Stage::solve)].cmp += static_cast<int>(p.lu.multipliers.size());

@@ -1,6 +1,7 @@
 #include "slp/interpret.hpp"
 
 #include "derive/derivation.hpp"
+#include "slp/finite_check.hpp"
 #include "slp/lu_solve.hpp"
 
 #include <cmath>
@@ -86,6 +87,11 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
     }
     r.values[i] = v;
   }
+  // The kernel's test of its results (slp/finite_check.hpp): a result that
+  // is not finite, from finite inputs (an overflow), is invalid_input too.
+  if (r.status == 0 && plan_finite_check(p).mode == FiniteCheck::Mode::results)
+    for (int o : p.outputs)
+      if (!std::isfinite(r.values[o])) r.status = 5;
   for (int o : p.outputs) r.gamma.push_back(r.status == 0 ? r.values[o] : 0.0);
   if (p.lu.n > 0 && !p.lu.fast()) pivoted_lu();
   if (r.status != 0) r.gamma.assign(r.gamma.size(), 0.0);

@@ -1,0 +1,57 @@
+#include "slp/finite_check.hpp"
+#include <algorithm>
+
+namespace kedyn {
+namespace {
+
+// The inputs the up-front test reads: every input node, of a prepared
+// program's members only prepare()'s sum of the parameters (the members may
+// overflow where the Params function's inline values would too).
+bool tested_input(const Slp& p, const Node& n) {
+  return n.op == Op::input && (!p.is_prepared_input(n) || n.input - p.prepared_base == p.finite_member);
+}
+
+}  // namespace
+
+FiniteCheck plan_finite_check(const Slp& p) {
+  FiniteCheck c;
+  if (!p.finite_inputs) return c;
+  for (size_t i = 0; i < p.nodes.size(); ++i)
+    if (tested_input(p, p.nodes[i])) c.all_inputs.push_back(static_cast<int>(i));
+  c.mode = FiniteCheck::Mode::inputs;
+  c.terms = c.all_inputs;
+  if (p.lu.n > 0 || p.outputs.empty()) return c;
+
+  // Backwards from the results along the edges that carry a non-finite value.
+  std::vector<char> carries(p.nodes.size(), 0);
+  for (int o : p.outputs) carries[o] = 1;
+  for (size_t k = p.nodes.size(); k-- > 0;) {
+    if (!carries[k]) continue;
+    const Node& n = p.nodes[k];
+    switch (n.op) {
+      case Op::add: case Op::sub: case Op::mul:
+        carries[n.a] = carries[n.b] = 1;
+        break;
+      case Op::div:  // the numerator only: x / inf = 0
+        carries[n.a] = 1;
+        break;
+      case Op::neg: case Op::sqrt: case Op::cos: case Op::sin:
+        carries[n.a] = 1;
+        break;
+      case Op::sign: case Op::safe_div: case Op::input: case Op::constant:
+        break;
+    }
+  }
+  std::vector<int> terms;
+  for (int o : p.outputs)
+    if (p.nodes[o].op != Op::constant && (terms.empty() || std::find(terms.begin(), terms.end(), o) == terms.end()))
+      terms.push_back(o);
+  for (int i : c.all_inputs)
+    if (!carries[i] || p.is_prepared_input(p.nodes[i])) terms.push_back(i);  // (prepare()'s sum feeds no result)
+  if (terms.size() >= c.all_inputs.size()) return c;
+  c.mode = FiniteCheck::Mode::results;
+  c.terms = terms;
+  return c;
+}
+
+}  // namespace kedyn

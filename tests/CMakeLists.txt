@@ -1,9 +1,24 @@
 include(Catch)
 
+# One Catch2 main for every test executable of this directory, compiled once:
+# catch.hpp's implementation (CATCH_CONFIG_MAIN) costs about 30 s of CPU per
+# translation unit at -O3, as much as most tests themselves. The test files
+# still say `#define CATCH_CONFIG_MAIN` before `#include <catch2/catch.hpp>`
+# (so each also builds on its own); kedyn_catch_test() includes catch.hpp
+# ahead of the file (-include), without that macro, and the file's own
+# include is then skipped by catch.hpp's include guard: no second main.
+add_library(kedyn_catch_main OBJECT catch_main.cpp)
+target_link_libraries(kedyn_catch_main PUBLIC Catch2::Catch2)
+function(kedyn_catch_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE kedyn_catch_main Catch2::Catch2)
+  target_compile_options(${name} PRIVATE "SHELL:-include catch2/catch.hpp")
+endfunction()
+
 # One executable per concern; each links the generator library.
 function(kedyn_generator_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE kedyn_generator Catch2::Catch2 Eigen3::Eigen)
+  kedyn_catch_test(${name})
+  target_link_libraries(${name} PRIVATE kedyn_generator Eigen3::Eigen)
   target_compile_definitions(${name} PRIVATE KEDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
@@ -50,8 +65,8 @@ endif()
 add_test(NAME "op budget" COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/op_budget.cmake)
 
 # check_state and noise: a kernel test (links the regenerated five-bar kernel).
-add_executable(test_check_state test_check_state.cpp)
-target_link_libraries(test_check_state PRIVATE kedyn_five_bar Catch2::Catch2 Eigen3::Eigen)
+kedyn_catch_test(test_check_state)
+target_link_libraries(test_check_state PRIVATE kedyn_five_bar Eigen3::Eigen)
 target_include_directories(test_check_state PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
 target_compile_options(test_check_state PRIVATE -Wall -Wextra)
 catch_discover_tests(test_check_state TEST_PREFIX "test_check_state: ")
@@ -64,8 +79,8 @@ add_test(NAME "C consumer: gcc -std=c11, no libstdc++"
 # Kernel tests over every bundled robot (tests/kernel_table.hpp): each links
 # every kernel and the generator library (for the robot files' home: poses).
 function(kedyn_kernel_table_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE kedyn_generator Catch2::Catch2)
+  kedyn_catch_test(${name})
+  target_link_libraries(${name} PRIVATE kedyn_generator)
   foreach(robot_file ${KEDYN_ROBOT_FILES})
     get_filename_component(robot ${robot_file} NAME_WE)
     target_link_libraries(${name} PRIVATE kedyn_${robot})

@@ -22,5 +22,7 @@ function(kedyn_add_kernel name robot_file)
   target_include_directories(kedyn_${name} PUBLIC ${out})
   set_target_properties(kedyn_${name} PROPERTIES CXX_STANDARD 17 CXX_EXTENSIONS OFF
                         POSITION_INDEPENDENT_CODE ON)
-  target_compile_options(kedyn_${name} PRIVATE -Wall -Wextra -Werror)
+  # -pedantic as well: the g++ build of these libraries is the g++ -fexceptions
+  # case of the kernels' compile test (tests/compile_kernels.cmake).
+  target_compile_options(kedyn_${name} PRIVATE -Wall -Wextra -Werror -pedantic)
 endfunction()

@@ -53,10 +53,16 @@ endforeach()
 add_test(NAME "cli" COMMAND ${CMAKE_COMMAND} -DKEDYN=$<TARGET_FILE:kedyn> -DSRC=${CMAKE_SOURCE_DIR}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
 
-# Generated code compiles warning-free with both compilers, also without exceptions.
-add_test(NAME "kernel compiles: g++ and clang++, -Werror, -fno-exceptions"
-         COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compile_work
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kernels.cmake)
+# Generated code compiles warning-free with both compilers, also without
+# exceptions: one test per robot (its kernel and its --bake kernel), which
+# ctest -j runs beside the others.
+foreach(robot_file ${KEDYN_ROBOT_FILES})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  add_test(NAME "kernel compiles: ${robot}: g++ and clang++, -Werror, -fno-exceptions"
+           COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DROBOT=${robot}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compile_work/${robot}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kernels.cmake)
+endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
   add_subdirectory(physics)

@@ -52,6 +52,22 @@ endforeach()
 # The CLI: exit codes, messages, no partial output.
 add_test(NAME "cli" COMMAND ${CMAKE_COMMAND} -DKEDYN=$<TARGET_FILE:kedyn> -DSRC=${CMAKE_SOURCE_DIR}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+# ... and separate processes emit byte-identical kernels, one test per robot:
+# four processes each, one under the sanitizers (a kedyn generate of a big
+# robot takes 5 s of CPU there; cli_determinism.cmake compares it with the
+# checked-in kernel instead).
+if(KEDYN_SANITIZE)
+  set(kedyn_cli_runs 1)
+else()
+  set(kedyn_cli_runs 4)
+endif()
+foreach(robot_file ${KEDYN_ROBOT_FILES})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  add_test(NAME "cli: ${robot}: separate processes emit the same kernel"
+           COMMAND ${CMAKE_COMMAND} -DKEDYN=$<TARGET_FILE:kedyn> -DSRC=${CMAKE_SOURCE_DIR} -DROBOT=${robot}
+                   -DRUNS=${kedyn_cli_runs} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work_${robot}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.cmake)
+endforeach()
 
 # Generated code compiles warning-free with both compilers, also without
 # exceptions: one test per robot (its kernel and its --bake kernel), which

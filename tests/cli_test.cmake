@@ -2,14 +2,7 @@
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
-function(expect_exit code)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL ${code})
-    message(FATAL_ERROR "expected exit ${code}, got ${rc}: ${ARGN}\nstdout: ${out}\nstderr: ${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-  set(last_err "${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_expect.cmake)
 
 expect_exit(2 ${KEDYN})
 expect_exit(2 ${KEDYN} frobnicate)
@@ -117,19 +110,8 @@ if(NOT hdr MATCHES "n_params = 0;")
   message(FATAL_ERROR "--bake kernel must have n_params = 0")
 endif()
 
-# Separate processes (each with its own address-space layout, which GiNaC's
-# internal order depends on) emit byte-identical files.
-file(GLOB robots ${SRC}/robots/*.yaml)
-foreach(robot_file ${robots})
-  get_filename_component(robot ${robot_file} NAME_WE)
-  foreach(run 1 2 3 4)
-    expect_exit(0 ${KEDYN} generate ${robot_file} -o ${WORK}/runs${run})
-    file(SHA256 ${WORK}/runs${run}/${robot}_idm.cpp hash${run})
-  endforeach()
-  if(NOT (hash1 STREQUAL hash2 AND hash1 STREQUAL hash3 AND hash1 STREQUAL hash4))
-    message(FATAL_ERROR "${robot}: regeneration differs between processes")
-  endif()
-endforeach()
+# That separate processes emit byte-identical files for every robot:
+# cli_determinism.cmake, its own test.
 
 # check --plot: an SVG for a good file (written atomically: no FILE.tmp left
 # behind), no file at all for a broken one; --plot belongs to check only.

@@ -78,6 +78,17 @@ foreach(robot_file ${KEDYN_ROBOT_FILES})
            COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DROBOT=${robot}
                    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compile_work/${robot}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kernels.cmake)
+  # The longest tests of the suite (up to 30 s of CPU each): ctest starts the
+  # tests of highest COST first when it has no timings of its own yet (a
+  # fresh build tree, as in CI), so that they do not end the run alone.
+  # (the bigger the checked-in kernel, the longer: gough_stewart's first)
+  set(kedyn_kernel_cost 50)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/generated/${robot}/${robot}_idm.cpp)
+    file(SIZE ${CMAKE_SOURCE_DIR}/generated/${robot}/${robot}_idm.cpp kedyn_kernel_bytes)
+    math(EXPR kedyn_kernel_cost "${kedyn_kernel_bytes} / 10000 + 10")
+  endif()
+  set_tests_properties("kernel compiles: ${robot}: g++ and clang++, -Werror, -fno-exceptions"
+                       PROPERTIES COST ${kedyn_kernel_cost})
 endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
@@ -143,3 +154,4 @@ kedyn_kernel_table_test(test_identify_robots)
 add_test(NAME "downstream find_package(kedyn)"
          COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream_work -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
+set_tests_properties("downstream find_package(kedyn)" PROPERTIES COST 20)

@@ -1,9 +1,24 @@
 include(Catch)
 
+# One Catch2 main for every test executable of this directory, compiled once:
+# catch.hpp's implementation (CATCH_CONFIG_MAIN) costs about 30 s of CPU per
+# translation unit at -O3, as much as most tests themselves. The test files
+# still say `#define CATCH_CONFIG_MAIN` before `#include <catch2/catch.hpp>`
+# (so each also builds on its own); kedyn_catch_test() includes catch.hpp
+# ahead of the file (-include), without that macro, and the file's own
+# include is then skipped by catch.hpp's include guard: no second main.
+add_library(kedyn_catch_main OBJECT catch_main.cpp)
+target_link_libraries(kedyn_catch_main PUBLIC Catch2::Catch2)
+function(kedyn_catch_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE kedyn_catch_main Catch2::Catch2)
+  target_compile_options(${name} PRIVATE "SHELL:-include catch2/catch.hpp")
+endfunction()
+
 # One executable per concern; each links the generator library.
 function(kedyn_generator_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE kedyn_generator Catch2::Catch2 Eigen3::Eigen)
+  kedyn_catch_test(${name})
+  target_link_libraries(${name} PRIVATE kedyn_generator Eigen3::Eigen)
   target_compile_definitions(${name} PRIVATE KEDYN_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   catch_discover_tests(${name} TEST_PREFIX "${name}: ")
@@ -37,11 +52,44 @@ endforeach()
 # The CLI: exit codes, messages, no partial output.
 add_test(NAME "cli" COMMAND ${CMAKE_COMMAND} -DKEDYN=$<TARGET_FILE:kedyn> -DSRC=${CMAKE_SOURCE_DIR}
          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
+# ... and separate processes emit byte-identical kernels, one test per robot:
+# four processes each, one under the sanitizers (a kedyn generate of a big
+# robot takes 5 s of CPU there; cli_determinism.cmake compares it with the
+# checked-in kernel instead).
+if(KEDYN_SANITIZE)
+  set(kedyn_cli_runs 1)
+else()
+  set(kedyn_cli_runs 4)
+endif()
+foreach(robot_file ${KEDYN_ROBOT_FILES})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  add_test(NAME "cli: ${robot}: separate processes emit the same kernel"
+           COMMAND ${CMAKE_COMMAND} -DKEDYN=$<TARGET_FILE:kedyn> -DSRC=${CMAKE_SOURCE_DIR} -DROBOT=${robot}
+                   -DRUNS=${kedyn_cli_runs} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_work_${robot}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.cmake)
+endforeach()
 
-# Generated code compiles warning-free with both compilers, also without exceptions.
-add_test(NAME "kernel compiles: g++ and clang++, -Werror, -fno-exceptions"
-         COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compile_work
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kernels.cmake)
+# Generated code compiles warning-free with both compilers, also without
+# exceptions: one test per robot (its kernel and its --bake kernel), which
+# ctest -j runs beside the others.
+foreach(robot_file ${KEDYN_ROBOT_FILES})
+  get_filename_component(robot ${robot_file} NAME_WE)
+  add_test(NAME "kernel compiles: ${robot}: g++ and clang++, -Werror, -fno-exceptions"
+           COMMAND ${CMAKE_COMMAND} -DGEN=${KEDYN_GENERATED_DIR} -DROBOT=${robot}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/compile_work/${robot}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/compile_kernels.cmake)
+  # The longest tests of the suite (up to 30 s of CPU each): ctest starts the
+  # tests of highest COST first when it has no timings of its own yet (a
+  # fresh build tree, as in CI), so that they do not end the run alone.
+  # (the bigger the checked-in kernel, the longer: gough_stewart's first)
+  set(kedyn_kernel_cost 50)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/generated/${robot}/${robot}_idm.cpp)
+    file(SIZE ${CMAKE_SOURCE_DIR}/generated/${robot}/${robot}_idm.cpp kedyn_kernel_bytes)
+    math(EXPR kedyn_kernel_cost "${kedyn_kernel_bytes} / 10000 + 10")
+  endif()
+  set_tests_properties("kernel compiles: ${robot}: g++ and clang++, -Werror, -fno-exceptions"
+                       PROPERTIES COST ${kedyn_kernel_cost})
+endforeach()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/physics/CMakeLists.txt)
   add_subdirectory(physics)
@@ -50,8 +98,8 @@ endif()
 add_test(NAME "op budget" COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/op_budget.cmake)
 
 # check_state and noise: a kernel test (links the regenerated five-bar kernel).
-add_executable(test_check_state test_check_state.cpp)
-target_link_libraries(test_check_state PRIVATE kedyn_five_bar Catch2::Catch2 Eigen3::Eigen)
+kedyn_catch_test(test_check_state)
+target_link_libraries(test_check_state PRIVATE kedyn_five_bar Eigen3::Eigen)
 target_include_directories(test_check_state PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/physics)
 target_compile_options(test_check_state PRIVATE -Wall -Wextra)
 catch_discover_tests(test_check_state TEST_PREFIX "test_check_state: ")
@@ -64,8 +112,8 @@ add_test(NAME "C consumer: gcc -std=c11, no libstdc++"
 # Kernel tests over every bundled robot (tests/kernel_table.hpp): each links
 # every kernel and the generator library (for the robot files' home: poses).
 function(kedyn_kernel_table_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE kedyn_generator Catch2::Catch2)
+  kedyn_catch_test(${name})
+  target_link_libraries(${name} PRIVATE kedyn_generator)
   foreach(robot_file ${KEDYN_ROBOT_FILES})
     get_filename_component(robot ${robot_file} NAME_WE)
     target_link_libraries(${name} PRIVATE kedyn_${robot})
@@ -106,3 +154,4 @@ kedyn_kernel_table_test(test_identify_robots)
 add_test(NAME "downstream find_package(kedyn)"
          COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/downstream_work -P ${CMAKE_CURRENT_SOURCE_DIR}/downstream.cmake)
+set_tests_properties("downstream find_package(kedyn)" PROPERTIES COST 20)

@@ -119,10 +119,13 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
   g.derivation = g.derivations.front().get();
   g.emit = {options.name.empty() ? model.robot : options.name, source, options.bake, options.cse};
   if (!options.only.empty()) return g;
-  // Prepared parameters for idm and fdm; a baked kernel has no parameters to prepare.
+  // Prepared parameters for the functions of a control loop; a baked kernel
+  // has no parameters to prepare. (The regressors' parameter-only terms are
+  // 0.3 % of their operations: a prepared copy would double the kernel's
+  // largest functions for nothing.)
   if (!options.bake) {
     std::vector<size_t> prepared;
-    for (const char* name : {"idm", "fdm"})
+    for (const char* name : {"idm", "fdm", "idm_wrench", "fdm_wrench", "accelerations"})
       for (size_t i = 0; i < g.functions.size(); ++i)
         if (g.functions[i].spec->name == name) prepared.push_back(i);
     g.prepared = hoist_parameters(g.derivation->layout, g.functions, prepared);

@@ -35,11 +35,15 @@ struct KernelAbi {
   int (*from_joints_counted)(const double*, const double*, const double*, const double*, double*, double*, double*,
                              int*);
   // Prepared parameters: n_prepared doubles from prepare(params, prepared), then
-  // idm_prepared / fdm_prepared with the prepared array in place of params.
+  // idm_prepared, fdm_prepared, idm_wrench_prepared, fdm_wrench_prepared and
+  // accelerations_prepared with the prepared array in place of params.
   int n_prepared;
   void (*prepare)(const double*, double*);
   int (*idm_prepared)(const double*, const double*, const double*, const double*, double*);
   int (*fdm_prepared)(const double*, const double*, const double*, const double*, double*);
+  int (*idm_wrench_prepared)(const double*, const double*, const double*, const double*, const double*, double*);
+  int (*fdm_wrench_prepared)(const double*, const double*, const double*, const double*, const double*, double*);
+  int (*accelerations_prepared)(const double*, const double*, const double*, const double*, double*);
   // Identification: pi[n_dynamic] of the params, Y[n_actuators * n_dynamic], Yb[n_actuators * n_base].
   int n_dynamic, n_base;
   int (*dynamic_parameters)(const double*, double*);
@@ -82,6 +86,7 @@ std::vector<double> kernel_defaults(int n) {
                                                 s, sd, sdd, it);                                                    \
         },                                                                                                          \
         KEDYN_##NAME##_N_PREPARED, kedyn_##R##_prepare, kedyn_##R##_idm_prepared, kedyn_##R##_fdm_prepared,         \
+        kedyn_##R##_idm_wrench_prepared, kedyn_##R##_fdm_wrench_prepared, kedyn_##R##_accelerations_prepared,       \
         KEDYN_##NAME##_N_DYNAMIC, KEDYN_##NAME##_N_BASE, kedyn_##R##_dynamic_parameters, kedyn_##R##_regressor,      \
         kedyn_##R##_regressor_base                                                                                  \
   }

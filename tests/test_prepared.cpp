@@ -6,7 +6,8 @@
 // (singular statuses, the LU's fallback). A NaN or an infinity in any one
 // parameter gives invalid_input and zeros through the prepared path whenever
 // the Params function gives it; a Prepared that prepare() did not fill holds
-// NaN (invalid_input). prepare + idm_prepared + fdm_prepared never allocate.
+// NaN (invalid_input). prepare and every prepared overload never allocate;
+// idm_wrench, fdm_wrench and accelerations with a Prepared equal theirs with Params.
 #define CATCH_CONFIG_MAIN
 #include <catch2/catch.hpp>
 
@@ -174,14 +175,15 @@ TEST_CASE("a Prepared not filled by prepare() gives invalid_input; NULL prepares
                 "Prepared is n_prepared doubles");
 }
 
-TEST_CASE("prepare, idm_prepared and fdm_prepared do not allocate", "[prepared][alloc]") {
+TEST_CASE("prepare and the prepared overloads do not allocate", "[prepared][alloc]") {
   for (const KernelAbi& k : kernels()) {
     INFO(k.name);
     const Model m = model_of(k.name);
     std::vector<States> xs;
     for (double t = 0.2; t < 3.0; t += 0.4) xs.push_back(from_pose(k, motion_at(m, t)));
     std::vector<double> prepared(static_cast<size_t>(k.n_prepared)), gamma(static_cast<size_t>(k.n_actuators));
-    std::vector<double> xdd(static_cast<size_t>(k.n_xdd));
+    std::vector<double> xdd(static_cast<size_t>(k.n_xdd)), wrench(static_cast<size_t>(k.n_wrench), 0.0);
+    std::vector<double> sdd(static_cast<size_t>(k.n_rate));
     int not_ok = 0;
     g_news = g_deletes = 0;
     g_armed = true;
@@ -190,10 +192,62 @@ TEST_CASE("prepare, idm_prepared and fdm_prepared do not allocate", "[prepared][
       if (call % 50 == 0) k.prepare(k.params.data(), prepared.data());
       not_ok += k.idm_prepared(x.s.data(), x.sd.data(), x.sdd.data(), prepared.data(), gamma.data()) != 0;
       not_ok += k.fdm_prepared(x.s.data(), x.sd.data(), gamma.data(), prepared.data(), xdd.data()) != 0;
+      not_ok += k.idm_wrench_prepared(x.s.data(), x.sd.data(), x.sdd.data(), prepared.data(), wrench.data(),
+                                      gamma.data()) != 0;
+      not_ok += k.fdm_wrench_prepared(x.s.data(), x.sd.data(), gamma.data(), prepared.data(), wrench.data(),
+                                      xdd.data()) != 0;
+      not_ok += k.accelerations_prepared(x.s.data(), x.sd.data(), xdd.data(), prepared.data(), sdd.data()) != 0;
     }
     g_armed = false;
     CHECK(not_ok == 0);
     CHECK(g_news == 0);
     CHECK(g_deletes == 0);
+  }
+}
+
+// The other prepared overloads (idm_wrench, fdm_wrench, accelerations): bit
+// for bit the Params ones, on
+// consistent states with the defaults and perturbed parameters, and on
+// arbitrary inputs (statuses included).
+TEST_CASE("every prepared overload equals its Params function, bit for bit", "[prepared]") {
+  std::mt19937 rng(20261218u);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const KernelAbi& k : kernels()) {
+    INFO(k.name);
+    const Model m = model_of(k.name);
+    int compared = 0;
+    for (int variant = 0; variant < 3; ++variant) {
+      std::vector<double> params = k.params;
+      if (variant == 1)
+        for (double& v : params) v *= 1.0 + 0.1 * u(rng);
+      const std::vector<double> prepared = prepared_of(k, params);
+      for (double t = 0.1; t < 3.0; t += 0.7) {
+        States x = from_pose(k, motion_at(m, t));
+        REQUIRE(x.status == 0);
+        if (variant == 2)  // arbitrary inputs: any status
+          for (auto* v : {&x.s, &x.sd, &x.sdd})
+            for (double& e : *v) e = u(rng);
+        std::vector<double> wrench(static_cast<size_t>(k.n_wrench)), gamma(static_cast<size_t>(k.n_actuators));
+        std::vector<double> xdd(static_cast<size_t>(k.n_xdd));
+        for (double& w : wrench) w = 3 * u(rng);
+        for (double& g : gamma) g = 5 * u(rng);
+        for (double& a : xdd) a = 2 * u(rng);
+        const size_t na = static_cast<size_t>(k.n_actuators);
+        auto run = [&](auto&& f, size_t n) {
+          Result r{0, std::vector<double>(n, 7.0)};
+          r.status = f(r.out.data());
+          return r;
+        };
+        const double *s = x.s.data(), *sd = x.sd.data(), *sdd = x.sdd.data(), *p = params.data(), *pr = prepared.data();
+        CHECK(same(run([&](double* o) { return k.idm_wrench(s, sd, sdd, p, wrench.data(), o); }, na),
+                   run([&](double* o) { return k.idm_wrench_prepared(s, sd, sdd, pr, wrench.data(), o); }, na)));
+        CHECK(same(run([&](double* o) { return k.fdm_wrench(s, sd, gamma.data(), p, wrench.data(), o); }, xdd.size()),
+                   run([&](double* o) { return k.fdm_wrench_prepared(s, sd, gamma.data(), pr, wrench.data(), o); }, xdd.size())));
+        CHECK(same(run([&](double* o) { return k.accelerations(s, sd, xdd.data(), p, o); }, static_cast<size_t>(k.n_rate)),
+                   run([&](double* o) { return k.accelerations_prepared(s, sd, xdd.data(), pr, o); }, static_cast<size_t>(k.n_rate))));
+        compared += 3;
+      }
+    }
+    std::printf("[prepared] %s: %d calls of the other prepared overloads compared bit for bit\n", k.name.c_str(), compared);
   }
 }

@@ -96,6 +96,7 @@ inline Prepared kd_prepared(const double* a) noexcept {
   pr.ma_la_sq = a[18];
   pr.g0_mP = a[19];
   pr.half_la_acc_S_a1_y_by_a_y_ma = a[20];
+  pr.param_sum_accelerations = a[21];
   return pr;
 }
 }  // namespace
@@ -4628,6 +4629,7 @@ Prepared prepare(const Params& p) noexcept {
   pr.ma_la_sq = p.ma * t1;
   pr.g0_mP = p.g0 * p.mP;
   pr.half_la_acc_S_a1_y_by_a_y_ma = 0.5 * (p.la * (0.5 * (p.la * t2) * p.ma));
+  pr.param_sum_accelerations = p.lp + p.la;
   return pr;
 }
 
@@ -5455,6 +5457,982 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   return Status::ok;
 }
 
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_p1_z = s[2];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_a1_z = s[5];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_p2_z = s[8];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_a2_z = s[11];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_p3_z = s[14];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double x_a3_z = s[17];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_p1_z = sd[2];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_a1_z = sd[5];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_p2_z = sd[8];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_a2_z = sd[11];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_p3_z = sd[14];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double xd_a3_z = sd[17];
+  const double xdd_p1_x = sdd[0];
+  const double xdd_p1_y = sdd[1];
+  const double xdd_p1_z = sdd[2];
+  const double xdd_a1_x = sdd[3];
+  const double xdd_a1_y = sdd[4];
+  const double xdd_a1_z = sdd[5];
+  const double xdd_p2_x = sdd[6];
+  const double xdd_p2_y = sdd[7];
+  const double xdd_p2_z = sdd[8];
+  const double xdd_a2_x = sdd[9];
+  const double xdd_a2_y = sdd[10];
+  const double xdd_a2_z = sdd[11];
+  const double xdd_p3_x = sdd[12];
+  const double xdd_p3_y = sdd[13];
+  const double xdd_p3_z = sdd[14];
+  const double xdd_a3_x = sdd[15];
+  const double xdd_a3_y = sdd[16];
+  const double xdd_a3_z = sdd[17];
+  const double a_x = sdd[18];
+  const double a_y = sdd[19];
+  const double a_z = sdd[20];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double f_ext_z = wrench[2];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_p1_z + x_a1_x) + (x_a1_y + x_a1_z + (x_p2_x + x_p2_y)) +
+        (x_p2_z + x_a2_x + (x_a2_y + x_a2_z) + (x_p3_x + x_p3_y + (x_p3_z + x_a3_x))) + (x_a3_y + x_a3_z +
+        (xd_p1_x + xd_p1_y) + (xd_p1_z + xd_a1_x + (xd_a1_y + xd_a1_z)) + (xd_p2_x + xd_p2_y + (xd_p2_z +
+        xd_a2_x) + (xd_a2_y + xd_a2_z + xd_p3_x))) + (xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z +
+        xdd_p1_x + (xdd_p1_y + xdd_p1_z)) + (xdd_a1_x + xdd_a1_y + (xdd_a1_z + xdd_p2_x) + (xdd_p2_y +
+        xdd_p2_z + xdd_a2_x)) + (xdd_a2_y + xdd_a2_z + (xdd_p3_x + xdd_p3_y) + (xdd_p3_z + xdd_a3_x +
+        (xdd_a3_y + xdd_a3_z)) + (a_x + a_y + (a_z + f_ext_x) + (f_ext_y + f_ext_z + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
+  const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
+  const double omega_p1_z = xd_p1_y * x_p1_x - x_p1_y * xd_p1_x;
+  const double omegad_p1_y = x_p1_z * xdd_p1_x - x_p1_x * xdd_p1_z;
+  const double omega_a1_x = xd_a1_z * x_a1_y - xd_a1_y * x_a1_z;
+  const double omega_a1_y = x_a1_z * xd_a1_x - xd_a1_z * x_a1_x;
+  const double omega_a1_z = xd_a1_y * x_a1_x - x_a1_y * xd_a1_x;
+  const double omegad_a1_x = x_a1_y * xdd_a1_z - x_a1_z * xdd_a1_y;
+  const double omegad_a1_y = x_a1_z * xdd_a1_x - x_a1_x * xdd_a1_z;
+  const double omegad_a1_z = x_a1_x * xdd_a1_y - x_a1_y * xdd_a1_x;
+  const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
+  const double omega_p2_x = x_p2_y * xd_p2_z - xd_p2_y * x_p2_z;
+  const double omega_p2_y = x_p2_z * xd_p2_x - x_p2_x * xd_p2_z;
+  const double omega_p2_z = x_p2_x * xd_p2_y - x_p2_y * xd_p2_x;
+  const double omegad_p2_x = x_p2_y * xdd_p2_z - x_p2_z * xdd_p2_y;
+  const double omegad_p2_y = x_p2_z * xdd_p2_x - x_p2_x * xdd_p2_z;
+  const double omega_a2_x = x_a2_y * xd_a2_z - x_a2_z * xd_a2_y;
+  const double omega_a2_y = x_a2_z * xd_a2_x - xd_a2_z * x_a2_x;
+  const double omega_a2_z = xd_a2_y * x_a2_x - x_a2_y * xd_a2_x;
+  const double omegad_a2_x = x_a2_y * xdd_a2_z - x_a2_z * xdd_a2_y;
+  const double omegad_a2_y = x_a2_z * xdd_a2_x - x_a2_x * xdd_a2_z;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
+  const double omega_p3_x = x_p3_y * xd_p3_z - x_p3_z * xd_p3_y;
+  const double omega_p3_y = x_p3_z * xd_p3_x - x_p3_x * xd_p3_z;
+  const double omega_p3_z = x_p3_x * xd_p3_y - x_p3_y * xd_p3_x;
+  const double omegad_p3_x = x_p3_y * xdd_p3_z - x_p3_z * xdd_p3_y;
+  const double omegad_p3_y = x_p3_z * xdd_p3_x - x_p3_x * xdd_p3_z;
+  const double omega_a3_x = x_a3_y * xd_a3_z - x_a3_z * xd_a3_y;
+  const double omega_a3_y = x_a3_z * xd_a3_x - xd_a3_z * x_a3_x;
+  const double omega_a3_z = xd_a3_y * x_a3_x - x_a3_y * xd_a3_x;
+  const double omegad_a3_x = x_a3_y * xdd_a3_z - x_a3_z * xdd_a3_y;
+  const double omegad_a3_y = x_a3_z * xdd_a3_x - x_a3_x * xdd_a3_z;
+  const double omegad_a3_z = x_a3_x * xdd_a3_y - x_a3_y * xdd_a3_x;
+  const double acc_A_a1_x = xdd_p1_x * pr.lp;
+  const double acc_A_a1_y = xdd_p1_y * pr.lp;
+  const double acc_A_a1_z = xdd_p1_z * pr.lp;
+  const double acc_A_a2_x = xdd_p2_x * pr.lp;
+  const double acc_A_a2_y = xdd_p2_y * pr.lp;
+  const double acc_A_a2_z = xdd_p2_z * pr.lp;
+  const double acc_A_a3_x = xdd_p3_x * pr.lp;
+  const double acc_A_a3_y = xdd_p3_y * pr.lp;
+  const double acc_A_a3_z = xdd_p3_z * pr.lp;
+  const double acc_S_p1_x = acc_A_a1_x * 0.4;
+  const double acc_S_p1_z = acc_A_a1_z * 0.4;
+  const double acc_S_a1_x = acc_A_a1_x + xdd_a1_x * pr.half_la;
+  const double acc_S_a1_y = acc_A_a1_y + xdd_a1_y * pr.half_la;
+  const double acc_S_a1_z = acc_A_a1_z + xdd_a1_z * pr.half_la;
+  const double acc_S_p2_x = acc_A_a2_x * 0.4;
+  const double acc_S_p2_y = acc_A_a2_y * 0.4;
+  const double acc_S_p2_z = acc_A_a2_z * 0.4;
+  const double acc_S_a2_x = acc_A_a2_x + xdd_a2_x * pr.half_la;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * pr.half_la;
+  const double acc_S_a2_z = acc_A_a2_z + xdd_a2_z * pr.half_la;
+  const double acc_S_p3_x = acc_A_a3_x * 0.4;
+  const double acc_S_p3_y = acc_A_a3_y * 0.4;
+  const double acc_S_p3_z = acc_A_a3_z * 0.4;
+  const double acc_S_a3_x = acc_A_a3_x + xdd_a3_x * pr.half_la;
+  const double acc_S_a3_y = acc_A_a3_y + xdd_a3_y * pr.half_la;
+  const double acc_S_a3_z = acc_A_a3_z + xdd_a3_z * pr.half_la;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
+  const double kappa_leg1 = pr.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
+  const double kappa_leg3 = pr.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t0 = acc_S_a1_x * pr.ma;
+  const double t1 = pr.ma * (acc_S_a1_z + pr.g0);
+  const double t2 = acc_S_a2_x * pr.ma;
+  const double t3 = acc_S_a2_y * pr.ma;
+  const double t4 = pr.ma * (acc_S_a2_z + pr.g0);
+  const double t5 = acc_S_a3_x * pr.ma;
+  const double t6 = acc_S_a3_y * pr.ma;
+  const double t7 = pr.ma * (acc_S_a3_z + pr.g0);
+  const double t8 = pr.fs * (omega_a1_y - omega_p1_y);
+  const double t9 = 0.866025403784439 * omega_p2_x + 0.5 * omega_p2_y;
+  const double T_p2 = pr.fv * t9 + pr.fc * kd_sign(t9) + pr.Irot * (0.866025403784439 * omegad_p2_x + 0.5 * omegad_p2_y);
+  const double t10 = pr.fs * (omega_a2_x - omega_p2_x);
+  const double t11 = pr.fs * (omega_a2_y - omega_p2_y);
+  const double qd_p3 = 0.866025403784439 * omega_p3_x - 0.5 * omega_p3_y;
+  const double qdd_p3 = 0.866025403784439 * omegad_p3_x - 0.5 * omegad_p3_y;
+  const double t12 = pr.Irot * qdd_p3 + pr.fc * kd_sign(qd_p3) + pr.fv * qd_p3;
+  const double t13 = pr.fs * (omega_a3_x - omega_p3_x);
+  const double t14 = pr.fs * (omega_a3_y - omega_p3_y);
+  const double T_tip_leg1_x = omega_a1_x * pr.fs;
+  const double T_tip_leg1_y = omega_a1_y * pr.fs;
+  const double T_tip_leg1_z = omega_a1_z * pr.fs;
+  const double T_tip_leg2_x = omega_a2_x * pr.fs;
+  const double T_tip_leg2_y = omega_a2_y * pr.fs;
+  const double T_tip_leg2_z = omega_a2_z * pr.fs;
+  const double T_tip_leg3_x = omega_a3_x * pr.fs;
+  const double T_tip_leg3_y = omega_a3_y * pr.fs;
+  const double T_tip_leg3_z = omega_a3_z * pr.fs;
+  const double f_platform_x = f_ext_x - pr.mP * a_x;
+  const double f_platform_y = f_ext_y - pr.mP * a_y;
+  const double f_platform_z = f_ext_z - pr.mP * (pr.g0 + a_z);
+  const double tau_joint_p1_y = t8 - (pr.fc * kd_sign(omega_p1_y) + omega_p1_y * pr.fv + omegad_p1_y * pr.Irot);
+  const double tau_joint_p2_x = t10 - 0.866025403784439 * T_p2;
+  const double tau_joint_p2_y = t11 - 0.5 * T_p2;
+  const double tau_joint_p3_x = t13 - 0.866025403784439 * t12;
+  const double tau_joint_p3_y = t14 + 0.5 * t12;
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double F_q_p1 = tau_joint_p1_y + (x_p1_x * (pr.lp * t1) - x_p1_z * (pr.lp * t0) + 0.4 * (x_p1_x * (pr.lp * (pr.mp * (acc_S_p1_z + pr.g0))))) - 0.4 * (x_p1_z * (pr.lp * (acc_S_p1_x * pr.mp))) - 0.08333333333333333 * (pr.lp_sq * (omegad_p1_y * pr.mp));
+  const double t15 = 0.08333333333333333 * (omegad_a1_x * pr.ma * pr.la_sq) + (pr.fs * (omega_a1_x - omega_p1_x) + T_tip_leg1_x);
+  const double t16 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_y * pr.ma)) + (t8 + T_tip_leg1_y);
+  const double t17 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_z * pr.ma)) + (pr.fs * (omega_a1_z - omega_p1_z) + T_tip_leg1_z);
+  const double t18 = t0 * pr.half_la - x_a1_y * t17 + x_a1_z * t16;
+  const double F_x_a1_y = x_a1_z * t15 - acc_S_a1_y * pr.ma * pr.half_la - x_a1_x * t17;
+  const double F_x_a1_z = x_a1_x * t16 - (t1 * pr.half_la + x_a1_y * t15);
+  const double mu_leg1 = (F_q_p1 + pr.inv_d_a1 * (x_p1_z * (pr.lp * t18) + x_p1_x * (pr.lp * F_x_a1_z))) / kappa_leg1;
+  const double mu_leg1_by_p1_tau = 1.0 / kappa_leg1;
+  const double w_leg1_x = x_a1_x * mu_leg1 - t18 * pr.inv_d_a1;
+  const double w_leg1_x_by_p1_tau = x_a1_x * mu_leg1_by_p1_tau;
+  const double w_leg1_y = F_x_a1_y * pr.inv_d_a1 + x_a1_y * mu_leg1;
+  const double w_leg1_y_by_p1_tau = x_a1_y * mu_leg1_by_p1_tau;
+  const double w_leg1_z = F_x_a1_z * pr.inv_d_a1 + x_a1_z * mu_leg1;
+  const double w_leg1_z_by_p1_tau = x_a1_z * mu_leg1_by_p1_tau;
+  const double t19 = y_p2_z * pr.lp;
+  const double F_q_p2 = x_p2_z * (pr.lp * (acc_S_p2_x * pr.mp)) * 0.2 - (0.866025403784439 * (x_p2_z * (pr.lp * t3)) + t4 * t19) - 0.866025403784439 * tau_joint_p2_x - x_p2_z * (pr.lp * (acc_S_p2_y * pr.mp)) * 0.3464101615137756 + pr.lp_sq * (omegad_p2_y * pr.mp) * 0.041666666666666664 - 0.4 * (pr.mp * (acc_S_p2_z + pr.g0) * t19) + 0.5 * (x_p2_z * (pr.lp * t2)) + pr.lp_sq * (omegad_p2_x * pr.mp) * 0.07216878364870324 - 0.5 * tau_joint_p2_y;
+  const double t20 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_x * pr.ma)) + (t10 + T_tip_leg2_x);
+  const double t21 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_y * pr.ma)) + (t11 + T_tip_leg2_y);
+  const double t22 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma)) + (pr.fs * (omega_a2_z - omega_p2_z) + T_tip_leg2_z);
+  const double F_x_a2_x = x_a2_y * t22 - t2 * pr.half_la - x_a2_z * t21;
+  const double F_x_a2_y = x_a2_z * t20 - (t3 * pr.half_la + x_a2_x * t22);
+  const double t23 = t4 * pr.half_la - x_a2_x * t21 + x_a2_y * t20;
+  const double mu_leg2 = (pr.inv_d_a1 * (x_p2_z * (pr.lp * F_x_a2_x) * 2251799813685248.0 - x_p2_z * (pr.lp * F_x_a2_y) * 3900231685776983.0 + t19 * t23 * 4503599627370496.0) + F_q_p2 * 4503599627370496.0) * 2.220446049250313e-16 / kappa_leg2;
+  const double mu_leg2_by_p2_tau = 1.0000000000000007 / kappa_leg2;
+  const double w_leg2_x = pr.inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_x_by_p2_tau = x_a2_x * mu_leg2_by_p2_tau;
+  const double w_leg2_y = pr.inv_d_a1 * F_x_a2_y + x_a2_y * mu_leg2;
+  const double w_leg2_y_by_p2_tau = x_a2_y * mu_leg2_by_p2_tau;
+  const double w_leg2_z = x_a2_z * mu_leg2 - pr.inv_d_a1 * t23;
+  const double w_leg2_z_by_p2_tau = x_a2_z * mu_leg2_by_p2_tau;
+  const double t24 = x_p3_z * pr.lp;
+  const double t25 = y_p3_z * pr.lp;
+  const double t26 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_x * pr.ma)) + (t13 + T_tip_leg3_x);
+  const double t27 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_y * pr.ma)) + (t14 + T_tip_leg3_y);
+  const double t28 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_z * pr.ma)) + (pr.fs * (omega_a3_z - omega_p3_z) + T_tip_leg3_z);
+  const double F_x_a3_x = x_a3_y * t28 - (t5 * pr.half_la + x_a3_z * t27);
+  const double t29 = t6 * pr.half_la - x_a3_z * t26 + x_a3_x * t28;
+  const double F_x_a3_z = x_a3_x * t27 - (t7 * pr.half_la + x_a3_y * t26);
+  const double mu_leg3 = 2.220446049250313e-16 * (pr.inv_d_a1 * (2251799813685248.0 * (x_p3_z * (pr.lp * F_x_a3_x)) - 3900231685776983.0 * (x_p3_z * (pr.lp * t29)) - 4503599627370496.0 * (t25 * F_x_a3_z)) - 4503599627370496.0 * (0.4 * (pr.mp * (acc_S_p3_z + pr.g0) * t25) - (0.3464101615137756 * (x_p3_z * (pr.lp * (acc_S_p3_y * pr.mp))) + 0.2 * (x_p3_z * (pr.lp * (acc_S_p3_x * pr.mp))) + 0.866025403784439 * tau_joint_p3_x + 0.5 * (t5 * t24)) - 0.866025403784439 * (t6 * t24) + pr.lp_sq * (omegad_p3_x * pr.mp) * 0.07216878364870324 - pr.lp_sq * (omegad_p3_y * pr.mp) * 0.041666666666666664 + t7 * t25 + 0.5 * tau_joint_p3_y)) / kappa_leg3;
+  const double mu_leg3_by_p3_tau = 1.0000000000000007 / kappa_leg3;
+  const double w_leg3_x = x_a3_x * mu_leg3 + pr.inv_d_a1 * F_x_a3_x;
+  const double w_leg3_x_by_p3_tau = x_a3_x * mu_leg3_by_p3_tau;
+  const double w_leg3_y = x_a3_y * mu_leg3 - pr.inv_d_a1 * t29;
+  const double w_leg3_y_by_p3_tau = x_a3_y * mu_leg3_by_p3_tau;
+  const double w_leg3_z = pr.inv_d_a1 * F_x_a3_z + x_a3_z * mu_leg3;
+  const double w_leg3_z_by_p3_tau = x_a3_z * mu_leg3_by_p3_tau;
+  const double b_fx = w_leg1_x + (w_leg3_x + (f_platform_x + w_leg2_x));
+  const double b_fy = w_leg1_y + (w_leg3_y + (f_platform_y + w_leg2_y));
+  const double b_fz = w_leg1_z + (w_leg3_z + (f_platform_z + w_leg2_z));
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau + w_leg1_z_by_p1_tau * w_leg1_z_by_p1_tau;
+  const double norm2_A_p2_tau = w_leg2_z_by_p2_tau * w_leg2_z_by_p2_tau + w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
+  const double norm2_A_p3_tau = w_leg3_x_by_p3_tau * w_leg3_x_by_p3_tau + w_leg3_y_by_p3_tau * w_leg3_y_by_p3_tau + w_leg3_z_by_p3_tau * w_leg3_z_by_p3_tau;
+  const double t30 = w_leg2_y_by_p2_tau * w_leg3_z_by_p3_tau - w_leg2_z_by_p2_tau * w_leg3_y_by_p3_tau;
+  const double t31 = w_leg1_y_by_p1_tau * w_leg2_z_by_p2_tau - w_leg1_z_by_p1_tau * w_leg2_y_by_p2_tau;
+  const double t32 = w_leg1_z_by_p1_tau * w_leg3_y_by_p3_tau - w_leg1_y_by_p1_tau * w_leg3_z_by_p3_tau;
+  const double det_A = w_leg1_x_by_p1_tau * t30 + w_leg3_x_by_p3_tau * t31 + w_leg2_x_by_p2_tau * t32;
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
+  const double inv_det_A = 1.0 / det_A;
+  const double t33 = w_leg2_y_by_p2_tau * b_fz - w_leg2_z_by_p2_tau * b_fy;
+  const double t34 = w_leg3_y_by_p3_tau * b_fz - w_leg3_z_by_p3_tau * b_fy;
+  const double Gamma_p1_tau = inv_det_A * (w_leg3_x_by_p3_tau * t33 - b_fx * t30 - w_leg2_x_by_p2_tau * t34);
+  const double t35 = w_leg1_z_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fz;
+  const double Gamma_p2_tau = -(inv_det_A * (b_fx * t32 - w_leg3_x_by_p3_tau * t35 - w_leg1_x_by_p1_tau * t34));
+  const double Gamma_p3_tau = -(inv_det_A * (w_leg2_x_by_p2_tau * t35 + w_leg1_x_by_p1_tau * t33 + b_fx * t31));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // --- outputs ---
+  gamma[0] = Gamma_p1_tau;  // p1.tau
+  gamma[1] = Gamma_p2_tau;  // p2.tau
+  gamma[2] = Gamma_p3_tau;  // p3.tau
+  return Status::ok;
+}
+
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_p1_z = s[2];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_a1_z = s[5];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_p2_z = s[8];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_a2_z = s[11];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_p3_z = s[14];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double x_a3_z = s[17];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_p1_z = sd[2];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_a1_z = sd[5];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_p2_z = sd[8];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_a2_z = sd[11];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_p3_z = sd[14];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double xd_a3_z = sd[17];
+  const double Gamma_p1_tau = gamma[0];
+  const double Gamma_p2_tau = gamma[1];
+  const double Gamma_p3_tau = gamma[2];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double f_ext_z = wrench[2];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y + x_a1_z) + (x_p2_x + x_p2_y +
+        x_p2_z + (x_a2_x + x_a2_y)) + (x_a2_z + x_p3_x + x_p3_y + (x_p3_z + x_a3_x + x_a3_y) + (x_a3_z +
+        xd_p1_x + xd_p1_y + (xd_p1_z + xd_a1_x))) + (xd_a1_y + xd_a1_z + xd_p2_x + (xd_p2_y + xd_p2_z +
+        xd_a2_x) + (xd_a2_y + xd_a2_z + xd_p3_x + (xd_p3_y + xd_p3_z)) + (xd_a3_x + xd_a3_y + xd_a3_z +
+        (Gamma_p1_tau + Gamma_p2_tau) + (Gamma_p3_tau + f_ext_x + f_ext_y + (f_ext_z + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_p1_x = xd_p1_z * x_p1_y - xd_p1_y * x_p1_z;
+  const double omega_p1_y = x_p1_z * xd_p1_x - xd_p1_z * x_p1_x;
+  const double omega_p1_z = xd_p1_y * x_p1_x - x_p1_y * xd_p1_x;
+  const double omega_a1_x = xd_a1_z * x_a1_y - xd_a1_y * x_a1_z;
+  const double omega_a1_y = x_a1_z * xd_a1_x - xd_a1_z * x_a1_x;
+  const double omega_a1_z = xd_a1_y * x_a1_x - x_a1_y * xd_a1_x;
+  const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
+  const double omega_p2_x = x_p2_y * xd_p2_z - xd_p2_y * x_p2_z;
+  const double omega_p2_y = x_p2_z * xd_p2_x - x_p2_x * xd_p2_z;
+  const double omega_p2_z = x_p2_x * xd_p2_y - x_p2_y * xd_p2_x;
+  const double omega_a2_x = x_a2_y * xd_a2_z - x_a2_z * xd_a2_y;
+  const double omega_a2_y = x_a2_z * xd_a2_x - xd_a2_z * x_a2_x;
+  const double omega_a2_z = xd_a2_y * x_a2_x - x_a2_y * xd_a2_x;
+  const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
+  const double omega_p3_x = x_p3_y * xd_p3_z - x_p3_z * xd_p3_y;
+  const double omega_p3_y = x_p3_z * xd_p3_x - x_p3_x * xd_p3_z;
+  const double omega_p3_z = x_p3_x * xd_p3_y - x_p3_y * xd_p3_x;
+  const double omega_a3_x = x_a3_y * xd_a3_z - x_a3_z * xd_a3_y;
+  const double omega_a3_y = x_a3_z * xd_a3_x - xd_a3_z * x_a3_x;
+  const double omega_a3_z = xd_a3_y * x_a3_x - x_a3_y * xd_a3_x;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
+  const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
+  const double kappa_leg3 = pr.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double t0 = x_p1_x * pr.lp;
+  const double a_rel_leg1_x = xd2_p1 * t0;
+  const double a_rel_leg1_y = xd2_p1 * (x_p1_y * pr.lp);
+  const double t1 = x_p1_z * pr.lp;
+  const double a_rel_leg1_z = xd2_p1 * t1;
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y + xd_a1_z * xd_a1_z;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * pr.la + x_a1_z * a_rel_leg1_z + x_a1_x * a_rel_leg1_x);
+  const double udd_leg1_by_a_x = x_a1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_y = x_a1_y * inv_kappa_leg1;
+  const double udd_leg1_by_a_z = x_a1_z * inv_kappa_leg1;
+  const double t2 = pr.lp * udd_leg1;
+  const double t3 = pr.inv_d_a1 * (x_p1_z * t2 - a_rel_leg1_x);
+  const double t4 = pr.inv_d_a1 * (t1 * udd_leg1_by_a_x - 1.0);
+  const double t5 = x_p1_z * pr.lp_inv_d_a1;
+  const double t6 = udd_leg1_by_a_y * t5;
+  const double t7 = udd_leg1_by_a_z * t5;
+  const double xdd_a1_y = a_rel_leg1_y * pr.inv_d_a1;
+  const double xdd_a1_z = pr.inv_d_a1 * (a_rel_leg1_z + x_p1_x * t2);
+  const double t8 = x_p1_x * pr.lp_inv_d_a1;
+  const double xdd_a1_z_by_a_x = udd_leg1_by_a_x * t8;
+  const double xdd_a1_z_by_a_y = udd_leg1_by_a_y * t8;
+  const double xdd_a1_z_by_a_z = pr.inv_d_a1 * (1.0 + t0 * udd_leg1_by_a_z);
+  const double xdd_p1_x = x_p1_z * udd_leg1 - x_p1_x * xd2_p1;
+  const double xdd_p1_x_by_a_x = x_p1_z * udd_leg1_by_a_x;
+  const double xdd_p1_x_by_a_y = x_p1_z * udd_leg1_by_a_y;
+  const double xdd_p1_x_by_a_z = x_p1_z * udd_leg1_by_a_z;
+  const double t9 = x_p1_x * udd_leg1 + x_p1_z * xd2_p1;
+  const double t10 = x_p1_x * udd_leg1_by_a_x;
+  const double t11 = x_p1_x * udd_leg1_by_a_y;
+  const double t12 = x_p1_x * udd_leg1_by_a_z;
+  const double xd2_p2 = xd_p2_z * xd_p2_z + xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double a_rel_leg2_x = xd2_p2 * (x_p2_x * pr.lp);
+  const double a_rel_leg2_y = xd2_p2 * (x_p2_y * pr.lp);
+  const double t13 = x_p2_z * pr.lp;
+  const double a_rel_leg2_z = xd2_p2 * t13;
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_z * xd_a2_z + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_z * a_rel_leg2_z + x_a2_y * a_rel_leg2_y + pr.la * xd2_a2);
+  const double udd_leg2_by_a_x = x_a2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_y = x_a2_y * inv_kappa_leg2;
+  const double udd_leg2_by_a_z = x_a2_z * inv_kappa_leg2;
+  const double t14 = pr.lp * udd_leg2;
+  const double xdd_a2_x = (x_p2_z * t14 + a_rel_leg2_x * 2.0) * pr.half_inv_d_a1;
+  const double xdd_a2_x_by_a_x = (2.0 + t13 * udd_leg2_by_a_x) * pr.half_inv_d_a1;
+  const double t15 = x_p2_z * pr.lp_inv_d_a1;
+  const double t16 = udd_leg2_by_a_y * t15;
+  const double xdd_a2_x_by_a_y = 0.5 * t16;
+  const double t17 = udd_leg2_by_a_z * t15;
+  const double xdd_a2_x_by_a_z = 0.5 * t17;
+  const double xdd_a2_y = pr.inv_d_a1 * a_rel_leg2_y - 0.866025403784439 * (x_p2_z * (pr.inv_d_a1 * t14));
+  const double t18 = 0.866025403784439 * (udd_leg2_by_a_x * t15);
+  const double xdd_a2_y_by_a_y = pr.inv_d_a1 - 0.866025403784439 * t16;
+  const double t19 = 0.866025403784439 * t17;
+  const double t20 = y_p2_z * pr.lp;
+  const double xdd_a2_z = pr.inv_d_a1 * (a_rel_leg2_z - udd_leg2 * t20);
+  const double t21 = pr.inv_d_a1 * t20;
+  const double t22 = udd_leg2_by_a_x * t21;
+  const double t23 = udd_leg2_by_a_y * t21;
+  const double t24 = pr.inv_d_a1 * (udd_leg2_by_a_z * t20 - 1.0);
+  const double t25 = x_p2_z * udd_leg2;
+  const double t26 = 0.5 * t25 + x_p2_x * xd2_p2;
+  const double t27 = x_p2_z * udd_leg2_by_a_x;
+  const double t28 = 0.5 * t27;
+  const double t29 = x_p2_z * udd_leg2_by_a_y;
+  const double t30 = 0.5 * t29;
+  const double t31 = x_p2_z * udd_leg2_by_a_z;
+  const double t32 = 0.5 * t31;
+  const double xdd_p2_y = 0.866025403784439 * t25 - x_p2_y * xd2_p2;
+  const double xdd_p2_y_by_a_x = 0.866025403784439 * t27;
+  const double xdd_p2_y_by_a_y = 0.866025403784439 * t29;
+  const double xdd_p2_y_by_a_z = 0.866025403784439 * t31;
+  const double xdd_p2_z = y_p2_z * udd_leg2 - x_p2_z * xd2_p2;
+  const double xdd_p2_z_by_a_x = y_p2_z * udd_leg2_by_a_x;
+  const double xdd_p2_z_by_a_y = y_p2_z * udd_leg2_by_a_y;
+  const double xdd_p2_z_by_a_z = y_p2_z * udd_leg2_by_a_z;
+  const double xd2_p3 = xd_p3_z * xd_p3_z + xd_p3_y * xd_p3_y + xd_p3_x * xd_p3_x;
+  const double a_rel_leg3_x = xd2_p3 * (x_p3_x * pr.lp);
+  const double a_rel_leg3_y = xd2_p3 * (x_p3_y * pr.lp);
+  const double t33 = x_p3_z * pr.lp;
+  const double a_rel_leg3_z = xd2_p3 * t33;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_z * xd_a3_z + xd_a3_y * xd_a3_y;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (pr.la * xd2_a3 + x_a3_y * a_rel_leg3_y + x_a3_z * a_rel_leg3_z + x_a3_x * a_rel_leg3_x);
+  const double udd_leg3_by_a_x = x_a3_x * inv_kappa_leg3;
+  const double udd_leg3_by_a_y = x_a3_y * inv_kappa_leg3;
+  const double udd_leg3_by_a_z = x_a3_z * inv_kappa_leg3;
+  const double t34 = t33 * udd_leg3;
+  const double xdd_a3_x = (t34 + 2.0 * a_rel_leg3_x) * pr.half_inv_d_a1;
+  const double xdd_a3_x_by_a_x = (2.0 + t33 * udd_leg3_by_a_x) * pr.half_inv_d_a1;
+  const double t35 = pr.inv_d_a1 * t33;
+  const double t36 = udd_leg3_by_a_y * t35;
+  const double xdd_a3_x_by_a_y = 0.5 * t36;
+  const double t37 = udd_leg3_by_a_z * t35;
+  const double xdd_a3_x_by_a_z = 0.5 * t37;
+  const double xdd_a3_y = pr.inv_d_a1 * a_rel_leg3_y + 0.866025403784439 * (pr.inv_d_a1 * t34);
+  const double xdd_a3_y_by_a_x = 0.866025403784439 * (udd_leg3_by_a_x * t35);
+  const double xdd_a3_y_by_a_y = pr.inv_d_a1 + 0.866025403784439 * t36;
+  const double xdd_a3_y_by_a_z = 0.866025403784439 * t37;
+  const double t38 = y_p3_z * pr.lp;
+  const double xdd_a3_z = pr.inv_d_a1 * (a_rel_leg3_z - udd_leg3 * t38);
+  const double t39 = pr.inv_d_a1 * t38;
+  const double t40 = udd_leg3_by_a_x * t39;
+  const double t41 = udd_leg3_by_a_y * t39;
+  const double xdd_a3_z_by_a_z = pr.inv_d_a1 * (1.0 - udd_leg3_by_a_z * t38);
+  const double t42 = x_p3_z * udd_leg3;
+  const double t43 = 0.5 * t42 + x_p3_x * xd2_p3;
+  const double t44 = x_p3_z * udd_leg3_by_a_x;
+  const double t45 = 0.5 * t44;
+  const double t46 = x_p3_z * udd_leg3_by_a_y;
+  const double t47 = 0.5 * t46;
+  const double t48 = x_p3_z * udd_leg3_by_a_z;
+  const double t49 = 0.5 * t48;
+  const double t50 = 0.866025403784439 * t42 + x_p3_y * xd2_p3;
+  const double t51 = 0.866025403784439 * t44;
+  const double t52 = 0.866025403784439 * t46;
+  const double t53 = 0.866025403784439 * t48;
+  const double xdd_p3_z = y_p3_z * udd_leg3 - x_p3_z * xd2_p3;
+  const double xdd_p3_z_by_a_x = y_p3_z * udd_leg3_by_a_x;
+  const double xdd_p3_z_by_a_y = y_p3_z * udd_leg3_by_a_y;
+  const double xdd_p3_z_by_a_z = y_p3_z * udd_leg3_by_a_z;
+  const double omegad_p1_y = x_p1_x * t9 + x_p1_z * xdd_p1_x;
+  const double omegad_p1_y_by_a_x = x_p1_z * xdd_p1_x_by_a_x + x_p1_x * t10;
+  const double omegad_p1_y_by_a_y = x_p1_z * xdd_p1_x_by_a_y + x_p1_x * t11;
+  const double omegad_p1_y_by_a_z = x_p1_x * t12 + x_p1_z * xdd_p1_x_by_a_z;
+  const double omegad_a1_x = x_a1_y * xdd_a1_z - x_a1_z * xdd_a1_y;
+  const double omegad_a1_x_by_a_x = x_a1_y * xdd_a1_z_by_a_x;
+  const double omegad_a1_x_by_a_y = x_a1_y * xdd_a1_z_by_a_y - x_a1_z * pr.inv_d_a1;
+  const double omegad_a1_x_by_a_z = x_a1_y * xdd_a1_z_by_a_z;
+  const double omegad_a1_z = x_a1_y * t3 + x_a1_x * xdd_a1_y;
+  const double omegad_a1_z_by_a_x = x_a1_y * t4;
+  const double omegad_a1_z_by_a_y = x_a1_x * pr.inv_d_a1 + x_a1_y * t6;
+  const double omegad_a1_z_by_a_z = x_a1_y * t7;
+  const double omegad_p2_x = x_p2_y * xdd_p2_z - x_p2_z * xdd_p2_y;
+  const double omegad_p2_x_by_a_x = x_p2_y * xdd_p2_z_by_a_x - x_p2_z * xdd_p2_y_by_a_x;
+  const double omegad_p2_x_by_a_y = x_p2_y * xdd_p2_z_by_a_y - x_p2_z * xdd_p2_y_by_a_y;
+  const double omegad_p2_x_by_a_z = x_p2_y * xdd_p2_z_by_a_z - x_p2_z * xdd_p2_y_by_a_z;
+  const double t54 = x_p2_z * t26 + x_p2_x * xdd_p2_z;
+  const double t55 = x_p2_x * xdd_p2_z_by_a_x + x_p2_z * t28;
+  const double t56 = x_p2_x * xdd_p2_z_by_a_y + x_p2_z * t30;
+  const double t57 = x_p2_z * t32 + x_p2_x * xdd_p2_z_by_a_z;
+  const double omegad_a2_x = x_a2_y * xdd_a2_z - x_a2_z * xdd_a2_y;
+  const double omegad_a2_x_by_a_x = x_a2_z * t18 - x_a2_y * t22;
+  const double omegad_a2_x_by_a_z = x_a2_z * t19 - x_a2_y * t24;
+  const double omegad_a2_y = x_a2_z * xdd_a2_x - x_a2_x * xdd_a2_z;
+  const double omegad_a2_y_by_a_x = x_a2_x * t22 + x_a2_z * xdd_a2_x_by_a_x;
+  const double omegad_a2_y_by_a_y = x_a2_x * t23 + x_a2_z * xdd_a2_x_by_a_y;
+  const double omegad_a2_y_by_a_z = x_a2_x * t24 + x_a2_z * xdd_a2_x_by_a_z;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double omegad_a2_z_by_a_y = x_a2_x * xdd_a2_y_by_a_y - x_a2_y * xdd_a2_x_by_a_y;
+  const double omegad_p3_x = x_p3_y * xdd_p3_z + x_p3_z * t50;
+  const double omegad_p3_x_by_a_x = x_p3_z * t51 + x_p3_y * xdd_p3_z_by_a_x;
+  const double omegad_p3_x_by_a_y = x_p3_z * t52 + x_p3_y * xdd_p3_z_by_a_y;
+  const double omegad_p3_x_by_a_z = x_p3_z * t53 + x_p3_y * xdd_p3_z_by_a_z;
+  const double t58 = x_p3_x * xdd_p3_z + x_p3_z * t43;
+  const double t59 = x_p3_x * xdd_p3_z_by_a_x + x_p3_z * t45;
+  const double t60 = x_p3_z * t47 + x_p3_x * xdd_p3_z_by_a_y;
+  const double t61 = x_p3_z * t49 + x_p3_x * xdd_p3_z_by_a_z;
+  const double omegad_a3_x = x_a3_y * xdd_a3_z - x_a3_z * xdd_a3_y;
+  const double omegad_a3_x_by_a_z = x_a3_y * xdd_a3_z_by_a_z - x_a3_z * xdd_a3_y_by_a_z;
+  const double omegad_a3_y = x_a3_z * xdd_a3_x - x_a3_x * xdd_a3_z;
+  const double omegad_a3_y_by_a_x = x_a3_z * xdd_a3_x_by_a_x + x_a3_x * t40;
+  const double omegad_a3_y_by_a_y = x_a3_z * xdd_a3_x_by_a_y + x_a3_x * t41;
+  const double omegad_a3_y_by_a_z = x_a3_z * xdd_a3_x_by_a_z - x_a3_x * xdd_a3_z_by_a_z;
+  const double omegad_a3_z = x_a3_x * xdd_a3_y - x_a3_y * xdd_a3_x;
+  const double omegad_a3_z_by_a_x = x_a3_x * xdd_a3_y_by_a_x - x_a3_y * xdd_a3_x_by_a_x;
+  const double omegad_a3_z_by_a_y = x_a3_x * xdd_a3_y_by_a_y - x_a3_y * xdd_a3_x_by_a_y;
+  const double omegad_a3_z_by_a_z = x_a3_x * xdd_a3_y_by_a_z - x_a3_y * xdd_a3_x_by_a_z;
+  const double acc_A_a1_x = pr.lp * xdd_p1_x;
+  const double acc_A_a1_x_by_a_x = pr.lp * xdd_p1_x_by_a_x;
+  const double acc_A_a1_x_by_a_y = pr.lp * xdd_p1_x_by_a_y;
+  const double acc_A_a1_x_by_a_z = pr.lp * xdd_p1_x_by_a_z;
+  const double t62 = pr.lp * t9;
+  const double t63 = pr.lp * t10;
+  const double t64 = pr.lp * t11;
+  const double t65 = pr.lp * t12;
+  const double t66 = pr.lp * t26;
+  const double t67 = pr.lp * t28;
+  const double t68 = pr.lp * t30;
+  const double t69 = pr.lp * t32;
+  const double acc_A_a2_y = pr.lp * xdd_p2_y;
+  const double acc_A_a2_y_by_a_x = pr.lp * xdd_p2_y_by_a_x;
+  const double acc_A_a2_y_by_a_y = pr.lp * xdd_p2_y_by_a_y;
+  const double acc_A_a2_y_by_a_z = pr.lp * xdd_p2_y_by_a_z;
+  const double acc_A_a2_z = pr.lp * xdd_p2_z;
+  const double acc_A_a2_z_by_a_x = pr.lp * xdd_p2_z_by_a_x;
+  const double acc_A_a2_z_by_a_y = pr.lp * xdd_p2_z_by_a_y;
+  const double acc_A_a2_z_by_a_z = pr.lp * xdd_p2_z_by_a_z;
+  const double t70 = pr.lp * t43;
+  const double t71 = pr.lp * t45;
+  const double t72 = pr.lp * t47;
+  const double t73 = pr.lp * t49;
+  const double t74 = pr.lp * t50;
+  const double t75 = pr.lp * t51;
+  const double t76 = pr.lp * t52;
+  const double t77 = pr.lp * t53;
+  const double acc_A_a3_z = pr.lp * xdd_p3_z;
+  const double acc_A_a3_z_by_a_x = pr.lp * xdd_p3_z_by_a_x;
+  const double acc_A_a3_z_by_a_y = pr.lp * xdd_p3_z_by_a_y;
+  const double acc_A_a3_z_by_a_z = pr.lp * xdd_p3_z_by_a_z;
+  const double acc_S_p1_x = acc_A_a1_x * 0.4;
+  const double acc_S_p1_x_by_a_x = acc_A_a1_x_by_a_x * 0.4;
+  const double acc_S_p1_x_by_a_y = acc_A_a1_x_by_a_y * 0.4;
+  const double acc_S_p1_x_by_a_z = acc_A_a1_x_by_a_z * 0.4;
+  const double acc_S_a1_x = acc_A_a1_x - t3 * pr.half_la;
+  const double acc_S_a1_x_by_a_x = acc_A_a1_x_by_a_x - t4 * pr.half_la;
+  const double acc_S_a1_x_by_a_y = acc_A_a1_x_by_a_y - t6 * pr.half_la;
+  const double acc_S_a1_x_by_a_z = acc_A_a1_x_by_a_z - t7 * pr.half_la;
+  const double acc_S_a1_y = xdd_a1_y * pr.half_la - pr.lp * (x_p1_y * xd2_p1);
+  const double acc_S_a1_z = xdd_a1_z * pr.half_la - t62;
+  const double acc_S_a1_z_by_a_x = xdd_a1_z_by_a_x * pr.half_la - t63;
+  const double acc_S_a1_z_by_a_y = xdd_a1_z_by_a_y * pr.half_la - t64;
+  const double acc_S_a1_z_by_a_z = xdd_a1_z_by_a_z * pr.half_la - t65;
+  const double acc_S_p2_y = acc_A_a2_y * 0.4;
+  const double acc_S_p2_y_by_a_x = acc_A_a2_y_by_a_x * 0.4;
+  const double acc_S_p2_y_by_a_y = acc_A_a2_y_by_a_y * 0.4;
+  const double acc_S_p2_y_by_a_z = acc_A_a2_y_by_a_z * 0.4;
+  const double acc_S_p2_z = acc_A_a2_z * 0.4;
+  const double acc_S_p2_z_by_a_x = acc_A_a2_z_by_a_x * 0.4;
+  const double acc_S_p2_z_by_a_y = acc_A_a2_z_by_a_y * 0.4;
+  const double acc_S_p2_z_by_a_z = acc_A_a2_z_by_a_z * 0.4;
+  const double acc_S_a2_x = xdd_a2_x * pr.half_la - t66;
+  const double acc_S_a2_x_by_a_x = xdd_a2_x_by_a_x * pr.half_la - t67;
+  const double acc_S_a2_x_by_a_y = xdd_a2_x_by_a_y * pr.half_la - t68;
+  const double acc_S_a2_x_by_a_z = xdd_a2_x_by_a_z * pr.half_la - t69;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * pr.half_la;
+  const double acc_S_a2_y_by_a_x = acc_A_a2_y_by_a_x - t18 * pr.half_la;
+  const double acc_S_a2_y_by_a_y = acc_A_a2_y_by_a_y + xdd_a2_y_by_a_y * pr.half_la;
+  const double acc_S_a2_y_by_a_z = acc_A_a2_y_by_a_z - t19 * pr.half_la;
+  const double acc_S_a2_z = acc_A_a2_z + xdd_a2_z * pr.half_la;
+  const double acc_S_a2_z_by_a_x = acc_A_a2_z_by_a_x - t22 * pr.half_la;
+  const double acc_S_a2_z_by_a_y = acc_A_a2_z_by_a_y - t23 * pr.half_la;
+  const double acc_S_a2_z_by_a_z = acc_A_a2_z_by_a_z - t24 * pr.half_la;
+  const double acc_S_p3_z = acc_A_a3_z * 0.4;
+  const double acc_S_p3_z_by_a_x = acc_A_a3_z_by_a_x * 0.4;
+  const double acc_S_p3_z_by_a_y = acc_A_a3_z_by_a_y * 0.4;
+  const double acc_S_p3_z_by_a_z = acc_A_a3_z_by_a_z * 0.4;
+  const double acc_S_a3_x = xdd_a3_x * pr.half_la - t70;
+  const double acc_S_a3_x_by_a_x = xdd_a3_x_by_a_x * pr.half_la - t71;
+  const double acc_S_a3_x_by_a_y = xdd_a3_x_by_a_y * pr.half_la - t72;
+  const double acc_S_a3_x_by_a_z = xdd_a3_x_by_a_z * pr.half_la - t73;
+  const double acc_S_a3_y = xdd_a3_y * pr.half_la - t74;
+  const double acc_S_a3_y_by_a_x = xdd_a3_y_by_a_x * pr.half_la - t75;
+  const double acc_S_a3_y_by_a_y = xdd_a3_y_by_a_y * pr.half_la - t76;
+  const double acc_S_a3_y_by_a_z = xdd_a3_y_by_a_z * pr.half_la - t77;
+  const double acc_S_a3_z = acc_A_a3_z + xdd_a3_z * pr.half_la;
+  const double acc_S_a3_z_by_a_x = acc_A_a3_z_by_a_x - t40 * pr.half_la;
+  const double acc_S_a3_z_by_a_y = acc_A_a3_z_by_a_y - t41 * pr.half_la;
+  const double acc_S_a3_z_by_a_z = acc_A_a3_z_by_a_z + xdd_a3_z_by_a_z * pr.half_la;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double f_p1_z_by_a_x = t63 * 0.4 * pr.mp;
+  const double f_p1_z_by_a_y = t64 * 0.4 * pr.mp;
+  const double f_p1_z_by_a_z = t65 * 0.4 * pr.mp;
+  const double t78 = acc_S_a1_x * pr.ma;
+  const double t79 = acc_S_a1_x_by_a_x * pr.ma;
+  const double t80 = acc_S_a1_x_by_a_y * pr.ma;
+  const double t81 = acc_S_a1_x_by_a_z * pr.ma;
+  const double t82 = pr.ma * (acc_S_a1_z + pr.g0);
+  const double t83 = acc_S_a1_z_by_a_x * pr.ma;
+  const double t84 = acc_S_a1_z_by_a_y * pr.ma;
+  const double t85 = acc_S_a1_z_by_a_z * pr.ma;
+  const double t86 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_x_by_a_x * pr.ma));
+  const double t87 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_x_by_a_y * pr.ma));
+  const double t88 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_x_by_a_z * pr.ma));
+  const double tau_a1_y = 0.08333333333333333 * (pr.la_sq * ((x_a1_z * t3 + x_a1_x * xdd_a1_z) * pr.ma));
+  const double tau_a1_y_by_a_x = 0.08333333333333333 * ((x_a1_z * t4 + x_a1_x * xdd_a1_z_by_a_x) * pr.ma_la_sq);
+  const double tau_a1_y_by_a_y = 0.08333333333333333 * ((x_a1_z * t6 + x_a1_x * xdd_a1_z_by_a_y) * pr.ma_la_sq);
+  const double tau_a1_y_by_a_z = 0.08333333333333333 * ((x_a1_x * xdd_a1_z_by_a_z + x_a1_z * t7) * pr.ma_la_sq);
+  const double t89 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_z_by_a_x * pr.ma));
+  const double t90 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_z_by_a_y * pr.ma));
+  const double t91 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_z_by_a_z * pr.ma));
+  const double f_p2_x = t66 * 0.4 * pr.mp;
+  const double f_p2_x_by_a_x = t67 * 0.4 * pr.mp;
+  const double f_p2_x_by_a_y = t68 * 0.4 * pr.mp;
+  const double f_p2_x_by_a_z = t69 * 0.4 * pr.mp;
+  const double t92 = acc_S_a2_x * pr.ma;
+  const double t93 = acc_S_a2_x_by_a_x * pr.ma;
+  const double t94 = acc_S_a2_x_by_a_y * pr.ma;
+  const double t95 = acc_S_a2_x_by_a_z * pr.ma;
+  const double t96 = acc_S_a2_y * pr.ma;
+  const double t97 = acc_S_a2_y_by_a_x * pr.ma;
+  const double t98 = acc_S_a2_y_by_a_y * pr.ma;
+  const double t99 = acc_S_a2_y_by_a_z * pr.ma;
+  const double t100 = pr.ma * (acc_S_a2_z + pr.g0);
+  const double t101 = acc_S_a2_z_by_a_x * pr.ma;
+  const double t102 = acc_S_a2_z_by_a_y * pr.ma;
+  const double t103 = acc_S_a2_z_by_a_z * pr.ma;
+  const double t104 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_x_by_a_x * pr.ma));
+  const double tau_a2_x_by_a_y = 0.08333333333333333 * (pr.la_sq * ((x_a2_z * xdd_a2_y_by_a_y + x_a2_y * t23) * pr.ma));
+  const double t105 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_x_by_a_z * pr.ma));
+  const double t106 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_y_by_a_x * pr.ma));
+  const double t107 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_y_by_a_y * pr.ma));
+  const double t108 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_y_by_a_z * pr.ma));
+  const double tau_a2_z_by_a_x = 0.08333333333333333 * (pr.la_sq * ((x_a2_x * t18 + x_a2_y * xdd_a2_x_by_a_x) * pr.ma));
+  const double t109 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_z_by_a_y * pr.ma));
+  const double tau_a2_z_by_a_z = 0.08333333333333333 * (pr.la_sq * ((x_a2_x * t19 + x_a2_y * xdd_a2_x_by_a_z) * pr.ma));
+  const double f_p3_x = t70 * 0.4 * pr.mp;
+  const double f_p3_x_by_a_x = t71 * 0.4 * pr.mp;
+  const double f_p3_x_by_a_y = t72 * 0.4 * pr.mp;
+  const double f_p3_x_by_a_z = t73 * 0.4 * pr.mp;
+  const double f_p3_y = t74 * 0.4 * pr.mp;
+  const double f_p3_y_by_a_x = t75 * 0.4 * pr.mp;
+  const double f_p3_y_by_a_y = t76 * 0.4 * pr.mp;
+  const double f_p3_y_by_a_z = t77 * 0.4 * pr.mp;
+  const double t110 = acc_S_a3_x * pr.ma;
+  const double t111 = acc_S_a3_x_by_a_x * pr.ma;
+  const double t112 = acc_S_a3_x_by_a_y * pr.ma;
+  const double t113 = acc_S_a3_x_by_a_z * pr.ma;
+  const double t114 = acc_S_a3_y * pr.ma;
+  const double t115 = acc_S_a3_y_by_a_x * pr.ma;
+  const double t116 = acc_S_a3_y_by_a_y * pr.ma;
+  const double t117 = acc_S_a3_y_by_a_z * pr.ma;
+  const double t118 = pr.ma * (acc_S_a3_z + pr.g0);
+  const double t119 = acc_S_a3_z_by_a_x * pr.ma;
+  const double t120 = acc_S_a3_z_by_a_y * pr.ma;
+  const double t121 = acc_S_a3_z_by_a_z * pr.ma;
+  const double tau_a3_x_by_a_x = 0.08333333333333333 * (pr.la_sq * ((x_a3_y * t40 + x_a3_z * xdd_a3_y_by_a_x) * pr.ma));
+  const double tau_a3_x_by_a_y = 0.08333333333333333 * (pr.la_sq * ((x_a3_z * xdd_a3_y_by_a_y + x_a3_y * t41) * pr.ma));
+  const double t122 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_x_by_a_z * pr.ma));
+  const double t123 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_y_by_a_x * pr.ma));
+  const double t124 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_y_by_a_y * pr.ma));
+  const double t125 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_y_by_a_z * pr.ma));
+  const double t126 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_z_by_a_x * pr.ma));
+  const double t127 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_z_by_a_y * pr.ma));
+  const double t128 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_z_by_a_z * pr.ma));
+  const double T_p1 = Gamma_p1_tau - (pr.fc * kd_sign(omega_p1_y) + omega_p1_y * pr.fv + omegad_p1_y * pr.Irot);
+  const double t129 = pr.fs * (omega_a1_y - omega_p1_y);
+  const double t130 = 0.866025403784439 * omega_p2_x + 0.5 * omega_p2_y;
+  const double qdd_p2 = 0.5 * t54 - 0.866025403784439 * omegad_p2_x;
+  const double qdd_p2_by_a_x = 0.5 * t55 - 0.866025403784439 * omegad_p2_x_by_a_x;
+  const double qdd_p2_by_a_y = 0.5 * t56 - 0.866025403784439 * omegad_p2_x_by_a_y;
+  const double qdd_p2_by_a_z = 0.5 * t57 - 0.866025403784439 * omegad_p2_x_by_a_z;
+  const double T_p2 = Gamma_p2_tau - (pr.Irot * qdd_p2 - (pr.fv * t130 + pr.fc * kd_sign(t130)));
+  const double t131 = pr.fs * (omega_a2_x - omega_p2_x);
+  const double t132 = pr.fs * (omega_a2_y - omega_p2_y);
+  const double qd_p3 = 0.866025403784439 * omega_p3_x - 0.5 * omega_p3_y;
+  const double qdd_p3 = 0.5 * t58 + 0.866025403784439 * omegad_p3_x;
+  const double qdd_p3_by_a_x = 0.5 * t59 + 0.866025403784439 * omegad_p3_x_by_a_x;
+  const double qdd_p3_by_a_y = 0.5 * t60 + 0.866025403784439 * omegad_p3_x_by_a_y;
+  const double qdd_p3_by_a_z = 0.866025403784439 * omegad_p3_x_by_a_z + 0.5 * t61;
+  const double T_p3 = Gamma_p3_tau - (pr.Irot * qdd_p3 + pr.fc * kd_sign(qd_p3) + pr.fv * qd_p3);
+  const double t133 = pr.fs * (omega_a3_x - omega_p3_x);
+  const double t134 = pr.fs * (omega_a3_y - omega_p3_y);
+  const double T_tip_leg1_x = omega_a1_x * pr.fs;
+  const double T_tip_leg1_y = omega_a1_y * pr.fs;
+  const double T_tip_leg1_z = omega_a1_z * pr.fs;
+  const double T_tip_leg2_x = omega_a2_x * pr.fs;
+  const double T_tip_leg2_y = omega_a2_y * pr.fs;
+  const double T_tip_leg2_z = omega_a2_z * pr.fs;
+  const double T_tip_leg3_x = omega_a3_x * pr.fs;
+  const double T_tip_leg3_y = omega_a3_y * pr.fs;
+  const double T_tip_leg3_z = omega_a3_z * pr.fs;
+  const double f_platform_z = f_ext_z - pr.g0_mP;
+  const double tau_joint_p1_y = T_p1 + t129;
+  const double tau_joint_p2_x = t131 - 0.866025403784439 * T_p2;
+  const double tau_joint_p2_y = t132 - 0.5 * T_p2;
+  const double tau_joint_p3_x = t133 + 0.866025403784439 * T_p3;
+  const double tau_joint_p3_y = t134 - 0.5 * T_p3;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double F_q_p1 = tau_joint_p1_y + (x_p1_x * (pr.lp * t82) - x_p1_z * (pr.lp * t78) + 0.4 * (x_p1_x * (pr.lp * (pr.mp * (pr.g0 - t62 * 0.4))))) - 0.4 * (x_p1_z * (pr.lp * (acc_S_p1_x * pr.mp))) - 0.08333333333333333 * (pr.lp_sq * (omegad_p1_y * pr.mp));
+  const double F_q_p1_by_a_y = t0 * t84 - (0.08333333333333333 * (omegad_p1_y_by_a_y * pr.mp_lp_sq) + omegad_p1_y_by_a_y * pr.Irot + x_p1_z * (pr.lp * t80)) - 0.4 * (t0 * f_p1_z_by_a_y) - 0.4 * (x_p1_z * (pr.lp * (acc_S_p1_x_by_a_y * pr.mp)));
+  const double F_q_p1_by_a_z = t0 * t85 - (0.08333333333333333 * (omegad_p1_y_by_a_z * pr.mp_lp_sq) + omegad_p1_y_by_a_z * pr.Irot + x_p1_z * (pr.lp * t81)) - 0.4 * (x_p1_z * (pr.lp * (acc_S_p1_x_by_a_z * pr.mp))) - 0.4 * (t0 * f_p1_z_by_a_z);
+  const double t135 = 0.08333333333333333 * (omegad_a1_x * pr.ma * pr.la_sq) + (pr.fs * (omega_a1_x - omega_p1_x) + T_tip_leg1_x);
+  const double tau_total_a1_y = tau_a1_y - (t129 + T_tip_leg1_y);
+  const double t136 = 0.08333333333333333 * (pr.la_sq * (omegad_a1_z * pr.ma)) + (pr.fs * (omega_a1_z - omega_p1_z) + T_tip_leg1_z);
+  const double F_x_a1_x = x_a1_z * tau_total_a1_y - (t78 * pr.half_la - x_a1_y * t136);
+  const double F_x_a1_x_by_a_x = x_a1_z * tau_a1_y_by_a_x + x_a1_y * t89 - t79 * pr.half_la;
+  const double F_x_a1_x_by_a_y = x_a1_z * tau_a1_y_by_a_y + x_a1_y * t90 - t80 * pr.half_la;
+  const double F_x_a1_x_by_a_z = x_a1_z * tau_a1_y_by_a_z + x_a1_y * t91 - t81 * pr.half_la;
+  const double F_x_a1_y = x_a1_z * t135 - acc_S_a1_y * pr.ma * pr.half_la - x_a1_x * t136;
+  const double F_x_a1_y_by_a_x = x_a1_z * t86 - x_a1_x * t89;
+  const double F_x_a1_y_by_a_y = x_a1_z * t87 - pr.half_la_acc_S_a1_y_by_a_y_ma - x_a1_x * t90;
+  const double F_x_a1_y_by_a_z = x_a1_z * t88 - x_a1_x * t91;
+  const double t137 = t82 * pr.half_la + x_a1_y * t135 + x_a1_x * tau_total_a1_y;
+  const double t138 = t83 * pr.half_la + x_a1_x * tau_a1_y_by_a_x + x_a1_y * t86;
+  const double t139 = t84 * pr.half_la + (x_a1_x * tau_a1_y_by_a_y + x_a1_y * t87);
+  const double t140 = t85 * pr.half_la + x_a1_y * t88 + x_a1_x * tau_a1_y_by_a_z;
+  const double mu_leg1 = (F_q_p1 - pr.inv_d_a1 * (x_p1_z * (pr.lp * F_x_a1_x) + x_p1_x * (pr.lp * t137))) / kappa_leg1;
+  const double t141 = (0.08333333333333333 * (omegad_p1_y_by_a_x * pr.mp_lp_sq) + (omegad_p1_y_by_a_x * pr.Irot - t0 * t83) + 0.4 * (t0 * f_p1_z_by_a_x) + 0.4 * (x_p1_z * (pr.lp * (acc_S_p1_x_by_a_x * pr.mp))) + x_p1_z * (pr.lp * t79) + pr.inv_d_a1 * (t1 * F_x_a1_x_by_a_x + x_p1_x * (pr.lp * t138))) / kappa_leg1;
+  const double t142 = (pr.inv_d_a1 * (t1 * F_x_a1_x_by_a_y + x_p1_x * (pr.lp * t139)) - F_q_p1_by_a_y) / kappa_leg1;
+  const double mu_leg1_by_a_z = (F_q_p1_by_a_z - pr.inv_d_a1 * (x_p1_x * (pr.lp * t140) + t1 * F_x_a1_x_by_a_z)) / kappa_leg1;
+  const double w_leg1_x = pr.inv_d_a1 * F_x_a1_x + x_a1_x * mu_leg1;
+  const double w_leg1_x_by_a_x = pr.inv_d_a1 * F_x_a1_x_by_a_x - x_a1_x * t141;
+  const double w_leg1_x_by_a_y = pr.inv_d_a1 * F_x_a1_x_by_a_y - x_a1_x * t142;
+  const double w_leg1_x_by_a_z = pr.inv_d_a1 * F_x_a1_x_by_a_z + x_a1_x * mu_leg1_by_a_z;
+  const double w_leg1_y = pr.inv_d_a1 * F_x_a1_y + x_a1_y * mu_leg1;
+  const double w_leg1_y_by_a_x = pr.inv_d_a1 * F_x_a1_y_by_a_x - x_a1_y * t141;
+  const double w_leg1_y_by_a_y = pr.inv_d_a1 * F_x_a1_y_by_a_y - x_a1_y * t142;
+  const double w_leg1_y_by_a_z = x_a1_y * mu_leg1_by_a_z + pr.inv_d_a1 * F_x_a1_y_by_a_z;
+  const double w_leg1_z = x_a1_z * mu_leg1 - pr.inv_d_a1 * t137;
+  const double w_leg1_z_by_a_z = x_a1_z * mu_leg1_by_a_z - pr.inv_d_a1 * t140;
+  const double F_q_p2 = 0.5 * (x_p2_z * (pr.lp * t92)) - (0.866025403784439 * (x_p2_z * (pr.lp * t96)) + t20 * t100 + x_p2_z * (pr.lp * f_p2_x) * 0.2 + 0.866025403784439 * tau_joint_p2_x + x_p2_z * (pr.lp * (acc_S_p2_y * pr.mp)) * 0.3464101615137756 + pr.lp_sq * (t54 * pr.mp) * 0.041666666666666664 + 0.4 * (t20 * (pr.mp * (acc_S_p2_z + pr.g0)))) + pr.lp_sq * (omegad_p2_x * pr.mp) * 0.07216878364870324 - 0.5 * tau_joint_p2_y;
+  const double F_q_p2_by_a_x = 0.5 * (t13 * t93) - (0.4 * (t20 * (acc_S_p2_z_by_a_x * pr.mp)) + 0.866025403784439 * (t13 * t97) + 0.3464101615137756 * (t13 * (acc_S_p2_y_by_a_x * pr.mp))) - 0.2 * (t13 * f_p2_x_by_a_x) + pr.lp_sq * (omegad_p2_x_by_a_x * pr.mp) * 0.07216878364870324 - pr.Irot * qdd_p2_by_a_x * 1.0000000000000007 - pr.lp_sq * (t55 * pr.mp) * 0.041666666666666664 - t20 * t101;
+  const double F_q_p2_by_a_y = 0.5 * (t13 * t94) - (0.3464101615137756 * (t13 * (acc_S_p2_y_by_a_y * pr.mp)) + pr.Irot * qdd_p2_by_a_y * 1.0000000000000007) - 0.4 * (t20 * (acc_S_p2_z_by_a_y * pr.mp)) - pr.lp_sq * (t56 * pr.mp) * 0.041666666666666664 - 0.2 * (t13 * f_p2_x_by_a_y) - t20 * t102 + pr.lp_sq * (omegad_p2_x_by_a_y * pr.mp) * 0.07216878364870324 - 0.866025403784439 * (t13 * t98);
+  const double t143 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_x * pr.ma)) + (t131 + T_tip_leg2_x);
+  const double t144 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_y * pr.ma)) + (t132 + T_tip_leg2_y);
+  const double t145 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma)) + (pr.fs * (omega_a2_z - omega_p2_z) + T_tip_leg2_z);
+  const double F_x_a2_x = x_a2_y * t145 - t92 * pr.half_la - x_a2_z * t144;
+  const double t146 = t93 * pr.half_la + (x_a2_z * t106 + x_a2_y * tau_a2_z_by_a_x);
+  const double t147 = t94 * pr.half_la + (x_a2_z * t107 - x_a2_y * t109);
+  const double t148 = t95 * pr.half_la + (x_a2_y * tau_a2_z_by_a_z + x_a2_z * t108);
+  const double F_x_a2_y = x_a2_z * t143 - (t96 * pr.half_la + x_a2_x * t145);
+  const double F_x_a2_y_by_a_x = x_a2_x * tau_a2_z_by_a_x - t97 * pr.half_la + x_a2_z * t104;
+  const double t149 = t98 * pr.half_la + x_a2_x * t109 + x_a2_z * tau_a2_x_by_a_y;
+  const double F_x_a2_y_by_a_z = x_a2_z * t105 - t99 * pr.half_la + x_a2_x * tau_a2_z_by_a_z;
+  const double t150 = t100 * pr.half_la - x_a2_x * t144 + x_a2_y * t143;
+  const double t151 = t101 * pr.half_la + (x_a2_y * t104 - x_a2_x * t106);
+  const double F_x_a2_z_by_a_y = x_a2_x * t107 + x_a2_y * tau_a2_x_by_a_y - t102 * pr.half_la;
+  const double F_x_a2_z_by_a_z = x_a2_x * t108 - (t103 * pr.half_la + x_a2_y * t105);
+  const double mu_leg2 = (pr.inv_d_a1 * (x_p2_z * (pr.lp * F_x_a2_x) * 2251799813685248.0 - x_p2_z * (pr.lp * F_x_a2_y) * 3900231685776983.0 + t20 * t150 * 4503599627370496.0) + F_q_p2 * 4503599627370496.0) * 2.220446049250313e-16 / kappa_leg2;
+  const double mu_leg2_by_a_x = 2.220446049250313e-16 * (pr.inv_d_a1 * (4503599627370496.0 * (t20 * t151) - (2251799813685248.0 * (x_p2_z * (pr.lp * t146)) + 3900231685776983.0 * (t13 * F_x_a2_y_by_a_x))) + F_q_p2_by_a_x * 4503599627370496.0) / kappa_leg2;
+  const double mu_leg2_by_a_y = 2.220446049250313e-16 * (F_q_p2_by_a_y * 4503599627370496.0 - pr.inv_d_a1 * (4503599627370496.0 * (t20 * F_x_a2_z_by_a_y) - 3900231685776983.0 * (t13 * t149) + 2251799813685248.0 * (x_p2_z * (pr.lp * t147)))) / kappa_leg2;
+  const double t152 = 2.220446049250313e-16 * (pr.inv_d_a1 * (2251799813685248.0 * (x_p2_z * (pr.lp * t148)) + 4503599627370496.0 * (t20 * F_x_a2_z_by_a_z) + 3900231685776983.0 * (t13 * F_x_a2_y_by_a_z)) + (0.2 * (t13 * f_p2_x_by_a_z) - pr.lp_sq * (omegad_p2_x_by_a_z * pr.mp) * 0.07216878364870324 + pr.Irot * qdd_p2_by_a_z * 1.0000000000000007 + t20 * t103 + pr.lp_sq * (t57 * pr.mp) * 0.041666666666666664 + 0.4 * (t20 * (acc_S_p2_z_by_a_z * pr.mp)) + 0.3464101615137756 * (t13 * (acc_S_p2_y_by_a_z * pr.mp)) - 0.5 * (t13 * t95) + 0.866025403784439 * (t13 * t99)) * 4503599627370496.0) / kappa_leg2;
+  const double w_leg2_x = pr.inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_x_by_a_x = x_a2_x * mu_leg2_by_a_x - pr.inv_d_a1 * t146;
+  const double w_leg2_x_by_a_y = x_a2_x * mu_leg2_by_a_y - pr.inv_d_a1 * t147;
+  const double w_leg2_y = pr.inv_d_a1 * F_x_a2_y + x_a2_y * mu_leg2;
+  const double w_leg2_y_by_a_x = pr.inv_d_a1 * F_x_a2_y_by_a_x + x_a2_y * mu_leg2_by_a_x;
+  const double w_leg2_y_by_a_y = x_a2_y * mu_leg2_by_a_y - pr.inv_d_a1 * t149;
+  const double w_leg2_y_by_a_z = pr.inv_d_a1 * F_x_a2_y_by_a_z - x_a2_y * t152;
+  const double w_leg2_z = x_a2_z * mu_leg2 - pr.inv_d_a1 * t150;
+  const double w_leg2_z_by_a_x = x_a2_z * mu_leg2_by_a_x - pr.inv_d_a1 * t151;
+  const double w_leg2_z_by_a_y = x_a2_z * mu_leg2_by_a_y + pr.inv_d_a1 * F_x_a2_z_by_a_y;
+  const double w_leg2_z_by_a_z = pr.inv_d_a1 * F_x_a2_z_by_a_z - x_a2_z * t152;
+  const double F_q_p3_by_a_z = 0.866025403784439 * (t33 * t117) - (0.4 * (t38 * (acc_S_p3_z_by_a_z * pr.mp)) + pr.lp_sq * (t61 * pr.mp) * 0.041666666666666664 + 0.2 * (t33 * f_p3_x_by_a_z)) - pr.Irot * qdd_p3_by_a_z * 1.0000000000000007 - pr.lp_sq * (omegad_p3_x_by_a_z * pr.mp) * 0.07216878364870324 + 0.5 * (x_p3_z * (pr.lp * t113)) - 0.3464101615137756 * (t33 * f_p3_y_by_a_z) - t38 * t121;
+  const double t153 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_x * pr.ma)) + (t133 + T_tip_leg3_x);
+  const double t154 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_y * pr.ma)) + (t134 + T_tip_leg3_y);
+  const double t155 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_z * pr.ma)) + (pr.fs * (omega_a3_z - omega_p3_z) + T_tip_leg3_z);
+  const double F_x_a3_x = x_a3_y * t155 - (t110 * pr.half_la + x_a3_z * t154);
+  const double t156 = t111 * pr.half_la - x_a3_y * t126 + x_a3_z * t123;
+  const double F_x_a3_x_by_a_y = x_a3_y * t127 - (t112 * pr.half_la + x_a3_z * t124);
+  const double F_x_a3_x_by_a_z = x_a3_y * t128 - (t113 * pr.half_la + x_a3_z * t125);
+  const double t157 = t114 * pr.half_la - x_a3_z * t153 + x_a3_x * t155;
+  const double t158 = t115 * pr.half_la + x_a3_z * tau_a3_x_by_a_x + x_a3_x * t126;
+  const double t159 = t116 * pr.half_la + x_a3_z * tau_a3_x_by_a_y + x_a3_x * t127;
+  const double F_x_a3_y_by_a_z = x_a3_z * t122 - t117 * pr.half_la - x_a3_x * t128;
+  const double F_x_a3_z = x_a3_x * t154 - (t118 * pr.half_la + x_a3_y * t153);
+  const double F_x_a3_z_by_a_x = x_a3_y * tau_a3_x_by_a_x - t119 * pr.half_la + x_a3_x * t123;
+  const double F_x_a3_z_by_a_y = x_a3_x * t124 - t120 * pr.half_la + x_a3_y * tau_a3_x_by_a_y;
+  const double F_x_a3_z_by_a_z = x_a3_x * t125 - (t121 * pr.half_la + x_a3_y * t122);
+  const double mu_leg3 = 2.220446049250313e-16 * (pr.inv_d_a1 * (2251799813685248.0 * (x_p3_z * (pr.lp * F_x_a3_x)) - 3900231685776983.0 * (x_p3_z * (pr.lp * t157)) - 4503599627370496.0 * (t38 * F_x_a3_z)) - 4503599627370496.0 * (0.3464101615137756 * (x_p3_z * (pr.lp * f_p3_y)) + 0.2 * (x_p3_z * (pr.lp * f_p3_x)) - 0.866025403784439 * tau_joint_p3_x - 0.5 * (t33 * t110) + 0.4 * (t38 * (pr.mp * (acc_S_p3_z + pr.g0))) - 0.866025403784439 * (t33 * t114) + pr.lp_sq * (omegad_p3_x * pr.mp) * 0.07216878364870324 + pr.lp_sq * (t58 * pr.mp) * 0.041666666666666664 + t38 * t118 + 0.5 * tau_joint_p3_y)) / kappa_leg3;
+  const double t160 = 2.220446049250313e-16 * (pr.inv_d_a1 * (2251799813685248.0 * (x_p3_z * (pr.lp * t156)) + 4503599627370496.0 * (t38 * F_x_a3_z_by_a_x) + 3900231685776983.0 * (x_p3_z * (pr.lp * t158))) + 4503599627370496.0 * (pr.Irot * qdd_p3_by_a_x * 1.0000000000000007 - 0.5 * (x_p3_z * (pr.lp * t111)) + t38 * t119 + 0.3464101615137756 * (t33 * f_p3_y_by_a_x) - 0.866025403784439 * (t33 * t115) + 0.2 * (t33 * f_p3_x_by_a_x) + pr.lp_sq * (omegad_p3_x_by_a_x * pr.mp) * 0.07216878364870324 + pr.lp_sq * (t59 * pr.mp) * 0.041666666666666664 + 0.4 * (t38 * (acc_S_p3_z_by_a_x * pr.mp)))) / kappa_leg3;
+  const double t161 = 2.220446049250313e-16 * (4503599627370496.0 * (pr.lp_sq * (t60 * pr.mp) * 0.041666666666666664 + pr.lp_sq * (omegad_p3_x_by_a_y * pr.mp) * 0.07216878364870324 + 0.3464101615137756 * (t33 * f_p3_y_by_a_y) + 0.4 * (t38 * (acc_S_p3_z_by_a_y * pr.mp)) - 0.866025403784439 * (t33 * t116) - 0.5 * (x_p3_z * (pr.lp * t112)) + pr.Irot * qdd_p3_by_a_y * 1.0000000000000007 + t38 * t120 + 0.2 * (t33 * f_p3_x_by_a_y)) + pr.inv_d_a1 * (4503599627370496.0 * (t38 * F_x_a3_z_by_a_y) + 3900231685776983.0 * (x_p3_z * (pr.lp * t159)) - 2251799813685248.0 * (x_p3_z * (pr.lp * F_x_a3_x_by_a_y)))) / kappa_leg3;
+  const double mu_leg3_by_a_z = 2.220446049250313e-16 * (4503599627370496.0 * F_q_p3_by_a_z + pr.inv_d_a1 * (3900231685776983.0 * (x_p3_z * (pr.lp * F_x_a3_y_by_a_z)) - 4503599627370496.0 * (t38 * F_x_a3_z_by_a_z) + 2251799813685248.0 * (x_p3_z * (pr.lp * F_x_a3_x_by_a_z)))) / kappa_leg3;
+  const double w_leg3_x = x_a3_x * mu_leg3 + pr.inv_d_a1 * F_x_a3_x;
+  const double w_leg3_x_by_a_y = pr.inv_d_a1 * F_x_a3_x_by_a_y - x_a3_x * t161;
+  const double w_leg3_x_by_a_z = pr.inv_d_a1 * F_x_a3_x_by_a_z + x_a3_x * mu_leg3_by_a_z;
+  const double w_leg3_y = x_a3_y * mu_leg3 - pr.inv_d_a1 * t157;
+  const double w_leg3_y_by_a_z = pr.inv_d_a1 * F_x_a3_y_by_a_z + x_a3_y * mu_leg3_by_a_z;
+  const double w_leg3_z = pr.inv_d_a1 * F_x_a3_z + x_a3_z * mu_leg3;
+  const double w_leg3_z_by_a_x = pr.inv_d_a1 * F_x_a3_z_by_a_x - x_a3_z * t160;
+  const double w_leg3_z_by_a_y = pr.inv_d_a1 * F_x_a3_z_by_a_y - x_a3_z * t161;
+  const double w_leg3_z_by_a_z = pr.inv_d_a1 * F_x_a3_z_by_a_z + x_a3_z * mu_leg3_by_a_z;
+  const double b_fx = w_leg1_x + (w_leg3_x + (w_leg2_x + f_ext_x));
+  const double M_fx_a_x = w_leg1_x_by_a_x - (pr.mP + (pr.inv_d_a1 * t156 + x_a3_x * t160) - w_leg2_x_by_a_x);
+  const double M_fx_a_y = w_leg1_x_by_a_y + (w_leg2_x_by_a_y + w_leg3_x_by_a_y);
+  const double M_fx_a_z = w_leg1_x_by_a_z + (w_leg3_x_by_a_z - (x_a2_x * t152 + pr.inv_d_a1 * t148));
+  const double b_fy = w_leg1_y + (w_leg3_y + (w_leg2_y + f_ext_y));
+  const double M_fy_a_x = w_leg1_y_by_a_x + w_leg2_y_by_a_x - (x_a3_y * t160 + pr.inv_d_a1 * t158);
+  const double M_fy_a_y = w_leg1_y_by_a_y + (w_leg2_y_by_a_y - pr.mP) - (x_a3_y * t161 + pr.inv_d_a1 * t159);
+  const double M_fy_a_z = w_leg3_y_by_a_z + (w_leg1_y_by_a_z + w_leg2_y_by_a_z);
+  const double b_fz = w_leg1_z + (w_leg3_z + (f_platform_z + w_leg2_z));
+  const double M_fz_a_x = w_leg2_z_by_a_x + w_leg3_z_by_a_x - (pr.inv_d_a1 * t138 + x_a1_z * t141);
+  const double M_fz_a_y = w_leg2_z_by_a_y + w_leg3_z_by_a_y - (pr.inv_d_a1 * t139 + x_a1_z * t142);
+  const double M_fz_a_z = w_leg1_z_by_a_z + (w_leg2_z_by_a_z + (w_leg3_z_by_a_z - pr.mP));
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_x = M_fy_a_x * M_fy_a_x + M_fz_a_x * M_fz_a_x + M_fx_a_x * M_fx_a_x;
+  const double norm2_M_a_y = M_fy_a_y * M_fy_a_y + M_fz_a_y * M_fz_a_y + M_fx_a_y * M_fx_a_y;
+  const double norm2_M_a_z = M_fx_a_z * M_fx_a_z + M_fz_a_z * M_fz_a_z + M_fy_a_z * M_fy_a_z;
+  const double t162 = M_fy_a_z * M_fz_a_y - M_fy_a_y * M_fz_a_z;
+  const double t163 = M_fy_a_z * M_fz_a_x - M_fy_a_x * M_fz_a_z;
+  const double t164 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
+  const double t165 = M_fx_a_x * t162 - M_fx_a_y * t163 + M_fx_a_z * t164;
+  if (!(t165 * t165 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t166 = 1.0 / t165;
+  const double t167 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
+  const double t168 = b_fy * M_fz_a_z - M_fy_a_z * b_fz;
+  const double xdd_a_x = t166 * (M_fx_a_z * t167 - M_fx_a_y * t168 - b_fx * t162);
+  const double t169 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
+  const double xdd_a_y = t166 * (M_fx_a_x * t168 + b_fx * t163 - M_fx_a_z * t169);
+  const double xdd_a_z = t166 * (M_fx_a_y * t169 - M_fx_a_x * t167 - b_fx * t164);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + (xdd_a_z + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // --- outputs ---
+  xdd[0] = xdd_a_x;  // platform a_x
+  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[2] = xdd_a_z;  // platform a_z
+  return Status::ok;
+}
+
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_p1_z = s[2];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_a1_z = s[5];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_p2_z = s[8];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_a2_z = s[11];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_p3_z = s[14];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double x_a3_z = s[17];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_p1_z = sd[2];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_a1_z = sd[5];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_p2_z = sd[8];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_a2_z = sd[11];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_p3_z = sd[14];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double xd_a3_z = sd[17];
+  const double a_x = xdd[0];
+  const double a_y = xdd[1];
+  const double a_z = xdd[2];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_p1_z + (x_a1_x + x_a1_y) + (x_a1_z + x_p2_x + x_p2_y +
+        (x_p2_z + x_a2_x)) + (x_a2_y + x_a2_z + x_p3_x + (x_p3_y + x_p3_z) + (x_a3_x + x_a3_y + x_a3_z +
+        (xd_p1_x + xd_p1_y))) + (xd_p1_z + xd_a1_x + xd_a1_y + (xd_a1_z + xd_p2_x) + (xd_p2_y + xd_p2_z +
+        xd_a2_x + (xd_a2_y + xd_a2_z)) + (xd_p3_x + xd_p3_y + xd_p3_z + (xd_a3_x + xd_a3_y) + (xd_a3_z + a_x +
+        a_y + (a_z + pr.param_sum_accelerations))));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double y_p2_z = x_p2_x * 0.5 - x_p2_y * 0.866025403784439;
+  const double y_p3_z = 0.866025403784439 * x_p3_y + 0.5 * x_p3_x;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_z * x_a1_x - x_p1_x * x_a1_z;
+  const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = y_p2_z * x_a2_z - (0.5 * (x_p2_z * x_a2_x) - 0.866025403784439 * (x_p2_z * x_a2_y));
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = y_p3_z * x_a3_z - (0.5 * (x_p3_z * x_a3_x) + 0.866025403784439 * (x_p3_z * x_a3_y));
+  const double kappa_leg3 = pr.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double xd2_p1 = xd_p1_z * xd_p1_z + xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double a_rel_leg1_x = a_x + xd2_p1 * (x_p1_x * pr.lp);
+  const double a_rel_leg1_y = xd2_p1 * (x_p1_y * pr.lp) + a_y;
+  const double a_rel_leg1_z = a_z + xd2_p1 * (x_p1_z * pr.lp);
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y + xd_a1_z * xd_a1_z;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * pr.la + x_a1_z * a_rel_leg1_z + x_a1_x * a_rel_leg1_x);
+  const double t0 = pr.lp * udd_leg1;
+  const double xdd_a1_x = -(pr.inv_d_a1 * (x_p1_z * t0 - a_rel_leg1_x));
+  const double xdd_a1_y = a_rel_leg1_y * pr.inv_d_a1;
+  const double xdd_a1_z = pr.inv_d_a1 * (a_rel_leg1_z + x_p1_x * t0);
+  const double xdd_p1_x = x_p1_z * udd_leg1 - x_p1_x * xd2_p1;
+  const double xdd_p1_y = -(x_p1_y * xd2_p1);
+  const double xdd_p1_z = -(x_p1_x * udd_leg1 + x_p1_z * xd2_p1);
+  const double xd2_p2 = xd_p2_z * xd_p2_z + xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double a_rel_leg2_x = a_x + xd2_p2 * (x_p2_x * pr.lp);
+  const double a_rel_leg2_y = a_y + xd2_p2 * (x_p2_y * pr.lp);
+  const double a_rel_leg2_z = a_z + xd2_p2 * (x_p2_z * pr.lp);
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_z * xd_a2_z + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_z * a_rel_leg2_z + x_a2_y * a_rel_leg2_y + pr.la * xd2_a2);
+  const double t1 = pr.lp * udd_leg2;
+  const double xdd_a2_x = (x_p2_z * t1 + a_rel_leg2_x * 2.0) * pr.half_inv_d_a1;
+  const double xdd_a2_y = pr.inv_d_a1 * a_rel_leg2_y - 0.866025403784439 * (x_p2_z * (pr.inv_d_a1 * t1));
+  const double xdd_a2_z = pr.inv_d_a1 * (a_rel_leg2_z - udd_leg2 * (y_p2_z * pr.lp));
+  const double t2 = x_p2_z * udd_leg2;
+  const double xdd_p2_x = -(0.5 * t2 + x_p2_x * xd2_p2);
+  const double xdd_p2_y = 0.866025403784439 * t2 - x_p2_y * xd2_p2;
+  const double xdd_p2_z = y_p2_z * udd_leg2 - x_p2_z * xd2_p2;
+  const double xd2_p3 = xd_p3_z * xd_p3_z + xd_p3_y * xd_p3_y + xd_p3_x * xd_p3_x;
+  const double a_rel_leg3_x = a_x + xd2_p3 * (x_p3_x * pr.lp);
+  const double a_rel_leg3_y = a_y + xd2_p3 * (x_p3_y * pr.lp);
+  const double t3 = x_p3_z * pr.lp;
+  const double a_rel_leg3_z = a_z + xd2_p3 * t3;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_z * xd_a3_z + xd_a3_y * xd_a3_y;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (pr.la * xd2_a3 + x_a3_y * a_rel_leg3_y + x_a3_z * a_rel_leg3_z + x_a3_x * a_rel_leg3_x);
+  const double t4 = t3 * udd_leg3;
+  const double xdd_a3_x = (t4 + 2.0 * a_rel_leg3_x) * pr.half_inv_d_a1;
+  const double xdd_a3_y = pr.inv_d_a1 * a_rel_leg3_y + 0.866025403784439 * (pr.inv_d_a1 * t4);
+  const double xdd_a3_z = pr.inv_d_a1 * (a_rel_leg3_z - udd_leg3 * (y_p3_z * pr.lp));
+  const double t5 = x_p3_z * udd_leg3;
+  const double xdd_p3_x = -(0.5 * t5 + x_p3_x * xd2_p3);
+  const double xdd_p3_y = -(0.866025403784439 * t5 + x_p3_y * xd2_p3);
+  const double xdd_p3_z = y_p3_z * udd_leg3 - x_p3_z * xd2_p3;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + xdd_p1_z + (xdd_a1_x + xdd_a1_y + xdd_a1_z) + (xdd_p2_x +
+      xdd_p2_y + xdd_p2_z + (xdd_a2_x + xdd_a2_y)) + (xdd_a2_z + xdd_p3_x + xdd_p3_y + (xdd_p3_z + xdd_a3_x +
+      xdd_a3_y) + (xdd_a3_z + a_x + a_y + (a_z + pr.param_sum_accelerations)));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // --- outputs ---
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = xdd_p1_z;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = xdd_a1_z;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = xdd_p2_z;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = xdd_a2_z;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = xdd_p3_z;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = xdd_a3_z;  // a3.x_ddot[2]
+  sdd[18] = a_x;  // platform.a[0]
+  sdd[19] = a_y;  // platform.a[1]
+  sdd[20] = a_z;  // platform.a[2]
+  return Status::ok;
+}
+
 }  // namespace kedyn::delta
 
 extern "C" int kedyn_delta_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -5707,6 +6685,7 @@ extern "C" void kedyn_delta_prepare(const double* params, double* prepared) noex
   prepared[18] = pr.ma_la_sq;
   prepared[19] = pr.g0_mP;
   prepared[20] = pr.half_la_acc_S_a1_y_by_a_y_ma;
+  prepared[21] = pr.param_sum_accelerations;
 }
 
 extern "C" int kedyn_delta_idm_prepared(const double* s, const double* sd, const double* sdd,
@@ -5719,5 +6698,25 @@ extern "C" int kedyn_delta_fdm_prepared(const double* s, const double* sd, const
                                         const double* prepared, double* xdd) noexcept {
   const kedyn::delta::Prepared pr = kedyn::delta::kd_prepared(prepared);
   return static_cast<int>(kedyn::delta::fdm(s, sd, gamma, pr, xdd));
+}
+
+extern "C" int kedyn_delta_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                               const double* prepared, const double* wrench,
+                                               double* gamma) noexcept {
+  const kedyn::delta::Prepared pr = kedyn::delta::kd_prepared(prepared);
+  return static_cast<int>(kedyn::delta::idm_wrench(s, sd, sdd, pr, wrench, gamma));
+}
+
+extern "C" int kedyn_delta_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                               const double* prepared, const double* wrench,
+                                               double* xdd) noexcept {
+  const kedyn::delta::Prepared pr = kedyn::delta::kd_prepared(prepared);
+  return static_cast<int>(kedyn::delta::fdm_wrench(s, sd, gamma, pr, wrench, xdd));
+}
+
+extern "C" int kedyn_delta_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                                  const double* prepared, double* sdd) noexcept {
+  const kedyn::delta::Prepared pr = kedyn::delta::kd_prepared(prepared);
+  return static_cast<int>(kedyn::delta::accelerations(s, sd, xdd, pr, sdd));
 }
 

@@ -29,7 +29,7 @@
 #define KEDYN_DELTA_N_POSE 3
 #define KEDYN_DELTA_N_TWIST 3
 #define KEDYN_DELTA_N_JOINTS 3
-#define KEDYN_DELTA_N_PREPARED 21
+#define KEDYN_DELTA_N_PREPARED 22
 #define KEDYN_DELTA_N_DYNAMIC 55
 #define KEDYN_DELTA_N_BASE 25
 
@@ -88,6 +88,14 @@ int kedyn_delta_idm_prepared(const double* s, const double* sd, const double* sd
                              double* gamma) KEDYN_DELTA_NOEXCEPT;
 int kedyn_delta_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
                              double* xdd) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                    const double* prepared, const double* wrench,
+                                    double* gamma) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                    const double* prepared, const double* wrench,
+                                    double* xdd) KEDYN_DELTA_NOEXCEPT;
+int kedyn_delta_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                       const double* prepared, double* sdd) KEDYN_DELTA_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -29,7 +29,7 @@
 #define KEDYN_DELTA4_N_POSE 6
 #define KEDYN_DELTA4_N_TWIST 6
 #define KEDYN_DELTA4_N_JOINTS 4
-#define KEDYN_DELTA4_N_PREPARED 34
+#define KEDYN_DELTA4_N_PREPARED 35
 #define KEDYN_DELTA4_N_DYNAMIC 69
 #define KEDYN_DELTA4_N_BASE 33
 
@@ -94,6 +94,14 @@ int kedyn_delta4_idm_prepared(const double* s, const double* sd, const double* s
                               double* gamma) KEDYN_DELTA4_NOEXCEPT;
 int kedyn_delta4_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
                               double* xdd) KEDYN_DELTA4_NOEXCEPT;
+int kedyn_delta4_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                     const double* prepared, const double* wrench,
+                                     double* gamma) KEDYN_DELTA4_NOEXCEPT;
+int kedyn_delta4_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                     const double* prepared, const double* wrench,
+                                     double* xdd) KEDYN_DELTA4_NOEXCEPT;
+int kedyn_delta4_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                        const double* prepared, double* sdd) KEDYN_DELTA4_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -403,8 +403,9 @@ struct Prepared {
   double g0_mP = NAN;
   double It_plus_Im = NAN;
   double half_la_acc_S_a1_y_by_a_y_ma = NAN;
+  double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 34;
+inline constexpr int n_prepared = 35;
 
 Prepared prepare(const Params& p) noexcept;
 
@@ -413,5 +414,17 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
 
 // fdm with prepared parameters.
 Status fdm(const double* s, const double* sd, const double* gamma, const Prepared& pr, double* xdd) noexcept;
+
+// idm_wrench with prepared parameters.
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept;
+
+// fdm_wrench with prepared parameters.
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept;
+
+// accelerations with prepared parameters.
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept;
 
 }  // namespace kedyn::delta4

@@ -93,6 +93,7 @@ inline Prepared kd_prepared(const double* a) noexcept {
   pr.inv_d_a1 = a[15];
   pr.lp_inv_d_a1 = a[16];
   pr.g0_mE = a[17];
+  pr.param_sum_accelerations = a[18];
   return pr;
 }
 }  // namespace
@@ -2086,6 +2087,7 @@ Prepared prepare(const Params& p) noexcept {
   pr.inv_d_a1 = t0;
   pr.lp_inv_d_a1 = p.lp * t0;
   pr.g0_mE = p.g0 * p.mE;
+  pr.param_sum_accelerations = p.lp + p.la;
   return pr;
 }
 
@@ -2414,6 +2416,419 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   return Status::ok;
 }
 
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xdd_p1_x = sdd[0];
+  const double xdd_p1_y = sdd[1];
+  const double xdd_a1_x = sdd[3];
+  const double xdd_a1_y = sdd[4];
+  const double xdd_p2_x = sdd[6];
+  const double xdd_p2_y = sdd[7];
+  const double xdd_a2_x = sdd[9];
+  const double xdd_a2_y = sdd[10];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + (x_a1_x + x_a1_y) + (x_p2_x + x_p2_y + x_a2_x) + (x_a2_y +
+        xd_p1_x + (xd_p1_y + xd_a1_x) + (xd_a1_y + xd_p2_x + xd_p2_y)) + (xd_a2_x + xd_a2_y + (xdd_p1_x +
+        xdd_p1_y) + (xdd_a1_x + xdd_a1_y + xdd_p2_x) + (xdd_p2_y + xdd_a2_x + xdd_a2_y + (f_ext_x + f_ext_y +
+        pr.param_sum_idm)));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omegad_a1_z = x_a1_x * xdd_a1_y - x_a1_y * xdd_a1_x;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y - x_p2_y * xdd_p2_x;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double acc_A_a1_x = xdd_p1_x * pr.lp;
+  const double acc_A_a1_y = xdd_p1_y * pr.lp;
+  const double t0 = xdd_a1_x * pr.la;
+  const double acc_A_leg1_tip_x = acc_A_a1_x + t0;
+  const double t1 = xdd_a1_y * pr.la;
+  const double acc_A_leg1_tip_y = acc_A_a1_y + t1;
+  const double acc_A_a2_x = xdd_p2_x * pr.lp;
+  const double acc_A_a2_y = xdd_p2_y * pr.lp;
+  const double acc_S_p1_x = acc_A_a1_x * 0.5;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_a1_x = acc_A_a1_x + t0 * 0.5;
+  const double acc_S_a1_y = acc_A_a1_y + t1 * 0.5;
+  const double acc_S_p2_x = acc_A_a2_x * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_a2_x = acc_A_a2_x + xdd_a2_x * pr.half_la;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * pr.half_la;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = pr.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t2 = acc_S_a1_x * pr.ma;
+  const double t3 = pr.ma * (acc_S_a1_y + pr.g0);
+  const double t4 = acc_S_a2_x * pr.ma;
+  const double t5 = pr.ma * (acc_S_a2_y + pr.g0);
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t6 = qd_a1 * pr.fp;
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t7 = pr.fp * qd_a2;
+  const double qd_E_a2 = omega_a2_z - omega_a1_z;
+  const double t8 = pr.fp * qd_E_a2;
+  const double f_E_x = f_ext_x - acc_A_leg1_tip_x * pr.mE;
+  const double f_E_y = f_ext_y - pr.mE * (acc_A_leg1_tip_y + pr.g0);
+  const double tau_joint_p1_z = t6 - (omegad_p1_z * pr.Irot + kd_sign(omega_p1_z) * pr.fc + omega_p1_z * pr.fv);
+  const double tau_joint_a1_z = t8 - t6;
+  const double tau_joint_p2_z = t7 - (pr.fc * kd_sign(omega_p2_z) + omegad_p2_z * pr.Irot + omega_p2_z * pr.fv);
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_joint_a1_z - 0.08333333333333333 * (omegad_a1_z * pr.ma * pr.la_sq);
+  const double t9 = t2 * pr.half_la + x_a1_y * tau_total_a1_z;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - t3 * pr.half_la;
+  const double t10 = (omegad_p1_z * pr.mp * pr.lp_sq * 0.08333333333333333 + (0.5 * (x_p1_x * (t3 * pr.twice_lp + pr.lp * (pr.mp * (acc_S_p1_y + pr.g0)))) - 0.5 * (x_p1_y * (t2 * pr.twice_lp + pr.lp * (acc_S_p1_x * pr.mp))) - tau_joint_p1_z) + pr.inv_d_a1 * (x_p1_x * (pr.lp * F_x_a1_y) + x_p1_y * (pr.lp * t9))) / kappa_leg1;
+  const double mu_leg1_by_p1_tau = 1.0 / kappa_leg1;
+  const double w_leg1_x_by_p1_tau = x_a1_x * mu_leg1_by_p1_tau;
+  const double w_leg1_y = F_x_a1_y * pr.inv_d_a1 - x_a1_y * t10;
+  const double w_leg1_y_by_p1_tau = x_a1_y * mu_leg1_by_p1_tau;
+  const double t11 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma)) + (t7 + t8);
+  const double F_x_a2_x = x_a2_y * t11 - t4 * pr.half_la;
+  const double t12 = t5 * pr.half_la + x_a2_x * t11;
+  const double mu_leg2 = (pr.inv_d_a1 * (x_p2_y * (pr.lp * F_x_a2_x) + x_p2_x * (pr.lp * t12)) - (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z * pr.mp)) + (0.5 * (x_p2_x * (t5 * pr.twice_lp + pr.lp * (pr.mp * (acc_S_p2_y + pr.g0)))) - (tau_joint_p2_z + 0.5 * (x_p2_y * (pr.lp * (acc_S_p2_x * pr.mp) + t4 * pr.twice_lp)))))) / kappa_leg2;
+  const double mu_leg2_by_p2_tau = 1.0 / kappa_leg2;
+  const double w_leg2_x = pr.inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_x_by_p2_tau = x_a2_x * mu_leg2_by_p2_tau;
+  const double w_leg2_y = x_a2_y * mu_leg2 - pr.inv_d_a1 * t12;
+  const double w_leg2_y_by_p2_tau = x_a2_y * mu_leg2_by_p2_tau;
+  const double b_fx = f_E_x + w_leg2_x - (t9 * pr.inv_d_a1 + x_a1_x * t10);
+  const double b_fy = w_leg1_y + (f_E_y + w_leg2_y);
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau;
+  const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau;
+  const double det_A = w_leg1_x_by_p1_tau * w_leg2_y_by_p2_tau - w_leg1_y_by_p1_tau * w_leg2_x_by_p2_tau;
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_p1_tau * norm2_A_p2_tau))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
+  const double inv_det_A = 1.0 / det_A;
+  const double Gamma_p1_tau = -(inv_det_A * (w_leg2_y_by_p2_tau * b_fx - w_leg2_x_by_p2_tau * b_fy));
+  const double Gamma_p2_tau = -(inv_det_A * (w_leg1_x_by_p1_tau * b_fy - w_leg1_y_by_p1_tau * b_fx));
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + pr.param_sum_idm;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // --- outputs ---
+  gamma[0] = Gamma_p1_tau;  // p1.tau
+  gamma[1] = Gamma_p2_tau;  // p2.tau
+  return Status::ok;
+}
+
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double Gamma_p1_tau = gamma[0];
+  const double Gamma_p2_tau = gamma[1];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y +
+        xd_p1_x + (xd_p1_y + xd_a1_x)) + (xd_a1_y + xd_p2_x + xd_p2_y + (xd_a2_x + xd_a2_y) + (Gamma_p1_tau +
+        Gamma_p2_tau + f_ext_x + (f_ext_y + pr.param_sum_idm)));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double t0 = x_p1_x * pr.lp;
+  const double a_rel_leg1_x = xd2_p1 * t0;
+  const double t1 = x_p1_y * pr.lp;
+  const double a_rel_leg1_y = xd2_p1 * t1;
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * pr.la + x_a1_x * a_rel_leg1_x);
+  const double udd_leg1_by_a_E_x = x_a1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_E_y = x_a1_y * inv_kappa_leg1;
+  const double t2 = pr.lp * udd_leg1;
+  const double xdd_a1_x = pr.inv_d_a1 * (a_rel_leg1_x + x_p1_y * t2);
+  const double xdd_a1_x_by_a_E_x = pr.inv_d_a1 * (1.0 + t1 * udd_leg1_by_a_E_x);
+  const double xdd_a1_x_by_a_E_y = udd_leg1_by_a_E_y * (x_p1_y * pr.lp_inv_d_a1);
+  const double t3 = pr.inv_d_a1 * (x_p1_x * t2 - a_rel_leg1_y);
+  const double t4 = udd_leg1_by_a_E_x * (x_p1_x * pr.lp_inv_d_a1);
+  const double t5 = pr.inv_d_a1 * (t0 * udd_leg1_by_a_E_y - 1.0);
+  const double t6 = x_p1_y * udd_leg1 + x_p1_x * xd2_p1;
+  const double t7 = x_p1_y * udd_leg1_by_a_E_x;
+  const double t8 = x_p1_y * udd_leg1_by_a_E_y;
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double xdd_p1_y_by_a_E_x = x_p1_x * udd_leg1_by_a_E_x;
+  const double xdd_p1_y_by_a_E_y = x_p1_x * udd_leg1_by_a_E_y;
+  const double xd2_p2 = xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double t9 = x_p2_x * pr.lp;
+  const double a_rel_leg2_x = xd2_p2 * t9;
+  const double t10 = x_p2_y * pr.lp;
+  const double a_rel_leg2_y = xd2_p2 * t10;
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y + pr.la * xd2_a2);
+  const double udd_leg2_by_a_E_x = x_a2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_E_y = x_a2_y * inv_kappa_leg2;
+  const double t11 = pr.lp * udd_leg2;
+  const double xdd_a2_x = pr.inv_d_a1 * (a_rel_leg2_x + x_p2_y * t11);
+  const double xdd_a2_x_by_a_E_x = pr.inv_d_a1 * (1.0 + t10 * udd_leg2_by_a_E_x);
+  const double xdd_a2_x_by_a_E_y = udd_leg2_by_a_E_y * (x_p2_y * pr.lp_inv_d_a1);
+  const double xdd_a2_y = pr.inv_d_a1 * (a_rel_leg2_y - x_p2_x * t11);
+  const double t12 = udd_leg2_by_a_E_x * (x_p2_x * pr.lp_inv_d_a1);
+  const double t13 = pr.inv_d_a1 * (t9 * udd_leg2_by_a_E_y - 1.0);
+  const double t14 = x_p2_y * udd_leg2 + x_p2_x * xd2_p2;
+  const double t15 = x_p2_y * udd_leg2_by_a_E_x;
+  const double t16 = x_p2_y * udd_leg2_by_a_E_y;
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  const double xdd_p2_y_by_a_E_x = x_p2_x * udd_leg2_by_a_E_x;
+  const double xdd_p2_y_by_a_E_y = x_p2_x * udd_leg2_by_a_E_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y + x_p1_y * t6;
+  const double omegad_p1_z_by_a_E_x = x_p1_x * xdd_p1_y_by_a_E_x + x_p1_y * t7;
+  const double omegad_p1_z_by_a_E_y = x_p1_x * xdd_p1_y_by_a_E_y + x_p1_y * t8;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y + x_p2_y * t14;
+  const double omegad_p2_z_by_a_E_x = x_p2_x * xdd_p2_y_by_a_E_x + x_p2_y * t15;
+  const double omegad_p2_z_by_a_E_y = x_p2_x * xdd_p2_y_by_a_E_y + x_p2_y * t16;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double t17 = pr.lp * t6;
+  const double t18 = pr.lp * t7;
+  const double t19 = pr.lp * t8;
+  const double acc_A_a1_y = pr.lp * xdd_p1_y;
+  const double acc_A_a1_y_by_a_E_x = pr.lp * xdd_p1_y_by_a_E_x;
+  const double acc_A_a1_y_by_a_E_y = pr.lp * xdd_p1_y_by_a_E_y;
+  const double t20 = pr.lp * t14;
+  const double t21 = pr.lp * t15;
+  const double t22 = pr.lp * t16;
+  const double acc_A_a2_y = pr.lp * xdd_p2_y;
+  const double acc_A_a2_y_by_a_E_x = pr.lp * xdd_p2_y_by_a_E_x;
+  const double acc_A_a2_y_by_a_E_y = pr.lp * xdd_p2_y_by_a_E_y;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_p1_y_by_a_E_x = acc_A_a1_y_by_a_E_x * 0.5;
+  const double acc_S_p1_y_by_a_E_y = acc_A_a1_y_by_a_E_y * 0.5;
+  const double acc_S_a1_x = xdd_a1_x * pr.half_la - t17;
+  const double acc_S_a1_x_by_a_E_x = xdd_a1_x_by_a_E_x * pr.half_la - t18;
+  const double acc_S_a1_x_by_a_E_y = xdd_a1_x_by_a_E_y * pr.half_la - t19;
+  const double acc_S_a1_y = acc_A_a1_y - t3 * pr.half_la;
+  const double acc_S_a1_y_by_a_E_x = acc_A_a1_y_by_a_E_x - t4 * pr.half_la;
+  const double acc_S_a1_y_by_a_E_y = acc_A_a1_y_by_a_E_y - t5 * pr.half_la;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_p2_y_by_a_E_x = acc_A_a2_y_by_a_E_x * 0.5;
+  const double acc_S_p2_y_by_a_E_y = acc_A_a2_y_by_a_E_y * 0.5;
+  const double acc_S_a2_x = xdd_a2_x * pr.half_la - t20;
+  const double acc_S_a2_x_by_a_E_x = xdd_a2_x_by_a_E_x * pr.half_la - t21;
+  const double acc_S_a2_x_by_a_E_y = xdd_a2_x_by_a_E_y * pr.half_la - t22;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * pr.half_la;
+  const double acc_S_a2_y_by_a_E_x = acc_A_a2_y_by_a_E_x - t12 * pr.half_la;
+  const double acc_S_a2_y_by_a_E_y = acc_A_a2_y_by_a_E_y - t13 * pr.half_la;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double f_p1_x = t17 * 0.5 * pr.mp;
+  const double f_p1_x_by_a_E_x = t18 * 0.5 * pr.mp;
+  const double f_p1_x_by_a_E_y = t19 * 0.5 * pr.mp;
+  const double t23 = acc_S_a1_x * pr.ma;
+  const double t24 = acc_S_a1_x_by_a_E_x * pr.ma;
+  const double t25 = acc_S_a1_x_by_a_E_y * pr.ma;
+  const double t26 = pr.ma * (acc_S_a1_y + pr.g0);
+  const double t27 = acc_S_a1_y_by_a_E_x * pr.ma;
+  const double t28 = acc_S_a1_y_by_a_E_y * pr.ma;
+  const double tau_a1_z = 0.08333333333333333 * ((x_a1_y * xdd_a1_x + x_a1_x * t3) * pr.ma * pr.la_sq);
+  const double tau_a1_z_by_a_E_x = 0.08333333333333333 * (pr.la_sq * ((x_a1_x * t4 + x_a1_y * xdd_a1_x_by_a_E_x) * pr.ma));
+  const double tau_a1_z_by_a_E_y = 0.08333333333333333 * (pr.la_sq * ((x_a1_x * t5 + x_a1_y * xdd_a1_x_by_a_E_y) * pr.ma));
+  const double f_p2_x = t20 * 0.5 * pr.mp;
+  const double f_p2_x_by_a_E_x = t21 * 0.5 * pr.mp;
+  const double f_p2_x_by_a_E_y = t22 * 0.5 * pr.mp;
+  const double t29 = acc_S_a2_x * pr.ma;
+  const double t30 = acc_S_a2_x_by_a_E_x * pr.ma;
+  const double t31 = acc_S_a2_x_by_a_E_y * pr.ma;
+  const double t32 = pr.ma * (acc_S_a2_y + pr.g0);
+  const double t33 = acc_S_a2_y_by_a_E_x * pr.ma;
+  const double t34 = acc_S_a2_y_by_a_E_y * pr.ma;
+  const double tau_a2_z_by_a_E_x = 0.08333333333333333 * (pr.la_sq * ((x_a2_y * xdd_a2_x_by_a_E_x + x_a2_x * t12) * pr.ma));
+  const double tau_a2_z_by_a_E_y = 0.08333333333333333 * (pr.la_sq * ((x_a2_x * t13 + x_a2_y * xdd_a2_x_by_a_E_y) * pr.ma));
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t35 = qd_a1 * pr.fp;
+  const double T_p2 = Gamma_p2_tau - (pr.fc * kd_sign(omega_p2_z) + omegad_p2_z * pr.Irot + omega_p2_z * pr.fv);
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t36 = pr.fp * qd_a2;
+  const double qd_E_a2 = omega_a2_z - omega_a1_z;
+  const double t37 = pr.fp * qd_E_a2;
+  const double f_E_y = f_ext_y - pr.g0_mE;
+  const double tau_joint_p1_z = t35 - (omegad_p1_z * pr.Irot + kd_sign(omega_p1_z) * pr.fc - Gamma_p1_tau + omega_p1_z * pr.fv);
+  const double tau_joint_a1_z = t37 - t35;
+  const double tau_joint_p2_z = T_p2 + t36;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_a1_z + tau_joint_a1_z;
+  const double t38 = t23 * pr.half_la + x_a1_y * tau_total_a1_z;
+  const double t39 = t24 * pr.half_la + x_a1_y * tau_a1_z_by_a_E_x;
+  const double t40 = t25 * pr.half_la + x_a1_y * tau_a1_z_by_a_E_y;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - t26 * pr.half_la;
+  const double F_x_a1_y_by_a_E_x = x_a1_x * tau_a1_z_by_a_E_x - t27 * pr.half_la;
+  const double F_x_a1_y_by_a_E_y = x_a1_x * tau_a1_z_by_a_E_y - t28 * pr.half_la;
+  const double t41 = (omegad_p1_z * pr.mp * pr.lp_sq * 0.08333333333333333 + (0.5 * (x_p1_y * (pr.lp * f_p1_x - t23 * pr.twice_lp)) + 0.5 * (x_p1_x * (t26 * pr.twice_lp + pr.lp * (pr.mp * (acc_S_p1_y + pr.g0)))) - tau_joint_p1_z) + pr.inv_d_a1 * (x_p1_x * (pr.lp * F_x_a1_y) + x_p1_y * (pr.lp * t38))) / kappa_leg1;
+  const double t42 = (0.08333333333333333 * (pr.lp_sq * (omegad_p1_z_by_a_E_x * pr.mp)) + (omegad_p1_z_by_a_E_x * pr.Irot + (0.5 * (x_p1_x * (t27 * pr.twice_lp + pr.lp * (acc_S_p1_y_by_a_E_x * pr.mp))) + 0.5 * (x_p1_y * (pr.lp * f_p1_x_by_a_E_x - t24 * pr.twice_lp)))) + pr.inv_d_a1 * (x_p1_y * (pr.lp * t39) + x_p1_x * (pr.lp * F_x_a1_y_by_a_E_x))) / kappa_leg1;
+  const double t43 = (0.08333333333333333 * (pr.lp_sq * (omegad_p1_z_by_a_E_y * pr.mp)) + (omegad_p1_z_by_a_E_y * pr.Irot + (0.5 * (x_p1_y * (pr.lp * f_p1_x_by_a_E_y - t25 * pr.twice_lp)) + 0.5 * (x_p1_x * (pr.lp * (acc_S_p1_y_by_a_E_y * pr.mp) + t28 * pr.twice_lp)))) + pr.inv_d_a1 * (x_p1_y * (pr.lp * t40) + x_p1_x * (pr.lp * F_x_a1_y_by_a_E_y))) / kappa_leg1;
+  const double w_leg1_y = pr.inv_d_a1 * F_x_a1_y - x_a1_y * t41;
+  const double w_leg1_y_by_a_E_x = pr.inv_d_a1 * F_x_a1_y_by_a_E_x - x_a1_y * t42;
+  const double w_leg1_y_by_a_E_y = pr.inv_d_a1 * F_x_a1_y_by_a_E_y - x_a1_y * t43;
+  const double t44 = 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma)) + (t36 + t37);
+  const double F_x_a2_x = x_a2_y * t44 - t29 * pr.half_la;
+  const double t45 = t30 * pr.half_la + x_a2_y * tau_a2_z_by_a_E_x;
+  const double t46 = t31 * pr.half_la + x_a2_y * tau_a2_z_by_a_E_y;
+  const double t47 = t32 * pr.half_la + x_a2_x * t44;
+  const double F_x_a2_y_by_a_E_x = x_a2_x * tau_a2_z_by_a_E_x - t33 * pr.half_la;
+  const double F_x_a2_y_by_a_E_y = x_a2_x * tau_a2_z_by_a_E_y - t34 * pr.half_la;
+  const double mu_leg2 = (pr.inv_d_a1 * (x_p2_y * (pr.lp * F_x_a2_x) + x_p2_x * (pr.lp * t47)) - (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z * pr.mp)) + (0.5 * (x_p2_y * (pr.lp * f_p2_x - t29 * pr.twice_lp)) - tau_joint_p2_z + 0.5 * (x_p2_x * (t32 * pr.twice_lp + pr.lp * (pr.mp * (acc_S_p2_y + pr.g0))))))) / kappa_leg2;
+  const double t48 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z_by_a_E_x * pr.mp)) + (omegad_p2_z_by_a_E_x * pr.Irot + (0.5 * (x_p2_x * (t33 * pr.twice_lp + pr.lp * (acc_S_p2_y_by_a_E_x * pr.mp))) + 0.5 * (x_p2_y * (pr.lp * f_p2_x_by_a_E_x - t30 * pr.twice_lp)))) + pr.inv_d_a1 * (x_p2_x * (pr.lp * F_x_a2_y_by_a_E_x) + x_p2_y * (pr.lp * t45))) / kappa_leg2;
+  const double t49 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z_by_a_E_y * pr.mp)) + omegad_p2_z_by_a_E_y * pr.Irot + 0.5 * (x_p2_x * (t34 * pr.twice_lp + pr.lp * (acc_S_p2_y_by_a_E_y * pr.mp))) + 0.5 * (x_p2_y * (pr.lp * f_p2_x_by_a_E_y - t31 * pr.twice_lp)) + pr.inv_d_a1 * (x_p2_y * (pr.lp * t46) + x_p2_x * (pr.lp * F_x_a2_y_by_a_E_y))) / kappa_leg2;
+  const double w_leg2_x = pr.inv_d_a1 * F_x_a2_x + x_a2_x * mu_leg2;
+  const double w_leg2_y = x_a2_y * mu_leg2 - pr.inv_d_a1 * t47;
+  const double w_leg2_y_by_a_E_x = pr.inv_d_a1 * F_x_a2_y_by_a_E_x - x_a2_y * t48;
+  const double w_leg2_y_by_a_E_y = pr.inv_d_a1 * F_x_a2_y_by_a_E_y - x_a2_y * t49;
+  const double b_fx = w_leg2_x + f_ext_x - (pr.inv_d_a1 * t38 + x_a1_x * t41);
+  const double t50 = pr.inv_d_a1 * t39 + x_a1_x * t42 + (pr.mE + (x_a2_x * t48 + pr.inv_d_a1 * t45));
+  const double t51 = pr.inv_d_a1 * t40 + x_a1_x * t43 + (pr.inv_d_a1 * t46 + x_a2_x * t49);
+  const double b_fy = w_leg1_y + (f_E_y + w_leg2_y);
+  const double M_fy_a_E_x = w_leg1_y_by_a_E_x + w_leg2_y_by_a_E_x;
+  const double M_fy_a_E_y = w_leg1_y_by_a_E_y - (pr.mE - w_leg2_y_by_a_E_y);
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_E_x = t50 * t50 + M_fy_a_E_x * M_fy_a_E_x;
+  const double norm2_M_a_E_y = M_fy_a_E_y * M_fy_a_E_y + t51 * t51;
+  const double det_M = t51 * M_fy_a_E_x - t50 * M_fy_a_E_y;
+  if (!(det_M * det_M >= (1e-18 * (norm2_M_a_E_x * norm2_M_a_E_y) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double inv_det_M = 1.0 / det_M;
+  const double xdd_a_E_x = -(inv_det_M * (b_fx * M_fy_a_E_y + t51 * b_fy));
+  const double xdd_a_E_y = inv_det_M * (b_fx * M_fy_a_E_x + t50 * b_fy);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_E_x + xdd_a_E_y + pr.param_sum_idm;
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // --- outputs ---
+  xdd[0] = xdd_a_E_x;  // platform a_E_x
+  xdd[1] = xdd_a_E_y;  // platform a_E_y
+  xdd[2] = 0.0;  // platform a_E_z
+  return Status::ok;
+}
+
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double a_E_x = xdd[0];
+  const double a_E_y = xdd[1];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + x_a2_y +
+        (xd_p1_x + xd_p1_y)) + (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + a_E_x +
+        (a_E_y + pr.param_sum_accelerations)));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double a_rel_leg1_x = a_E_x + xd2_p1 * (x_p1_x * pr.lp);
+  const double a_rel_leg1_y = xd2_p1 * (x_p1_y * pr.lp) + a_E_y;
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * pr.la + x_a1_x * a_rel_leg1_x);
+  const double t0 = pr.lp * udd_leg1;
+  const double xdd_a1_x = pr.inv_d_a1 * (a_rel_leg1_x + x_p1_y * t0);
+  const double xdd_a1_y = -(pr.inv_d_a1 * (x_p1_x * t0 - a_rel_leg1_y));
+  const double xdd_p1_x = -(x_p1_y * udd_leg1 + x_p1_x * xd2_p1);
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double xd2_p2 = xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double a_rel_leg2_x = a_E_x + xd2_p2 * (x_p2_x * pr.lp);
+  const double a_rel_leg2_y = a_E_y + xd2_p2 * (x_p2_y * pr.lp);
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y + pr.la * xd2_a2);
+  const double t1 = pr.lp * udd_leg2;
+  const double xdd_a2_x = pr.inv_d_a1 * (a_rel_leg2_x + x_p2_y * t1);
+  const double xdd_a2_y = pr.inv_d_a1 * (a_rel_leg2_y - x_p2_x * t1);
+  const double xdd_p2_x = -(x_p2_y * udd_leg2 + x_p2_x * xd2_p2);
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + xdd_a1_x + (xdd_a1_y + xdd_p2_x) + (xdd_p2_y + xdd_a2_x +
+      (xdd_a2_y + pr.param_sum_accelerations));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // --- outputs ---
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = 0.0;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = 0.0;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = 0.0;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = 0.0;  // a2.x_ddot[2]
+  return Status::ok;
+}
+
 }  // namespace kedyn::five_bar
 
 extern "C" int kedyn_five_bar_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -2663,6 +3078,7 @@ extern "C" void kedyn_five_bar_prepare(const double* params, double* prepared) n
   prepared[15] = pr.inv_d_a1;
   prepared[16] = pr.lp_inv_d_a1;
   prepared[17] = pr.g0_mE;
+  prepared[18] = pr.param_sum_accelerations;
 }
 
 extern "C" int kedyn_five_bar_idm_prepared(const double* s, const double* sd, const double* sdd,
@@ -2675,5 +3091,25 @@ extern "C" int kedyn_five_bar_fdm_prepared(const double* s, const double* sd, co
                                            const double* prepared, double* xdd) noexcept {
   const kedyn::five_bar::Prepared pr = kedyn::five_bar::kd_prepared(prepared);
   return static_cast<int>(kedyn::five_bar::fdm(s, sd, gamma, pr, xdd));
+}
+
+extern "C" int kedyn_five_bar_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                                  const double* prepared, const double* wrench,
+                                                  double* gamma) noexcept {
+  const kedyn::five_bar::Prepared pr = kedyn::five_bar::kd_prepared(prepared);
+  return static_cast<int>(kedyn::five_bar::idm_wrench(s, sd, sdd, pr, wrench, gamma));
+}
+
+extern "C" int kedyn_five_bar_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                                  const double* prepared, const double* wrench,
+                                                  double* xdd) noexcept {
+  const kedyn::five_bar::Prepared pr = kedyn::five_bar::kd_prepared(prepared);
+  return static_cast<int>(kedyn::five_bar::fdm_wrench(s, sd, gamma, pr, wrench, xdd));
+}
+
+extern "C" int kedyn_five_bar_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                                     const double* prepared, double* sdd) noexcept {
+  const kedyn::five_bar::Prepared pr = kedyn::five_bar::kd_prepared(prepared);
+  return static_cast<int>(kedyn::five_bar::accelerations(s, sd, xdd, pr, sdd));
 }
 

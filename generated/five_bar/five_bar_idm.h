@@ -29,7 +29,7 @@
 #define KEDYN_FIVE_BAR_N_POSE 3
 #define KEDYN_FIVE_BAR_N_TWIST 3
 #define KEDYN_FIVE_BAR_N_JOINTS 2
-#define KEDYN_FIVE_BAR_N_PREPARED 18
+#define KEDYN_FIVE_BAR_N_PREPARED 19
 #define KEDYN_FIVE_BAR_N_DYNAMIC 50
 #define KEDYN_FIVE_BAR_N_BASE 18
 
@@ -83,6 +83,14 @@ int kedyn_five_bar_idm_prepared(const double* s, const double* sd, const double*
                                 double* gamma) KEDYN_FIVE_BAR_NOEXCEPT;
 int kedyn_five_bar_fdm_prepared(const double* s, const double* sd, const double* gamma,
                                 const double* prepared, double* xdd) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                       const double* prepared, const double* wrench,
+                                       double* gamma) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                       const double* prepared, const double* wrench,
+                                       double* xdd) KEDYN_FIVE_BAR_NOEXCEPT;
+int kedyn_five_bar_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                          const double* prepared, double* sdd) KEDYN_FIVE_BAR_NOEXCEPT;
 
 #ifdef __cplusplus
 }

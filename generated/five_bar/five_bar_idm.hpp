@@ -291,8 +291,9 @@ struct Prepared {
   double inv_d_a1 = NAN;
   double lp_inv_d_a1 = NAN;
   double g0_mE = NAN;
+  double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 18;
+inline constexpr int n_prepared = 19;
 
 Prepared prepare(const Params& p) noexcept;
 
@@ -301,5 +302,17 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
 
 // fdm with prepared parameters.
 Status fdm(const double* s, const double* sd, const double* gamma, const Prepared& pr, double* xdd) noexcept;
+
+// idm_wrench with prepared parameters.
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept;
+
+// fdm_wrench with prepared parameters.
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept;
+
+// accelerations with prepared parameters.
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept;
 
 }  // namespace kedyn::five_bar

@@ -106,6 +106,15 @@ int kedyn_gough_stewart_idm_prepared(const double* s, const double* sd, const do
                                      const double* prepared, double* gamma) KEDYN_GOUGH_STEWART_NOEXCEPT;
 int kedyn_gough_stewart_fdm_prepared(const double* s, const double* sd, const double* gamma,
                                      const double* prepared, double* xdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                            const double* prepared, const double* wrench,
+                                            double* gamma) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                            const double* prepared, const double* wrench,
+                                            double* xdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
+int kedyn_gough_stewart_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                               const double* prepared,
+                                               double* sdd) KEDYN_GOUGH_STEWART_NOEXCEPT;
 
 #ifdef __cplusplus
 }

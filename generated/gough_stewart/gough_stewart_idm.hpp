@@ -438,4 +438,16 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
 // fdm with prepared parameters.
 Status fdm(const double* s, const double* sd, const double* gamma, const Prepared& pr, double* xdd) noexcept;
 
+// idm_wrench with prepared parameters.
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept;
+
+// fdm_wrench with prepared parameters.
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept;
+
+// accelerations with prepared parameters.
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept;
+
 }  // namespace kedyn::gough_stewart

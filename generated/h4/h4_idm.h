@@ -29,7 +29,7 @@
 #define KEDYN_H4_N_POSE 6
 #define KEDYN_H4_N_TWIST 6
 #define KEDYN_H4_N_JOINTS 4
-#define KEDYN_H4_N_PREPARED 29
+#define KEDYN_H4_N_PREPARED 32
 #define KEDYN_H4_N_DYNAMIC 79
 #define KEDYN_H4_N_BASE 37
 
@@ -94,6 +94,12 @@ int kedyn_h4_idm_prepared(const double* s, const double* sd, const double* sdd, 
                           double* gamma) KEDYN_H4_NOEXCEPT;
 int kedyn_h4_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
                           double* xdd) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_idm_wrench_prepared(const double* s, const double* sd, const double* sdd, const double* prepared,
+                                 const double* wrench, double* gamma) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                 const double* prepared, const double* wrench, double* xdd) KEDYN_H4_NOEXCEPT;
+int kedyn_h4_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                    const double* prepared, double* sdd) KEDYN_H4_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -3070,6 +3070,532 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   return Status::ok;
 }
 
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept {
+  // --- inputs ---
+  const double x_b1_x = s[1];
+  const double x_b1_y = s[2];
+  const double x_b1_z = s[3];
+  const double x_b2_x = s[5];
+  const double x_b2_y = s[6];
+  const double x_b2_z = s[7];
+  const double x_b3_x = s[9];
+  const double x_b3_y = s[10];
+  const double x_b3_z = s[11];
+  const double dd_s1 = sd[0];
+  const double xd_b1_x = sd[1];
+  const double xd_b1_y = sd[2];
+  const double xd_b1_z = sd[3];
+  const double dd_s2 = sd[4];
+  const double xd_b2_x = sd[5];
+  const double xd_b2_y = sd[6];
+  const double xd_b2_z = sd[7];
+  const double dd_s3 = sd[8];
+  const double xd_b3_x = sd[9];
+  const double xd_b3_y = sd[10];
+  const double xd_b3_z = sd[11];
+  const double ddd_s1 = sdd[0];
+  const double xdd_b1_x = sdd[1];
+  const double xdd_b1_y = sdd[2];
+  const double xdd_b1_z = sdd[3];
+  const double ddd_s2 = sdd[4];
+  const double xdd_b2_x = sdd[5];
+  const double xdd_b2_y = sdd[6];
+  const double xdd_b2_z = sdd[7];
+  const double ddd_s3 = sdd[8];
+  const double xdd_b3_x = sdd[9];
+  const double xdd_b3_y = sdd[10];
+  const double xdd_b3_z = sdd[11];
+  const double a_x = sdd[12];
+  const double a_y = sdd[13];
+  const double a_z = sdd[14];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double f_ext_z = wrench[2];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y) + (x_b2_z + x_b3_x + x_b3_y +
+        (x_b3_z + dd_s1)) + (xd_b1_x + xd_b1_y + xd_b1_z + (dd_s2 + xd_b2_x) + (xd_b2_y + xd_b2_z + dd_s3 +
+        (xd_b3_x + xd_b3_y))) + (xd_b3_z + ddd_s1 + xdd_b1_x + (xdd_b1_y + xdd_b1_z) + (ddd_s2 + xdd_b2_x +
+        xdd_b2_y + (xdd_b2_z + ddd_s3)) + (xdd_b3_x + xdd_b3_y + xdd_b3_z + (a_x + a_y) + (a_z + f_ext_x +
+        f_ext_y + (f_ext_z + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
+  const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
+  const double omega_b1_z = xd_b1_y * x_b1_x - x_b1_y * xd_b1_x;
+  const double omegad_b1_x = x_b1_y * xdd_b1_z - x_b1_z * xdd_b1_y;
+  const double omegad_b1_y = x_b1_z * xdd_b1_x - x_b1_x * xdd_b1_z;
+  const double omegad_b1_z = x_b1_x * xdd_b1_y - x_b1_y * xdd_b1_x;
+  const double omega_b2_x = xd_b2_z * x_b2_y - xd_b2_y * x_b2_z;
+  const double omega_b2_y = x_b2_z * xd_b2_x - xd_b2_z * x_b2_x;
+  const double omega_b2_z = xd_b2_y * x_b2_x - x_b2_y * xd_b2_x;
+  const double omegad_b2_x = x_b2_y * xdd_b2_z - x_b2_z * xdd_b2_y;
+  const double omegad_b2_y = x_b2_z * xdd_b2_x - x_b2_x * xdd_b2_z;
+  const double omegad_b2_z = x_b2_x * xdd_b2_y - x_b2_y * xdd_b2_x;
+  const double omega_b3_x = x_b3_y * xd_b3_z - x_b3_z * xd_b3_y;
+  const double omega_b3_y = x_b3_z * xd_b3_x - xd_b3_z * x_b3_x;
+  const double omega_b3_z = xd_b3_y * x_b3_x - x_b3_y * xd_b3_x;
+  const double omegad_b3_x = x_b3_y * xdd_b3_z - x_b3_z * xdd_b3_y;
+  const double omegad_b3_y = x_b3_z * xdd_b3_x - x_b3_x * xdd_b3_z;
+  const double omegad_b3_z = x_b3_x * xdd_b3_y - x_b3_y * xdd_b3_x;
+  const double acc_A_leg1_tip_y = xdd_b1_y * pr.L;
+  const double acc_A_leg1_tip_z = xdd_b1_z * pr.L;
+  const double acc_A_leg2_tip_x = xdd_b2_x * pr.L;
+  const double acc_A_leg2_tip_z = xdd_b2_z * pr.L;
+  const double acc_A_leg3_tip_x = xdd_b3_x * pr.L;
+  const double acc_A_leg3_tip_y = xdd_b3_y * pr.L;
+  const double acc_S_b1_x = ddd_s1 + xdd_b1_x * pr.half_L;
+  const double acc_S_b1_y = acc_A_leg1_tip_y * 0.5;
+  const double acc_S_b1_z = acc_A_leg1_tip_z * 0.5;
+  const double acc_S_b2_x = acc_A_leg2_tip_x * 0.5;
+  const double acc_S_b2_y = ddd_s2 + xdd_b2_y * pr.half_L;
+  const double acc_S_b2_z = acc_A_leg2_tip_z * 0.5;
+  const double acc_S_b3_x = acc_A_leg3_tip_x * 0.5;
+  const double acc_S_b3_y = acc_A_leg3_tip_y * 0.5;
+  const double acc_S_b3_z = xdd_b3_z * pr.half_L - ddd_s3;
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t0 = acc_S_b1_x * pr.mb;
+  const double t1 = acc_S_b2_y * pr.mb;
+  const double t2 = pr.mb * (acc_S_b3_z + pr.g0);
+  const double T_tip_leg1_x = omega_b1_x * pr.fu;
+  const double T_tip_leg1_y = omega_b1_y * pr.fu;
+  const double T_tip_leg1_z = omega_b1_z * pr.fu;
+  const double T_tip_leg2_x = omega_b2_x * pr.fu;
+  const double T_tip_leg2_y = omega_b2_y * pr.fu;
+  const double T_tip_leg2_z = omega_b2_z * pr.fu;
+  const double T_tip_leg3_x = omega_b3_x * pr.fu;
+  const double T_tip_leg3_y = omega_b3_y * pr.fu;
+  const double T_tip_leg3_z = omega_b3_z * pr.fu;
+  const double f_platform_x = f_ext_x - pr.mP * a_x;
+  const double f_platform_y = f_ext_y - pr.mP * a_y;
+  const double f_platform_z = f_ext_z - pr.mP * (pr.g0 + a_z);
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double t3 = omegad_b1_x * pr.mb * pr.L_sq * 0.08333333333333333 + (T_tip_leg1_x + T_tip_leg1_x);
+  const double t4 = 0.08333333333333333 * (pr.L_sq * (omegad_b1_y * pr.mb)) + (T_tip_leg1_y + T_tip_leg1_y);
+  const double t5 = 0.08333333333333333 * (pr.L_sq * (omegad_b1_z * pr.mb)) + (T_tip_leg1_z + T_tip_leg1_z);
+  const double F_x_b1_y = x_b1_z * t3 - (acc_S_b1_y * pr.mb * pr.half_L + x_b1_x * t5);
+  const double F_x_b1_z = x_b1_x * t4 - (pr.mb * (acc_S_b1_z + pr.g0) * pr.half_L + x_b1_y * t3);
+  const double t6 = (t0 * pr.half_L - x_b1_y * t5 + x_b1_z * t4) * pr.inv_d_b1;
+  const double t7 = (ddd_s1 * pr.mc + (t0 + (pr.fv * dd_s1 + ddd_s1 * pr.mrot + kd_sign(dd_s1) * pr.fc)) - t6) / x_b1_x;
+  const double mu_leg1_by_s1_force = 1.0 / x_b1_x;
+  const double w_leg1_x_by_s1_force = x_b1_x * mu_leg1_by_s1_force;
+  const double w_leg1_y = F_x_b1_y * pr.inv_d_b1 - x_b1_y * t7;
+  const double w_leg1_y_by_s1_force = x_b1_y * mu_leg1_by_s1_force;
+  const double w_leg1_z = F_x_b1_z * pr.inv_d_b1 - x_b1_z * t7;
+  const double w_leg1_z_by_s1_force = x_b1_z * mu_leg1_by_s1_force;
+  const double t8 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_x * pr.mb)) + (T_tip_leg2_x + T_tip_leg2_x);
+  const double t9 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_y * pr.mb)) + (T_tip_leg2_y + T_tip_leg2_y);
+  const double t10 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_z * pr.mb)) + (T_tip_leg2_z + T_tip_leg2_z);
+  const double t11 = pr.inv_d_b1 * (t1 * pr.half_L - x_b2_z * t8 + x_b2_x * t10);
+  const double t12 = (t1 + (ddd_s2 * pr.mc + (ddd_s2 * pr.mrot + pr.fv * dd_s2 + pr.fc * kd_sign(dd_s2))) - t11) / x_b2_y;
+  const double mu_leg2_by_s2_force = 1.0 / x_b2_y;
+  const double w_leg2_x_by_s2_force = x_b2_x * mu_leg2_by_s2_force;
+  const double w_leg2_y_by_s2_force = x_b2_y * mu_leg2_by_s2_force;
+  const double w_leg2_z_by_s2_force = x_b2_z * mu_leg2_by_s2_force;
+  const double F_d_s3 = pr.mc * (pr.g0 - ddd_s3) + (t2 - (ddd_s3 * pr.mrot + pr.fc * kd_sign(dd_s3) + pr.fv * dd_s3));
+  const double t13 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_x * pr.mb)) + (T_tip_leg3_x + T_tip_leg3_x);
+  const double t14 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_y * pr.mb)) + (T_tip_leg3_y + T_tip_leg3_y);
+  const double t15 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_z * pr.mb)) + (T_tip_leg3_z + T_tip_leg3_z);
+  const double F_x_b3_x = x_b3_y * t15 - x_b3_z * t14 - acc_S_b3_x * pr.mb * pr.half_L;
+  const double t16 = pr.inv_d_b1 * (t2 * pr.half_L - x_b3_x * t14 + x_b3_y * t13);
+  const double t17 = (F_d_s3 - t16) / x_b3_z;
+  const double t18 = 1.0 / x_b3_z;
+  const double w_leg3_x = pr.inv_d_b1 * F_x_b3_x - x_b3_x * t17;
+  const double t19 = x_b3_x * t18;
+  const double t20 = x_b3_y * t18;
+  const double t21 = x_b3_z * t18;
+  const double b_fx = w_leg3_x + (f_platform_x - (pr.inv_d_b1 * (acc_S_b2_x * pr.mb * pr.half_L + (x_b2_z * t9 - x_b2_y * t10)) + x_b2_x * t12)) - (t6 + x_b1_x * t7);
+  const double b_fy = w_leg1_y + (f_platform_y - (t11 + x_b2_y * t12) - (pr.inv_d_b1 * (acc_S_b3_y * pr.mb * pr.half_L + (x_b3_x * t15 - x_b3_z * t13)) + x_b3_y * t17));
+  const double b_fz = w_leg1_z + (f_platform_z - (x_b2_z * t12 + pr.inv_d_b1 * (pr.mb * (acc_S_b2_z + pr.g0) * pr.half_L + (x_b2_y * t8 - x_b2_x * t9))) - (t16 + x_b3_z * t17));
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_s1_force = w_leg1_y_by_s1_force * w_leg1_y_by_s1_force + w_leg1_z_by_s1_force * w_leg1_z_by_s1_force + w_leg1_x_by_s1_force * w_leg1_x_by_s1_force;
+  const double norm2_A_s2_force = w_leg2_y_by_s2_force * w_leg2_y_by_s2_force + w_leg2_z_by_s2_force * w_leg2_z_by_s2_force + w_leg2_x_by_s2_force * w_leg2_x_by_s2_force;
+  const double norm2_A_s3_force = t21 * t21 + t19 * t19 + t20 * t20;
+  const double t22 = w_leg1_y_by_s1_force * w_leg2_z_by_s2_force - w_leg1_z_by_s1_force * w_leg2_y_by_s2_force;
+  const double t23 = w_leg2_y_by_s2_force * t21 - w_leg2_z_by_s2_force * t20;
+  const double t24 = w_leg1_y_by_s1_force * t21 - w_leg1_z_by_s1_force * t20;
+  const double det_A = w_leg2_x_by_s2_force * t24 - (t19 * t22 + w_leg1_x_by_s1_force * t23);
+  if (!(det_A * det_A >= 1e-18 * (norm2_A_s1_force * (norm2_A_s2_force * norm2_A_s3_force)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
+  const double inv_det_A = 1.0 / det_A;
+  const double t25 = w_leg2_y_by_s2_force * b_fz - w_leg2_z_by_s2_force * b_fy;
+  const double t26 = t20 * b_fz - t21 * b_fy;
+  const double Gamma_s1_force = inv_det_A * (w_leg2_x_by_s2_force * t26 - t19 * t25 + b_fx * t23);
+  const double t27 = w_leg1_y_by_s1_force * b_fz - w_leg1_z_by_s1_force * b_fy;
+  const double Gamma_s2_force = -(inv_det_A * (w_leg1_x_by_s1_force * t26 + b_fx * t24 - t19 * t27));
+  const double Gamma_s3_force = inv_det_A * (w_leg2_x_by_s2_force * t27 - b_fx * t22 - w_leg1_x_by_s1_force * t25);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_s1_force + Gamma_s2_force + (Gamma_s3_force + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // --- outputs ---
+  gamma[0] = Gamma_s1_force;  // s1.force
+  gamma[1] = Gamma_s2_force;  // s2.force
+  gamma[2] = Gamma_s3_force;  // s3.force
+  return Status::ok;
+}
+
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_b1_x = s[1];
+  const double x_b1_y = s[2];
+  const double x_b1_z = s[3];
+  const double x_b2_x = s[5];
+  const double x_b2_y = s[6];
+  const double x_b2_z = s[7];
+  const double x_b3_x = s[9];
+  const double x_b3_y = s[10];
+  const double x_b3_z = s[11];
+  const double dd_s1 = sd[0];
+  const double xd_b1_x = sd[1];
+  const double xd_b1_y = sd[2];
+  const double xd_b1_z = sd[3];
+  const double dd_s2 = sd[4];
+  const double xd_b2_x = sd[5];
+  const double xd_b2_y = sd[6];
+  const double xd_b2_z = sd[7];
+  const double dd_s3 = sd[8];
+  const double xd_b3_x = sd[9];
+  const double xd_b3_y = sd[10];
+  const double xd_b3_z = sd[11];
+  const double Gamma_s1_force = gamma[0];
+  const double Gamma_s2_force = gamma[1];
+  const double Gamma_s3_force = gamma[2];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double f_ext_z = wrench[2];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + (x_b1_z + x_b2_x) + (x_b2_y + x_b2_z + x_b3_x) + (x_b3_y +
+        x_b3_z + (dd_s1 + xd_b1_x) + (xd_b1_y + xd_b1_z + dd_s2)) + (xd_b2_x + xd_b2_y + (xd_b2_z + dd_s3) +
+        (xd_b3_x + xd_b3_y + xd_b3_z) + (Gamma_s1_force + Gamma_s2_force + (Gamma_s3_force + f_ext_x) +
+        (f_ext_y + f_ext_z + pr.param_sum_idm)));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_b1_x = xd_b1_z * x_b1_y - xd_b1_y * x_b1_z;
+  const double omega_b1_y = x_b1_z * xd_b1_x - xd_b1_z * x_b1_x;
+  const double omega_b1_z = xd_b1_y * x_b1_x - x_b1_y * xd_b1_x;
+  const double omega_b2_x = xd_b2_z * x_b2_y - xd_b2_y * x_b2_z;
+  const double omega_b2_y = x_b2_z * xd_b2_x - xd_b2_z * x_b2_x;
+  const double omega_b2_z = xd_b2_y * x_b2_x - x_b2_y * xd_b2_x;
+  const double omega_b3_x = x_b3_y * xd_b3_z - x_b3_z * xd_b3_y;
+  const double omega_b3_y = x_b3_z * xd_b3_x - xd_b3_z * x_b3_x;
+  const double omega_b3_z = xd_b3_y * x_b3_x - x_b3_y * xd_b3_x;
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  const double xd2_b1 = xd_b1_z * xd_b1_z + xd_b1_y * xd_b1_y + xd_b1_x * xd_b1_x;
+  const double inv_kappa_leg1 = 1.0 / x_b1_x;
+  const double udd_leg1 = xd2_b1 * (inv_kappa_leg1 * pr.L);
+  const double udd_leg1_by_a_x = x_b1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_y = x_b1_y * inv_kappa_leg1;
+  const double udd_leg1_by_a_z = x_b1_z * inv_kappa_leg1;
+  const double t0 = udd_leg1 * pr.inv_d_b1;
+  const double t1 = pr.inv_d_b1 * (udd_leg1_by_a_x - 1.0);
+  const double t2 = udd_leg1_by_a_y * pr.inv_d_b1;
+  const double t3 = udd_leg1_by_a_z * pr.inv_d_b1;
+  const double xd2_b2 = xd_b2_y * xd_b2_y + xd_b2_z * xd_b2_z + xd_b2_x * xd_b2_x;
+  const double inv_kappa_leg2 = 1.0 / x_b2_y;
+  const double udd_leg2 = xd2_b2 * (pr.L * inv_kappa_leg2);
+  const double udd_leg2_by_a_x = x_b2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_y = x_b2_y * inv_kappa_leg2;
+  const double udd_leg2_by_a_z = x_b2_z * inv_kappa_leg2;
+  const double t4 = pr.inv_d_b1 * udd_leg2;
+  const double t5 = pr.inv_d_b1 * udd_leg2_by_a_x;
+  const double t6 = pr.inv_d_b1 * (udd_leg2_by_a_y - 1.0);
+  const double t7 = pr.inv_d_b1 * udd_leg2_by_a_z;
+  const double xd2_b3 = xd_b3_x * xd_b3_x + xd_b3_z * xd_b3_z + xd_b3_y * xd_b3_y;
+  const double t8 = 1.0 / x_b3_z;
+  const double t9 = xd2_b3 * (pr.L * t8);
+  const double t10 = x_b3_x * t8;
+  const double t11 = x_b3_y * t8;
+  const double t12 = x_b3_z * t8;
+  const double t13 = pr.inv_d_b1 * t9;
+  const double t14 = pr.inv_d_b1 * t10;
+  const double t15 = pr.inv_d_b1 * t11;
+  const double xdd_b3_z_by_a_z = pr.inv_d_b1 * (1.0 - t12);
+  const double omegad_b1_x_by_a_z = x_b1_y * pr.inv_d_b1;
+  const double t16 = x_b1_x * pr.inv_d_b1;
+  const double omegad_b1_z = x_b1_y * t0;
+  const double omegad_b1_z_by_a_x = x_b1_y * t1;
+  const double omegad_b1_z_by_a_y = t16 + x_b1_y * t2;
+  const double omegad_b1_z_by_a_z = x_b1_y * t3;
+  const double omegad_b2_x = x_b2_z * t4;
+  const double omegad_b2_x_by_a_x = x_b2_z * t5;
+  const double omegad_b2_x_by_a_y = x_b2_z * t6;
+  const double t17 = x_b2_y * pr.inv_d_b1;
+  const double omegad_b2_x_by_a_z = x_b2_z * t7 + t17;
+  const double omegad_b2_y_by_a_x = x_b2_z * pr.inv_d_b1;
+  const double t18 = x_b3_z * pr.inv_d_b1;
+  const double omegad_b3_x_by_a_z = x_b3_y * xdd_b3_z_by_a_z;
+  const double omegad_b3_y = x_b3_x * t13;
+  const double omegad_b3_y_by_a_x = t18 + x_b3_x * t14;
+  const double omegad_b3_y_by_a_y = x_b3_x * t15;
+  const double omegad_b3_z_by_a_y = x_b3_x * pr.inv_d_b1;
+  const double acc_S_b1_x = udd_leg1 - t0 * pr.half_L;
+  const double acc_S_b1_x_by_a_x = udd_leg1_by_a_x - t1 * pr.half_L;
+  const double acc_S_b1_x_by_a_y = udd_leg1_by_a_y - t2 * pr.half_L;
+  const double acc_S_b1_x_by_a_z = udd_leg1_by_a_z - t3 * pr.half_L;
+  const double acc_S_b2_y = udd_leg2 - t4 * pr.half_L;
+  const double acc_S_b2_y_by_a_x = udd_leg2_by_a_x - t5 * pr.half_L;
+  const double acc_S_b2_y_by_a_y = udd_leg2_by_a_y - t6 * pr.half_L;
+  const double acc_S_b2_y_by_a_z = udd_leg2_by_a_z - t7 * pr.half_L;
+  const double acc_S_b3_z = t9 - t13 * pr.half_L;
+  const double acc_S_b3_z_by_a_x = t10 - t14 * pr.half_L;
+  const double acc_S_b3_z_by_a_y = t11 - t15 * pr.half_L;
+  const double acc_S_b3_z_by_a_z = t12 + xdd_b3_z_by_a_z * pr.half_L;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t19 = acc_S_b1_x * pr.mb;
+  const double t20 = acc_S_b1_x_by_a_x * pr.mb;
+  const double t21 = acc_S_b1_x_by_a_y * pr.mb;
+  const double t22 = acc_S_b1_x_by_a_z * pr.mb;
+  const double tau_b1_x_by_a_y = x_b1_z * pr.inv_d_b1 * pr.mb * pr.L_sq * 0.08333333333333333;
+  const double t23 = 0.08333333333333333 * (pr.L_sq * (omegad_b1_x_by_a_z * pr.mb));
+  const double tau_b1_y = 0.08333333333333333 * (pr.L_sq * (x_b1_z * t0 * pr.mb));
+  const double tau_b1_y_by_a_x = 0.08333333333333333 * (x_b1_z * t1 * pr.mb_L_sq);
+  const double tau_b1_y_by_a_y = 0.08333333333333333 * (x_b1_z * t2 * pr.mb_L_sq);
+  const double tau_b1_y_by_a_z = 0.08333333333333333 * ((x_b1_z * t3 + t16) * pr.mb_L_sq);
+  const double t24 = 0.08333333333333333 * (pr.L_sq * (omegad_b1_z_by_a_x * pr.mb));
+  const double t25 = 0.08333333333333333 * (pr.L_sq * (omegad_b1_z_by_a_y * pr.mb));
+  const double t26 = 0.08333333333333333 * (pr.L_sq * (omegad_b1_z_by_a_z * pr.mb));
+  const double t27 = acc_S_b2_y * pr.mb;
+  const double t28 = acc_S_b2_y_by_a_x * pr.mb;
+  const double t29 = acc_S_b2_y_by_a_y * pr.mb;
+  const double t30 = acc_S_b2_y_by_a_z * pr.mb;
+  const double t31 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_x_by_a_x * pr.mb));
+  const double t32 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_x_by_a_y * pr.mb));
+  const double t33 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_x_by_a_z * pr.mb));
+  const double t34 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_y_by_a_x * pr.mb));
+  const double tau_b2_y_by_a_z = 0.08333333333333333 * (pr.L_sq * (x_b2_x * pr.inv_d_b1 * pr.mb));
+  const double tau_b2_z = 0.08333333333333333 * (pr.L_sq * (x_b2_x * t4 * pr.mb));
+  const double tau_b2_z_by_a_x = 0.08333333333333333 * (pr.L_sq * ((t17 + x_b2_x * t5) * pr.mb));
+  const double tau_b2_z_by_a_y = 0.08333333333333333 * (pr.L_sq * (x_b2_x * t6 * pr.mb));
+  const double tau_b2_z_by_a_z = 0.08333333333333333 * (pr.L_sq * (x_b2_x * t7 * pr.mb));
+  const double t35 = pr.mb * (acc_S_b3_z + pr.g0);
+  const double t36 = acc_S_b3_z_by_a_x * pr.mb;
+  const double t37 = acc_S_b3_z_by_a_y * pr.mb;
+  const double t38 = acc_S_b3_z_by_a_z * pr.mb;
+  const double tau_b3_x = 0.08333333333333333 * (pr.L_sq * (x_b3_y * t13 * pr.mb));
+  const double tau_b3_x_by_a_x = 0.08333333333333333 * (pr.L_sq * (x_b3_y * t14 * pr.mb));
+  const double tau_b3_x_by_a_y = 0.08333333333333333 * (pr.L_sq * ((x_b3_y * t15 + t18) * pr.mb));
+  const double t39 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_x_by_a_z * pr.mb));
+  const double t40 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_y_by_a_x * pr.mb));
+  const double t41 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_y_by_a_y * pr.mb));
+  const double tau_b3_y_by_a_z = 0.08333333333333333 * (pr.L_sq * (x_b3_x * xdd_b3_z_by_a_z * pr.mb));
+  const double tau_b3_z_by_a_x = 0.08333333333333333 * (pr.L_sq * (x_b3_y * pr.inv_d_b1 * pr.mb));
+  const double t42 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_z_by_a_y * pr.mb));
+  const double T_tip_leg1_x = omega_b1_x * pr.fu;
+  const double T_tip_leg1_y = omega_b1_y * pr.fu;
+  const double T_tip_leg1_z = omega_b1_z * pr.fu;
+  const double T_tip_leg2_x = omega_b2_x * pr.fu;
+  const double T_tip_leg2_y = omega_b2_y * pr.fu;
+  const double T_tip_leg2_z = omega_b2_z * pr.fu;
+  const double F_act_s3 = Gamma_s3_force - (pr.fc * kd_sign(dd_s3) - t9 * pr.mrot + pr.fv * dd_s3);
+  const double F_act_s3_by_a_x = t10 * pr.mrot;
+  const double F_act_s3_by_a_y = t11 * pr.mrot;
+  const double F_act_s3_by_a_z = t12 * pr.mrot;
+  const double T_tip_leg3_x = omega_b3_x * pr.fu;
+  const double T_tip_leg3_y = omega_b3_y * pr.fu;
+  const double T_tip_leg3_z = omega_b3_z * pr.fu;
+  const double f_platform_z = f_ext_z - pr.g0_mP;
+  const double t43 = T_tip_leg1_x + T_tip_leg1_x;
+  const double t44 = T_tip_leg2_y + T_tip_leg2_y;
+  const double t45 = T_tip_leg3_z + T_tip_leg3_z;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double tau_total_b1_y = tau_b1_y - (T_tip_leg1_y + T_tip_leg1_y);
+  const double t46 = 0.08333333333333333 * (pr.L_sq * (omegad_b1_z * pr.mb)) + (T_tip_leg1_z + T_tip_leg1_z);
+  const double F_x_b1_x = x_b1_z * tau_total_b1_y - (t19 * pr.half_L - x_b1_y * t46);
+  const double F_x_b1_x_by_a_x = x_b1_z * tau_b1_y_by_a_x + x_b1_y * t24 - t20 * pr.half_L;
+  const double F_x_b1_x_by_a_y = x_b1_z * tau_b1_y_by_a_y - (t21 * pr.half_L - x_b1_y * t25);
+  const double F_x_b1_x_by_a_z = x_b1_z * tau_b1_y_by_a_z - t22 * pr.half_L + x_b1_y * t26;
+  const double F_x_b1_y = x_b1_z * t43 - x_b1_x * t46;
+  const double F_x_b1_y_by_a_z = x_b1_z * t23 - x_b1_x * t26;
+  const double F_x_b1_z_by_a_y = x_b1_y * tau_b1_x_by_a_y - x_b1_x * tau_b1_y_by_a_y;
+  const double t47 = pr.inv_d_b1 * F_x_b1_x;
+  const double t48 = (udd_leg1 * pr.mc + (t19 + (udd_leg1 * pr.mrot + pr.fv * dd_s1 - Gamma_s1_force + kd_sign(dd_s1) * pr.fc)) + t47) / x_b1_x;
+  const double t49 = pr.inv_d_b1 * F_x_b1_x_by_a_x;
+  const double t50 = (udd_leg1_by_a_x * pr.mrot + (udd_leg1_by_a_x * pr.mc + t20) + t49) / x_b1_x;
+  const double t51 = pr.inv_d_b1 * F_x_b1_x_by_a_y;
+  const double t52 = (udd_leg1_by_a_y * pr.mrot + (udd_leg1_by_a_y * pr.mc + t21) + t51) / x_b1_x;
+  const double t53 = pr.inv_d_b1 * F_x_b1_x_by_a_z;
+  const double t54 = (udd_leg1_by_a_z * pr.mrot + (udd_leg1_by_a_z * pr.mc + t22) + t53) / x_b1_x;
+  const double w_leg1_x = t47 - x_b1_x * t48;
+  const double w_leg1_x_by_a_x = t49 - x_b1_x * t50;
+  const double w_leg1_x_by_a_y = t51 - x_b1_x * t52;
+  const double w_leg1_x_by_a_z = t53 - x_b1_x * t54;
+  const double w_leg1_y = pr.inv_d_b1 * F_x_b1_y - x_b1_y * t48;
+  const double w_leg1_y_by_a_z = pr.inv_d_b1 * F_x_b1_y_by_a_z - x_b1_y * t54;
+  const double w_leg1_z_by_a_y = pr.inv_d_b1 * F_x_b1_z_by_a_y - x_b1_z * t52;
+  const double t55 = 0.08333333333333333 * (pr.L_sq * (omegad_b2_x * pr.mb)) + (T_tip_leg2_x + T_tip_leg2_x);
+  const double tau_total_b2_z = tau_b2_z - (T_tip_leg2_z + T_tip_leg2_z);
+  const double F_x_b2_x_by_a_z = x_b2_z * tau_b2_y_by_a_z - x_b2_y * tau_b2_z_by_a_z;
+  const double F_x_b2_y = x_b2_x * tau_total_b2_z - (t27 * pr.half_L - x_b2_z * t55);
+  const double F_x_b2_y_by_a_x = x_b2_x * tau_b2_z_by_a_x - t28 * pr.half_L + x_b2_z * t31;
+  const double F_x_b2_y_by_a_y = x_b2_z * t32 - t29 * pr.half_L + x_b2_x * tau_b2_z_by_a_y;
+  const double F_x_b2_y_by_a_z = x_b2_z * t33 - t30 * pr.half_L + x_b2_x * tau_b2_z_by_a_z;
+  const double F_x_b2_z = x_b2_x * t44 - (pr.half_L_g0_mb + x_b2_y * t55);
+  const double F_x_b2_z_by_a_x = x_b2_x * t34 - x_b2_y * t31;
+  const double t56 = pr.inv_d_b1 * F_x_b2_y;
+  const double t57 = (t27 + (udd_leg2 * pr.mc + (udd_leg2 * pr.mrot + pr.fv * dd_s2 - Gamma_s2_force + pr.fc * kd_sign(dd_s2))) + t56) / x_b2_y;
+  const double t58 = pr.inv_d_b1 * F_x_b2_y_by_a_x;
+  const double t59 = (t28 + (udd_leg2_by_a_x * pr.mc + udd_leg2_by_a_x * pr.mrot) + t58) / x_b2_y;
+  const double t60 = pr.inv_d_b1 * F_x_b2_y_by_a_y;
+  const double t61 = (t29 + (udd_leg2_by_a_y * pr.mc + udd_leg2_by_a_y * pr.mrot) + t60) / x_b2_y;
+  const double t62 = pr.inv_d_b1 * F_x_b2_y_by_a_z;
+  const double t63 = (t30 + (udd_leg2_by_a_z * pr.mc + udd_leg2_by_a_z * pr.mrot) + t62) / x_b2_y;
+  const double w_leg2_x_by_a_z = pr.inv_d_b1 * F_x_b2_x_by_a_z - x_b2_x * t63;
+  const double w_leg2_y = t56 - x_b2_y * t57;
+  const double w_leg2_y_by_a_x = t58 - x_b2_y * t59;
+  const double w_leg2_y_by_a_y = t60 - x_b2_y * t61;
+  const double w_leg2_y_by_a_z = t62 - x_b2_y * t63;
+  const double w_leg2_z = pr.inv_d_b1 * F_x_b2_z - x_b2_z * t57;
+  const double w_leg2_z_by_a_x = pr.inv_d_b1 * F_x_b2_z_by_a_x - x_b2_z * t59;
+  const double F_d_s3 = pr.mc * (t9 + pr.g0) + (t35 + F_act_s3);
+  const double F_d_s3_by_a_x = F_act_s3_by_a_x + (t10 * pr.mc + t36);
+  const double F_d_s3_by_a_y = F_act_s3_by_a_y + (t11 * pr.mc + t37);
+  const double F_d_s3_by_a_z = F_act_s3_by_a_z + (t12 * pr.mc + t38);
+  const double tau_total_b3_x = tau_b3_x - (T_tip_leg3_x + T_tip_leg3_x);
+  const double t64 = 0.08333333333333333 * (pr.L_sq * (omegad_b3_y * pr.mb)) + (T_tip_leg3_y + T_tip_leg3_y);
+  const double F_x_b3_x = x_b3_y * t45 - x_b3_z * t64;
+  const double F_x_b3_x_by_a_y = x_b3_y * t42 - x_b3_z * t41;
+  const double F_x_b3_x_by_a_z = x_b3_z * tau_b3_y_by_a_z;
+  const double F_x_b3_y_by_a_x = x_b3_x * tau_b3_z_by_a_x - x_b3_z * tau_b3_x_by_a_x;
+  const double F_x_b3_y_by_a_z = x_b3_z * t39;
+  const double F_x_b3_z = x_b3_y * tau_total_b3_x - (t35 * pr.half_L - x_b3_x * t64);
+  const double F_x_b3_z_by_a_x = x_b3_y * tau_b3_x_by_a_x - (t36 * pr.half_L - x_b3_x * t40);
+  const double F_x_b3_z_by_a_y = x_b3_y * tau_b3_x_by_a_y - t37 * pr.half_L + x_b3_x * t41;
+  const double t65 = pr.inv_d_b1 * F_x_b3_z;
+  const double t66 = (F_d_s3 + t65) / x_b3_z;
+  const double t67 = pr.inv_d_b1 * F_x_b3_z_by_a_x;
+  const double t68 = (F_d_s3_by_a_x + t67) / x_b3_z;
+  const double t69 = pr.inv_d_b1 * F_x_b3_z_by_a_y;
+  const double t70 = (F_d_s3_by_a_y + t69) / x_b3_z;
+  const double t71 = pr.inv_d_b1 * (t38 * pr.half_L + (x_b3_x * tau_b3_y_by_a_z + x_b3_y * t39));
+  const double t72 = (F_d_s3_by_a_z - t71) / x_b3_z;
+  const double w_leg3_x = pr.inv_d_b1 * F_x_b3_x - x_b3_x * t66;
+  const double w_leg3_x_by_a_y = pr.inv_d_b1 * F_x_b3_x_by_a_y - x_b3_x * t70;
+  const double w_leg3_x_by_a_z = pr.inv_d_b1 * F_x_b3_x_by_a_z - x_b3_x * t72;
+  const double w_leg3_y_by_a_x = pr.inv_d_b1 * F_x_b3_y_by_a_x - x_b3_y * t68;
+  const double w_leg3_y_by_a_z = pr.inv_d_b1 * F_x_b3_y_by_a_z - x_b3_y * t72;
+  const double w_leg3_z = t65 - x_b3_z * t66;
+  const double w_leg3_z_by_a_x = t67 - x_b3_z * t68;
+  const double w_leg3_z_by_a_y = t69 - x_b3_z * t70;
+  const double b_fx = w_leg1_x + (w_leg3_x + (f_ext_x - (pr.inv_d_b1 * (x_b2_z * t44 + x_b2_y * tau_total_b2_z) + x_b2_x * t57)));
+  const double M_fx_a_x = w_leg1_x_by_a_x - (x_b2_x * t59 + pr.inv_d_b1 * (pr.half_L_acc_S_b1_y_by_a_y_mb + x_b2_y * tau_b2_z_by_a_x + x_b2_z * t34) + (pr.mP + (pr.inv_d_b1 * (pr.half_L_acc_S_b1_y_by_a_y_mb + (x_b3_z * t40 + x_b3_y * tau_b3_z_by_a_x)) + x_b3_x * t68)));
+  const double M_fx_a_y = w_leg1_x_by_a_y + (w_leg3_x_by_a_y - (x_b2_x * t61 + pr.inv_d_b1 * (x_b2_y * tau_b2_z_by_a_y)));
+  const double M_fx_a_z = w_leg1_x_by_a_z + (w_leg2_x_by_a_z + w_leg3_x_by_a_z);
+  const double b_fy = w_leg1_y + (w_leg2_y + f_ext_y - (pr.inv_d_b1 * (x_b3_z * tau_total_b3_x + x_b3_x * t45) + x_b3_y * t66));
+  const double M_fy_a_x = w_leg3_y_by_a_x + (w_leg2_y_by_a_x - (x_b1_y * t50 + pr.inv_d_b1 * (x_b1_x * t24)));
+  const double M_fy_a_y = w_leg2_y_by_a_y - pr.mP - (pr.inv_d_b1 * (pr.half_L_acc_S_b1_y_by_a_y_mb + (x_b1_x * t25 + x_b1_z * tau_b1_x_by_a_y)) + x_b1_y * t52) - (pr.inv_d_b1 * (pr.half_L_acc_S_b1_y_by_a_y_mb + x_b3_z * tau_b3_x_by_a_y + x_b3_x * t42) + x_b3_y * t70);
+  const double M_fy_a_z = w_leg3_y_by_a_z + (w_leg1_y_by_a_z + w_leg2_y_by_a_z);
+  const double b_fz = w_leg3_z + (f_platform_z + w_leg2_z) - (pr.inv_d_b1 * (pr.half_L_g0_mb + x_b1_y * t43 + x_b1_x * tau_total_b1_y) + x_b1_z * t48);
+  const double M_fz_a_x = w_leg2_z_by_a_x + w_leg3_z_by_a_x - (pr.inv_d_b1 * (x_b1_x * tau_b1_y_by_a_x) + x_b1_z * t50);
+  const double M_fz_a_y = w_leg1_z_by_a_y + (w_leg3_z_by_a_y - (x_b2_z * t61 + pr.inv_d_b1 * (x_b2_y * t32)));
+  const double t73 = pr.inv_d_b1 * (pr.half_L_acc_S_b1_y_by_a_y_mb + x_b1_x * tau_b1_y_by_a_z + x_b1_y * t23) + x_b1_z * t54 + (pr.inv_d_b1 * (pr.half_L_acc_S_b1_y_by_a_y_mb + (x_b2_x * tau_b2_y_by_a_z + x_b2_y * t33)) + x_b2_z * t63 + (pr.mP + (t71 + x_b3_z * t72)));
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_x = M_fy_a_x * M_fy_a_x + M_fz_a_x * M_fz_a_x + M_fx_a_x * M_fx_a_x;
+  const double norm2_M_a_y = M_fy_a_y * M_fy_a_y + M_fz_a_y * M_fz_a_y + M_fx_a_y * M_fx_a_y;
+  const double norm2_M_a_z = M_fx_a_z * M_fx_a_z + t73 * t73 + M_fy_a_z * M_fy_a_z;
+  const double t74 = M_fy_a_z * M_fz_a_y + M_fy_a_y * t73;
+  const double t75 = M_fy_a_z * M_fz_a_x + M_fy_a_x * t73;
+  const double t76 = M_fy_a_y * M_fz_a_x - M_fy_a_x * M_fz_a_y;
+  const double t77 = M_fx_a_x * t74 - M_fx_a_y * t75 + M_fx_a_z * t76;
+  if (!(t77 * t77 >= (1e-18 * (norm2_M_a_z * (norm2_M_a_x * norm2_M_a_y)) + 2.2250738585072014e-308))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t78 = 1.0 / t77;
+  const double t79 = b_fy * M_fz_a_y - M_fy_a_y * b_fz;
+  const double t80 = b_fy * t73 + M_fy_a_z * b_fz;
+  const double xdd_a_x = t78 * (M_fx_a_z * t79 + M_fx_a_y * t80 - b_fx * t74);
+  const double t81 = b_fy * M_fz_a_x - M_fy_a_x * b_fz;
+  const double xdd_a_y = t78 * (b_fx * t75 - M_fx_a_x * t80 - M_fx_a_z * t81);
+  const double xdd_a_z = t78 * (M_fx_a_y * t81 - M_fx_a_x * t79 - b_fx * t76);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + (xdd_a_z + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // --- outputs ---
+  xdd[0] = xdd_a_x;  // platform a_x
+  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[2] = xdd_a_z;  // platform a_z
+  return Status::ok;
+}
+
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept {
+  // --- inputs ---
+  const double x_b1_x = s[1];
+  const double x_b1_y = s[2];
+  const double x_b1_z = s[3];
+  const double x_b2_x = s[5];
+  const double x_b2_y = s[6];
+  const double x_b2_z = s[7];
+  const double x_b3_x = s[9];
+  const double x_b3_y = s[10];
+  const double x_b3_z = s[11];
+  const double xd_b1_x = sd[1];
+  const double xd_b1_y = sd[2];
+  const double xd_b1_z = sd[3];
+  const double xd_b2_x = sd[5];
+  const double xd_b2_y = sd[6];
+  const double xd_b2_z = sd[7];
+  const double xd_b3_x = sd[9];
+  const double xd_b3_y = sd[10];
+  const double xd_b3_z = sd[11];
+  const double a_x = xdd[0];
+  const double a_y = xdd[1];
+  const double a_z = xdd[2];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_b1_x + x_b1_y + x_b1_z + (x_b2_x + x_b2_y + x_b2_z) + (x_b3_x + x_b3_y +
+        x_b3_z + (xd_b1_x + xd_b1_y + xd_b1_z)) + (xd_b2_x + xd_b2_y + xd_b2_z + (xd_b3_x + xd_b3_y +
+        xd_b3_z) + (a_x + a_y + a_z + (pr.L + pr.L)));
+    return input_sum - input_sum == 0.0;
+  };
+  if (!(x_b1_x * x_b1_x >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_b1 . x_s1| < 1e-9
+  if (!(x_b2_y * x_b2_y >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_b2 . x_s2| < 1e-9
+  if (!(x_b3_z * x_b3_z >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_b3 . x_s3| < 1e-9
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double xd2_b1 = xd_b1_z * xd_b1_z + xd_b1_y * xd_b1_y + xd_b1_x * xd_b1_x;
+  const double inv_kappa_leg1 = 1.0 / x_b1_x;
+  const double udd_leg1 = inv_kappa_leg1 * (x_b1_x * a_x + x_b1_y * a_y + xd2_b1 * pr.L + x_b1_z * a_z);
+  const double xdd_b1_x = -(pr.inv_d_b1 * (udd_leg1 - a_x));
+  const double xdd_b1_y = a_y * pr.inv_d_b1;
+  const double xdd_b1_z = a_z * pr.inv_d_b1;
+  const double xd2_b2 = xd_b2_y * xd_b2_y + xd_b2_z * xd_b2_z + xd_b2_x * xd_b2_x;
+  const double inv_kappa_leg2 = 1.0 / x_b2_y;
+  const double udd_leg2 = inv_kappa_leg2 * (x_b2_y * a_y + x_b2_z * a_z + x_b2_x * a_x + pr.L * xd2_b2);
+  const double xdd_b2_x = a_x * pr.inv_d_b1;
+  const double xdd_b2_y = -(pr.inv_d_b1 * (udd_leg2 - a_y));
+  const double xd2_b3 = xd_b3_x * xd_b3_x + xd_b3_z * xd_b3_z + xd_b3_y * xd_b3_y;
+  const double t0 = 1.0 / x_b3_z * (x_b3_x * a_x + x_b3_y * a_y + x_b3_z * a_z + pr.L * xd2_b3);
+  const double udd_leg3 = -t0;
+  const double xdd_b3_z = pr.inv_d_b1 * (a_z - t0);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = udd_leg1 + xdd_b1_x + (xdd_b1_y + xdd_b1_z) + (udd_leg2 + xdd_b2_x + xdd_b2_y) +
+      (udd_leg3 + xdd_b3_z + (a_x + a_y) + (a_z + pr.L + pr.L));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // --- outputs ---
+  sdd[0] = udd_leg1;  // s1.d_ddot
+  sdd[1] = xdd_b1_x;  // b1.x_ddot[0]
+  sdd[2] = xdd_b1_y;  // b1.x_ddot[1]
+  sdd[3] = xdd_b1_z;  // b1.x_ddot[2]
+  sdd[4] = udd_leg2;  // s2.d_ddot
+  sdd[5] = xdd_b2_x;  // b2.x_ddot[0]
+  sdd[6] = xdd_b2_y;  // b2.x_ddot[1]
+  sdd[7] = xdd_b1_z;  // b2.x_ddot[2]
+  sdd[8] = udd_leg3;  // s3.d_ddot
+  sdd[9] = xdd_b2_x;  // b3.x_ddot[0]
+  sdd[10] = xdd_b1_y;  // b3.x_ddot[1]
+  sdd[11] = xdd_b3_z;  // b3.x_ddot[2]
+  sdd[12] = a_x;  // platform.a[0]
+  sdd[13] = a_y;  // platform.a[1]
+  sdd[14] = a_z;  // platform.a[2]
+  return Status::ok;
+}
+
 }  // namespace kedyn::orthoglide
 
 extern "C" int kedyn_orthoglide_idm(const double* s, const double* sd, const double* sdd,
@@ -3319,5 +3845,25 @@ extern "C" int kedyn_orthoglide_fdm_prepared(const double* s, const double* sd, 
                                              const double* prepared, double* xdd) noexcept {
   const kedyn::orthoglide::Prepared pr = kedyn::orthoglide::kd_prepared(prepared);
   return static_cast<int>(kedyn::orthoglide::fdm(s, sd, gamma, pr, xdd));
+}
+
+extern "C" int kedyn_orthoglide_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                                    const double* prepared, const double* wrench,
+                                                    double* gamma) noexcept {
+  const kedyn::orthoglide::Prepared pr = kedyn::orthoglide::kd_prepared(prepared);
+  return static_cast<int>(kedyn::orthoglide::idm_wrench(s, sd, sdd, pr, wrench, gamma));
+}
+
+extern "C" int kedyn_orthoglide_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                                    const double* prepared, const double* wrench,
+                                                    double* xdd) noexcept {
+  const kedyn::orthoglide::Prepared pr = kedyn::orthoglide::kd_prepared(prepared);
+  return static_cast<int>(kedyn::orthoglide::fdm_wrench(s, sd, gamma, pr, wrench, xdd));
+}
+
+extern "C" int kedyn_orthoglide_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                                       const double* prepared, double* sdd) noexcept {
+  const kedyn::orthoglide::Prepared pr = kedyn::orthoglide::kd_prepared(prepared);
+  return static_cast<int>(kedyn::orthoglide::accelerations(s, sd, xdd, pr, sdd));
 }
 

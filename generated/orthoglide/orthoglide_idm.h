@@ -89,6 +89,14 @@ int kedyn_orthoglide_idm_prepared(const double* s, const double* sd, const doubl
                                   const double* prepared, double* gamma) KEDYN_ORTHOGLIDE_NOEXCEPT;
 int kedyn_orthoglide_fdm_prepared(const double* s, const double* sd, const double* gamma,
                                   const double* prepared, double* xdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                         const double* prepared, const double* wrench,
+                                         double* gamma) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                         const double* prepared, const double* wrench,
+                                         double* xdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
+int kedyn_orthoglide_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                            const double* prepared, double* sdd) KEDYN_ORTHOGLIDE_NOEXCEPT;
 
 #ifdef __cplusplus
 }

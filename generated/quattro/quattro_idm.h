@@ -29,7 +29,7 @@
 #define KEDYN_QUATTRO_N_POSE 6
 #define KEDYN_QUATTRO_N_TWIST 6
 #define KEDYN_QUATTRO_N_JOINTS 4
-#define KEDYN_QUATTRO_N_PREPARED 30
+#define KEDYN_QUATTRO_N_PREPARED 33
 #define KEDYN_QUATTRO_N_DYNAMIC 81
 #define KEDYN_QUATTRO_N_BASE 37
 
@@ -94,6 +94,14 @@ int kedyn_quattro_idm_prepared(const double* s, const double* sd, const double* 
                                double* gamma) KEDYN_QUATTRO_NOEXCEPT;
 int kedyn_quattro_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
                                double* xdd) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                      const double* prepared, const double* wrench,
+                                      double* gamma) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                      const double* prepared, const double* wrench,
+                                      double* xdd) KEDYN_QUATTRO_NOEXCEPT;
+int kedyn_quattro_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                         const double* prepared, double* sdd) KEDYN_QUATTRO_NOEXCEPT;
 
 #ifdef __cplusplus
 }

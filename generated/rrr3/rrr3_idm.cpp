@@ -95,6 +95,7 @@ inline Prepared kd_prepared(const double* a) noexcept {
   pr.lp_inv_d_a1 = a[17];
   pr.ma_la_sq = a[18];
   pr.mp_lp_sq = a[19];
+  pr.param_sum_accelerations = a[20];
   return pr;
 }
 }  // namespace
@@ -3832,17 +3833,18 @@ Status regressor_base(const double* s, const double* sd, const double* sdd, cons
 Prepared prepare(const Params& p) noexcept {
   Prepared pr;
   // --- parameter-only subexpressions of idm and fdm ---
-  const double t0 = p.lp * p.lp;
-  const double t1 = p.la * p.la;
-  const double t2 = 1.0 / p.la;
+  const double t0 = p.lp + p.la;
+  const double t1 = p.lp * p.lp;
+  const double t2 = p.la * p.la;
+  const double t3 = 1.0 / p.la;
   // --- outputs ---
-  pr.param_sum_idm = p.lp + p.la + p.mp + (p.ma + p.mP + p.IP) + (p.Irot + p.fv + p.fc + (p.fe + p.ft));
+  pr.param_sum_idm = t0 + p.mp + (p.ma + p.mP + p.IP) + (p.Irot + p.fv + p.fc + (p.fe + p.ft));
   pr.lp = p.lp;
   pr.half_la = p.la * 0.5;
   pr.mp = p.mp;
-  pr.lp_sq = t0;
+  pr.lp_sq = t1;
   pr.ma = p.ma;
-  pr.la_sq = t1;
+  pr.la_sq = t2;
   pr.Irot = p.Irot;
   pr.fc = p.fc;
   pr.fv = p.fv;
@@ -3851,11 +3853,12 @@ Prepared prepare(const Params& p) noexcept {
   pr.mP = p.mP;
   pr.IP = p.IP;
   pr.twice_lp = p.lp * 2.0;
-  pr.inv_d_a1 = t2;
+  pr.inv_d_a1 = t3;
   pr.la = p.la;
-  pr.lp_inv_d_a1 = p.lp * t2;
-  pr.ma_la_sq = p.ma * t1;
-  pr.mp_lp_sq = p.mp * t0;
+  pr.lp_inv_d_a1 = p.lp * t3;
+  pr.ma_la_sq = p.ma * t2;
+  pr.mp_lp_sq = p.mp * t1;
+  pr.param_sum_accelerations = t0;
   return pr;
 }
 
@@ -4463,6 +4466,760 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   return Status::ok;
 }
 
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double omega_z = sd[23];
+  const double xdd_p1_x = sdd[0];
+  const double xdd_p1_y = sdd[1];
+  const double xdd_a1_x = sdd[3];
+  const double xdd_a1_y = sdd[4];
+  const double xdd_p2_x = sdd[6];
+  const double xdd_p2_y = sdd[7];
+  const double xdd_a2_x = sdd[9];
+  const double xdd_a2_y = sdd[10];
+  const double xdd_p3_x = sdd[12];
+  const double xdd_p3_y = sdd[13];
+  const double xdd_a3_x = sdd[15];
+  const double xdd_a3_y = sdd[16];
+  const double a_x = sdd[18];
+  const double a_y = sdd[19];
+  const double alpha_z = sdd[23];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double m_ext_z = wrench[5];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x + x_p2_y) + (x_a2_x + x_a2_y +
+        x_p3_x + (x_p3_y + x_a3_x + x_a3_y)) + (R_00 + R_01 + R_10 + (R_11 + xd_p1_x + xd_p1_y) + (xd_a1_x +
+        xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x + xd_a2_y))) + (xd_p3_x + xd_p3_y + xd_a3_x + (xd_a3_y +
+        omega_z + xdd_p1_x) + (xdd_p1_y + xdd_a1_x + xdd_a1_y + (xdd_p2_x + xdd_p2_y + xdd_a2_x)) +
+        (xdd_a2_y + xdd_p3_x + xdd_p3_y + (xdd_a3_x + xdd_a3_y + a_x) + (a_y + alpha_z + f_ext_x + (f_ext_y +
+        m_ext_z + pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities and accelerations (eq. 11-15, 27-33) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y - x_p1_y * xdd_p1_x;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omegad_a1_z = x_a1_x * xdd_a1_y - x_a1_y * xdd_a1_x;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y - x_p2_y * xdd_p2_x;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double omega_p3_z = x_p3_x * xd_p3_y - x_p3_y * xd_p3_x;
+  const double omegad_p3_z = x_p3_x * xdd_p3_y - x_p3_y * xdd_p3_x;
+  const double omega_a3_z = x_a3_x * xd_a3_y - x_a3_y * xd_a3_x;
+  const double omegad_a3_z = x_a3_x * xdd_a3_y - x_a3_y * xdd_a3_x;
+  const double acc_A_a1_x = xdd_p1_x * pr.lp;
+  const double acc_A_a1_y = xdd_p1_y * pr.lp;
+  const double acc_A_a2_x = xdd_p2_x * pr.lp;
+  const double acc_A_a2_y = xdd_p2_y * pr.lp;
+  const double acc_A_a3_x = xdd_p3_x * pr.lp;
+  const double acc_A_a3_y = xdd_p3_y * pr.lp;
+  const double acc_S_p1_x = acc_A_a1_x * 0.5;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_a1_x = acc_A_a1_x + xdd_a1_x * pr.half_la;
+  const double acc_S_a1_y = acc_A_a1_y + xdd_a1_y * pr.half_la;
+  const double acc_S_p2_x = acc_A_a2_x * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_a2_x = acc_A_a2_x + xdd_a2_x * pr.half_la;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * pr.half_la;
+  const double acc_S_p3_x = acc_A_a3_x * 0.5;
+  const double acc_S_p3_y = acc_A_a3_y * 0.5;
+  const double acc_S_a3_x = acc_A_a3_x + xdd_a3_x * pr.half_la;
+  const double acc_S_a3_y = acc_A_a3_y + xdd_a3_y * pr.half_la;
+  const double t0 = R_00 * 0.0433012701892219;
+  const double t1 = R_01 * 0.025;
+  const double t2 = t0 + t1;
+  const double t3 = 0.0433012701892219 * R_10;
+  const double t4 = 0.025 * R_11;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t0 - t1;
+  const double r_leg3_y = t3 - t4;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = pr.lp * kappa_hat_leg1;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
+  const double kappa_leg3 = pr.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double t6 = acc_S_a1_x * pr.ma;
+  const double t7 = acc_S_a1_y * pr.ma;
+  const double t8 = acc_S_a2_x * pr.ma;
+  const double t9 = acc_S_a2_y * pr.ma;
+  const double t10 = acc_S_a3_x * pr.ma;
+  const double t11 = acc_S_a3_y * pr.ma;
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t12 = qd_a1 * pr.fe;
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t13 = pr.fe * qd_a2;
+  const double qd_a3 = omega_a3_z - omega_p3_z;
+  const double t14 = pr.fe * qd_a3;
+  const double qd_tip_leg1 = omega_z - omega_a1_z;
+  const double t15 = qd_tip_leg1 * pr.ft;
+  const double qd_tip_leg2 = omega_z - omega_a2_z;
+  const double t16 = pr.ft * qd_tip_leg2;
+  const double qd_tip_leg3 = omega_z - omega_a3_z;
+  const double t17 = pr.ft * qd_tip_leg3;
+  const double f_platform_x = f_ext_x - pr.mP * a_x;
+  const double f_platform_y = f_ext_y - pr.mP * a_y;
+  const double tau_platform_z = m_ext_z - (t16 + (t15 + t17)) - pr.IP * alpha_z;
+  const double tau_joint_p1_z = t12 - (omegad_p1_z * pr.Irot + kd_sign(omega_p1_z) * pr.fc + omega_p1_z * pr.fv);
+  const double tau_joint_a1_z = t15 - t12;
+  const double tau_joint_p2_z = t13 - (pr.fc * kd_sign(omega_p2_z) + omegad_p2_z * pr.Irot + omega_p2_z * pr.fv);
+  const double tau_joint_a2_z = t16 - t13;
+  const double tau_joint_p3_z = t14 - (omegad_p3_z * pr.Irot + omega_p3_z * pr.fv + pr.fc * kd_sign(omega_p3_z));
+  const double tau_joint_a3_z = t17 - t14;
+  // --- dynamic coordinates and constraints, A Gamma + b = 0 (eq. 52-58) ---
+  const double tau_total_a1_z = tau_joint_a1_z - 0.08333333333333333 * (omegad_a1_z * pr.ma * pr.la_sq);
+  const double t18 = t6 * pr.half_la + x_a1_y * tau_total_a1_z;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - t7 * pr.half_la;
+  const double t19 = (omegad_p1_z * pr.mp * pr.lp_sq * 0.08333333333333333 + (0.5 * (x_p1_x * (t7 * pr.twice_lp + pr.lp * (acc_S_p1_y * pr.mp))) - 0.5 * (x_p1_y * (t6 * pr.twice_lp + pr.lp * (acc_S_p1_x * pr.mp))) - tau_joint_p1_z) + pr.inv_d_a1 * (x_p1_x * (pr.lp * F_x_a1_y) + x_p1_y * (pr.lp * t18))) / kappa_leg1;
+  const double mu_leg1_by_p1_tau = 1.0 / kappa_leg1;
+  const double t20 = t18 * pr.inv_d_a1 + x_a1_x * t19;
+  const double w_leg1_x_by_p1_tau = x_a1_x * mu_leg1_by_p1_tau;
+  const double w_leg1_y = F_x_a1_y * pr.inv_d_a1 - x_a1_y * t19;
+  const double w_leg1_y_by_p1_tau = x_a1_y * mu_leg1_by_p1_tau;
+  const double tau_total_a2_z = tau_joint_a2_z - 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma));
+  const double t21 = t8 * pr.half_la + x_a2_y * tau_total_a2_z;
+  const double F_x_a2_y = x_a2_x * tau_total_a2_z - t9 * pr.half_la;
+  const double t22 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z * pr.mp)) + (0.5 * (x_p2_x * (t9 * pr.twice_lp + pr.lp * (acc_S_p2_y * pr.mp))) - (tau_joint_p2_z + 0.5 * (x_p2_y * (pr.lp * (acc_S_p2_x * pr.mp) + t8 * pr.twice_lp)))) + pr.inv_d_a1 * (x_p2_y * (pr.lp * t21) + x_p2_x * (pr.lp * F_x_a2_y))) / kappa_leg2;
+  const double mu_leg2_by_p2_tau = 1.0 / kappa_leg2;
+  const double t23 = pr.inv_d_a1 * t21 + x_a2_x * t22;
+  const double w_leg2_x_by_p2_tau = x_a2_x * mu_leg2_by_p2_tau;
+  const double w_leg2_y = pr.inv_d_a1 * F_x_a2_y - x_a2_y * t22;
+  const double w_leg2_y_by_p2_tau = x_a2_y * mu_leg2_by_p2_tau;
+  const double tau_total_a3_z = tau_joint_a3_z - 0.08333333333333333 * (pr.la_sq * (omegad_a3_z * pr.ma));
+  const double t24 = t10 * pr.half_la + x_a3_y * tau_total_a3_z;
+  const double F_x_a3_y = x_a3_x * tau_total_a3_z - t11 * pr.half_la;
+  const double t25 = (0.08333333333333333 * (pr.lp_sq * (omegad_p3_z * pr.mp)) + (0.5 * (x_p3_x * (pr.lp * (acc_S_p3_y * pr.mp) + t11 * pr.twice_lp)) - 0.5 * (x_p3_y * (pr.lp * (acc_S_p3_x * pr.mp) + t10 * pr.twice_lp)) - tau_joint_p3_z) + pr.inv_d_a1 * (x_p3_x * (pr.lp * F_x_a3_y) + x_p3_y * (pr.lp * t24))) / kappa_leg3;
+  const double mu_leg3_by_p3_tau = 1.0 / kappa_leg3;
+  const double t26 = x_a3_x * t25 + pr.inv_d_a1 * t24;
+  const double w_leg3_x_by_p3_tau = x_a3_x * mu_leg3_by_p3_tau;
+  const double w_leg3_y = pr.inv_d_a1 * F_x_a3_y - x_a3_y * t25;
+  const double w_leg3_y_by_p3_tau = x_a3_y * mu_leg3_by_p3_tau;
+  const double b_fx = f_platform_x - t23 - t26 - t20;
+  const double b_fy = w_leg1_y + (w_leg3_y + (f_platform_y + w_leg2_y));
+  const double b_tz = 0.05 * (R_01 * w_leg1_y) - (t5 * t23 - (tau_platform_z + R_11 * t20 * 0.05 + r_leg3_x * w_leg3_y + r_leg3_y * t26) + t2 * w_leg2_y);
+  const double A_tz_p1_tau = 0.05 * (R_01 * w_leg1_y_by_p1_tau) - 0.05 * (R_11 * w_leg1_x_by_p1_tau);
+  const double A_tz_p2_tau = t5 * w_leg2_x_by_p2_tau - t2 * w_leg2_y_by_p2_tau;
+  const double A_tz_p3_tau = r_leg3_x * w_leg3_y_by_p3_tau - r_leg3_y * w_leg3_x_by_p3_tau;
+  // --- solve Gamma = -A^+ b (eq. 59) ---
+  const double norm2_A_p1_tau = w_leg1_x_by_p1_tau * w_leg1_x_by_p1_tau + w_leg1_y_by_p1_tau * w_leg1_y_by_p1_tau + A_tz_p1_tau * A_tz_p1_tau;
+  const double norm2_A_p2_tau = w_leg2_x_by_p2_tau * w_leg2_x_by_p2_tau + w_leg2_y_by_p2_tau * w_leg2_y_by_p2_tau + A_tz_p2_tau * A_tz_p2_tau;
+  const double norm2_A_p3_tau = w_leg3_x_by_p3_tau * w_leg3_x_by_p3_tau + A_tz_p3_tau * A_tz_p3_tau + w_leg3_y_by_p3_tau * w_leg3_y_by_p3_tau;
+  const double t27 = w_leg3_y_by_p3_tau * A_tz_p2_tau - w_leg2_y_by_p2_tau * A_tz_p3_tau;
+  const double t28 = w_leg3_y_by_p3_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p3_tau;
+  const double t29 = w_leg2_y_by_p2_tau * A_tz_p1_tau - w_leg1_y_by_p1_tau * A_tz_p2_tau;
+  const double t30 = w_leg1_x_by_p1_tau * t27 - w_leg2_x_by_p2_tau * t28 + w_leg3_x_by_p3_tau * t29;
+  if (!(t30 * t30 >= 1e-18 * (norm2_A_p2_tau * (norm2_A_p1_tau * norm2_A_p3_tau)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
+  const double t31 = 1.0 / t30;
+  const double t32 = w_leg2_y_by_p2_tau * b_tz - b_fy * A_tz_p2_tau;
+  const double t33 = w_leg3_y_by_p3_tau * b_tz - b_fy * A_tz_p3_tau;
+  const double Gamma_p1_tau = -(t31 * (w_leg3_x_by_p3_tau * t32 + b_fx * t27 - w_leg2_x_by_p2_tau * t33));
+  const double t34 = b_fy * A_tz_p1_tau - w_leg1_y_by_p1_tau * b_tz;
+  const double Gamma_p2_tau = -(t31 * (w_leg1_x_by_p1_tau * t33 + w_leg3_x_by_p3_tau * t34 - b_fx * t28));
+  const double Gamma_p3_tau = t31 * (w_leg1_x_by_p1_tau * t32 + w_leg2_x_by_p2_tau * t34 - b_fx * t29);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = Gamma_p1_tau + Gamma_p2_tau + (Gamma_p3_tau + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
+  // --- outputs ---
+  gamma[0] = Gamma_p1_tau;  // p1.tau
+  gamma[1] = Gamma_p2_tau;  // p2.tau
+  gamma[2] = Gamma_p3_tau;  // p3.tau
+  return Status::ok;
+}
+
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double omega_z = sd[23];
+  const double Gamma_p1_tau = gamma[0];
+  const double Gamma_p2_tau = gamma[1];
+  const double Gamma_p3_tau = gamma[2];
+  const double f_ext_x = wrench[0];
+  const double f_ext_y = wrench[1];
+  const double m_ext_z = wrench[5];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+        x_p3_x)) + (x_p3_y + x_a3_x + x_a3_y + (R_00 + R_01) + (R_10 + R_11 + (xd_p1_x + xd_p1_y))) +
+        (xd_a1_x + xd_a1_y + xd_p2_x + (xd_p2_y + xd_a2_x) + (xd_a2_y + xd_p3_x + (xd_p3_y + xd_a3_x)) +
+        (xd_a3_y + omega_z + Gamma_p1_tau + (Gamma_p2_tau + Gamma_p3_tau) + (f_ext_x + f_ext_y + (m_ext_z +
+        pr.param_sum_idm))));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double omega_p1_z = xd_p1_y * x_p1_x - xd_p1_x * x_p1_y;
+  const double omega_a1_z = xd_a1_y * x_a1_x - xd_a1_x * x_a1_y;
+  const double omega_p2_z = xd_p2_y * x_p2_x - xd_p2_x * x_p2_y;
+  const double omega_a2_z = x_a2_x * xd_a2_y - xd_a2_x * x_a2_y;
+  const double omega_p3_z = x_p3_x * xd_p3_y - x_p3_y * xd_p3_x;
+  const double omega_a3_z = x_a3_x * xd_a3_y - x_a3_y * xd_a3_x;
+  const double t0 = R_00 * 0.0433012701892219;
+  const double t1 = R_01 * 0.025;
+  const double t2 = t0 + t1;
+  const double t3 = 0.0433012701892219 * R_10;
+  const double t4 = 0.025 * R_11;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t0 - t1;
+  const double r_leg3_y = t3 - t4;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
+  const double kappa_leg3 = pr.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double t6 = omega_z * omega_z;
+  const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double t7 = x_p1_x * pr.lp;
+  const double a_rel_leg1_x = xd2_p1 * t7 - R_01 * t6 * 0.05;
+  const double t8 = x_p1_y * pr.lp;
+  const double a_rel_leg1_y = xd2_p1 * t8 - 0.05 * (R_11 * t6);
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * pr.la + x_a1_x * a_rel_leg1_x);
+  const double udd_leg1_by_a_x = x_a1_x * inv_kappa_leg1;
+  const double udd_leg1_by_a_y = x_a1_y * inv_kappa_leg1;
+  const double t9 = 0.05 * (inv_kappa_leg1 * (x_a1_x * R_11 - x_a1_y * R_01));
+  const double t10 = pr.lp * udd_leg1;
+  const double xdd_a1_x = pr.inv_d_a1 * (a_rel_leg1_x + x_p1_y * t10);
+  const double xdd_a1_x_by_a_x = pr.inv_d_a1 * (1.0 + t8 * udd_leg1_by_a_x);
+  const double t11 = x_p1_y * pr.lp_inv_d_a1;
+  const double xdd_a1_x_by_a_y = udd_leg1_by_a_y * t11;
+  const double t12 = t9 * t11 + 0.05 * (R_11 * pr.inv_d_a1);
+  const double t13 = pr.inv_d_a1 * (x_p1_x * t10 - a_rel_leg1_y);
+  const double t14 = x_p1_x * pr.lp_inv_d_a1;
+  const double t15 = udd_leg1_by_a_x * t14;
+  const double t16 = pr.inv_d_a1 * (t7 * udd_leg1_by_a_y - 1.0);
+  const double xdd_a1_y_by_alpha_z = t9 * t14 + 0.05 * (R_01 * pr.inv_d_a1);
+  const double t17 = x_p1_y * udd_leg1 + x_p1_x * xd2_p1;
+  const double t18 = x_p1_y * udd_leg1_by_a_x;
+  const double t19 = x_p1_y * udd_leg1_by_a_y;
+  const double xdd_p1_x_by_alpha_z = x_p1_y * t9;
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double xdd_p1_y_by_a_x = x_p1_x * udd_leg1_by_a_x;
+  const double xdd_p1_y_by_a_y = x_p1_x * udd_leg1_by_a_y;
+  const double t20 = x_p1_x * t9;
+  const double acc_tip_leg2_x = t2 * t6;
+  const double acc_tip_leg2_y = t5 * t6;
+  const double xd2_p2 = xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double t21 = x_p2_x * pr.lp;
+  const double a_rel_leg2_x = acc_tip_leg2_x + xd2_p2 * t21;
+  const double t22 = x_p2_y * pr.lp;
+  const double a_rel_leg2_y = acc_tip_leg2_y + xd2_p2 * t22;
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y + pr.la * xd2_a2);
+  const double udd_leg2_by_a_x = x_a2_x * inv_kappa_leg2;
+  const double udd_leg2_by_a_y = x_a2_y * inv_kappa_leg2;
+  const double t23 = inv_kappa_leg2 * (x_a2_y * t2 - x_a2_x * t5);
+  const double t24 = pr.lp * udd_leg2;
+  const double xdd_a2_x = pr.inv_d_a1 * (a_rel_leg2_x + x_p2_y * t24);
+  const double xdd_a2_x_by_a_x = pr.inv_d_a1 * (1.0 + t22 * udd_leg2_by_a_x);
+  const double xdd_a2_x_by_a_y = udd_leg2_by_a_y * (x_p2_y * pr.lp_inv_d_a1);
+  const double t25 = pr.inv_d_a1 * (t22 * t23 - t5);
+  const double xdd_a2_y = pr.inv_d_a1 * (a_rel_leg2_y - x_p2_x * t24);
+  const double t26 = udd_leg2_by_a_x * (x_p2_x * pr.lp_inv_d_a1);
+  const double t27 = pr.inv_d_a1 * (t21 * udd_leg2_by_a_y - 1.0);
+  const double t28 = pr.inv_d_a1 * (t2 - t21 * t23);
+  const double t29 = x_p2_y * udd_leg2 + x_p2_x * xd2_p2;
+  const double t30 = x_p2_y * udd_leg2_by_a_x;
+  const double t31 = x_p2_y * udd_leg2_by_a_y;
+  const double xdd_p2_x_by_alpha_z = x_p2_y * t23;
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  const double xdd_p2_y_by_a_x = x_p2_x * udd_leg2_by_a_x;
+  const double xdd_p2_y_by_a_y = x_p2_x * udd_leg2_by_a_y;
+  const double t32 = x_p2_x * t23;
+  const double xd2_p3 = xd_p3_y * xd_p3_y + xd_p3_x * xd_p3_x;
+  const double t33 = x_p3_x * pr.lp;
+  const double a_rel_leg3_x = xd2_p3 * t33 - r_leg3_x * t6;
+  const double t34 = x_p3_y * pr.lp;
+  const double a_rel_leg3_y = xd2_p3 * t34 - r_leg3_y * t6;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_y * xd_a3_y;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (pr.la * xd2_a3 + x_a3_y * a_rel_leg3_y + x_a3_x * a_rel_leg3_x);
+  const double udd_leg3_by_a_x = x_a3_x * inv_kappa_leg3;
+  const double udd_leg3_by_a_y = x_a3_y * inv_kappa_leg3;
+  const double t35 = inv_kappa_leg3 * (x_a3_x * r_leg3_y - x_a3_y * r_leg3_x);
+  const double xdd_a3_x = pr.inv_d_a1 * (a_rel_leg3_x + t34 * udd_leg3);
+  const double xdd_a3_x_by_a_x = pr.inv_d_a1 * (1.0 + t34 * udd_leg3_by_a_x);
+  const double xdd_a3_x_by_a_y = udd_leg3_by_a_y * (pr.inv_d_a1 * t34);
+  const double t36 = pr.lp * t35;
+  const double t37 = pr.inv_d_a1 * (r_leg3_y + x_p3_y * t36);
+  const double xdd_a3_y = pr.inv_d_a1 * (a_rel_leg3_y - t33 * udd_leg3);
+  const double t38 = udd_leg3_by_a_x * (pr.inv_d_a1 * t33);
+  const double t39 = pr.inv_d_a1 * (t33 * udd_leg3_by_a_y - 1.0);
+  const double xdd_a3_y_by_alpha_z = pr.inv_d_a1 * (r_leg3_x + x_p3_x * t36);
+  const double t40 = x_p3_y * udd_leg3 + x_p3_x * xd2_p3;
+  const double t41 = x_p3_y * udd_leg3_by_a_x;
+  const double t42 = x_p3_y * udd_leg3_by_a_y;
+  const double xdd_p3_x_by_alpha_z = x_p3_y * t35;
+  const double xdd_p3_y = x_p3_x * udd_leg3 - x_p3_y * xd2_p3;
+  const double xdd_p3_y_by_a_x = x_p3_x * udd_leg3_by_a_x;
+  const double xdd_p3_y_by_a_y = x_p3_x * udd_leg3_by_a_y;
+  const double t43 = x_p3_x * t35;
+  const double omegad_p1_z = x_p1_x * xdd_p1_y + x_p1_y * t17;
+  const double omegad_p1_z_by_a_x = x_p1_x * xdd_p1_y_by_a_x + x_p1_y * t18;
+  const double omegad_p1_z_by_a_y = x_p1_x * xdd_p1_y_by_a_y + x_p1_y * t19;
+  const double t44 = x_p1_y * xdd_p1_x_by_alpha_z + x_p1_x * t20;
+  const double omegad_a1_z_by_alpha_z = x_a1_y * t12 + x_a1_x * xdd_a1_y_by_alpha_z;
+  const double omegad_p2_z = x_p2_x * xdd_p2_y + x_p2_y * t29;
+  const double omegad_p2_z_by_a_x = x_p2_x * xdd_p2_y_by_a_x + x_p2_y * t30;
+  const double omegad_p2_z_by_a_y = x_p2_y * t31 + x_p2_x * xdd_p2_y_by_a_y;
+  const double t45 = x_p2_x * t32 + x_p2_y * xdd_p2_x_by_alpha_z;
+  const double omegad_a2_z = x_a2_x * xdd_a2_y - x_a2_y * xdd_a2_x;
+  const double omegad_a2_z_by_alpha_z = x_a2_y * t25 - x_a2_x * t28;
+  const double omegad_p3_z = x_p3_x * xdd_p3_y + x_p3_y * t40;
+  const double omegad_p3_z_by_a_x = x_p3_x * xdd_p3_y_by_a_x + x_p3_y * t41;
+  const double omegad_p3_z_by_a_y = x_p3_y * t42 + x_p3_x * xdd_p3_y_by_a_y;
+  const double t46 = x_p3_x * t43 + x_p3_y * xdd_p3_x_by_alpha_z;
+  const double omegad_a3_z = x_a3_x * xdd_a3_y - x_a3_y * xdd_a3_x;
+  const double omegad_a3_z_by_alpha_z = x_a3_y * t37 + x_a3_x * xdd_a3_y_by_alpha_z;
+  const double t47 = pr.lp * t17;
+  const double t48 = pr.lp * t18;
+  const double t49 = pr.lp * t19;
+  const double acc_A_a1_x_by_alpha_z = pr.lp * xdd_p1_x_by_alpha_z;
+  const double acc_A_a1_y = pr.lp * xdd_p1_y;
+  const double acc_A_a1_y_by_a_x = pr.lp * xdd_p1_y_by_a_x;
+  const double acc_A_a1_y_by_a_y = pr.lp * xdd_p1_y_by_a_y;
+  const double t50 = pr.lp * t20;
+  const double t51 = pr.lp * t29;
+  const double t52 = pr.lp * t30;
+  const double t53 = pr.lp * t31;
+  const double acc_A_a2_x_by_alpha_z = pr.lp * xdd_p2_x_by_alpha_z;
+  const double acc_A_a2_y = pr.lp * xdd_p2_y;
+  const double acc_A_a2_y_by_a_x = pr.lp * xdd_p2_y_by_a_x;
+  const double acc_A_a2_y_by_a_y = pr.lp * xdd_p2_y_by_a_y;
+  const double t54 = pr.lp * t32;
+  const double t55 = pr.lp * t40;
+  const double t56 = pr.lp * t41;
+  const double t57 = pr.lp * t42;
+  const double acc_A_a3_x_by_alpha_z = pr.lp * xdd_p3_x_by_alpha_z;
+  const double acc_A_a3_y = pr.lp * xdd_p3_y;
+  const double acc_A_a3_y_by_a_x = pr.lp * xdd_p3_y_by_a_x;
+  const double acc_A_a3_y_by_a_y = pr.lp * xdd_p3_y_by_a_y;
+  const double t58 = pr.lp * t43;
+  const double acc_S_p1_x_by_alpha_z = acc_A_a1_x_by_alpha_z * 0.5;
+  const double acc_S_p1_y = acc_A_a1_y * 0.5;
+  const double acc_S_p1_y_by_a_x = acc_A_a1_y_by_a_x * 0.5;
+  const double acc_S_p1_y_by_a_y = acc_A_a1_y_by_a_y * 0.5;
+  const double acc_S_a1_x = xdd_a1_x * pr.half_la - t47;
+  const double acc_S_a1_x_by_a_x = xdd_a1_x_by_a_x * pr.half_la - t48;
+  const double acc_S_a1_x_by_a_y = xdd_a1_x_by_a_y * pr.half_la - t49;
+  const double acc_S_a1_x_by_alpha_z = acc_A_a1_x_by_alpha_z - t12 * pr.half_la;
+  const double acc_S_a1_y = acc_A_a1_y - t13 * pr.half_la;
+  const double acc_S_a1_y_by_a_x = acc_A_a1_y_by_a_x - t15 * pr.half_la;
+  const double acc_S_a1_y_by_a_y = acc_A_a1_y_by_a_y - t16 * pr.half_la;
+  const double acc_S_a1_y_by_alpha_z = xdd_a1_y_by_alpha_z * pr.half_la - t50;
+  const double acc_S_p2_x_by_alpha_z = acc_A_a2_x_by_alpha_z * 0.5;
+  const double acc_S_p2_y = acc_A_a2_y * 0.5;
+  const double acc_S_p2_y_by_a_x = acc_A_a2_y_by_a_x * 0.5;
+  const double acc_S_p2_y_by_a_y = acc_A_a2_y_by_a_y * 0.5;
+  const double acc_S_a2_x = xdd_a2_x * pr.half_la - t51;
+  const double acc_S_a2_x_by_a_x = xdd_a2_x_by_a_x * pr.half_la - t52;
+  const double acc_S_a2_x_by_a_y = xdd_a2_x_by_a_y * pr.half_la - t53;
+  const double acc_S_a2_x_by_alpha_z = acc_A_a2_x_by_alpha_z - t25 * pr.half_la;
+  const double acc_S_a2_y = acc_A_a2_y + xdd_a2_y * pr.half_la;
+  const double acc_S_a2_y_by_a_x = acc_A_a2_y_by_a_x - t26 * pr.half_la;
+  const double acc_S_a2_y_by_a_y = acc_A_a2_y_by_a_y - t27 * pr.half_la;
+  const double acc_S_p3_x_by_alpha_z = acc_A_a3_x_by_alpha_z * 0.5;
+  const double acc_S_p3_y = acc_A_a3_y * 0.5;
+  const double acc_S_p3_y_by_a_x = acc_A_a3_y_by_a_x * 0.5;
+  const double acc_S_p3_y_by_a_y = acc_A_a3_y_by_a_y * 0.5;
+  const double acc_S_a3_x = xdd_a3_x * pr.half_la - t55;
+  const double acc_S_a3_x_by_a_x = xdd_a3_x_by_a_x * pr.half_la - t56;
+  const double acc_S_a3_x_by_a_y = xdd_a3_x_by_a_y * pr.half_la - t57;
+  const double acc_S_a3_x_by_alpha_z = acc_A_a3_x_by_alpha_z - t37 * pr.half_la;
+  const double acc_S_a3_y = acc_A_a3_y + xdd_a3_y * pr.half_la;
+  const double acc_S_a3_y_by_a_x = acc_A_a3_y_by_a_x - t38 * pr.half_la;
+  const double acc_S_a3_y_by_a_y = acc_A_a3_y_by_a_y - t39 * pr.half_la;
+  const double acc_S_a3_y_by_alpha_z = xdd_a3_y_by_alpha_z * pr.half_la - t58;
+  // --- forces: gravity, inertia, actuators, friction (Table 2, eq. 16-21) ---
+  const double f_p1_x = t47 * 0.5 * pr.mp;
+  const double f_p1_x_by_a_x = t48 * 0.5 * pr.mp;
+  const double f_p1_x_by_a_y = t49 * 0.5 * pr.mp;
+  const double f_p1_y_by_alpha_z = t50 * 0.5 * pr.mp;
+  const double tau_p1_z_by_alpha_z = 0.08333333333333333 * (pr.lp_sq * (t44 * pr.mp));
+  const double t59 = acc_S_a1_x * pr.ma;
+  const double t60 = acc_S_a1_x_by_a_x * pr.ma;
+  const double t61 = acc_S_a1_x_by_a_y * pr.ma;
+  const double t62 = acc_S_a1_x_by_alpha_z * pr.ma;
+  const double t63 = acc_S_a1_y * pr.ma;
+  const double t64 = acc_S_a1_y_by_a_x * pr.ma;
+  const double t65 = acc_S_a1_y_by_a_y * pr.ma;
+  const double t66 = acc_S_a1_y_by_alpha_z * pr.ma;
+  const double tau_a1_z = 0.08333333333333333 * ((x_a1_y * xdd_a1_x + x_a1_x * t13) * pr.ma * pr.la_sq);
+  const double tau_a1_z_by_a_x = 0.08333333333333333 * (pr.la_sq * ((x_a1_y * xdd_a1_x_by_a_x + x_a1_x * t15) * pr.ma));
+  const double tau_a1_z_by_a_y = 0.08333333333333333 * (pr.la_sq * ((x_a1_y * xdd_a1_x_by_a_y + x_a1_x * t16) * pr.ma));
+  const double t67 = 0.08333333333333333 * (omegad_a1_z_by_alpha_z * pr.ma_la_sq);
+  const double f_p2_x = t51 * 0.5 * pr.mp;
+  const double f_p2_x_by_a_x = t52 * 0.5 * pr.mp;
+  const double f_p2_x_by_a_y = t53 * 0.5 * pr.mp;
+  const double f_p2_y_by_alpha_z = t54 * 0.5 * pr.mp;
+  const double tau_p2_z_by_alpha_z = 0.08333333333333333 * (t45 * pr.mp_lp_sq);
+  const double t68 = acc_S_a2_x * pr.ma;
+  const double t69 = acc_S_a2_x_by_a_x * pr.ma;
+  const double t70 = acc_S_a2_x_by_a_y * pr.ma;
+  const double t71 = acc_S_a2_x_by_alpha_z * pr.ma;
+  const double t72 = acc_S_a2_y * pr.ma;
+  const double t73 = acc_S_a2_y_by_a_x * pr.ma;
+  const double t74 = acc_S_a2_y_by_a_y * pr.ma;
+  const double f_a2_y_by_alpha_z = (t54 + t28 * pr.half_la) * pr.ma;
+  const double tau_a2_z_by_a_x = 0.08333333333333333 * (pr.la_sq * ((x_a2_x * t26 + x_a2_y * xdd_a2_x_by_a_x) * pr.ma));
+  const double tau_a2_z_by_a_y = 0.08333333333333333 * (pr.la_sq * ((x_a2_y * xdd_a2_x_by_a_y + x_a2_x * t27) * pr.ma));
+  const double t75 = 0.08333333333333333 * (omegad_a2_z_by_alpha_z * pr.ma_la_sq);
+  const double f_p3_x = t55 * 0.5 * pr.mp;
+  const double f_p3_x_by_a_x = t56 * 0.5 * pr.mp;
+  const double f_p3_x_by_a_y = t57 * 0.5 * pr.mp;
+  const double f_p3_y_by_alpha_z = t58 * 0.5 * pr.mp;
+  const double tau_p3_z_by_alpha_z = 0.08333333333333333 * (pr.lp_sq * (t46 * pr.mp));
+  const double t76 = acc_S_a3_x * pr.ma;
+  const double t77 = acc_S_a3_x_by_a_x * pr.ma;
+  const double t78 = acc_S_a3_x_by_a_y * pr.ma;
+  const double t79 = acc_S_a3_x_by_alpha_z * pr.ma;
+  const double t80 = acc_S_a3_y * pr.ma;
+  const double t81 = acc_S_a3_y_by_a_x * pr.ma;
+  const double t82 = acc_S_a3_y_by_a_y * pr.ma;
+  const double t83 = acc_S_a3_y_by_alpha_z * pr.ma;
+  const double tau_a3_z_by_a_x = 0.08333333333333333 * (pr.la_sq * ((x_a3_y * xdd_a3_x_by_a_x + x_a3_x * t38) * pr.ma));
+  const double tau_a3_z_by_a_y = 0.08333333333333333 * (pr.la_sq * ((x_a3_x * t39 + x_a3_y * xdd_a3_x_by_a_y) * pr.ma));
+  const double t84 = 0.08333333333333333 * (pr.la_sq * (omegad_a3_z_by_alpha_z * pr.ma));
+  const double T_p1_by_alpha_z = t44 * pr.Irot;
+  const double qd_a1 = omega_a1_z - omega_p1_z;
+  const double t85 = qd_a1 * pr.fe;
+  const double T_p2 = Gamma_p2_tau - (pr.fc * kd_sign(omega_p2_z) + omegad_p2_z * pr.Irot + omega_p2_z * pr.fv);
+  const double T_p2_by_alpha_z = t45 * pr.Irot;
+  const double qd_a2 = omega_a2_z - omega_p2_z;
+  const double t86 = pr.fe * qd_a2;
+  const double T_p3 = Gamma_p3_tau - (omegad_p3_z * pr.Irot + omega_p3_z * pr.fv + pr.fc * kd_sign(omega_p3_z));
+  const double T_p3_by_alpha_z = t46 * pr.Irot;
+  const double qd_a3 = omega_a3_z - omega_p3_z;
+  const double t87 = pr.fe * qd_a3;
+  const double qd_tip_leg1 = omega_z - omega_a1_z;
+  const double t88 = qd_tip_leg1 * pr.ft;
+  const double qd_tip_leg2 = omega_z - omega_a2_z;
+  const double t89 = pr.ft * qd_tip_leg2;
+  const double qd_tip_leg3 = omega_z - omega_a3_z;
+  const double t90 = pr.ft * qd_tip_leg3;
+  const double tau_platform_z = m_ext_z - (t89 + (t88 + t90));
+  const double tau_joint_p1_z = t85 - (omegad_p1_z * pr.Irot + kd_sign(omega_p1_z) * pr.fc - Gamma_p1_tau + omega_p1_z * pr.fv);
+  const double tau_joint_a1_z = t88 - t85;
+  const double tau_joint_p2_z = T_p2 + t86;
+  const double tau_joint_a2_z = t89 - t86;
+  const double tau_joint_p3_z = T_p3 + t87;
+  const double tau_joint_a3_z = t90 - t87;
+  // --- dynamic coordinates and constraints, M xdd + b(Gamma) = 0 (eq. 52-58) ---
+  const double F_q_p1_by_alpha_z = tau_p1_z_by_alpha_z + (T_p1_by_alpha_z + (0.5 * (x_p1_x * (pr.lp * f_p1_y_by_alpha_z - t66 * pr.twice_lp)) + 0.5 * (x_p1_y * (t62 * pr.twice_lp + pr.lp * (acc_S_p1_x_by_alpha_z * pr.mp)))));
+  const double tau_total_a1_z = tau_a1_z + tau_joint_a1_z;
+  const double t91 = t59 * pr.half_la + x_a1_y * tau_total_a1_z;
+  const double t92 = t60 * pr.half_la + x_a1_y * tau_a1_z_by_a_x;
+  const double t93 = t61 * pr.half_la + x_a1_y * tau_a1_z_by_a_y;
+  const double F_x_a1_x_by_alpha_z = x_a1_y * t67 - t62 * pr.half_la;
+  const double F_x_a1_y = x_a1_x * tau_total_a1_z - t63 * pr.half_la;
+  const double F_x_a1_y_by_a_x = x_a1_x * tau_a1_z_by_a_x - t64 * pr.half_la;
+  const double F_x_a1_y_by_a_y = x_a1_x * tau_a1_z_by_a_y - t65 * pr.half_la;
+  const double t94 = t66 * pr.half_la + x_a1_x * t67;
+  const double t95 = (omegad_p1_z * pr.mp * pr.lp_sq * 0.08333333333333333 + (0.5 * (x_p1_y * (pr.lp * f_p1_x - t59 * pr.twice_lp)) + 0.5 * (x_p1_x * (t63 * pr.twice_lp + pr.lp * (acc_S_p1_y * pr.mp))) - tau_joint_p1_z) + pr.inv_d_a1 * (x_p1_x * (pr.lp * F_x_a1_y) + x_p1_y * (pr.lp * t91))) / kappa_leg1;
+  const double t96 = (0.08333333333333333 * (pr.lp_sq * (omegad_p1_z_by_a_x * pr.mp)) + (omegad_p1_z_by_a_x * pr.Irot + 0.5 * (x_p1_y * (pr.lp * f_p1_x_by_a_x - t60 * pr.twice_lp))) + 0.5 * (x_p1_x * (pr.lp * (acc_S_p1_y_by_a_x * pr.mp) + t64 * pr.twice_lp)) + pr.inv_d_a1 * (t8 * t92 + x_p1_x * (pr.lp * F_x_a1_y_by_a_x))) / kappa_leg1;
+  const double t97 = (0.08333333333333333 * (pr.lp_sq * (omegad_p1_z_by_a_y * pr.mp)) + (omegad_p1_z_by_a_y * pr.Irot + 0.5 * (x_p1_y * (pr.lp * f_p1_x_by_a_y - t61 * pr.twice_lp))) + 0.5 * (x_p1_x * (pr.lp * (acc_S_p1_y_by_a_y * pr.mp) + t65 * pr.twice_lp)) + pr.inv_d_a1 * (x_p1_x * (pr.lp * F_x_a1_y_by_a_y) + t8 * t93)) / kappa_leg1;
+  const double mu_leg1_by_alpha_z = (F_q_p1_by_alpha_z + pr.inv_d_a1 * (t8 * F_x_a1_x_by_alpha_z + t7 * t94)) / kappa_leg1;
+  const double t98 = pr.inv_d_a1 * t91 + x_a1_x * t95;
+  const double t99 = x_a1_x * t96 + pr.inv_d_a1 * t92;
+  const double t100 = pr.inv_d_a1 * t93 + x_a1_x * t97;
+  const double w_leg1_x_by_alpha_z = pr.inv_d_a1 * F_x_a1_x_by_alpha_z + x_a1_x * mu_leg1_by_alpha_z;
+  const double w_leg1_y = pr.inv_d_a1 * F_x_a1_y - x_a1_y * t95;
+  const double w_leg1_y_by_a_x = pr.inv_d_a1 * F_x_a1_y_by_a_x - x_a1_y * t96;
+  const double w_leg1_y_by_a_y = pr.inv_d_a1 * F_x_a1_y_by_a_y - x_a1_y * t97;
+  const double w_leg1_y_by_alpha_z = x_a1_y * mu_leg1_by_alpha_z - pr.inv_d_a1 * t94;
+  const double F_q_p2_by_alpha_z = T_p2_by_alpha_z + (tau_p2_z_by_alpha_z + (0.5 * (x_p2_x * (f_a2_y_by_alpha_z * pr.twice_lp + pr.lp * f_p2_y_by_alpha_z)) + 0.5 * (x_p2_y * (t71 * pr.twice_lp + pr.lp * (acc_S_p2_x_by_alpha_z * pr.mp)))));
+  const double F_xf_a2_y_by_alpha_z = f_a2_y_by_alpha_z * pr.half_la;
+  const double tau_total_a2_z = tau_joint_a2_z - 0.08333333333333333 * (pr.la_sq * (omegad_a2_z * pr.ma));
+  const double t101 = t68 * pr.half_la + x_a2_y * tau_total_a2_z;
+  const double t102 = t69 * pr.half_la + x_a2_y * tau_a2_z_by_a_x;
+  const double t103 = t70 * pr.half_la + x_a2_y * tau_a2_z_by_a_y;
+  const double F_x_a2_x_by_alpha_z = x_a2_y * t75 - t71 * pr.half_la;
+  const double F_x_a2_y = x_a2_x * tau_total_a2_z - t72 * pr.half_la;
+  const double F_x_a2_y_by_a_x = x_a2_x * tau_a2_z_by_a_x - t73 * pr.half_la;
+  const double F_x_a2_y_by_a_y = x_a2_x * tau_a2_z_by_a_y - t74 * pr.half_la;
+  const double F_x_a2_y_by_alpha_z = F_xf_a2_y_by_alpha_z - x_a2_x * t75;
+  const double t104 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z * pr.mp)) + (0.5 * (x_p2_y * (pr.lp * f_p2_x - t68 * pr.twice_lp)) - tau_joint_p2_z + 0.5 * (x_p2_x * (t72 * pr.twice_lp + pr.lp * (acc_S_p2_y * pr.mp)))) + pr.inv_d_a1 * (x_p2_y * (pr.lp * t101) + x_p2_x * (pr.lp * F_x_a2_y))) / kappa_leg2;
+  const double t105 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z_by_a_x * pr.mp)) + (omegad_p2_z_by_a_x * pr.Irot + 0.5 * (x_p2_y * (pr.lp * f_p2_x_by_a_x - t69 * pr.twice_lp))) + 0.5 * (x_p2_x * (pr.lp * (acc_S_p2_y_by_a_x * pr.mp) + t73 * pr.twice_lp)) + pr.inv_d_a1 * (t21 * F_x_a2_y_by_a_x + x_p2_y * (pr.lp * t102))) / kappa_leg2;
+  const double t106 = (0.08333333333333333 * (pr.lp_sq * (omegad_p2_z_by_a_y * pr.mp)) + (omegad_p2_z_by_a_y * pr.Irot + 0.5 * (x_p2_y * (pr.lp * f_p2_x_by_a_y - t70 * pr.twice_lp)) + 0.5 * (x_p2_x * (pr.lp * (acc_S_p2_y_by_a_y * pr.mp) + t74 * pr.twice_lp))) + pr.inv_d_a1 * (x_p2_y * (pr.lp * t103) + t21 * F_x_a2_y_by_a_y)) / kappa_leg2;
+  const double mu_leg2_by_alpha_z = (F_q_p2_by_alpha_z + pr.inv_d_a1 * (t22 * F_x_a2_x_by_alpha_z - t21 * F_x_a2_y_by_alpha_z)) / kappa_leg2;
+  const double t107 = pr.inv_d_a1 * t101 + x_a2_x * t104;
+  const double t108 = pr.inv_d_a1 * t102 + x_a2_x * t105;
+  const double t109 = pr.inv_d_a1 * t103 + x_a2_x * t106;
+  const double w_leg2_x_by_alpha_z = x_a2_x * mu_leg2_by_alpha_z + pr.inv_d_a1 * F_x_a2_x_by_alpha_z;
+  const double w_leg2_y = pr.inv_d_a1 * F_x_a2_y - x_a2_y * t104;
+  const double w_leg2_y_by_a_x = pr.inv_d_a1 * F_x_a2_y_by_a_x - x_a2_y * t105;
+  const double w_leg2_y_by_a_y = pr.inv_d_a1 * F_x_a2_y_by_a_y - x_a2_y * t106;
+  const double w_leg2_y_by_alpha_z = pr.inv_d_a1 * F_x_a2_y_by_alpha_z + x_a2_y * mu_leg2_by_alpha_z;
+  const double F_q_p3_by_alpha_z = T_p3_by_alpha_z + (tau_p3_z_by_alpha_z + 0.5 * (x_p3_y * (pr.lp * (acc_S_p3_x_by_alpha_z * pr.mp) + t79 * pr.twice_lp))) + 0.5 * (x_p3_x * (pr.lp * f_p3_y_by_alpha_z - t83 * pr.twice_lp));
+  const double tau_total_a3_z = tau_joint_a3_z - 0.08333333333333333 * (pr.la_sq * (omegad_a3_z * pr.ma));
+  const double t110 = t76 * pr.half_la + x_a3_y * tau_total_a3_z;
+  const double t111 = t77 * pr.half_la + x_a3_y * tau_a3_z_by_a_x;
+  const double t112 = t78 * pr.half_la + x_a3_y * tau_a3_z_by_a_y;
+  const double F_x_a3_x_by_alpha_z = x_a3_y * t84 - t79 * pr.half_la;
+  const double F_x_a3_y = x_a3_x * tau_total_a3_z - t80 * pr.half_la;
+  const double F_x_a3_y_by_a_x = x_a3_x * tau_a3_z_by_a_x - t81 * pr.half_la;
+  const double F_x_a3_y_by_a_y = x_a3_x * tau_a3_z_by_a_y - t82 * pr.half_la;
+  const double t113 = t83 * pr.half_la + x_a3_x * t84;
+  const double t114 = (0.08333333333333333 * (pr.lp_sq * (omegad_p3_z * pr.mp)) + (0.5 * (x_p3_y * (pr.lp * f_p3_x - t76 * pr.twice_lp)) + 0.5 * (x_p3_x * (pr.lp * (acc_S_p3_y * pr.mp) + t80 * pr.twice_lp)) - tau_joint_p3_z) + pr.inv_d_a1 * (x_p3_x * (pr.lp * F_x_a3_y) + x_p3_y * (pr.lp * t110))) / kappa_leg3;
+  const double t115 = (0.08333333333333333 * (pr.lp_sq * (omegad_p3_z_by_a_x * pr.mp)) + (omegad_p3_z_by_a_x * pr.Irot + (0.5 * (x_p3_y * (pr.lp * f_p3_x_by_a_x - t77 * pr.twice_lp)) + 0.5 * (x_p3_x * (t81 * pr.twice_lp + pr.lp * (acc_S_p3_y_by_a_x * pr.mp))))) + pr.inv_d_a1 * (x_p3_x * (pr.lp * F_x_a3_y_by_a_x) + x_p3_y * (pr.lp * t111))) / kappa_leg3;
+  const double t116 = (0.08333333333333333 * (pr.lp_sq * (omegad_p3_z_by_a_y * pr.mp)) + (omegad_p3_z_by_a_y * pr.Irot + (0.5 * (x_p3_x * (pr.lp * (acc_S_p3_y_by_a_y * pr.mp) + t82 * pr.twice_lp)) + 0.5 * (x_p3_y * (pr.lp * f_p3_x_by_a_y - t78 * pr.twice_lp)))) + pr.inv_d_a1 * (x_p3_x * (pr.lp * F_x_a3_y_by_a_y) + x_p3_y * (pr.lp * t112))) / kappa_leg3;
+  const double mu_leg3_by_alpha_z = (F_q_p3_by_alpha_z + pr.inv_d_a1 * (x_p3_x * (pr.lp * t113) + t34 * F_x_a3_x_by_alpha_z)) / kappa_leg3;
+  const double t117 = x_a3_x * t114 + pr.inv_d_a1 * t110;
+  const double t118 = pr.inv_d_a1 * t111 + x_a3_x * t115;
+  const double t119 = x_a3_x * t116 + pr.inv_d_a1 * t112;
+  const double w_leg3_x_by_alpha_z = pr.inv_d_a1 * F_x_a3_x_by_alpha_z + x_a3_x * mu_leg3_by_alpha_z;
+  const double w_leg3_y = pr.inv_d_a1 * F_x_a3_y - x_a3_y * t114;
+  const double w_leg3_y_by_a_x = pr.inv_d_a1 * F_x_a3_y_by_a_x - x_a3_y * t115;
+  const double w_leg3_y_by_a_y = pr.inv_d_a1 * F_x_a3_y_by_a_y - x_a3_y * t116;
+  const double w_leg3_y_by_alpha_z = x_a3_y * mu_leg3_by_alpha_z - pr.inv_d_a1 * t113;
+  const double b_fx = f_ext_x - t107 - t117 - t98;
+  const double t120 = t99 + (t108 + (pr.mP + t118));
+  const double t121 = t100 + (t109 + t119);
+  const double M_fx_alpha_z = w_leg2_x_by_alpha_z + (w_leg1_x_by_alpha_z + w_leg3_x_by_alpha_z);
+  const double b_fy = w_leg1_y + (w_leg3_y + (w_leg2_y + f_ext_y));
+  const double M_fy_a_x = w_leg3_y_by_a_x + (w_leg1_y_by_a_x + w_leg2_y_by_a_x);
+  const double M_fy_a_y = w_leg3_y_by_a_y + (w_leg1_y_by_a_y + (w_leg2_y_by_a_y - pr.mP));
+  const double M_fy_alpha_z = w_leg3_y_by_alpha_z + (w_leg1_y_by_alpha_z + w_leg2_y_by_alpha_z);
+  const double b_tz = 0.05 * (R_01 * w_leg1_y) - (t5 * t107 - (tau_platform_z + 0.05 * (R_11 * t98) + r_leg3_x * w_leg3_y + r_leg3_y * t117) + t2 * w_leg2_y);
+  const double M_tz_a_x = 0.05 * (R_01 * w_leg1_y_by_a_x) - (t2 * w_leg2_y_by_a_x + t5 * t108) + r_leg3_y * t118 + 0.05 * (R_11 * t99) + r_leg3_x * w_leg3_y_by_a_x;
+  const double M_tz_a_y = r_leg3_x * w_leg3_y_by_a_y - t5 * t109 - t2 * w_leg2_y_by_a_y + r_leg3_y * t119 + 0.05 * (R_01 * w_leg1_y_by_a_y) + 0.05 * (R_11 * t100);
+  const double M_tz_alpha_z = r_leg3_x * w_leg3_y_by_alpha_z - pr.IP + t5 * w_leg2_x_by_alpha_z - r_leg3_y * w_leg3_x_by_alpha_z - t2 * w_leg2_y_by_alpha_z + 0.05 * (R_01 * w_leg1_y_by_alpha_z) - 0.05 * (R_11 * w_leg1_x_by_alpha_z);
+  // --- solve xdd = -M^-1 b ---
+  const double norm2_M_a_x = M_fy_a_x * M_fy_a_x + t120 * t120 + M_tz_a_x * M_tz_a_x;
+  const double norm2_M_a_y = M_tz_a_y * M_tz_a_y + M_fy_a_y * M_fy_a_y + t121 * t121;
+  const double norm2_M_alpha_z = M_fy_alpha_z * M_fy_alpha_z + M_tz_alpha_z * M_tz_alpha_z + M_fx_alpha_z * M_fx_alpha_z;
+  const double t122 = M_fy_a_y * M_tz_a_x - M_fy_a_x * M_tz_a_y;
+  const double t123 = M_fy_a_x * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_x;
+  const double t124 = M_fy_a_y * M_tz_alpha_z - M_fy_alpha_z * M_tz_a_y;
+  const double t125 = M_fx_alpha_z * t122 - t121 * t123 + t120 * t124;
+  if (!(t125 * t125 >= (2.2250738585072014e-308 + 1e-18 * (norm2_M_a_x * (norm2_M_a_y * norm2_M_alpha_z))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t126 = 1.0 / t125;
+  const double t127 = b_fy * M_tz_a_y - M_fy_a_y * b_tz;
+  const double t128 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
+  const double xdd_a_x = t126 * (M_fx_alpha_z * t127 + b_fx * t124 - t121 * t128);
+  const double t129 = b_fy * M_tz_a_x - M_fy_a_x * b_tz;
+  const double xdd_a_y = -(t126 * (b_fx * t123 - t120 * t128 + M_fx_alpha_z * t129));
+  const double xdd_alpha_z = t126 * (t120 * t127 - t121 * t129 - b_fx * t122);
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_a_x + xdd_a_y + (xdd_alpha_z + pr.param_sum_idm);
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
+  // --- outputs ---
+  xdd[0] = xdd_a_x;  // platform a_x
+  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[2] = 0.0;  // platform a_z
+  xdd[3] = 0.0;  // platform alpha_x
+  xdd[4] = 0.0;  // platform alpha_y
+  xdd[5] = xdd_alpha_z;  // platform alpha_z
+  return Status::ok;
+}
+
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept {
+  // --- inputs ---
+  const double x_p1_x = s[0];
+  const double x_p1_y = s[1];
+  const double x_a1_x = s[3];
+  const double x_a1_y = s[4];
+  const double x_p2_x = s[6];
+  const double x_p2_y = s[7];
+  const double x_a2_x = s[9];
+  const double x_a2_y = s[10];
+  const double x_p3_x = s[12];
+  const double x_p3_y = s[13];
+  const double x_a3_x = s[15];
+  const double x_a3_y = s[16];
+  const double R_00 = s[21];
+  const double R_01 = s[22];
+  const double R_10 = s[24];
+  const double R_11 = s[25];
+  const double xd_p1_x = sd[0];
+  const double xd_p1_y = sd[1];
+  const double xd_a1_x = sd[3];
+  const double xd_a1_y = sd[4];
+  const double xd_p2_x = sd[6];
+  const double xd_p2_y = sd[7];
+  const double xd_a2_x = sd[9];
+  const double xd_a2_y = sd[10];
+  const double xd_p3_x = sd[12];
+  const double xd_p3_y = sd[13];
+  const double xd_a3_x = sd[15];
+  const double xd_a3_y = sd[16];
+  const double omega_z = sd[23];
+  const double a_x = xdd[0];
+  const double a_y = xdd[1];
+  const double alpha_z = xdd[5];
+  // a failing check tests every input first: a NaN or an infinity reads invalid_input
+  const auto inputs_finite = [&]() noexcept {
+    const double input_sum = x_p1_x + x_p1_y + x_a1_x + (x_a1_y + x_p2_x) + (x_p2_y + x_a2_x + (x_a2_y +
+        x_p3_x)) + (x_p3_y + x_a3_x + (x_a3_y + R_00) + (R_01 + R_10 + (R_11 + xd_p1_x))) + (xd_p1_y +
+        xd_a1_x + (xd_a1_y + xd_p2_x) + (xd_p2_y + xd_a2_x + (xd_a2_y + xd_p3_x)) + (xd_p3_y + xd_a3_x +
+        (xd_a3_y + omega_z) + (a_x + a_y + (alpha_z + pr.param_sum_accelerations))));
+    return input_sum - input_sum == 0.0;
+  };
+  // --- kinematics: element velocities (eq. 11-15) ---
+  const double t0 = R_00 * 0.0433012701892219;
+  const double t1 = R_01 * 0.025;
+  const double t2 = t0 + t1;
+  const double t3 = 0.0433012701892219 * R_10;
+  const double t4 = 0.025 * R_11;
+  const double t5 = t3 + t4;
+  const double r_leg3_x = t0 - t1;
+  const double r_leg3_y = t3 - t4;
+  // --- motion constraints by projection on x_n (eq. 37-46) ---
+  const double kappa_hat_leg1 = x_p1_x * x_a1_y - x_p1_y * x_a1_x;
+  const double kappa_leg1 = kappa_hat_leg1 * pr.lp;
+  if (!(kappa_hat_leg1 * kappa_hat_leg1 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg1: |x_a1 . y_p1| < 1e-9
+  const double kappa_hat_leg2 = x_p2_x * x_a2_y - x_p2_y * x_a2_x;
+  const double kappa_leg2 = pr.lp * kappa_hat_leg2;
+  if (!(kappa_hat_leg2 * kappa_hat_leg2 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg2: |x_a2 . y_p2| < 1e-9
+  const double kappa_hat_leg3 = x_p3_x * x_a3_y - x_p3_y * x_a3_x;
+  const double kappa_leg3 = pr.lp * kappa_hat_leg3;
+  if (!(kappa_hat_leg3 * kappa_hat_leg3 >= 1e-18)) return kd_fail(sdd, n_rate, inputs_finite() ? Status::leg_singular : Status::invalid_input);  // leg leg3: |x_a3 . y_p3| < 1e-9
+  // --- second-order kinematics: element accelerations from xdd (eq. 33 projected on x_n), then omega_dot and the centres of mass (eq. 13, 27-33) ---
+  const double t6 = omega_z * omega_z;
+  const double acc_tip_leg1_x = a_x - (R_11 * alpha_z * 0.05 + 0.05 * (R_01 * t6));
+  const double acc_tip_leg1_y = a_y + 0.05 * (R_01 * alpha_z) - 0.05 * (R_11 * t6);
+  const double xd2_p1 = xd_p1_y * xd_p1_y + xd_p1_x * xd_p1_x;
+  const double a_rel_leg1_x = acc_tip_leg1_x + xd2_p1 * (x_p1_x * pr.lp);
+  const double a_rel_leg1_y = acc_tip_leg1_y + xd2_p1 * (x_p1_y * pr.lp);
+  const double xd2_a1 = xd_a1_x * xd_a1_x + xd_a1_y * xd_a1_y;
+  const double inv_kappa_leg1 = 1.0 / kappa_leg1;
+  const double udd_leg1 = inv_kappa_leg1 * (x_a1_y * a_rel_leg1_y + xd2_a1 * pr.la + x_a1_x * a_rel_leg1_x);
+  const double t7 = pr.lp * udd_leg1;
+  const double xdd_a1_x = pr.inv_d_a1 * (a_rel_leg1_x + x_p1_y * t7);
+  const double xdd_a1_y = -(pr.inv_d_a1 * (x_p1_x * t7 - a_rel_leg1_y));
+  const double xdd_p1_x = -(x_p1_y * udd_leg1 + x_p1_x * xd2_p1);
+  const double xdd_p1_y = x_p1_x * udd_leg1 - x_p1_y * xd2_p1;
+  const double acc_tip_leg2_x = a_x + t5 * alpha_z + t2 * t6;
+  const double acc_tip_leg2_y = a_y + t5 * t6 - t2 * alpha_z;
+  const double xd2_p2 = xd_p2_x * xd_p2_x + xd_p2_y * xd_p2_y;
+  const double a_rel_leg2_x = acc_tip_leg2_x + xd2_p2 * (x_p2_x * pr.lp);
+  const double a_rel_leg2_y = acc_tip_leg2_y + xd2_p2 * (x_p2_y * pr.lp);
+  const double xd2_a2 = xd_a2_x * xd_a2_x + xd_a2_y * xd_a2_y;
+  const double inv_kappa_leg2 = 1.0 / kappa_leg2;
+  const double udd_leg2 = inv_kappa_leg2 * (x_a2_x * a_rel_leg2_x + x_a2_y * a_rel_leg2_y + pr.la * xd2_a2);
+  const double t8 = pr.lp * udd_leg2;
+  const double xdd_a2_x = pr.inv_d_a1 * (a_rel_leg2_x + x_p2_y * t8);
+  const double xdd_a2_y = pr.inv_d_a1 * (a_rel_leg2_y - x_p2_x * t8);
+  const double xdd_p2_x = -(x_p2_y * udd_leg2 + x_p2_x * xd2_p2);
+  const double xdd_p2_y = x_p2_x * udd_leg2 - x_p2_y * xd2_p2;
+  const double acc_tip_leg3_y = a_y + (r_leg3_x * alpha_z - r_leg3_y * t6);
+  const double xd2_p3 = xd_p3_y * xd_p3_y + xd_p3_x * xd_p3_x;
+  const double t9 = x_p3_x * pr.lp;
+  const double a_rel_leg3_x = xd2_p3 * t9 - (r_leg3_y * alpha_z - a_x + r_leg3_x * t6);
+  const double t10 = x_p3_y * pr.lp;
+  const double a_rel_leg3_y = acc_tip_leg3_y + xd2_p3 * t10;
+  const double xd2_a3 = xd_a3_x * xd_a3_x + xd_a3_y * xd_a3_y;
+  const double inv_kappa_leg3 = 1.0 / kappa_leg3;
+  const double udd_leg3 = inv_kappa_leg3 * (pr.la * xd2_a3 + x_a3_y * a_rel_leg3_y + x_a3_x * a_rel_leg3_x);
+  const double xdd_a3_x = pr.inv_d_a1 * (a_rel_leg3_x + t10 * udd_leg3);
+  const double xdd_a3_y = pr.inv_d_a1 * (a_rel_leg3_y - t9 * udd_leg3);
+  const double xdd_p3_x = -(x_p3_y * udd_leg3 + x_p3_x * xd2_p3);
+  const double xdd_p3_y = x_p3_x * udd_leg3 - x_p3_y * xd2_p3;
+  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
+  const double result_sum = xdd_p1_x + xdd_p1_y + (xdd_a1_x + xdd_a1_y) + (xdd_p2_x + xdd_p2_y + (xdd_a2_x +
+      xdd_a2_y)) + (xdd_p3_x + xdd_p3_y + (xdd_a3_x + xdd_a3_y) + (a_x + a_y + (alpha_z +
+      pr.param_sum_accelerations)));
+  if (!(result_sum - result_sum == 0.0)) return kd_fail(sdd, n_rate, Status::invalid_input);
+  // --- outputs ---
+  sdd[0] = xdd_p1_x;  // p1.x_ddot[0]
+  sdd[1] = xdd_p1_y;  // p1.x_ddot[1]
+  sdd[2] = 0.0;  // p1.x_ddot[2]
+  sdd[3] = xdd_a1_x;  // a1.x_ddot[0]
+  sdd[4] = xdd_a1_y;  // a1.x_ddot[1]
+  sdd[5] = 0.0;  // a1.x_ddot[2]
+  sdd[6] = xdd_p2_x;  // p2.x_ddot[0]
+  sdd[7] = xdd_p2_y;  // p2.x_ddot[1]
+  sdd[8] = 0.0;  // p2.x_ddot[2]
+  sdd[9] = xdd_a2_x;  // a2.x_ddot[0]
+  sdd[10] = xdd_a2_y;  // a2.x_ddot[1]
+  sdd[11] = 0.0;  // a2.x_ddot[2]
+  sdd[12] = xdd_p3_x;  // p3.x_ddot[0]
+  sdd[13] = xdd_p3_y;  // p3.x_ddot[1]
+  sdd[14] = 0.0;  // p3.x_ddot[2]
+  sdd[15] = xdd_a3_x;  // a3.x_ddot[0]
+  sdd[16] = xdd_a3_y;  // a3.x_ddot[1]
+  sdd[17] = 0.0;  // a3.x_ddot[2]
+  sdd[18] = a_x;  // platform.a[0]
+  sdd[19] = a_y;  // platform.a[1]
+  sdd[20] = 0.0;  // platform.a[2]
+  sdd[21] = 0.0;  // platform.alpha[0]
+  sdd[22] = 0.0;  // platform.alpha[1]
+  sdd[23] = alpha_z;  // platform.alpha[2]
+  return Status::ok;
+}
+
 }  // namespace kedyn::rrr3
 
 extern "C" int kedyn_rrr3_idm(const double* s, const double* sd, const double* sdd, const double* params,
@@ -4740,6 +5497,7 @@ extern "C" void kedyn_rrr3_prepare(const double* params, double* prepared) noexc
   prepared[17] = pr.lp_inv_d_a1;
   prepared[18] = pr.ma_la_sq;
   prepared[19] = pr.mp_lp_sq;
+  prepared[20] = pr.param_sum_accelerations;
 }
 
 extern "C" int kedyn_rrr3_idm_prepared(const double* s, const double* sd, const double* sdd,
@@ -4752,5 +5510,25 @@ extern "C" int kedyn_rrr3_fdm_prepared(const double* s, const double* sd, const 
                                        const double* prepared, double* xdd) noexcept {
   const kedyn::rrr3::Prepared pr = kedyn::rrr3::kd_prepared(prepared);
   return static_cast<int>(kedyn::rrr3::fdm(s, sd, gamma, pr, xdd));
+}
+
+extern "C" int kedyn_rrr3_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                              const double* prepared, const double* wrench,
+                                              double* gamma) noexcept {
+  const kedyn::rrr3::Prepared pr = kedyn::rrr3::kd_prepared(prepared);
+  return static_cast<int>(kedyn::rrr3::idm_wrench(s, sd, sdd, pr, wrench, gamma));
+}
+
+extern "C" int kedyn_rrr3_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                              const double* prepared, const double* wrench,
+                                              double* xdd) noexcept {
+  const kedyn::rrr3::Prepared pr = kedyn::rrr3::kd_prepared(prepared);
+  return static_cast<int>(kedyn::rrr3::fdm_wrench(s, sd, gamma, pr, wrench, xdd));
+}
+
+extern "C" int kedyn_rrr3_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                                 const double* prepared, double* sdd) noexcept {
+  const kedyn::rrr3::Prepared pr = kedyn::rrr3::kd_prepared(prepared);
+  return static_cast<int>(kedyn::rrr3::accelerations(s, sd, xdd, pr, sdd));
 }
 

@@ -29,7 +29,7 @@
 #define KEDYN_RRR3_N_POSE 12
 #define KEDYN_RRR3_N_TWIST 6
 #define KEDYN_RRR3_N_JOINTS 3
-#define KEDYN_RRR3_N_PREPARED 20
+#define KEDYN_RRR3_N_PREPARED 21
 #define KEDYN_RRR3_N_DYNAMIC 82
 #define KEDYN_RRR3_N_BASE 25
 
@@ -90,6 +90,14 @@ int kedyn_rrr3_idm_prepared(const double* s, const double* sd, const double* sdd
                             double* gamma) KEDYN_RRR3_NOEXCEPT;
 int kedyn_rrr3_fdm_prepared(const double* s, const double* sd, const double* gamma, const double* prepared,
                             double* xdd) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_idm_wrench_prepared(const double* s, const double* sd, const double* sdd,
+                                   const double* prepared, const double* wrench,
+                                   double* gamma) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_fdm_wrench_prepared(const double* s, const double* sd, const double* gamma,
+                                   const double* prepared, const double* wrench,
+                                   double* xdd) KEDYN_RRR3_NOEXCEPT;
+int kedyn_rrr3_accelerations_prepared(const double* s, const double* sd, const double* xdd,
+                                      const double* prepared, double* sdd) KEDYN_RRR3_NOEXCEPT;
 
 #ifdef __cplusplus
 }

@@ -357,8 +357,9 @@ struct Prepared {
   double lp_inv_d_a1 = NAN;
   double ma_la_sq = NAN;
   double mp_lp_sq = NAN;
+  double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 20;
+inline constexpr int n_prepared = 21;
 
 Prepared prepare(const Params& p) noexcept;
 
@@ -367,5 +368,17 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
 
 // fdm with prepared parameters.
 Status fdm(const double* s, const double* sd, const double* gamma, const Prepared& pr, double* xdd) noexcept;
+
+// idm_wrench with prepared parameters.
+Status idm_wrench(const double* s, const double* sd, const double* sdd, const Prepared& pr,
+                  const double* wrench, double* gamma) noexcept;
+
+// fdm_wrench with prepared parameters.
+Status fdm_wrench(const double* s, const double* sd, const double* gamma, const Prepared& pr,
+                  const double* wrench, double* xdd) noexcept;
+
+// accelerations with prepared parameters.
+Status accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,
+                     double* sdd) noexcept;
 
 }  // namespace kedyn::rrr3

@@ -33,6 +33,7 @@ add_library(kedyn_generator STATIC
   numeric/base_parameters.cpp
   numeric/from_joints_twin.cpp
   opt/dead_code.cpp
+  opt/reassociate.cpp
   opt/static_pivot_lu.cpp
   opt/hoist_parameters.cpp
   opt/select_columns.cpp

@@ -8,6 +8,7 @@
 #include "model/error.hpp"
 #include "opt/dead_code.hpp"
 #include "opt/hoist_parameters.hpp"
+#include "opt/reassociate.hpp"
 #include "opt/select_columns.hpp"
 #include "opt/static_pivot_lu.hpp"
 #include "report/report.hpp"
@@ -17,11 +18,23 @@ namespace kedyn {
 
 namespace {
 
-// Dead-code elimination, the LU's fast path, and a finite check of every constant.
-Slp optimise(const Derivation& d, Slp p) {
+// The functions with a prepared overload (parameter-only values are free there).
+constexpr const char* prepared_functions[] = {"idm", "fdm", "idm_wrench", "fdm_wrench", "accelerations"};
+bool has_prepared_overload(const KernelFunctionSpec& spec) {
+  return std::find(std::begin(prepared_functions), std::end(prepared_functions), spec.name) !=
+         std::end(prepared_functions);
+}
+
+// Dead-code elimination, reassociation (with CSE on), the LU's fast path,
+// and a finite check of every constant.
+Slp optimise(const Derivation& d, Slp p, bool reassociation, bool parameters_free) {
   const Model& model = d.model;
-  p = eliminate_dead_code(p);
-  if (p.lu.n > 0) p = eliminate_dead_code(add_static_pivot_lu(p, home_pivot_order(d, p), platform_singular_threshold));
+  auto tidy = [&](Slp q) {
+    q = eliminate_dead_code(q);
+    return reassociation ? eliminate_dead_code(reassociate(q, d.layout, parameters_free)) : q;
+  };
+  p = tidy(std::move(p));
+  if (p.lu.n > 0) p = tidy(add_static_pivot_lu(p, home_pivot_order(d, p), platform_singular_threshold));
   for (const Node& n : p.nodes)
     if (n.op == Op::constant && !std::isfinite(n.value))
       throw RobotFileError(model.file, model.robot_pos, "a constant of the model overflows a double");
@@ -109,7 +122,8 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
       g.functions.push_back(std::move(f));
       continue;
     }
-    Slp program = optimise(*d, spec.residuals ? lower_state_residuals(*d, lower_options) : lower(*d, lower_options));
+    Slp program = optimise(*d, spec.residuals ? lower_state_residuals(*d, lower_options) : lower(*d, lower_options),
+                           options.cse, !options.bake && has_prepared_overload(spec));
     // A NaN or an infinity among the inputs never leaves a function that has a status to say so
     // (internal steps: their caller checks its inputs).
     program.finite_inputs = spec.returns_status && !spec.internal;
@@ -125,7 +139,7 @@ Generated generate(const Model& model, const GenerateOptions& options, const std
   // largest functions for nothing.)
   if (!options.bake) {
     std::vector<size_t> prepared;
-    for (const char* name : {"idm", "fdm", "idm_wrench", "fdm_wrench", "accelerations"})
+    for (const char* name : prepared_functions)
       for (size_t i = 0; i < g.functions.size(); ++i)
         if (g.functions[i].spec->name == name) prepared.push_back(i);
     g.prepared = hoist_parameters(g.derivation->layout, g.functions, prepared);

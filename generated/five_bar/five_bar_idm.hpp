@@ -276,24 +276,23 @@ struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
   double la = NAN;
-  double half_la = NAN;
-  double mp = NAN;
   double g0 = NAN;
-  double lp_sq = NAN;
   double ma = NAN;
-  double la_sq = NAN;
-  double Irot = NAN;
+  double half_la = NAN;
   double fc = NAN;
   double fv = NAN;
   double fp = NAN;
   double mE = NAN;
-  double twice_lp = NAN;
+  double ma_la_sq_over_12 = NAN;
   double inv_d_a1 = NAN;
+  double Irot_plus_mp_lp_sq_over_12 = NAN;
+  double quarter_lp_mp = NAN;
+  double half_g0_lp_mp = NAN;
   double lp_inv_d_a1 = NAN;
   double g0_mE = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 19;
+inline constexpr int n_prepared = 18;
 
 Prepared prepare(const Params& p) noexcept;
 

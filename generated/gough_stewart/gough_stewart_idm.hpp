@@ -407,13 +407,9 @@ Status regressor_base(const double* s, const double* sd, const double* sdd, cons
 // C ABI: n_prepared doubles in member order.
 struct Prepared {
   double param_sum_idm = NAN;
-  double ccyl = NAN;
   double crod = NAN;
-  double mcyl = NAN;
   double g0 = NAN;
-  double Icyl = NAN;
   double mrod = NAN;
-  double Irod = NAN;
   double fu = NAN;
   double fv = NAN;
   double fc = NAN;
@@ -426,9 +422,12 @@ struct Prepared {
   double Izz = NAN;
   double Ixz = NAN;
   double Ixx = NAN;
+  double ccyl_ccyl_mcyl = NAN;
+  double mcyl_ccyl_g0 = NAN;
+  double Icyl_plus_Irod = NAN;
   double g0_mP = NAN;
 };
-inline constexpr int n_prepared = 21;
+inline constexpr int n_prepared = 20;
 
 Prepared prepare(const Params& p) noexcept;
 

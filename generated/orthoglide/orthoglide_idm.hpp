@@ -268,24 +268,26 @@ Status regressor_base(const double* s, const double* sd, const double* sdd, cons
 // C ABI: n_prepared doubles in member order.
 struct Prepared {
   double param_sum_idm = NAN;
-  double L = NAN;
-  double half_L = NAN;
   double mc = NAN;
   double g0 = NAN;
   double mb = NAN;
-  double L_sq = NAN;
+  double half_L = NAN;
   double fv = NAN;
   double mrot = NAN;
   double fc = NAN;
   double fu = NAN;
   double mP = NAN;
+  double mb_L_sq_over_12 = NAN;
   double inv_d_b1 = NAN;
-  double mb_L_sq = NAN;
+  double quarter_mb_L_sq = NAN;
+  double half_mb_L_g0 = NAN;
+  double mc_plus_mrot = NAN;
+  double L = NAN;
+  double L_sq_inv_d_b1_mb_over_12 = NAN;
   double g0_mP = NAN;
-  double half_L_acc_S_b1_y_by_a_y_mb = NAN;
-  double half_L_g0_mb = NAN;
+  double quarter_mb_inv_d_b1_L_sq = NAN;
 };
-inline constexpr int n_prepared = 17;
+inline constexpr int n_prepared = 19;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -339,27 +339,24 @@ Status regressor_base(const double* s, const double* sd, const double* sdd, cons
 struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
-  double half_la = NAN;
-  double mp = NAN;
-  double lp_sq = NAN;
   double ma = NAN;
-  double la_sq = NAN;
-  double Irot = NAN;
+  double half_la = NAN;
   double fc = NAN;
   double fv = NAN;
   double fe = NAN;
   double ft = NAN;
   double mP = NAN;
   double IP = NAN;
-  double twice_lp = NAN;
+  double ma_la_sq_over_12 = NAN;
   double inv_d_a1 = NAN;
-  double la = NAN;
+  double Irot_plus_mp_lp_sq_over_12 = NAN;
+  double quarter_lp_mp = NAN;
   double lp_inv_d_a1 = NAN;
-  double ma_la_sq = NAN;
-  double mp_lp_sq = NAN;
+  double la = NAN;
+  double inv_d_a1_over_20 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 21;
+inline constexpr int n_prepared = 18;
 
 Prepared prepare(const Params& p) noexcept;
 

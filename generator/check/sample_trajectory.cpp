@@ -222,6 +222,7 @@ TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n, dou
     traj.rotation_amplitude = m.has_tool() ? 0.5 : nacelle_turn_amplitude(m, traj.radius);
   }
   const size_t n_act = d.layout.actuators().size();
+  const FiniteCheck plan = plan_finite_check(idm);
   for (int i = 0; i <= n; ++i) {
     TrajectorySample smp;
     smp.t = traj.period * i / n;
@@ -231,7 +232,7 @@ TestTrajectory sample_trajectory(const Derivation& d, const Slp& idm, int n, dou
     if (!trajectory_state(d, traj, smp.t, in)) {
       smp.status = 3;
     } else {
-      const Interpretation r = interpret(idm, d.layout, in);
+      const Interpretation r = interpret(idm, d.layout, in, plan);
       smp.status = r.status;
       if (r.status == 0) {
         bool finite = r.gamma.size() == n_act;

@@ -108,6 +108,18 @@ struct DeriveOptions {
   bool operator==(const DeriveOptions& o) const { return wrench == o.wrench && regressor == o.regressor; }
 };
 
+// The idm's unknown in actuator k's place when k drives leg l's rate u: the
+// leg's force along x_n, mu_l = (F_u - g . F_x_n / d_n) / kappa_l (eq. 57),
+// and then Gamma_k = (kappa_l mu_l - n0) / c with n0 and c from
+// kappa_l mu_l = n0 + c Gamma_k. A's column is C_l^T x_n (no division by
+// kappa), b loses the leg's mu x_n, and the division by kappa is gone.
+struct LegForce {
+  size_t actuator = 0;
+  int leg = 0;
+  GiNaC::symbol mu;
+  ex kappa, n0, c;
+};
+
 struct Derivation {
   Derivation(const Model& m, Direction dir, DeriveOptions opt = {},
              std::shared_ptr<const DynamicParameters> dynamic = nullptr)
@@ -137,6 +149,10 @@ struct Derivation {
   // (regressor: n_actuators x n_dynamic); closed form unless lu_solve.
   std::vector<ex> solution;
   bool lu_solve = false;               // r = k > 3: -A^-1 b by the kernel's LU (A, b above)
+  // The unknowns' leg forces (idm, regressor), and with an LU the output
+  // lu_scale_i x_ij + lu_offset_ij (x = -A^-1 b; both empty: x itself).
+  std::vector<LegForce> leg_forces;
+  std::vector<ex> lu_scale, lu_offset;
   Vec3 n{0, 0, 0};                     // plane normal (planar robots)
 
   // check_state: residuals of a measured state (unit norms, x . x_dot = 0,

@@ -6,6 +6,8 @@
 //   w = x_n (F_u - g . F_x_n / d_n) / kappa + F_x_n / d_n,
 // and the robot's constraint sum_legs C_i^T w_i + W_platform = 0 is the
 // linear implicit model A Gamma + b = 0 (eq. 58).
+#include <stdexcept>
+
 #include "derive/derivation.hpp"
 #include "derive/vec3.hpp"
 
@@ -15,6 +17,33 @@ void derive_dynamic_coordinates(Derivation& d) {
   const Model& m = d.model;
   StageProgram& P = d.program;
   P.set_stage(Stage::dynamic_coordinates);
+
+  // The idm's leg forces (LegForce): a symbol mu per leg, an unknown while
+  // the legs are derived; the efforts whose leg claims them leave the unknowns.
+  // (square A only: redundant actuation's minimum norm is Gamma's)
+  const bool inverse = d.direction == Direction::inverse && d.gamma.size() == d.rows.size();
+  std::vector<GiNaC::symbol> mus;
+  std::vector<GiNaC::symbol> entry_unknowns = P.efforts();
+  const std::vector<std::string> entry_names = P.effort_names();
+  if (inverse) {
+    std::vector<GiNaC::symbol> with_mu = entry_unknowns;
+    std::vector<std::string> names = entry_names;
+    for (const auto& leg : m.legs) {
+      mus.emplace_back("mu_" + leg.name);
+      with_mu.push_back(mus.back());
+      names.push_back("mu_" + leg.name);
+    }
+    P.set_efforts(with_mu, names);
+  }
+  const PlatformState& pf = d.platform;
+  auto claimable = [&](const GiNaC::symbol& g) {
+    for (const auto& lf : d.leg_forces)
+      if (d.gamma[lf.actuator] == g) return false;
+    if (pf.moment.has(g)) return false;
+    for (int c = 0; c < 3; ++c)
+      if (pf.force[c].has(g) || pf.torque[c].has(g)) return false;
+    return true;
+  };
 
   std::vector<Vec3> leg_force(d.legs.size());  // C_i^T w_i, force part
   std::vector<Vec3> leg_torque(d.legs.size());
@@ -89,7 +118,25 @@ void derive_dynamic_coordinates(Derivation& d) {
     // g . F_x_n; for a strut g = x_n and x_n . (tau x x_n) = 0.
     const ex gF = leg.rate == LegRate::strut ? dot(last.x, trans) : dot(leg.g, F_xn);
     const ex inv_d = P.intern("inv_d_" + last.element->name, 1 / last.d);
-    const ex mu = P.intern("mu_" + leg_name, (F_u - gF * inv_d) / leg.kappa);
+    const ex numer = F_u - gF * inv_d;  // kappa mu
+    int claimed = -1;
+    for (size_t k = 0; inverse && k < d.gamma.size(); ++k) {
+      if (!numer.has(d.gamma[k])) continue;
+      const ex c = numer.diff(d.gamma[k]);
+      bool constant = true;
+      for (const auto& u : entry_unknowns) constant = constant && !c.has(u);
+      const bool only_here = !gF.has(d.gamma[k]) && !(F_xn[0].has(d.gamma[k]) || F_xn[1].has(d.gamma[k]) || F_xn[2].has(d.gamma[k])) && claimable(d.gamma[k]);
+      claimed = claimed == -1 && constant && only_here ? static_cast<int>(k) : -2;
+    }
+    ex mu;
+    if (claimed >= 0) {
+      const GiNaC::symbol& g = d.gamma[claimed];
+      mu = mus[l];
+      d.leg_forces.push_back({static_cast<size_t>(claimed), static_cast<int>(l), mus[l], leg.kappa,
+                              P.intern("kappa_mu0_" + leg_name, numer.subs(g == 0)), numer.diff(g)});
+    } else {
+      mu = P.intern("mu_" + leg_name, numer / leg.kappa);
+    }
     leg.w = P.intern("w_" + leg_name, mu * last.x + inv_d * F_xn);
     leg_force[l] = leg.w;
     if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);
@@ -98,6 +145,12 @@ void derive_dynamic_coordinates(Derivation& d) {
     if (last.element->cardan) leg_moment[l] = last.rho * F_theta;
   }
 
+  if (inverse) {
+    // the unknowns: each claimed effort's leg force in its place
+    std::vector<GiNaC::symbol> unknowns = entry_unknowns;
+    for (const auto& lf : d.leg_forces) unknowns[lf.actuator] = lf.mu;
+    P.set_efforts(unknowns, entry_names);
+  }
   // Rows of the retained twist components: A Gamma + b = 0 (idm), or
   // M xdd + b = 0 with Gamma an input (fdm).
   const auto& unknowns = P.efforts();
@@ -112,6 +165,9 @@ void derive_dynamic_coordinates(Derivation& d) {
       eq += r < 3 ? leg_force[l][r] : r == axis_row ? leg_moment[l] : leg_torque[l][r - 3];
     const std::string row = r == axis_row ? std::string(m.has_tool() ? "psi" : "theta")
                                           : std::string(r < 3 ? "f" : "t") + axis[r % 3];
+    for (const auto& lf : d.leg_forces)
+      if (eq.has(d.gamma[lf.actuator]))
+        throw std::logic_error("dynamic coordinates: a claimed effort reaches row " + row);
     GiNaC::exmap zero;
     for (const auto& g : unknowns) zero[g] = 0;
     d.b[i] = P.intern("b_" + row, eq.subs(zero));

@@ -276,6 +276,44 @@ std::vector<std::vector<ex>> solve_columns(Derivation& d, const Matrix& columns)
   return gammas;
 }
 
+// Gamma_k = scale u + offset from unknown k's solution u: its leg force's
+// (kappa u - n0) / c (LegForce), or u itself. The offset is the one of
+// right-hand side `column`: -1 the idm's b, else the regressor's column of
+// dynamic parameter `column` (n0's coefficient of it).
+std::pair<ex, ex> effort_map(const Derivation& d, size_t k, int column) {
+  for (const auto& lf : d.leg_forces)
+    if (lf.actuator == k) {
+      const ex n0 = column < 0 ? lf.n0 : lf.n0.diff(d.pi->list[static_cast<size_t>(column)].symbol);
+      return {lf.kappa / lf.c, -n0 / lf.c};
+    }
+  return {1, 0};
+}
+
+// Gamma_k from u (effort_map), u named after the leg force it is.
+ex effort_from(Derivation& d, size_t k, const ex& u, int column) {
+  const auto [scale, offset] = effort_map(d, k, column);
+  if ((scale - 1).is_zero() && offset.is_zero()) return u;
+  std::string name = "u";
+  for (const auto& lf : d.leg_forces)
+    if (lf.actuator == k) name = lf.mu.get_name();
+  return scale * d.program.intern(name, u) + offset;
+}
+
+// An LU's output map (Derivation::lu_scale, lu_offset) for m right-hand
+// sides; none when no unknown is a leg force.
+void set_lu_map(Derivation& d, size_t m) {
+  if (d.leg_forces.empty()) return;
+  const size_t k = d.gamma.size();
+  d.lu_scale.assign(k, 1);
+  d.lu_offset.assign(k * m, 0);
+  for (size_t a = 0; a < k; ++a)
+    for (size_t j = 0; j < m; ++j) {
+      const auto [scale, offset] = effort_map(d, a, d.pi ? static_cast<int>(j) : -1);
+      d.lu_scale[a] = scale;
+      d.lu_offset[a * m + j] = offset;
+    }
+}
+
 // The regressor: A Gamma + B pi = 0, so Y = -A^-1 B, one solve per column
 // of B sharing A's factorisation (the kernel's LU when r > 3).
 void solve_regressor(Derivation& d) {
@@ -292,6 +330,7 @@ void solve_regressor(Derivation& d) {
     d.lu_columns = n;
     d.b.clear();
     for (size_t i = 0; i < r; ++i) d.b.insert(d.b.end(), B[i].begin(), B[i].end());
+    set_lu_map(d, n);
     return;
   }
   Matrix columns(n, std::vector<ex>(r));
@@ -302,7 +341,8 @@ void solve_regressor(Derivation& d) {
   d.solution.assign(k * n, 0);
   for (size_t a = 0; a < k; ++a)
     for (size_t j = 0; j < n; ++j)
-      d.solution[a * n + j] = P.intern("Y_" + acts[a].ident + "_" + P.effort_names()[k + j], x[j][a]);
+      d.solution[a * n + j] = P.intern("Y_" + acts[a].ident + "_" + P.effort_names()[k + j],
+                                       effort_from(d, a, x[j][a], static_cast<int>(j)));
 }
 
 }  // namespace
@@ -327,13 +367,14 @@ void derive_solve(Derivation& d) {
   if (r > 3 && blocks.empty()) {
     // A fixed-size LU with partial pivoting in the kernel (emit/): no closed form.
     d.lu_solve = true;
+    set_lu_map(d, 1);
     return;
   }
   const std::vector<ex> minus_b = negated(d.b);
   d.solution.assign(k, 0);
   const std::vector<std::vector<ex>> x =
       blocks.empty() ? solve_columns(d, {minus_b}) : block_columns(P, d.A, blocks, {minus_b});
-  for (size_t c = 0; c < k; ++c) d.solution[c] = P.intern("Gamma_" + acts[c].ident, x[0][c]);
+  for (size_t c = 0; c < k; ++c) d.solution[c] = P.intern("Gamma_" + acts[c].ident, effort_from(d, c, x[0][c], -1));
 }
 
 }  // namespace kedyn

@@ -49,8 +49,7 @@ class Printer {
     // the results' test reads every result by name
     if (results_check())
       for (int o : p.outputs) ++uses_[o];
-    for (int o : p.lu.A) ++uses_[o];
-    for (int o : p.lu.b) ++uses_[o];
+    p.lu.for_each_node([&](int o) { ++uses_[o]; });
     for (const auto& g : p.guards) ++uses_[g.lhs], ++uses_[g.rhs];
     name_.assign(p.nodes.size(), "");
     for (const auto& nv : p.names)
@@ -265,6 +264,18 @@ class Printer {
       out += indent + "};\n";
     }
     out += fmt::format("{}if (!kd_lu_solve(A, b, {})) return {};\n", indent, out_array, fail("platform_singular"));
+    if (p_.lu.mapped()) {
+      out += indent + "// the unknowns' leg forces to the efforts: scale x + offset\n";
+      for (int r = 0; r < n; ++r)
+        for (int j = 0; j < m; ++j) {
+          const std::string x = fmt::format("{}[{}]", out_array, r * m + j);
+          const int scale = p_.lu.scale[r], offset = p_.lu.offset[r * m + j];
+          auto is = [&](int node, double v) { return p_.nodes[node].op == Op::constant && p_.nodes[node].value == v; };
+          if (is(scale, 1) && is(offset, 0)) continue;
+          out += fmt::format("{}{} = {}{}{};\n", indent, x, is(scale, 1) ? "" : expr(scale, 2) + " * ", x,
+                             is(offset, 0) ? "" : " + " + expr(offset, 2));
+        }
+    }
     return out;
   }
 
@@ -280,7 +291,25 @@ class Printer {
         "  //     then LU with partial pivoting ---\n",
         cpp_double(lu_multiplier_bound));
     out += "  if (!(" + cond + ")) {\n";
+    if (results_check()) {
+      // A and b finite (an infinite pivot would turn an input's infinity into a zero), then the solution
+      std::vector<std::pair<long, std::string>> terms;
+      for (size_t k = 0; k < check_.fallback_terms.size(); ++k) {
+        const int node = check_.fallback_terms[k];
+        terms.emplace_back(p_.nodes[node].op == Op::input ? 1000000000L + input_key(node) : static_cast<long>(k),
+                           expr(node, 1));
+      }
+      std::sort(terms.begin(), terms.end());
+      out += sum_text("    ", "const double entry_sum = ", terms) +
+             fmt::format("    if (!(entry_sum - entry_sum == 0.0)) return {};\n", fail("invalid_input"));
+    }
     out += pivoted_lu(out_array, "    ");
+    if (results_check())
+      out += fmt::format(
+          "    double solution_sum = 0.0;\n"
+          "    for (int i = 0; i < {0}; ++i) solution_sum += {1}[i];\n"
+          "    if (!(solution_sum - solution_sum == 0.0)) return {2};\n",
+          p_.lu.n * p_.lu.m, out_array, fail("invalid_input"));
     out += "    return Status::ok;\n  }\n";
     return out;
   }

@@ -42,8 +42,9 @@ IdentifyProblem identify_problem(const Generated& g) {
     const Slp* program;
     const Layout* layout;
     NumericInputs in;
+    FiniteCheck plan;
   };
-  auto eval = std::make_shared<Evaluation>(Evaluation{&base->program, &d.layout, {}});
+  auto eval = std::make_shared<Evaluation>(Evaluation{&base->program, &d.layout, {}, plan_finite_check(base->program)});
   for (const auto& p : d.model.parameters) eval->in.params.push_back(p.value);
   const size_t ns = static_cast<size_t>(d.layout.n_state()), nr = static_cast<size_t>(d.layout.n_rate());
   const size_t ny = pb.actuators.size() * pb.base.size();
@@ -51,7 +52,7 @@ IdentifyProblem identify_problem(const Generated& g) {
     eval->in.s.assign(s, s + ns);
     eval->in.sd.assign(sd, sd + nr);
     eval->in.sdd.assign(sdd, sdd + nr);
-    const Interpretation r = interpret(*eval->program, *eval->layout, eval->in);
+    const Interpretation r = interpret(*eval->program, *eval->layout, eval->in, eval->plan);
     for (size_t i = 0; i < ny; ++i) Yb[i] = r.status == 0 ? r.gamma[i] : 0.0;
     return r.status;
   };

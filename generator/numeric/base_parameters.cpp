@@ -114,14 +114,15 @@ BaseParameters base_parameters(const Derivation& d, const Slp& regressor, const 
   std::vector<std::vector<double>> Y(n);  // the stacked columns
   BaseParameters out;
   const size_t ns = static_cast<size_t>(d.layout.n_state()), nr = static_cast<size_t>(d.layout.n_rate());
+  const FiniteCheck pose_plan = plan_finite_check(from_pose), regressor_plan = plan_finite_check(regressor);
   for (int attempt = 0; attempt < 20 * base_states && out.states < base_states; ++attempt) {
     random_motion(m, u, in);
-    const Interpretation state = interpret(from_pose, d.layout, in);
+    const Interpretation state = interpret(from_pose, d.layout, in, pose_plan);
     if (state.status != 0) continue;
     in.s.assign(state.gamma.begin(), state.gamma.begin() + static_cast<long>(ns));
     in.sd.assign(state.gamma.begin() + static_cast<long>(ns), state.gamma.begin() + static_cast<long>(ns + nr));
     in.sdd.assign(state.gamma.begin() + static_cast<long>(ns + nr), state.gamma.end());
-    const Interpretation y = interpret(regressor, d.layout, in);
+    const Interpretation y = interpret(regressor, d.layout, in, regressor_plan);
     if (y.status != 0) continue;
     for (size_t a = 0; a < k; ++a)
       for (size_t j = 0; j < n; ++j) Y[j].push_back(y.gamma[a * n + j]);

@@ -49,7 +49,7 @@ FromJointsTwin::FromJointsTwin(const Generated& g) {
     if (f.program.lu.n != 0 || f.program.outputs.size() != sizes[i])
       throw std::logic_error(std::string("FromJointsTwin: ") + step_names[i] + " has " +
                              std::to_string(f.program.outputs.size()) + " outputs, not " + std::to_string(sizes[i]));
-    steps_.push_back({f.program, f.derivation->layout});
+    steps_.push_back({f.program, f.derivation->layout, plan_finite_check(f.program)});
   }
   in_.q.resize(k);
   in_.qd.resize(k);
@@ -67,7 +67,7 @@ FromJointsTwin::FromJointsTwin(const Generated& g) {
 }
 
 const Interpretation& FromJointsTwin::run(StepIndex step) {
-  result_ = interpret(steps_[step].program, steps_[step].layout, in_);
+  result_ = interpret(steps_[step].program, steps_[step].layout, in_, steps_[step].plan);
   return result_;
 }
 

@@ -60,6 +60,7 @@ class FromJointsTwin {
   struct Step {
     Slp program;
     Layout layout;
+    FiniteCheck plan;  // planned once: run() interprets the step every iteration
   };
   enum StepIndex { joint_points, guess, closure, update, velocity, acceleration, finish, n_steps };
 

@@ -5,9 +5,7 @@ namespace kedyn {
 std::vector<bool> live_nodes(const Slp& p) {
   std::vector<bool> live(p.nodes.size(), false);
   for (int o : p.outputs) live[o] = true;
-  for (int o : p.lu.A) live[o] = true;
-  for (int o : p.lu.b) live[o] = true;
-  for (int o : p.lu.multipliers) live[o] = true;
+  p.lu.for_each_node([&](int o) { live[o] = true; });
   for (const auto& g : p.guards) live[g.lhs] = live[g.rhs] = true;
   for (size_t i = p.nodes.size(); i-- > 0;) {
     if (!live[i]) continue;
@@ -51,9 +49,8 @@ void remap_statements(const Slp& p, const std::vector<int>& index, Slp& out) {
     out.guards.push_back(g);
   }
   for (int o : p.outputs) out.outputs.push_back(index[o]);
-  for (int o : p.lu.A) out.lu.A.push_back(index[o]);
-  for (int o : p.lu.b) out.lu.b.push_back(index[o]);
-  for (int o : p.lu.multipliers) out.lu.multipliers.push_back(index[o]);
+  out.lu = p.lu;
+  out.lu.renumber([&](int o) { return index[o]; });
   out.lu.check_before = p.lu.fast() ? position(p.lu.check_before) : -1;
 }
 

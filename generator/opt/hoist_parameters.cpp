@@ -73,9 +73,7 @@ class Hoister {
       if (x.b >= 0) needed[x.b] = true;
     }
     for (int o : p.outputs) needed[o] = true;
-    for (int o : p.lu.A) needed[o] = true;
-    for (int o : p.lu.b) needed[o] = true;
-    for (int o : p.lu.multipliers) needed[o] = true;
+    p.lu.for_each_node([&](int o) { needed[o] = true; });
     for (const auto& g : p.guards) needed[g.lhs] = needed[g.rhs] = true;
     std::vector<std::string> label(n);
     for (const auto& nv : p.names)
@@ -232,9 +230,7 @@ Slp scale_parameters_by_powers_of_two(const Layout& layout, const Slp& p) {
     if (x.b >= 0) ++uses[x.b];
   }
   for (int o : p.outputs) ++uses[o];
-  for (int o : p.lu.A) ++uses[o];
-  for (int o : p.lu.b) ++uses[o];
-  for (int o : p.lu.multipliers) ++uses[o];
+  p.lu.for_each_node([&](int o) { ++uses[o]; });
   for (const auto& g : p.guards) ++uses[g.lhs], ++uses[g.rhs];
   for (const auto& nv : p.names) named[nv.node] = true;
   Slp out = p;
@@ -279,9 +275,7 @@ Slp scale_parameters_by_powers_of_two(const Layout& layout, const Slp& p) {
     g.before_node = first[g.before_node];
   }
   for (int& o : out.outputs) o = index[o];
-  for (int& o : out.lu.A) o = index[o];
-  for (int& o : out.lu.b) o = index[o];
-  for (int& o : out.lu.multipliers) o = index[o];
+  out.lu.renumber([&](int o) { return index[o]; });
   if (p.lu.fast()) out.lu.check_before = first[p.lu.check_before];
   Slp live = eliminate_dead_code(out);
   live.finite_inputs = p.finite_inputs;

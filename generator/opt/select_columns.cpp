@@ -23,6 +23,7 @@ Slp select_columns(const Slp& p, size_t rows, size_t n, const std::vector<size_t
   if (p.lu.n > 0) {
     const size_t m = static_cast<size_t>(p.lu.m);
     out.lu.b = pick(p.lu.b, static_cast<size_t>(p.lu.n), m, columns);
+    if (p.lu.mapped()) out.lu.offset = pick(p.lu.offset, static_cast<size_t>(p.lu.n), m, columns);
     out.lu.m = static_cast<int>(columns.size());
     if (!p.outputs.empty()) out.outputs = pick(p.outputs, static_cast<size_t>(p.lu.n), m, columns);
   } else {

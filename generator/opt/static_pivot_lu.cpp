@@ -74,10 +74,13 @@ Slp add_static_pivot_lu(const Slp& p, const std::vector<int>& row_order, double 
       for (int c = i + 1; c < n; ++c) s = b.sub(s, b.mul(a[i][c], y[c][j]));
       y[i][j] = b.mul(s, inv[i]);
     }
-  // the solution is -y, n x m row-major: negations are free
+  // the solution is -y, n x m row-major (negations are free), through the output map
   std::vector<int> outputs;
-  for (const auto& row : y)
-    for (int v : row) outputs.push_back(b.neg(v));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < m; ++j) {
+      const int x = b.neg(y[i][j]);
+      outputs.push_back(p.lu.mapped() ? b.add(b.mul(p.lu.scale[i], x), p.lu.offset[i * m + j]) : x);
+    }
   Slp out = std::move(b.slp);
   out.guards.push_back({2, lhs, bound, "|det| (unit columns) < 1e-9", check_before});
   out.outputs = outputs;

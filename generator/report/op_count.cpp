@@ -44,7 +44,13 @@ OpReport count_ops(const Slp& p) {
   }
   // The pivoted LU runs only as the fast path's fallback; its bound check is one comparison per multiplier.
   if (p.lu.fast()) r.stages[static_cast<int>(Stage::solve)].cmp += static_cast<int>(p.lu.multipliers.size());
-  else if (p.lu.n > 0) r.stages[static_cast<int>(Stage::solve)] += lu_solve_ops(p.lu.n, p.lu.m);
+  else if (p.lu.n > 0) {
+    r.stages[static_cast<int>(Stage::solve)] += lu_solve_ops(p.lu.n, p.lu.m);
+    if (p.lu.mapped()) {  // the output map: one product and one sum per entry
+      r.stages[static_cast<int>(Stage::solve)].mul += p.lu.n * p.lu.m;
+      r.stages[static_cast<int>(Stage::solve)].add += p.lu.n * p.lu.m;
+    }
+  }
   for (const auto& s : r.stages) r.total += s;
   return r;
 }

@@ -13,18 +13,11 @@ bool tested_input(const Slp& p, const Node& n) {
 
 }  // namespace
 
-FiniteCheck plan_finite_check(const Slp& p) {
-  FiniteCheck c;
-  if (!p.finite_inputs) return c;
-  for (size_t i = 0; i < p.nodes.size(); ++i)
-    if (tested_input(p, p.nodes[i])) c.all_inputs.push_back(static_cast<int>(i));
-  c.mode = FiniteCheck::Mode::inputs;
-  c.terms = c.all_inputs;
-  if (p.lu.n > 0 || p.outputs.empty()) return c;
-
-  // Backwards from the results along the edges that carry a non-finite value.
+// Backwards from `roots` along the edges that carry a non-finite value:
+// the roots (no constants, once each), then the inputs that reach none.
+std::vector<int> carried_terms(const Slp& p, const std::vector<int>& roots, const std::vector<int>& inputs) {
   std::vector<char> carries(p.nodes.size(), 0);
-  for (int o : p.outputs) carries[o] = 1;
+  for (int o : roots) carries[o] = 1;
   for (size_t k = p.nodes.size(); k-- > 0;) {
     if (!carries[k]) continue;
     const Node& n = p.nodes[k];
@@ -43,14 +36,30 @@ FiniteCheck plan_finite_check(const Slp& p) {
     }
   }
   std::vector<int> terms;
-  for (int o : p.outputs)
-    if (p.nodes[o].op != Op::constant && (terms.empty() || std::find(terms.begin(), terms.end(), o) == terms.end()))
-      terms.push_back(o);
-  for (int i : c.all_inputs)
+  for (int o : roots)
+    if (p.nodes[o].op != Op::constant && std::find(terms.begin(), terms.end(), o) == terms.end()) terms.push_back(o);
+  for (int i : inputs)
     if (!carries[i] || p.is_prepared_input(p.nodes[i])) terms.push_back(i);  // (prepare()'s sum feeds no result)
+  return terms;
+}
+
+FiniteCheck plan_finite_check(const Slp& p) {
+  FiniteCheck c;
+  if (!p.finite_inputs) return c;
+  for (size_t i = 0; i < p.nodes.size(); ++i)
+    if (tested_input(p, p.nodes[i])) c.all_inputs.push_back(static_cast<int>(i));
+  c.mode = FiniteCheck::Mode::inputs;
+  c.terms = c.all_inputs;
+  if (p.outputs.empty() || (p.lu.n > 0 && !p.lu.fast())) return c;
+  std::vector<int> terms = carried_terms(p, p.outputs, c.all_inputs);
   if (terms.size() >= c.all_inputs.size()) return c;
   c.mode = FiniteCheck::Mode::results;
-  c.terms = terms;
+  c.terms = std::move(terms);
+  if (p.lu.fast()) {
+    std::vector<int> entries = p.lu.A;
+    entries.insert(entries.end(), p.lu.b.begin(), p.lu.b.end());
+    c.fallback_terms = carried_terms(p, entries, c.all_inputs);
+  }
   return c;
 }
 

@@ -33,6 +33,10 @@ const std::vector<double>& NumericInputs::array(InputArray a) const {
 }
 
 Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in) {
+  return interpret(p, layout, in, plan_finite_check(p));
+}
+
+Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in, const FiniteCheck& plan) {
   Interpretation r;
   r.values.assign(p.nodes.size(), 0.0);
   size_t g = 0;
@@ -45,6 +49,12 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
       r.status = 2;
       r.gamma.assign(p.lu.n * p.lu.m, 0.0);
     }
+    if (r.status == 0 && p.lu.mapped())
+      for (int i = 0; i < p.lu.n; ++i)
+        for (int j = 0; j < p.lu.m; ++j) {
+          double& x = r.gamma[i * p.lu.m + j];
+          x = r.values[p.lu.scale[i]] * x + r.values[p.lu.offset[i * p.lu.m + j]];
+        }
   };
   if (p.finite_inputs)
     for (const Node& n : p.nodes)
@@ -57,7 +67,14 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
       bool bounded = true;
       for (int l : p.lu.multipliers) bounded = bounded && std::fabs(r.values[l]) <= lu_multiplier_bound;
       if (!bounded) {  // the fixed row order is not good enough here
+        const bool tested = plan.mode == FiniteCheck::Mode::results;
+        for (int e : tested ? plan.fallback_terms : std::vector<int>{})
+          if (!std::isfinite(r.values[e])) r.status = 5;
         pivoted_lu();
+        if (tested && r.status == 0)
+          for (double v : r.gamma)
+            if (!std::isfinite(v)) r.status = 5;
+        if (r.status != 0) r.gamma.assign(r.gamma.size(), 0.0);
         return r;
       }
     }
@@ -89,7 +106,7 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
   }
   // The kernel's test of its results (slp/finite_check.hpp): a result that
   // is not finite, from finite inputs (an overflow), is invalid_input too.
-  if (r.status == 0 && plan_finite_check(p).mode == FiniteCheck::Mode::results)
+  if (r.status == 0 && plan.mode == FiniteCheck::Mode::results)
     for (int o : p.outputs)
       if (!std::isfinite(r.values[o])) r.status = 5;
   for (int o : p.outputs) r.gamma.push_back(r.status == 0 ? r.values[o] : 0.0);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "derive/layout.hpp"
+#include "slp/finite_check.hpp"
 #include "slp/slp.hpp"
 
 namespace kedyn {
@@ -26,6 +27,9 @@ struct Interpretation {
 };
 
 Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in);
+// The same with p's finite check planned once (plan_finite_check(p)), for a
+// caller that interprets p on many inputs.
+Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs& in, const FiniteCheck& plan);
 
 // Value of a named intermediate, or NaN if the program has no such name.
 double named_value(const Slp& p, const Interpretation& r, const std::string& name);

@@ -75,6 +75,8 @@ class Lowering {
       for (const auto& row : d_.A)
         for (const auto& a : row) lu.A.push_back(lower(a));
       for (const auto& v : d_.b) lu.b.push_back(lower(v));
+      for (const auto& v : d_.lu_scale) lu.scale.push_back(lower(v));
+      for (const auto& v : d_.lu_offset) lu.offset.push_back(lower(v));
     }
     for (const auto& out : outputs) b_.slp.outputs.push_back(lower(out));
     return std::move(b_.slp);

@@ -59,7 +59,23 @@ struct LuSolve {
   std::vector<int> b;  // n x m, row-major: row i, column j at i * m + j
   std::vector<int> multipliers;  // fast path: the L entries, checked before `check_before`
   int check_before = -1;
+  // The output map (the idm's leg forces, derive/derivation.hpp LegForce):
+  // the function writes scale_i x_ij + offset_ij; both empty: x itself.
+  std::vector<int> scale;   // n
+  std::vector<int> offset;  // n x m
   bool fast() const { return !multipliers.empty(); }
+  bool mapped() const { return !scale.empty(); }
+  // Every node the solve reads: A, b, the multipliers, the output map.
+  template <class F>
+  void for_each_node(F&& f) const {
+    for (const auto* v : {&A, &b, &multipliers, &scale, &offset})
+      for (int o : *v) f(o);
+  }
+  template <class F>
+  void renumber(F&& f) {
+    for (auto* v : {&A, &b, &multipliers, &scale, &offset})
+      for (int& o : *v) o = f(o);
+  }
 };
 inline constexpr double lu_multiplier_bound = 2.0;
 

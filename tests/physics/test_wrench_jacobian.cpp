@@ -11,7 +11,7 @@
 //     (the wrench's power W·Ẋ), at rest and in motion, and Γ_W − Γ_0 the same
 //     in both; the wrench entries outside the retained ones (plane: out of
 //     plane; translating platform: the moment) do not change Γ at all.
-//  3. A zero wrench gives idm (and fdm) to the bit; fdm_wrench(Γ_W, W)
+//  3. A zero wrench gives idm (and fdm) to rounding; fdm_wrench(Γ_W, W)
 //     returns the state's platform acceleration; the C ABI equals the C++
 //     entry points to the bit.
 //  4. idm_wrench against the oracle's reference idm with the same wrench on
@@ -41,6 +41,9 @@ constexpr double tol_jacobian = 1e-7;      // check 1, relative
 constexpr double tol_virtual_work = 1e-7;  // check 2, relative to |W|
 constexpr double tol_motion = 1e-10;       // Γ_W − Γ_0 in motion vs at rest, relative
 constexpr double tol_round_trip = 1e-10;   // check 3, relative
+// check 3: a zero wrench is one more term, 0, in sums the generator
+// associates on its own (opt/reassociate): equal to rounding, not in bits
+constexpr double tol_zero_wrench = 1e-13;
 constexpr double tol_reference = 1e-12;    // check 4, relative
 constexpr double caught = 1e-3;            // check 5: a mutant's residual must exceed this
 
@@ -62,6 +65,14 @@ double rel_dev(const double* a, const double* b, int n) {
   }
   const double r = d / (m > 0.0 ? m : 1.0);
   return r == r ? r : HUGE_VAL;
+}
+
+// ‖a − b‖∞ / max(‖b‖∞, floor): relative, but to `floor` near zero (a
+// static state's xdd is zero, up to the rounding of terms of size g0).
+double scaled_dev(const double* a, const double* b, int n, double floor) {
+  double m = 0.0;
+  for (int k = 0; k < n; ++k) m = std::max(m, std::abs(b[k]));
+  return rel_dev(a, b, n) * (m > 0.0 ? m : 1.0) / std::max(m, floor);
 }
 
 bool same_bits(const double* a, const double* b, int n) {
@@ -252,7 +263,7 @@ TEMPLATE_TEST_CASE("wrench: zero wrench is idm/fdm, fdm_wrench inverts idm_wrenc
                    "[physics][wrench][fdm][abi]", KEDYN_WRENCH_ROBOTS) {
   using R = TestType;
   std::mt19937 rng(20264u);
-  double worst_rt = 0.0;
+  double worst_rt = 0.0, worst_zero_idm = 0.0, worst_zero_fdm = 0.0;
   int n = 0, idm_differ = 0, fdm_differ = 0, abi_differ = 0, null_differ = 0;
   const auto sets = R::param_sets(rng);
   for (std::size_t set = 0; set < sets.size(); ++set) {
@@ -268,10 +279,12 @@ TEMPLATE_TEST_CASE("wrench: zero wrench is idm/fdm, fdm_wrench inverts idm_wrenc
       REQUIRE(R::idm(st, kp, g) == 0);
       REQUIRE(R::idm_wrench(st, kp, zero, gz) == 0);
       if (!same_bits(g, gz, R::n_actuators)) ++idm_differ;
+      worst_zero_idm = std::max(worst_zero_idm, rel_dev(gz, g, R::n_actuators));
       double x0[R::n_xdd], xz[R::n_xdd];
       REQUIRE(R::fdm(st, kp, g, x0) == 0);
       REQUIRE(R::fdm_wrench(st, kp, g, zero, xz) == 0);
       if (!same_bits(x0, xz, R::n_xdd)) ++fdm_differ;
+      worst_zero_fdm = std::max(worst_zero_fdm, scaled_dev(xz, x0, R::n_xdd, p.g0));
 
       // Γ_W that moves the state against W; fdm_wrench gives its acceleration back.
       double w[R::n_wrench];
@@ -303,11 +316,12 @@ TEMPLATE_TEST_CASE("wrench: zero wrench is idm/fdm, fdm_wrench inverts idm_wrenc
       ++n;
     }
   }
-  std::printf("[wrench %s] 3 zero wrench: idm %d/%d, fdm %d/%d states differ in bits; fdm_wrench round trip "
-              "max rel dev %.3e; C ABI vs C++: %d (params), %d (NULL) states differ in bits\n",
-              R::name, idm_differ, n, fdm_differ, n, worst_rt, abi_differ, null_differ);
-  CHECK(idm_differ == 0);
-  CHECK(fdm_differ == 0);
+  std::printf("[wrench %s] 3 zero wrench: idm %d/%d (max rel dev %.3e), fdm %d/%d (%.3e) states differ in bits; "
+              "fdm_wrench round trip max rel dev %.3e; C ABI vs C++: %d (params), %d (NULL) states differ in bits\n",
+              R::name, idm_differ, n, worst_zero_idm, fdm_differ, n, worst_zero_fdm, worst_rt, abi_differ,
+              null_differ);
+  CHECK(worst_zero_idm <= tol_zero_wrench);
+  CHECK(worst_zero_fdm <= tol_zero_wrench);
   CHECK(worst_rt <= tol_round_trip);
   CHECK(abi_differ == 0);
   CHECK(null_differ == 0);

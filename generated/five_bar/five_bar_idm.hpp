@@ -277,22 +277,25 @@ struct Prepared {
   double lp = NAN;
   double la = NAN;
   double g0 = NAN;
-  double ma = NAN;
   double half_la = NAN;
   double fc = NAN;
   double fv = NAN;
   double fp = NAN;
   double mE = NAN;
   double ma_la_sq_over_12 = NAN;
+  double half_la_ma = NAN;
   double inv_d_a1 = NAN;
   double Irot_plus_mp_lp_sq_over_12 = NAN;
-  double quarter_lp_mp = NAN;
+  double lp_ma = NAN;
+  double quarter_mp_lp_sq = NAN;
   double half_g0_lp_mp = NAN;
   double lp_inv_d_a1 = NAN;
+  double half_la_inv_d_a1 = NAN;
+  double half_la_lp_inv_d_a1 = NAN;
   double g0_mE = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 18;
+inline constexpr int n_prepared = 21;
 
 Prepared prepare(const Params& p) noexcept;
 

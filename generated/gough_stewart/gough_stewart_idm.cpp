@@ -8895,10 +8895,10 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
         (std::fabs(lu_l_43) <= 2.0) & (std::fabs(lu_l_53) <= 2.0) & (std::fabs(lu_l_54) <= 2.0))) {
     const double entry_sum = A_tx_s1_force + A_tx_s2_force + A_tx_s3_force + (A_tx_s4_force + A_tx_s5_force +
         A_tx_s6_force) + (A_ty_s1_force + A_ty_s2_force + A_ty_s3_force + (A_ty_s4_force + A_ty_s5_force)) +
-        (A_ty_s6_force + A_tz_s1_force + A_tz_s2_force + (A_tz_s3_force + A_tz_s4_force + A_tz_s5_force) +
-        (A_tz_s6_force + b_fx + b_fy + (b_fz + b_tx))) + (b_ty + b_tz + x_s1_x + (x_s1_y + x_s1_z + x_s2_x) +
-        (x_s2_y + x_s2_z + x_s3_x + (x_s3_y + x_s3_z)) + (x_s4_x + x_s4_y + x_s4_z + (x_s5_x + x_s5_y) +
-        (x_s5_z + x_s6_x + x_s6_y + (x_s6_z + pr.param_sum_idm))));
+        (A_ty_s6_force + A_tz_s1_force + A_tz_s2_force + (A_tz_s3_force + A_tz_s4_force) + (A_tz_s5_force +
+        A_tz_s6_force + b_fx + (b_fy + b_fz))) + (b_tx + b_ty + b_tz + (x_s1_x + x_s1_y + x_s1_z) + (x_s2_x +
+        x_s2_y + x_s2_z + (x_s3_x + x_s3_y)) + (x_s3_z + x_s4_x + x_s4_y + (x_s4_z + x_s5_x) + (x_s5_y +
+        x_s5_z + x_s6_x + (x_s6_y + x_s6_z))));
     if (!(entry_sum - entry_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
     double A[6][6] = {
         {x_s1_x, x_s2_x, x_s3_x, x_s4_x, x_s5_x, x_s6_x},
@@ -8935,7 +8935,7 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double t126 = t86 - t118;
   const double t127 = t94 - t117;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = t122 + t123 + (t124 + t125) + (t126 + t127 + pr.param_sum_idm);
+  const double result_sum = t122 + t123 + t124 + (t125 + t126 + t127);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = t122;  // s1.force
@@ -10039,10 +10039,10 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
         (std::fabs(lu_l_43) <= 2.0) & (std::fabs(lu_l_53) <= 2.0) & (std::fabs(lu_l_54) <= 2.0))) {
     const double entry_sum = M_fx_a_x + M_fx_a_y + M_fx_a_z + (M_fx_alpha_x + M_fx_alpha_y + M_fx_alpha_z) +
         (M_fy_a_x + M_fy_a_y + M_fy_a_z + (M_fy_alpha_x + M_fy_alpha_y)) + (M_fy_alpha_z + M_fz_a_x +
-        M_fz_a_y + (M_fz_a_z + M_fz_alpha_x + M_fz_alpha_y) + (M_fz_alpha_z + M_tx_a_x + M_tx_a_y +
-        (M_tx_a_z + M_tx_alpha_x))) + (M_tx_alpha_y + M_tx_alpha_z + M_ty_a_x + (M_ty_a_y + M_ty_a_z +
-        M_ty_alpha_x) + (M_ty_alpha_y + M_ty_alpha_z + M_tz_a_x + (M_tz_a_y + M_tz_a_z)) + (M_tz_alpha_x +
-        M_tz_alpha_y + M_tz_alpha_z + (b_fx + b_fy) + (b_fz + b_tx + b_ty + (b_tz + pr.param_sum_idm))));
+        M_fz_a_y + (M_fz_a_z + M_fz_alpha_x) + (M_fz_alpha_y + M_fz_alpha_z + M_tx_a_x + (M_tx_a_y +
+        M_tx_a_z))) + (M_tx_alpha_x + M_tx_alpha_y + M_tx_alpha_z + (M_ty_a_x + M_ty_a_y + M_ty_a_z) +
+        (M_ty_alpha_x + M_ty_alpha_y + M_ty_alpha_z + (M_tz_a_x + M_tz_a_y)) + (M_tz_a_z + M_tz_alpha_x +
+        M_tz_alpha_y + (M_tz_alpha_z + b_fx) + (b_fy + b_fz + b_tx + (b_ty + b_tz))));
     if (!(entry_sum - entry_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
     double A[6][6] = {
         {M_fx_a_x, M_fx_a_y, M_fx_a_z, M_fx_alpha_x, M_fx_alpha_y, M_fx_alpha_z},
@@ -10072,7 +10072,7 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t602 = -t594;
   const double t603 = -t593;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = t598 + t599 + (t600 + t601) + (t602 + t603 + pr.param_sum_idm);
+  const double result_sum = t598 + t599 + t600 + (t601 + t602 + t603);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = t598;  // platform a_x
@@ -10448,10 +10448,10 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pr
         (std::fabs(lu_l_43) <= 2.0) & (std::fabs(lu_l_53) <= 2.0) & (std::fabs(lu_l_54) <= 2.0))) {
     const double entry_sum = A_tx_s1_force + A_tx_s2_force + A_tx_s3_force + (A_tx_s4_force + A_tx_s5_force +
         A_tx_s6_force) + (A_ty_s1_force + A_ty_s2_force + A_ty_s3_force + (A_ty_s4_force + A_ty_s5_force)) +
-        (A_ty_s6_force + A_tz_s1_force + A_tz_s2_force + (A_tz_s3_force + A_tz_s4_force + A_tz_s5_force) +
-        (A_tz_s6_force + b_fx + b_fy + (b_fz + b_tx))) + (b_ty + b_tz + x_s1_x + (x_s1_y + x_s1_z + x_s2_x) +
-        (x_s2_y + x_s2_z + x_s3_x + (x_s3_y + x_s3_z)) + (x_s4_x + x_s4_y + x_s4_z + (x_s5_x + x_s5_y) +
-        (x_s5_z + x_s6_x + x_s6_y + (x_s6_z + pr.param_sum_idm))));
+        (A_ty_s6_force + A_tz_s1_force + A_tz_s2_force + (A_tz_s3_force + A_tz_s4_force) + (A_tz_s5_force +
+        A_tz_s6_force + b_fx + (b_fy + b_fz))) + (b_tx + b_ty + b_tz + (x_s1_x + x_s1_y + x_s1_z) + (x_s2_x +
+        x_s2_y + x_s2_z + (x_s3_x + x_s3_y)) + (x_s3_z + x_s4_x + x_s4_y + (x_s4_z + x_s5_x) + (x_s5_y +
+        x_s5_z + x_s6_x + (x_s6_y + x_s6_z))));
     if (!(entry_sum - entry_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
     double A[6][6] = {
         {x_s1_x, x_s2_x, x_s3_x, x_s4_x, x_s5_x, x_s6_x},
@@ -10488,7 +10488,7 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pr
   const double t126 = t86 - t118;
   const double t127 = t94 - t117;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = t122 + t123 + (t124 + t125) + (t126 + t127 + pr.param_sum_idm);
+  const double result_sum = t122 + t123 + t124 + (t125 + t126 + t127);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
   // --- outputs ---
   gamma[0] = t122;  // s1.force
@@ -11599,10 +11599,10 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
         (std::fabs(lu_l_43) <= 2.0) & (std::fabs(lu_l_53) <= 2.0) & (std::fabs(lu_l_54) <= 2.0))) {
     const double entry_sum = M_fx_a_x + M_fx_a_y + M_fx_a_z + (M_fx_alpha_x + M_fx_alpha_y + M_fx_alpha_z) +
         (M_fy_a_x + M_fy_a_y + M_fy_a_z + (M_fy_alpha_x + M_fy_alpha_y)) + (M_fy_alpha_z + M_fz_a_x +
-        M_fz_a_y + (M_fz_a_z + M_fz_alpha_x + M_fz_alpha_y) + (M_fz_alpha_z + M_tx_a_x + M_tx_a_y +
-        (M_tx_a_z + M_tx_alpha_x))) + (M_tx_alpha_y + M_tx_alpha_z + M_ty_a_x + (M_ty_a_y + M_ty_a_z +
-        M_ty_alpha_x) + (M_ty_alpha_y + M_ty_alpha_z + M_tz_a_x + (M_tz_a_y + M_tz_a_z)) + (M_tz_alpha_x +
-        M_tz_alpha_y + M_tz_alpha_z + (b_fx + b_fy) + (b_fz + b_tx + b_ty + (b_tz + pr.param_sum_idm))));
+        M_fz_a_y + (M_fz_a_z + M_fz_alpha_x) + (M_fz_alpha_y + M_fz_alpha_z + M_tx_a_x + (M_tx_a_y +
+        M_tx_a_z))) + (M_tx_alpha_x + M_tx_alpha_y + M_tx_alpha_z + (M_ty_a_x + M_ty_a_y + M_ty_a_z) +
+        (M_ty_alpha_x + M_ty_alpha_y + M_ty_alpha_z + (M_tz_a_x + M_tz_a_y)) + (M_tz_a_z + M_tz_alpha_x +
+        M_tz_alpha_y + (M_tz_alpha_z + b_fx) + (b_fy + b_fz + b_tx + (b_ty + b_tz))));
     if (!(entry_sum - entry_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
     double A[6][6] = {
         {M_fx_a_x, M_fx_a_y, M_fx_a_z, M_fx_alpha_x, M_fx_alpha_y, M_fx_alpha_z},
@@ -11632,7 +11632,7 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t602 = -t594;
   const double t603 = -t593;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = t598 + t599 + (t600 + t601) + (t602 + t603 + pr.param_sum_idm);
+  const double result_sum = t598 + t599 + t600 + (t601 + t602 + t603);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
   xdd[0] = t598;  // platform a_x

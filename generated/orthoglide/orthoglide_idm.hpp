@@ -275,19 +275,28 @@ struct Prepared {
   double fv = NAN;
   double mrot = NAN;
   double fc = NAN;
-  double fu = NAN;
   double mP = NAN;
   double mb_L_sq_over_12 = NAN;
+  double twice_fu = NAN;
   double inv_d_b1 = NAN;
+  double half_L_mb = NAN;
   double quarter_mb_L_sq = NAN;
   double half_mb_L_g0 = NAN;
   double mc_plus_mrot = NAN;
   double L = NAN;
+  double half_L_L_inv_d_b1 = NAN;
+  double half_L_inv_d_b1 = NAN;
   double L_sq_inv_d_b1_mb_over_12 = NAN;
+  double inv_d_b1_mb_L_sq_over_12 = NAN;
   double g0_mP = NAN;
   double quarter_mb_inv_d_b1_L_sq = NAN;
+  double L_sq_L_inv_d_b1_mb_over_12 = NAN;
+  double L_mc_plus_mrot = NAN;
+  double L_mrot = NAN;
+  double inv_d_b1_L_sq_inv_d_b1_mb_over_12 = NAN;
+  double prepared_27 = NAN;
 };
-inline constexpr int n_prepared = 19;
+inline constexpr int n_prepared = 28;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -339,7 +339,6 @@ Status regressor_base(const double* s, const double* sd, const double* sdd, cons
 struct Prepared {
   double param_sum_idm = NAN;
   double lp = NAN;
-  double ma = NAN;
   double half_la = NAN;
   double fc = NAN;
   double fv = NAN;
@@ -348,15 +347,20 @@ struct Prepared {
   double mP = NAN;
   double IP = NAN;
   double ma_la_sq_over_12 = NAN;
+  double half_la_ma = NAN;
   double inv_d_a1 = NAN;
+  double inv_d_a1_over_20 = NAN;
   double Irot_plus_mp_lp_sq_over_12 = NAN;
-  double quarter_lp_mp = NAN;
+  double lp_ma = NAN;
+  double quarter_mp_lp_sq = NAN;
   double lp_inv_d_a1 = NAN;
   double la = NAN;
-  double inv_d_a1_over_20 = NAN;
+  double inv_d_a1_over_20_2 = NAN;
+  double half_la_inv_d_a1 = NAN;
+  double half_la_lp_inv_d_a1 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 18;
+inline constexpr int n_prepared = 22;
 
 Prepared prepare(const Params& p) noexcept;
 

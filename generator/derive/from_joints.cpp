@@ -183,7 +183,7 @@ std::vector<Closure> closures(Derivation& d) {
     const LegChain c = leg_chain(d, l);
     const int a = leg_actuator(d, l);
     Closure cl;
-    if (d.elements[c.rate].element->cardan) {  // not a distance: tool_closure() below
+    if (d.elements[c.rate].element->cardan) {  // not a distance: derive_closure() gives its rho = z . (t_q x t)
       out.push_back(cl);
       continue;
     }

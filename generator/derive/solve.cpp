@@ -127,13 +127,15 @@ std::vector<ex> negated(const std::vector<ex>& b) {
 }
 
 // Scale of the column-normalised determinant of a square M: prod_c |m_c|^2,
-// each |m_c|^2 named after the unknown of column c.
-ex unit_column_scale2(StageProgram& P, const Matrix& M, const std::string& prefix) {
+// each |m_c|^2 named after the unknown of column c (of unknown unknowns[c]
+// when M is a block of a larger matrix).
+ex unit_column_scale2(StageProgram& P, const Matrix& M, const std::string& prefix,
+                      const std::vector<size_t>* unknowns = nullptr) {
   ex scale2 = 1;
   for (size_t c = 0; c < M.size(); ++c) {
     ex n2 = 0;
     for (size_t i = 0; i < M.size(); ++i) n2 += M[i][c] * M[i][c];
-    scale2 *= P.intern(prefix + P.effort_names()[c], n2);
+    scale2 *= P.intern(prefix + P.effort_names()[unknowns ? (*unknowns)[c] : c], n2);
   }
   return scale2;
 }
@@ -204,6 +206,12 @@ std::vector<Block> square_blocks(const Matrix& A) {
   return blocks.size() > 1 ? blocks : std::vector<Block>{};
 }
 
+// The blocks a square A with r > 3 rows splits into (none: the LU, or r <= 3).
+std::vector<Block> closed_form_blocks(const Matrix& A, size_t k) {
+  const size_t r = A.size();
+  return k == r && r > 3 ? square_blocks(A) : std::vector<Block>{};
+}
+
 // x = A^-1 rhs per column, block by block; a 1x1 block with a numeric
 // entry is one division and needs no guard.
 std::vector<std::vector<ex>> block_columns(StageProgram& P, const Matrix& A, const std::vector<Block>& blocks,
@@ -221,13 +229,8 @@ std::vector<std::vector<ex>> block_columns(StageProgram& P, const Matrix& A, con
     if (M.size() == 1 && GiNaC::is_a<GiNaC::numeric>(M[0][0])) {
       for (const auto& rhs : sub) x.push_back({rhs[0] / M[0][0]});
     } else {
-      ex scale2 = 1;
-      for (size_t c = 0; c < M.size(); ++c) {
-        ex n2 = 0;
-        for (size_t i = 0; i < M.size(); ++i) n2 += M[i][c] * M[i][c];
-        scale2 *= P.intern(fmt::format("norm2_A_{}", P.effort_names()[blk.cols[c]]), n2);
-      }
-      x = cramer_columns(P, M, sub, scale2, b == 0 ? std::string("A") : fmt::format("A{}", b + 1));
+      x = cramer_columns(P, M, sub, unit_column_scale2(P, M, "norm2_A_", &blk.cols),
+                         b == 0 ? std::string("A") : fmt::format("A{}", b + 1));
     }
     for (size_t j = 0; j < columns.size(); ++j)
       for (size_t c = 0; c < blk.cols.size(); ++c) xs[j][blk.cols[c]] = x[j][c];
@@ -324,7 +327,7 @@ void solve_regressor(Derivation& d) {
     B[i].assign(d.A[i].begin() + static_cast<long>(k), d.A[i].end());
     d.A[i].resize(k);
   }
-  const std::vector<Block> blocks = k == r && r > 3 ? square_blocks(d.A) : std::vector<Block>{};
+  const std::vector<Block> blocks = closed_form_blocks(d.A, k);
   if (r > 3 && blocks.empty()) {
     d.lu_solve = true;
     d.lu_columns = n;
@@ -363,7 +366,7 @@ void derive_solve(Derivation& d) {
                          fmt::format("redundant actuation ({} actuators) with {} > 3 motion directions is not "
                                      "supported yet", k, r));
   if (d.pi) return solve_regressor(d);
-  const std::vector<Block> blocks = k == r && r > 3 ? square_blocks(d.A) : std::vector<Block>{};
+  const std::vector<Block> blocks = closed_form_blocks(d.A, k);
   if (r > 3 && blocks.empty()) {
     // A fixed-size LU with partial pivoting in the kernel (emit/): no closed form.
     d.lu_solve = true;

@@ -9,6 +9,7 @@
 #include "emit/emit_cpp.hpp"
 #include "opt/dead_code.hpp"
 #include "report/op_count.hpp"
+#include "slp/finite_check.hpp"
 
 namespace kedyn {
 namespace {
@@ -99,6 +100,13 @@ class Hoister {
       }
       const int sum = balanced_sum(terms, 0, terms.size());
       out.finite_member = member(sum, "param_sum_" + function);
+      // Where the Params program's results' test needs no parameter (each
+      // reaches a result), the prepared one's needs no sum of them either:
+      // the members carry a parameter's NaN as the inline values did.
+      const FiniteCheck plain = plan_finite_check(p);
+      out.parameters_carried =
+          plain.mode == FiniteCheck::Mode::results &&
+          std::none_of(plain.terms.begin(), plain.terms.end(), [&](int t) { return po[t] && p.nodes[t].op == Op::input; });
       Node x;
       x.op = Op::input;
       x.input = out.prepared_base + out.finite_member;

@@ -52,7 +52,7 @@ bool takes_coef_free(const Sum& s) {
 class Reassociation {
  public:
   Reassociation(const Slp& p, const Layout& layout, bool parameters_free)
-      : p_(p), free_(parameters_free), index_(p.nodes.size(), -1) {
+      : p_(p), layout_(layout), free_(parameters_free), index_(p.nodes.size(), -1) {
     const size_t n = p.nodes.size();
     po_.assign(n, false);
     for (size_t i = 0; i < n; ++i) {
@@ -111,6 +111,7 @@ class Reassociation {
     out.finite_inputs = p_.finite_inputs;
     out.prepared_base = p_.prepared_base;
     out.finite_member = p_.finite_member;
+    out.parameters_carried = p_.parameters_carried;
     return out;
   }
 
@@ -289,8 +290,42 @@ class Reassociation {
     bool negative;
   };
 
-  Signed emit_term(const Term& t, const Coef& extra) {
+  // Whether new node n is a coefficient: a constant, or parameter-only
+  // where parameters are free.
+  bool coefficient(int n) {
+    for (size_t i = po_new_.size(); i <= static_cast<size_t>(n); ++i) {
+      const Node& x = b_.slp.nodes[i];
+      bool po = x.op == Op::constant;
+      if (x.op == Op::input) po = layout_.inputs()[x.input].array == InputArray::param;
+      else if (x.op != Op::constant) po = po_new_[x.a] && (x.b < 0 || po_new_[x.b]);
+      po_new_.push_back(po);
+    }
+    return b_.slp.nodes[n].op == Op::constant || (free_ && po_new_[n]);
+  }
+
+  // A shared factor that is itself a coefficient times a value (p X, built
+  // earlier and used elsewhere too) gives p to a term that pays for a
+  // coefficient anyway: (p X) (q Y) = (p q) X Y, and p X dies when every
+  // use does so. Free where parameters are prepared; with run-time
+  // parameters p q is one more product when p X stays.
+  void take_coefficients(std::vector<Factor>& factors, Coef& c) {
+    for (Factor& f : factors) {
+      if (f.sum) continue;
+      const Node x = b_.slp.nodes[f.leaf];
+      if (x.op != Op::mul || coefficient(x.a) == coefficient(x.b)) continue;
+      const int k = coefficient(x.a) ? x.a : x.b;
+      Coef from;
+      if (b_.slp.nodes[k].op == Op::constant) from.k = b_.slp.nodes[k].value;
+      else from.params = {k};
+      c = times(c, from);
+      f.leaf = k == x.a ? x.b : x.a;
+    }
+  }
+
+  Signed emit_term(const Term& t0, const Coef& extra) {
+    Term t = t0;
     Coef c = times(t.c, extra);
+    if (!c.trivial()) take_coefficients(t.factors, c);
     const bool negative = c.k < 0;
     c.k = std::fabs(c.k);
     if (t.factors.empty()) return {coef_node(c), negative};
@@ -325,7 +360,9 @@ class Reassociation {
   }
 
   const Slp& p_;
+  const Layout& layout_;
   bool free_;
+  std::vector<char> po_new_;
   std::vector<bool> po_, interior_;
   std::vector<int> index_;
   bool region_po_ = false;

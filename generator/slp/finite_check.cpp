@@ -39,7 +39,8 @@ std::vector<int> carried_terms(const Slp& p, const std::vector<int>& roots, cons
   for (int o : roots)
     if (p.nodes[o].op != Op::constant && std::find(terms.begin(), terms.end(), o) == terms.end()) terms.push_back(o);
   for (int i : inputs)
-    if (!carries[i] || p.is_prepared_input(p.nodes[i])) terms.push_back(i);  // (prepare()'s sum feeds no result)
+    // prepare()'s sum of the parameters feeds no result: needed unless they reach one
+    if (p.is_prepared_input(p.nodes[i]) ? !p.parameters_carried : !carries[i]) terms.push_back(i);
   return terms;
 }
 

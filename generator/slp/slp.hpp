@@ -95,6 +95,10 @@ struct Slp {
   // parameters the function reads), not the other members.
   int prepared_base = -1;
   int finite_member = -1;
+  // Every parameter reaches a result (planned on the Params program): the
+  // results' test leaves out finite_member, which only the failure path's
+  // test of every input reads.
+  bool parameters_carried = false;
   bool is_prepared_input(const Node& n) const {
     return n.op == Op::input && prepared_base >= 0 && n.input >= prepared_base;
   }

@@ -56,6 +56,8 @@
 // b_i = sign(z_i·((B − P) × (A − P))) (SPEC §4 "Home"); −1 is "arms outward".
 #pragma once
 
+#include "finite_difference.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -732,27 +734,14 @@ struct Trajectory {
   }
 };
 
-inline double diff8(const double f_plus[4], const double f_minus[4], double h) {
-  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
-  double r = 0.0;
-  for (int k = 0; k < 4; ++k) r += c[k] * (f_plus[k] - f_minus[k]);
-  return r / h;
-}
-
-template <class F>
-double central_diff8(const F& f, double t, double h) {
-  double fp[4], fm[4];
-  for (int k = 1; k <= 4; ++k) {
-    fp[k - 1] = f(t + k * h);
-    fm[k - 1] = f(t - k * h);
-  }
-  return diff8(fp, fm, h);
-}
+// 8th-order central differences (finite_difference.hpp)
+using kedyn_physics::central_diff8;
+using kedyn_physics::diff8;
 
 // The same for a matrix-valued function (R_s along a trajectory).
 template <class F>
 Mat3 central_diff8_mat(const F& f, double t, double h) {
-  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
+  const double* c = central_diff8_weights;
   Mat3 r = Mat3::Zero();
   for (int k = 1; k <= 4; ++k) r += c[k - 1] * (f(t + k * h) - f(t - k * h));
   return r / h;

@@ -23,6 +23,8 @@
 // P2 = (0.1, 0). Elbow branch: leg 1 elbow outside/left, leg 2 outside/right.
 #pragma once
 
+#include "finite_difference.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products
 #include <Eigen/LU>        // fixed-size 2x2 inverse
@@ -480,24 +482,9 @@ inline bool random_state(std::mt19937& rng, const FiveBarParams& p, FiveBarState
   return false;
 }
 
-// 8th-order central first derivative from samples f(t ± k h), k = 1..4.
-inline double diff8(const double f_plus[4], const double f_minus[4], double h) {
-  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
-  double d = 0.0;
-  for (int k = 0; k < 4; ++k) d += c[k] * (f_plus[k] - f_minus[k]);
-  return d / h;
-}
-
-// 8th-order central first derivative of f at t.
-template <class F>
-double central_diff8(const F& f, double t, double h) {
-  double fp[4], fm[4];
-  for (int k = 1; k <= 4; ++k) {
-    fp[k - 1] = f(t + k * h);
-    fm[k - 1] = f(t - k * h);
-  }
-  return diff8(fp, fm, h);
-}
+// 8th-order central differences (finite_difference.hpp)
+using kedyn_physics::central_diff8;
+using kedyn_physics::diff8;
 
 }  // namespace five_bar
 }  // namespace kedyn_physics

@@ -29,6 +29,8 @@
 // Gravity (0, 0, −g0). p is the platform's centre of mass; tips B = p + R b.
 #pragma once
 
+#include "finite_difference.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -549,22 +551,9 @@ inline bool random_state(std::mt19937& rng, GoughStewartState& st, double vmax =
   return false;
 }
 
-inline double diff8(const double f_plus[4], const double f_minus[4], double h) {
-  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
-  double d = 0.0;
-  for (int k = 0; k < 4; ++k) d += c[k] * (f_plus[k] - f_minus[k]);
-  return d / h;
-}
-
-template <class F>
-double central_diff8(const F& f, double t, double h) {
-  double fp[4], fm[4];
-  for (int k = 1; k <= 4; ++k) {
-    fp[k - 1] = f(t + k * h);
-    fm[k - 1] = f(t - k * h);
-  }
-  return diff8(fp, fm, h);
-}
+// 8th-order central differences (finite_difference.hpp)
+using kedyn_physics::central_diff8;
+using kedyn_physics::diff8;
 
 }  // namespace gough_stewart
 }  // namespace kedyn_physics

@@ -36,6 +36,8 @@
 // about z), power W·Ẋ.
 #pragma once
 
+#include "finite_difference.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
@@ -591,22 +593,9 @@ inline Desc perturbed(std::mt19937& rng, const Desc& base, double r = 0.3) {
   return d;
 }
 
-inline double diff8(const double f_plus[4], const double f_minus[4], double h) {
-  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
-  double dd = 0.0;
-  for (int k = 0; k < 4; ++k) dd += c[k] * (f_plus[k] - f_minus[k]);
-  return dd / h;
-}
-
-template <class F>
-double central_diff8(const F& f, double t, double h) {
-  double fp[4], fm[4];
-  for (int k = 1; k <= 4; ++k) {
-    fp[k - 1] = f(t + k * h);
-    fm[k - 1] = f(t - k * h);
-  }
-  return diff8(fp, fm, h);
-}
+// 8th-order central differences (finite_difference.hpp)
+using kedyn_physics::central_diff8;
+using kedyn_physics::diff8;
 
 // The pose of st moved by dx along twist component k (k < 3: p + dx e_k;
 // k = 3: ψ + dx), at rest, rebuilt by the inverse kinematics.

@@ -3,6 +3,8 @@
 // generator code. The five-bar oracle keeps its own copies (five_bar_model.hpp).
 #pragma once
 
+#include "finite_difference.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -23,24 +25,9 @@ inline double uniform(std::mt19937& rng, double lo, double hi) {
   return lo + (hi - lo) * u;
 }
 
-// 8th-order central first derivative from samples f(t ± k h), k = 1..4.
-inline double diff8(const double f_plus[4], const double f_minus[4], double h) {
-  static constexpr double c[4] = {4.0 / 5.0, -1.0 / 5.0, 4.0 / 105.0, -1.0 / 280.0};
-  double d = 0.0;
-  for (int k = 0; k < 4; ++k) d += c[k] * (f_plus[k] - f_minus[k]);
-  return d / h;
-}
-
-// 8th-order central first derivative of f at t.
-template <class F>
-double central_diff8(const F& f, double t, double h) {
-  double fp[4], fm[4];
-  for (int k = 1; k <= 4; ++k) {
-    fp[k - 1] = f(t + k * h);
-    fm[k - 1] = f(t - k * h);
-  }
-  return diff8(fp, fm, h);
-}
+// 8th-order central differences (finite_difference.hpp)
+using kedyn_physics::central_diff8;
+using kedyn_physics::diff8;
 
 // ‖a − b‖∞ / ‖b‖∞ for n-vectors (b the reference); NaN-safe (NaN → +inf).
 template <int N>

@@ -3,6 +3,9 @@
 // consistent states:
 //   (a) ROBOT/kernel     kernel with run-time parameters (kedyn_ROBOT),
 //   (b) ROBOT/baked      the --bake kernel (kedyn_ROBOT_baked),
+//   (b') ROBOT/prepared  the run-time kernel's prepared overload: prepare()
+//       once, when the states are built (outside every timed loop), then
+//       idm(s, sd, sdd, prepared, gamma),
 //   (c) ROBOT/reference  the hand-written fixed-size Eigen reference,
 //   (d) ROBOT/planner    the planner path: from_pose (the platform's pose, twist
 //       and acceleration to s, sd, sdd), then the kernel,
@@ -13,9 +16,11 @@
 //       (closed-form forward kinematics, bench/five_bar_encoders.hpp, then
 //       the kernel), the baseline of (e).
 // Per robot, 64 random consistent states are built once, before any timing,
-// and cycled; cases (a)-(d) and (f) read the same states, and the run-time
-// kernel gets the reference's parameter values (which are the robot file's,
-// the values --bake folds in). At start-up every one of these cases is
+// and cycled; cases (a)-(d), (b') and (f) read the same states, and the
+// run-time kernel gets the reference's parameter values (which are the robot
+// file's, the values --bake folds in). The 4-axis Delta (delta4) has no
+// encoder case (its fourth joint reading, the motor angle, is not a direction
+// of the state that encoder_ticks.hpp could read). At start-up every one of these cases is
 // checked against the reference on all 64 states (relative deviation <= 1e-9,
 // status ok); the program aborts otherwise.
 // Case (e) runs as a control loop does: along a closed platform motion sampled
@@ -42,6 +47,8 @@
 #include <utility>
 #include <vector>
 
+#include "delta4_baked_idm.hpp"
+#include "delta4_kernel_access.hpp"
 #include "delta_baked_idm.hpp"
 #include "delta_idm.hpp"
 #include "delta_model.hpp"
@@ -109,6 +116,12 @@ constexpr double tolerance = 1e-9;
   static int baked(const double* s, const double* sd, const double* sdd, double* g) noexcept {         \
     static constexpr kedyn::ROBOT##_baked::Params bp{};                                                 \
     return static_cast<int>(kedyn::ROBOT##_baked::idm(s, sd, sdd, bp, g));                              \
+  }                                                                                                     \
+  using Prepared = kedyn::ROBOT::Prepared;                                                              \
+  static Prepared prepare(const KernelParams& p) noexcept { return kedyn::ROBOT::prepare(p); }          \
+  static int prepared(const double* s, const double* sd, const double* sdd, const Prepared& pr,         \
+                      double* g) noexcept {                                                             \
+    return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, pr, g));                                      \
   }
 
 // One robot: its oracle types, how to draw a consistent state, and the three
@@ -180,6 +193,32 @@ struct GoughStewart {
   };
 KEDYN_BENCH_NACELLE(H4, h4, H4Desc)
 KEDYN_BENCH_NACELLE(Quattro, quattro, QuattroDesc)
+
+// The 4-axis Delta: its oracle (tests/physics/delta4_model.hpp, Kane's
+// equations in the task coordinates (p, psi) with a 4x4 Eigen LU; it reads
+// only the platform's entries of the arrays), wired as the nacelle robots'.
+struct Delta4 {
+  static constexpr const char* name = "delta4";
+  static constexpr int na = kedyn::delta4::n_actuators;
+  using State = kedyn_physics::delta4::State;
+  using RefParams = kedyn_physics::delta4::Desc;
+  using KernelParams = kedyn::delta4::Params;
+  static_assert(kedyn::delta4::n_state == kedyn_physics::delta4::n_state, "state size");
+  static KernelParams kernel_params(const RefParams& p) { return kedyn_physics::delta4::kernel_params(p); }
+  KEDYN_BENCH_KERNELS(delta4)
+  KEDYN_BENCH_NOINLINE static int reference(const double* s, const double* sd, const double* sdd,
+                                            const RefParams& p, double* g) noexcept {
+    return kedyn_physics::delta4::reference_idm(s, sd, sdd, p, g);
+  }
+  static bool random(std::mt19937& rng, const RefParams& p, State& st) {
+    return kedyn_physics::delta4::random_state(rng, p, st);
+  }
+};
+
+// Whether a robot has the encoder case (bench/encoder_ticks.hpp's motion and
+// an encoder_spec below): every robot but delta4.
+template <class R>
+constexpr bool has_encoders = !std::is_same<R, Delta4>::value;
 
 // The encoder path's robot data: from_pose's pose at the robot file's home:
 // (the angles' zero: directions are the elements' x there, none of the files
@@ -272,7 +311,8 @@ struct Samples {
   std::vector<PlannerInputs> planner;               // the same states as the planner sees them
   typename R::RefParams params{};                   // the oracle's defaults = the robot file's
   typename R::KernelParams kp = R::kernel_params(params);  // the same values, in the kernel's struct
-  std::vector<Tick> ticks;                          // the encoder path's control loop
+  typename R::Prepared pr = R::prepare(kp);         // prepare() once, outside every timed loop
+  std::vector<Tick> ticks;                          // the encoder path's control loop (empty without encoders)
   Samples() {
     std::mt19937 rng(seed);
     states.resize(n_states);
@@ -283,7 +323,7 @@ struct Samples {
       }
       planner.push_back(planner_inputs<R>(st));
     }
-    build_ticks();
+    if constexpr (has_encoders<R>) build_ticks();
   }
 
  private:
@@ -318,15 +358,17 @@ const Samples<R>& samples() {
   return s;
 }
 
-enum class Kind { kernel, baked, reference, encoders_hand, planner, encoders };
+enum class Kind { kernel, baked, prepared, reference, encoders_hand, planner, encoders };
 
 // The encoder path's state between calls, as a controller keeps it: the
 // state from_joints returned at the previous tick, its next guess. It starts
-// at the last tick's state, the one before tick 0 on the closed motion.
+// at the last tick's state, the one before tick 0 on the closed motion (zeros
+// for a robot without the encoder case, which never reads it).
 template <class R>
 struct Warm {
-  double s[R::ns], sd[R::nr], sdd[R::nr];
+  double s[R::ns] = {}, sd[R::nr] = {}, sdd[R::nr] = {};
   explicit Warm(const Samples<R>& S) {
+    if (S.ticks.empty()) return;
     const Tick& last = S.ticks.back();
     std::copy(last.s.begin(), last.s.end(), s);
     std::copy(last.sd.begin(), last.sd.end(), sd);
@@ -343,6 +385,8 @@ inline int evaluate(const Samples<R>& S, int i, Warm<R>& w, double* g) {
     return R::kernel(st.s.data(), st.sd.data(), st.sdd.data(), S.kp, g);
   } else if constexpr (K == Kind::baked) {
     return R::baked(st.s.data(), st.sd.data(), st.sdd.data(), g);
+  } else if constexpr (K == Kind::prepared) {
+    return R::prepared(st.s.data(), st.sd.data(), st.sdd.data(), S.pr, g);
   } else if constexpr (K == Kind::reference) {
     return R::reference(st.s.data(), st.sd.data(), st.sdd.data(), S.params, g);
   } else if constexpr (K == Kind::planner) {
@@ -461,18 +505,23 @@ void check_robot(bool verbose) {
   }
   const double dk = check_case<R, Kind::kernel>(S, "kernel");
   const double db = check_case<R, Kind::baked>(S, "baked");
+  const double dq = check_case<R, Kind::prepared>(S, "prepared");
   const double dp = check_case<R, Kind::planner>(S, "planner");
   double dh = -1.0;
   if constexpr (std::is_same<R, FiveBar>::value) dh = check_case<R, Kind::encoders_hand>(S, "encoders_hand");
-  const EncoderCheck e = check_encoders(S);
+  EncoderCheck e;
+  if constexpr (has_encoders<R>) e = check_encoders(S);
   if (verbose) {
-    std::fprintf(stderr, "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e, planner %.2e",
-                 R::name, n_states, dk, db, dp);
+    std::fprintf(stderr,
+                 "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e, prepared %.2e, planner %.2e",
+                 R::name, n_states, dk, db, dq, dp);
     if (dh >= 0.0) std::fprintf(stderr, ", encoders_hand %.2e", dh);
-    std::fprintf(stderr, "\n[check] %-14s %d ticks: encoders vs kernel max rel dev %.2e, Newton iterations per tick "
-                 "min %d, mean %.2f, max %d (of %d)\n",
-                 R::name, kedyn_bench::n_ticks, e.worst, e.it_min, double(e.it_sum) / kedyn_bench::n_ticks, e.it_max,
-                 R::max_iterations);
+    std::fprintf(stderr, "\n");
+    if (has_encoders<R>)
+      std::fprintf(stderr, "[check] %-14s %d ticks: encoders vs kernel max rel dev %.2e, Newton iterations per tick "
+                   "min %d, mean %.2f, max %d (of %d)\n",
+                   R::name, kedyn_bench::n_ticks, e.worst, e.it_min, double(e.it_sum) / kedyn_bench::n_ticks, e.it_max,
+                   R::max_iterations);
   }
 }
 
@@ -487,9 +536,11 @@ void add_robot(std::vector<Case>& c) {
   const std::string r = R::name;
   c.push_back({r + "/kernel", run_benchmark<R, Kind::kernel>, run_calls<R, Kind::kernel>});
   c.push_back({r + "/baked", run_benchmark<R, Kind::baked>, run_calls<R, Kind::baked>});
+  c.push_back({r + "/prepared", run_benchmark<R, Kind::prepared>, run_calls<R, Kind::prepared>});
   c.push_back({r + "/reference", run_benchmark<R, Kind::reference>, run_calls<R, Kind::reference>});
   c.push_back({r + "/planner", run_benchmark<R, Kind::planner>, run_calls<R, Kind::planner>});
-  c.push_back({r + "/encoders", run_benchmark<R, Kind::encoders>, run_calls<R, Kind::encoders>});
+  if constexpr (has_encoders<R>)
+    c.push_back({r + "/encoders", run_benchmark<R, Kind::encoders>, run_calls<R, Kind::encoders>});
 }
 
 std::vector<Case> cases() {
@@ -503,6 +554,7 @@ std::vector<Case> cases() {
   add_robot<GoughStewart>(c);
   add_robot<H4>(c);
   add_robot<Quattro>(c);
+  add_robot<Delta4>(c);
   return c;
 }
 
@@ -514,6 +566,7 @@ void check_all(bool verbose) {
   check_robot<GoughStewart>(verbose);
   check_robot<H4>(verbose);
   check_robot<Quattro>(verbose);
+  check_robot<Delta4>(verbose);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Benchmarks (not part of the test suite), for every bundled robot: the
-# run-time kernel, the --bake kernel, the Eigen reference of tests/physics,
+# run-time kernel, the --bake kernel, the prepared kernel (prepare() once,
+# then the prepared idm), the Eigen reference of tests/physics,
 # the planner path (from_pose + kernel), the encoder path (from_joints +
 # kernel, warm-started from the previous control tick) and the five-bar's
 # hand-written encoder path. First Google Benchmark timings of every
@@ -85,6 +86,15 @@ ops_of() {  # KERNEL_NAME (five_bar, five_bar_baked, ...)
   fi
   echo "${a:--}"
 }
+# The prepared idm's arithmetic operations (the report's ops_prepared).
+prepared_ops_of() {  # KERNEL_NAME
+  local f=$BUILD_DIR/generated/$1/$1.report.json
+  [ -f "$f" ] || f=generated/$1/$1.report.json
+  [ -f "$f" ] || { echo "-"; return; }
+  local a
+  a=$(awk '/"ops_prepared"/ { f = 1 } f && /"arithmetic":/ { sub(/.*"arithmetic": */, ""); sub(/[^0-9].*/, ""); print; exit }' "$f")
+  echo "${a:--}"
+}
 # from_pose's arithmetic operations (the report's ops_from_pose), for the planner path.
 from_pose_ops_of() {  # KERNEL_NAME
   local f=$BUILD_DIR/generated/$1/$1.report.json
@@ -100,6 +110,7 @@ for c in $("$bench" --benchmark_list_tests=true); do
   case ${c#*/} in
     kernel) echo "$c $(ops_of "$robot")" ;;
     baked) echo "$c $(ops_of "${robot}_baked")" ;;
+    prepared) echo "$c $(prepared_ops_of "$robot")" ;;
     encoders_hand) echo "$c $(ops_of "$robot")+FK" ;;
     # from_joints' count depends on Newton's iterations (the bench prints them)
     encoders) echo "$c $(ops_of "$robot")+FJ" ;;

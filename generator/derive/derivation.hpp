@@ -115,8 +115,7 @@ struct DeriveOptions {
 // kappa), b loses the leg's mu x_n, and the division by kappa is gone.
 struct LegForce {
   size_t actuator = 0;
-  int leg = 0;
-  GiNaC::symbol mu;
+  GiNaC::symbol mu;  // named mu_LEG
   ex kappa, n0, c;
 };
 

@@ -125,14 +125,15 @@ void derive_dynamic_coordinates(Derivation& d) {
       const ex c = numer.diff(d.gamma[k]);
       bool constant = true;
       for (const auto& u : entry_unknowns) constant = constant && !c.has(u);
-      const bool only_here = !gF.has(d.gamma[k]) && !(F_xn[0].has(d.gamma[k]) || F_xn[1].has(d.gamma[k]) || F_xn[2].has(d.gamma[k])) && claimable(d.gamma[k]);
+      const GiNaC::symbol& g = d.gamma[k];
+      const bool only_here = !gF.has(g) && !F_xn[0].has(g) && !F_xn[1].has(g) && !F_xn[2].has(g) && claimable(g);
       claimed = claimed == -1 && constant && only_here ? static_cast<int>(k) : -2;
     }
     ex mu;
     if (claimed >= 0) {
       const GiNaC::symbol& g = d.gamma[claimed];
       mu = mus[l];
-      d.leg_forces.push_back({static_cast<size_t>(claimed), static_cast<int>(l), mus[l], leg.kappa,
+      d.leg_forces.push_back({static_cast<size_t>(claimed), mus[l], leg.kappa,
                               P.intern("kappa_mu0_" + leg_name, numer.subs(g == 0)), numer.diff(g)});
     } else {
       mu = P.intern("mu_" + leg_name, numer / leg.kappa);

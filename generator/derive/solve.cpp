@@ -283,23 +283,25 @@ std::vector<std::vector<ex>> solve_columns(Derivation& d, const Matrix& columns)
 // (kappa u - n0) / c (LegForce), or u itself. The offset is the one of
 // right-hand side `column`: -1 the idm's b, else the regressor's column of
 // dynamic parameter `column` (n0's coefficient of it).
-std::pair<ex, ex> effort_map(const Derivation& d, size_t k, int column) {
+const LegForce* leg_force_of(const Derivation& d, size_t k) {
   for (const auto& lf : d.leg_forces)
-    if (lf.actuator == k) {
-      const ex n0 = column < 0 ? lf.n0 : lf.n0.diff(d.pi->list[static_cast<size_t>(column)].symbol);
-      return {lf.kappa / lf.c, -n0 / lf.c};
-    }
-  return {1, 0};
+    if (lf.actuator == k) return &lf;
+  return nullptr;
+}
+std::pair<ex, ex> effort_map(const Derivation& d, size_t k, int column) {
+  const LegForce* lf = leg_force_of(d, k);
+  if (!lf) return {1, 0};
+  const ex n0 = column < 0 ? lf->n0 : lf->n0.diff(d.pi->list[static_cast<size_t>(column)].symbol);
+  return {lf->kappa / lf->c, -n0 / lf->c};
 }
 
 // Gamma_k from u (effort_map), u named after the leg force it is.
 ex effort_from(Derivation& d, size_t k, const ex& u, int column) {
+  const LegForce* lf = leg_force_of(d, k);
+  if (!lf) return u;
   const auto [scale, offset] = effort_map(d, k, column);
   if ((scale - 1).is_zero() && offset.is_zero()) return u;
-  std::string name = "u";
-  for (const auto& lf : d.leg_forces)
-    if (lf.actuator == k) name = lf.mu.get_name();
-  return scale * d.program.intern(name, u) + offset;
+  return scale * d.program.intern(lf->mu.get_name(), u) + offset;
 }
 
 // An LU's output map (Derivation::lu_scale, lu_offset) for m right-hand

@@ -136,15 +136,8 @@ class Printer {
     }
     if (results_check()) {
       // the results (and the inputs that reach none of them) summed: non-finite if any input is
-      std::vector<std::pair<long, std::string>> terms;
-      for (size_t k = 0; k < check_.terms.size(); ++k) {
-        const int node = check_.terms[k];
-        terms.emplace_back(p_.nodes[node].op == Op::input ? 1000000000L + input_key(node) : static_cast<long>(k),
-                           name_[node]);
-      }
-      std::sort(terms.begin(), terms.end());
       out += "  // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---\n" +
-             sum_text("  ", "const double result_sum = ", terms) +
+             sum_text("  ", "const double result_sum = ", checked_terms(check_.terms)) +
              fmt::format("  if (!(result_sum - result_sum == 0.0)) return {};\n", fail("invalid_input"));
     }
     if (!p_.outputs.empty()) out += "  // --- outputs ---\n";
@@ -192,6 +185,17 @@ class Printer {
     const Input& in = d_.layout.inputs()[p_.nodes[node].input];
     const long array = in.array == InputArray::param ? 100 : static_cast<long>(in.array);
     return array * 100000 + in.index;
+  }
+  // A results' test's terms (plan_finite_check): the values in their order, then the inputs in layout order.
+  std::vector<std::pair<long, std::string>> checked_terms(const std::vector<int>& nodes) const {
+    std::vector<std::pair<long, std::string>> terms;
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      const int node = nodes[k];
+      terms.emplace_back(p_.nodes[node].op == Op::input ? 1000000000L + input_key(node) : static_cast<long>(k),
+                         expr(node, 1));
+    }
+    std::sort(terms.begin(), terms.end());
+    return terms;
   }
   std::vector<std::pair<long, std::string>> keyed_terms(const std::vector<int>& nodes) const {
     std::vector<std::pair<long, std::string>> keyed;
@@ -293,14 +297,7 @@ class Printer {
     out += "  if (!(" + cond + ")) {\n";
     if (results_check()) {
       // A and b finite (an infinite pivot would turn an input's infinity into a zero), then the solution
-      std::vector<std::pair<long, std::string>> terms;
-      for (size_t k = 0; k < check_.fallback_terms.size(); ++k) {
-        const int node = check_.fallback_terms[k];
-        terms.emplace_back(p_.nodes[node].op == Op::input ? 1000000000L + input_key(node) : static_cast<long>(k),
-                           expr(node, 1));
-      }
-      std::sort(terms.begin(), terms.end());
-      out += sum_text("    ", "const double entry_sum = ", terms) +
+      out += sum_text("    ", "const double entry_sum = ", checked_terms(check_.fallback_terms)) +
              fmt::format("    if (!(entry_sum - entry_sum == 0.0)) return {};\n", fail("invalid_input"));
     }
     out += pivoted_lu(out_array, "    ");

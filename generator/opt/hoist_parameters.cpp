@@ -8,6 +8,7 @@
 
 #include "emit/emit_cpp.hpp"
 #include "opt/dead_code.hpp"
+#include "opt/parameter_only.hpp"
 #include "report/op_count.hpp"
 #include "slp/finite_check.hpp"
 
@@ -57,14 +58,7 @@ class Hoister {
 
   Slp run(const Slp& p, const std::string& function) {
     const size_t n = p.nodes.size();
-    // parameter-only: a parameter, a constant, or an operation of such nodes
-    std::vector<bool> po(n, false);
-    for (size_t i = 0; i < n; ++i) {
-      const Node& x = p.nodes[i];
-      if (x.op == Op::input) po[i] = layout_.inputs()[x.input].array == InputArray::param;
-      else if (x.op == Op::constant) po[i] = true;
-      else po[i] = po[x.a] && (x.b < 0 || po[x.b]);
-    }
+    const std::vector<bool> po = parameter_only_nodes(p, layout_);
     // the hoisted nodes the function itself needs: used by a node it keeps, or a result
     std::vector<bool> needed(n, false);
     for (size_t i = 0; i < n; ++i) {
@@ -227,13 +221,11 @@ bool power_of_two(double v) {
 // overflows or becomes subnormal).
 Slp scale_parameters_by_powers_of_two(const Layout& layout, const Slp& p) {
   const size_t n = p.nodes.size();
-  std::vector<bool> po(n, false), named(n, false);
+  const std::vector<bool> po = parameter_only_nodes(p, layout);
+  std::vector<bool> named(n, false);
   std::vector<int> uses(n, 0);
   for (size_t i = 0; i < n; ++i) {
     const Node& x = p.nodes[i];
-    if (x.op == Op::input) po[i] = layout.inputs()[x.input].array == InputArray::param;
-    else if (x.op == Op::constant) po[i] = true;
-    else po[i] = po[x.a] && (x.b < 0 || po[x.b]);
     if (x.a >= 0) ++uses[x.a];
     if (x.b >= 0) ++uses[x.b];
   }

@@ -5,6 +5,8 @@
 #include <iterator>
 #include <memory>
 
+#include "opt/parameter_only.hpp"
+
 namespace kedyn {
 namespace {
 
@@ -52,15 +54,9 @@ bool takes_coef_free(const Sum& s) {
 class Reassociation {
  public:
   Reassociation(const Slp& p, const Layout& layout, bool parameters_free)
-      : p_(p), layout_(layout), free_(parameters_free), index_(p.nodes.size(), -1) {
+      : p_(p), layout_(layout), free_(parameters_free), po_(parameter_only_nodes(p, layout)),
+        index_(p.nodes.size(), -1) {
     const size_t n = p.nodes.size();
-    po_.assign(n, false);
-    for (size_t i = 0; i < n; ++i) {
-      const Node& x = p.nodes[i];
-      if (x.op == Op::input) po_[i] = layout.inputs()[x.input].array == InputArray::param;
-      else if (x.op == Op::constant) po_[i] = true;
-      else po_[i] = po_[x.a] && (x.b < 0 || po_[x.b]);
-    }
     std::vector<int> uses(n, 0), user(n, -1);
     auto use = [&](int v, int by) {
       ++uses[v];
@@ -293,13 +289,8 @@ class Reassociation {
   // Whether new node n is a coefficient: a constant, or parameter-only
   // where parameters are free.
   bool coefficient(int n) {
-    for (size_t i = po_new_.size(); i <= static_cast<size_t>(n); ++i) {
-      const Node& x = b_.slp.nodes[i];
-      bool po = x.op == Op::constant;
-      if (x.op == Op::input) po = layout_.inputs()[x.input].array == InputArray::param;
-      else if (x.op != Op::constant) po = po_new_[x.a] && (x.b < 0 || po_new_[x.b]);
-      po_new_.push_back(po);
-    }
+    for (size_t i = po_new_.size(); i <= static_cast<size_t>(n); ++i)
+      po_new_.push_back(parameter_only(b_.slp.nodes[i], layout_, po_new_));
     return b_.slp.nodes[n].op == Op::constant || (free_ && po_new_[n]);
   }
 
@@ -362,8 +353,7 @@ class Reassociation {
   const Slp& p_;
   const Layout& layout_;
   bool free_;
-  std::vector<char> po_new_;
-  std::vector<bool> po_, interior_;
+  std::vector<bool> po_, interior_, po_new_;  // po_new_: of the new program's nodes, as far as asked
   std::vector<int> index_;
   bool region_po_ = false;
   SlpBuilder b_;

@@ -11,8 +11,6 @@ bool tested_input(const Slp& p, const Node& n) {
   return n.op == Op::input && (!p.is_prepared_input(n) || n.input - p.prepared_base == p.finite_member);
 }
 
-}  // namespace
-
 // Backwards from `roots` along the edges that carry a non-finite value:
 // the roots (no constants, once each), then the inputs that reach none.
 std::vector<int> carried_terms(const Slp& p, const std::vector<int>& roots, const std::vector<int>& inputs) {
@@ -43,6 +41,8 @@ std::vector<int> carried_terms(const Slp& p, const std::vector<int>& roots, cons
     if (p.is_prepared_input(p.nodes[i]) ? !p.parameters_carried : !carries[i]) terms.push_back(i);
   return terms;
 }
+
+}  // namespace
 
 FiniteCheck plan_finite_check(const Slp& p) {
   FiniteCheck c;

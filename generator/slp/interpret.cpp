@@ -68,8 +68,9 @@ Interpretation interpret(const Slp& p, const Layout& layout, const NumericInputs
       for (int l : p.lu.multipliers) bounded = bounded && std::fabs(r.values[l]) <= lu_multiplier_bound;
       if (!bounded) {  // the fixed row order is not good enough here
         const bool tested = plan.mode == FiniteCheck::Mode::results;
-        for (int e : tested ? plan.fallback_terms : std::vector<int>{})
-          if (!std::isfinite(r.values[e])) r.status = 5;
+        if (tested)
+          for (int e : plan.fallback_terms)
+            if (!std::isfinite(r.values[e])) r.status = 5;
         pivoted_lu();
         if (tested && r.status == 0)
           for (double v : r.gamma)

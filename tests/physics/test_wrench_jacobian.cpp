@@ -70,9 +70,13 @@ double rel_dev(const double* a, const double* b, int n) {
 // ‖a − b‖∞ / max(‖b‖∞, floor): relative, but to `floor` near zero (a
 // static state's xdd is zero, up to the rounding of terms of size g0).
 double scaled_dev(const double* a, const double* b, int n, double floor) {
-  double m = 0.0;
-  for (int k = 0; k < n; ++k) m = std::max(m, std::abs(b[k]));
-  return rel_dev(a, b, n) * (m > 0.0 ? m : 1.0) / std::max(m, floor);
+  double d = 0.0, m = floor;
+  for (int k = 0; k < n; ++k) {
+    const double e = std::abs(a[k] - b[k]);
+    d = (e == e && d == d) ? std::max(d, e) : HUGE_VAL;
+    m = std::max(m, std::abs(b[k]));
+  }
+  return d / m;
 }
 
 bool same_bits(const double* a, const double* b, int n) {

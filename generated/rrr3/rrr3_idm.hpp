@@ -355,12 +355,11 @@ struct Prepared {
   double quarter_mp_lp_sq = NAN;
   double lp_inv_d_a1 = NAN;
   double la = NAN;
-  double inv_d_a1_over_20_2 = NAN;
   double half_la_inv_d_a1 = NAN;
   double half_la_lp_inv_d_a1 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 22;
+inline constexpr int n_prepared = 21;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -18,12 +18,31 @@ namespace {
 
 // The tip's acceleration: a (+ alpha x r + omega x (omega x r) for a
 // spatial platform, and for a nacelle's part, whose offset r turns with the links).
-Vec3 tip_acceleration(Derivation& d, const LegState& leg, const std::string& leg_name) {
+// The fdm derives the leg from symbols a_tip_LEG_x.. instead (LegState::tip_unknowns):
+// the tip acceleration has 3 components where xdd has up to 6.
+Vec3 tip_acceleration(Derivation& d, LegState& leg, const std::string& leg_name) {
   const PlatformState& pf = d.platform;
   const PlatformKind kind = d.model.platform.kind;
   if (kind != PlatformKind::spatial && kind != PlatformKind::nacelle) return pf.a;
-  return d.program.intern("acc_tip_" + leg_name,
-                          pf.a + cross(pf.alpha, leg.r) + cross(pf.omega, cross(pf.omega, leg.r)));
+  StageProgram& P = d.program;
+  const Vec3 a_tip = P.intern("acc_tip_" + leg_name,
+                              pf.a + cross(pf.alpha, leg.r) + cross(pf.omega, cross(pf.omega, leg.r)));
+  if (d.direction != Direction::forward) return a_tip;
+  static const char* axis[] = {"x", "y", "z"};
+  std::vector<GiNaC::symbol> unknowns = P.efforts();
+  std::vector<std::string> names = P.effort_names();
+  Vec3 tip = zero3();
+  for (int c = 0; c < 3; ++c) {
+    if (a_tip[c].is_zero()) continue;  // across the plane
+    const std::string name = "tip_" + leg_name + "_" + axis[c];
+    const GiNaC::symbol s("a_" + name);
+    leg.tip_unknowns[s] = a_tip[c];
+    unknowns.push_back(s);
+    names.push_back(name);
+    tip[c] = s;
+  }
+  P.set_efforts(unknowns, names);
+  return tip;
 }
 
 }  // namespace

@@ -66,6 +66,12 @@ struct LegState {
   ex kappa;             // x_n . g
   Vec3 r{0, 0, 0};      // spatial platform: R b (tip offset, world)
   Vec3 w;               // generalised force on the tip velocity
+  // fdm on a spatial platform or a nacelle: the tip acceleration's
+  // components as unknowns of their own while the leg is derived, so that
+  // the leg's results split into 3 parts (not one per component of xdd);
+  // each symbol maps to its value in xdd (dynamic_coordinates.cpp
+  // substitutes it into w).
+  GiNaC::exmap tip_unknowns;
 };
 
 struct PlatformState {

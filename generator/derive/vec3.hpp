@@ -22,5 +22,6 @@ inline Vec3 mul_transposed(const Mat3& m, const Vec3& v) {
   return {m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2], m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
           m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2]};
 }
+inline Vec3 subs(const Vec3& v, const GiNaC::exmap& m) { return {v[0].subs(m), v[1].subs(m), v[2].subs(m)}; }
 
 }  // namespace kedyn

@@ -287,16 +287,18 @@ struct Prepared {
   double half_L_L_inv_d_b1 = NAN;
   double half_L_inv_d_b1 = NAN;
   double L_sq_inv_d_b1_mb_over_12 = NAN;
-  double inv_d_b1_mb_L_sq_over_12 = NAN;
   double g0_mP = NAN;
   double quarter_mb_inv_d_b1_L_sq = NAN;
   double L_sq_L_inv_d_b1_mb_over_12 = NAN;
   double L_mc_plus_mrot = NAN;
+  double mb_L_sq_inv_d_b1_sq_over_12 = NAN;
+  double L_sq_mb_inv_d_b1_sq_over_12 = NAN;
+  double half_L_inv_d_b1_mb = NAN;
+  double inv_d_b1_mb_L_sq_over_12 = NAN;
   double L_mrot = NAN;
   double inv_d_b1_L_sq_inv_d_b1_mb_over_12 = NAN;
-  double prepared_27 = NAN;
 };
-inline constexpr int n_prepared = 28;
+inline constexpr int n_prepared = 30;
 
 Prepared prepare(const Params& p) noexcept;
 

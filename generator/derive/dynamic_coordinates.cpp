@@ -167,6 +167,10 @@ void derive_dynamic_coordinates(Derivation& d) {
   // Rows of the retained twist components: A Gamma + b = 0 (idm), or
   // M xdd + b = 0 with Gamma an input (fdm).
   const auto& unknowns = P.efforts();
+  // M is the mass matrix seen by the twist's rows (the virtual power of
+  // rigid bodies' inertia forces: M = -sum J_b^T M_b J_b), symmetric: its
+  // entries below the diagonal are those above, not derived again.
+  const bool mirrored = d.direction == Direction::forward;
   const std::string matrix = d.direction == Direction::forward ? "M_" : "A_";
   d.A.assign(d.rows.size(), std::vector<ex>(unknowns.size()));
   d.b.assign(d.rows.size(), 0);
@@ -187,9 +191,14 @@ void derive_dynamic_coordinates(Derivation& d) {
     // The regressor's further unknowns are the dynamic parameters: their
     // coefficients are B of A Gamma + B pi = 0 (solve.cpp splits them off).
     const size_t efforts = d.pi ? d.gamma.size() : unknowns.size();
-    for (size_t k = 0; k < unknowns.size(); ++k)
+    for (size_t k = 0; k < unknowns.size(); ++k) {
+      if (mirrored && k < i) {
+        d.A[i][k] = d.A[k][i];
+        continue;
+      }
       d.A[i][k] = P.intern((k < efforts ? matrix : std::string("B_")) + row + "_" + P.effort_names()[k],
                            eq.diff(unknowns[k]));
+    }
   }
 }
 

@@ -292,10 +292,13 @@ struct Prepared {
   double lp_inv_d_a1 = NAN;
   double half_la_inv_d_a1 = NAN;
   double half_la_lp_inv_d_a1 = NAN;
+  double la_sq_inv_d_a1_ma_over_12 = NAN;
   double g0_mE = NAN;
+  double prepared_21 = NAN;
+  double lp_half_ma_la_inv_d_a1 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 21;
+inline constexpr int n_prepared = 24;
 
 Prepared prepare(const Params& p) noexcept;
 

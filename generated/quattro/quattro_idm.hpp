@@ -410,27 +410,29 @@ struct Prepared {
   double la = NAN;
   double ma = NAN;
   double half_la_inv_d_a1 = NAN;
-  double half_la_2 = NAN;
   double half_la_lp_inv_d_a1 = NAN;
-  double la_sq_lp_inv_d_a1_ma_over_12 = NAN;
-  double ma_la_sq_over_12 = NAN;
   double la_sq_inv_d_a1_ma_over_12 = NAN;
-  double inv_d_a1_ma_la_sq_over_12 = NAN;
   double lp_inv_d_a1_ma_la_sq_over_12 = NAN;
+  double ma_la_sq_over_12 = NAN;
+  double inv_d_a1_ma_la_sq_over_12 = NAN;
+  double la_sq_lp_inv_d_a1_ma_over_12 = NAN;
   double mc2_plus_mc_plus_twice_mpart = NAN;
   double twice_g0_mpart_plus_g0_mc_plus_mc2 = NAN;
   double half_Ln_mpart = NAN;
   double half_Ln_mpart_2 = NAN;
-  double quarter_ma_inv_d_a1_la_sq = NAN;
+  double prepared_39 = NAN;
   double Irot_plus_mp_lp_sq_over_12 = NAN;
   double g0_lp_mp_times_0p4 = NAN;
   double mp_lp_sq_times_0p16000000000000003 = NAN;
+  double lp_half_ma_la_inv_d_a1 = NAN;
+  double prepared_44 = NAN;
   double quarter_ma_lp_inv_d_a1_la_sq = NAN;
   double half_ma_lp_la = NAN;
-  double prepared_46 = NAN;
+  double inv_d_a1_la_sq_inv_d_a1_ma_over_12 = NAN;
+  double prepared_48 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 48;
+inline constexpr int n_prepared = 50;
 
 Prepared prepare(const Params& p) noexcept;
 

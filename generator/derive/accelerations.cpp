@@ -16,9 +16,18 @@
 namespace kedyn {
 namespace {
 
+// One more symbol the fdm's results split by (a leg's own unknown).
+void add_unknown(StageProgram& P, const GiNaC::symbol& s, const std::string& name) {
+  std::vector<GiNaC::symbol> unknowns = P.efforts();
+  std::vector<std::string> names = P.effort_names();
+  unknowns.push_back(s);
+  names.push_back(name);
+  P.set_efforts(unknowns, names);
+}
+
 // The tip's acceleration: a (+ alpha x r + omega x (omega x r) for a
 // spatial platform, and for a nacelle's part, whose offset r turns with the links).
-// The fdm derives the leg from symbols a_tip_LEG_x.. instead (LegState::tip_unknowns):
+// The fdm derives the leg from symbols a_tip_LEG_x.. instead (LegState::leg_unknowns):
 // the tip acceleration has 3 components where xdd has up to 6.
 Vec3 tip_acceleration(Derivation& d, LegState& leg, const std::string& leg_name) {
   const PlatformState& pf = d.platform;
@@ -29,19 +38,15 @@ Vec3 tip_acceleration(Derivation& d, LegState& leg, const std::string& leg_name)
                               pf.a + cross(pf.alpha, leg.r) + cross(pf.omega, cross(pf.omega, leg.r)));
   if (d.direction != Direction::forward) return a_tip;
   static const char* axis[] = {"x", "y", "z"};
-  std::vector<GiNaC::symbol> unknowns = P.efforts();
-  std::vector<std::string> names = P.effort_names();
   Vec3 tip = zero3();
   for (int c = 0; c < 3; ++c) {
     if (a_tip[c].is_zero()) continue;  // across the plane
     const std::string name = "tip_" + leg_name + "_" + axis[c];
     const GiNaC::symbol s("a_" + name);
-    leg.tip_unknowns[s] = a_tip[c];
-    unknowns.push_back(s);
-    names.push_back(name);
+    leg.leg_unknowns[s] = a_tip[c];
+    add_unknown(P, s, name);
     tip[c] = s;
   }
-  P.set_efforts(unknowns, names);
   return tip;
 }
 
@@ -68,7 +73,16 @@ void derive_element_accelerations(Derivation& d) {
     const Vec3 rhs = P.intern("a_rel_" + leg_name, a_tip - c);
     const ex xn_dot2 = P.intern("xd2_" + last.element->name, dot(last.xd, last.xd));
     const ex inv_kappa = leg.rate == LegRate::strut ? ex(1) : P.intern("inv_kappa_" + leg_name, 1 / leg.kappa);
-    const ex u = P.intern("udd_" + leg_name, (dot(last.x, rhs) + last.d * xn_dot2) * inv_kappa);
+    ex u = P.intern("udd_" + leg_name, (dot(last.x, rhs) + last.d * xn_dot2) * inv_kappa);
+    if (d.direction == Direction::forward) {
+      // The rate's acceleration u as an unknown of its own: the rate
+      // element's results then split into 2 parts (not 4), the last
+      // element's into 5; u = j . a_tip + u0 goes into w at the leg's end.
+      const GiNaC::symbol s("u_" + leg_name);
+      leg.leg_unknowns[s] = u.subs(leg.leg_unknowns);
+      add_unknown(P, s, "u_" + leg_name);
+      u = s;
+    }
     const ex inv_d = P.intern("inv_d_" + last.element->name, 1 / last.d);
     last.xdd = P.intern("xdd_" + last.element->name, inv_d * (rhs - u * leg.g));
     switch (leg.rate) {

@@ -66,12 +66,15 @@ struct LegState {
   ex kappa;             // x_n . g
   Vec3 r{0, 0, 0};      // spatial platform: R b (tip offset, world)
   Vec3 w;               // generalised force on the tip velocity
-  // fdm on a spatial platform or a nacelle: the tip acceleration's
-  // components as unknowns of their own while the leg is derived, so that
-  // the leg's results split into 3 parts (not one per component of xdd);
-  // each symbol maps to its value in xdd (dynamic_coordinates.cpp
-  // substitutes it into w).
-  GiNaC::exmap tip_unknowns;
+  // fdm: the leg's own unknowns, each symbol mapped to its value in xdd.
+  // The leg is derived from them, so that its results split into few parts
+  // (not one per component of xdd), and dynamic_coordinates.cpp substitutes
+  // them into w = w0 + W a_tip + w_u u once, at the leg's end:
+  //   a_tip_LEG_x..  its tip's acceleration (spatial platform, nacelle:
+  //                  3 components where xdd has up to 6);
+  //   u_LEG          its rate's acceleration (the rate element's results
+  //                  then split into 2 parts, not 4).
+  GiNaC::exmap leg_unknowns;
 };
 
 struct PlatformState {

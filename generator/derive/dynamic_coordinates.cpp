@@ -138,22 +138,22 @@ void derive_dynamic_coordinates(Derivation& d) {
     } else {
       mu = P.intern("mu_" + leg_name, numer / leg.kappa);
     }
-    if (leg.tip_unknowns.empty()) {
+    if (leg.leg_unknowns.empty()) {
       leg.w = P.intern("w_" + leg_name, mu * last.x + inv_d * F_xn);
     } else {
-      // fdm: w = w_tip0 + W a_tip with W the leg's 3x3 inertia at its tip,
-      // then a_tip in terms of xdd: W's columns combine into w's xdd parts.
-      const Vec3 w_tip = P.intern("w_tip_" + leg_name, mu * last.x + inv_d * F_xn);
-      leg.w = P.intern("w_" + leg_name, subs(w_tip, leg.tip_unknowns));
+      // fdm: w = w0 + W a_tip + w_u u in the leg's own unknowns, then
+      // those in terms of xdd: W's columns combine into w's xdd parts.
+      const Vec3 w_local = P.intern("w_local_" + leg_name, mu * last.x + inv_d * F_xn);
+      leg.w = P.intern("w_" + leg_name, subs(w_local, leg.leg_unknowns));
     }
     leg_force[l] = leg.w;
     if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);
     if (m.platform.kind == PlatformKind::nacelle)
       leg_moment[l] = (m.legs[l].part * m.platform.nacelle.length / 2) * dot(d.platform.t, leg.w);
-    if (last.element->cardan) leg_moment[l] = (last.rho * F_theta).subs(leg.tip_unknowns);
+    if (last.element->cardan) leg_moment[l] = (last.rho * F_theta).subs(leg.leg_unknowns);
   }
   if (d.direction == Direction::forward) {
-    // the rows' unknowns: xdd alone again, without the legs' tip accelerations
+    // the rows' unknowns: xdd alone again, without the legs' own
     P.set_efforts({P.efforts().begin(), P.efforts().begin() + d.rows.size()},
                   {P.effort_names().begin(), P.effort_names().begin() + d.rows.size()});
   }

@@ -293,12 +293,11 @@ struct Prepared {
   double half_L_mb_1_minus_acc_S_b1_x_by_a_x = NAN;
   double half_L_g0_mb = NAN;
   double inv_d_b1_L_sq_inv_d_b1_mb_over_12 = NAN;
-  double prepared_26 = NAN;
   double F_d_s3_by_u_leg3 = NAN;
   double half_L_mb_acc_S_b1_x_by_a_x_minus_1 = NAN;
   double g0_mc_plus_g0_mb = NAN;
 };
-inline constexpr int n_prepared = 30;
+inline constexpr int n_prepared = 29;
 
 Prepared prepare(const Params& p) noexcept;
 

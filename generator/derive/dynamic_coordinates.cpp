@@ -136,7 +136,11 @@ void derive_dynamic_coordinates(Derivation& d) {
       d.leg_forces.push_back({static_cast<size_t>(claimed), mus[l], leg.kappa,
                               P.intern("kappa_mu0_" + leg_name, numer.subs(g == 0)), numer.diff(g)});
     } else {
-      mu = P.intern("mu_" + leg_name, numer / leg.kappa);
+      // The fdm's mu splits into several parts: one division, then products.
+      const ex inv_kappa = d.direction == Direction::forward && leg.rate != LegRate::strut
+                               ? P.intern("inv_kappa_" + leg_name, 1 / leg.kappa)
+                               : 1 / leg.kappa;
+      mu = P.intern("mu_" + leg_name, numer * inv_kappa);
     }
     if (leg.leg_unknowns.empty()) {
       leg.w = P.intern("w_" + leg_name, mu * last.x + inv_d * F_xn);

@@ -14,7 +14,9 @@
 //       then the kernel,
 //   (f) five_bar/encoders_hand  the five-bar's hand-written encoder path
 //       (closed-form forward kinematics, bench/five_bar_encoders.hpp, then
-//       the kernel), the baseline of (e).
+//       the kernel), the baseline of (e),
+//   (g) ROBOT/fdm_prepared  the prepared fdm, on the same states with the
+//       efforts the prepared idm gives there (computed once, untimed).
 // Per robot, 64 random consistent states are built once, before any timing,
 // and cycled; cases (a)-(d), (b') and (f) read the same states, and the
 // run-time kernel gets the reference's parameter values (which are the robot
@@ -22,7 +24,8 @@
 // encoder case (its fourth joint reading, the motor angle, is not a direction
 // of the state that encoder_ticks.hpp could read). At start-up every one of these cases is
 // checked against the reference on all 64 states (relative deviation <= 1e-9,
-// status ok); the program aborts otherwise.
+// status ok), and (g) by its round trip fdm -> accelerations -> idm to the
+// same efforts; the program aborts otherwise.
 // Case (e) runs as a control loop does: along a closed platform motion sampled
 // at 1 kHz (bench/encoder_ticks.hpp, 256 ticks), from_joints gets the encoder
 // readings of tick k and, as its guess, the state it returned at tick k - 1
@@ -122,6 +125,15 @@ constexpr double tolerance = 1e-9;
   static int prepared(const double* s, const double* sd, const double* sdd, const Prepared& pr,         \
                       double* g) noexcept {                                                             \
     return static_cast<int>(kedyn::ROBOT::idm(s, sd, sdd, pr, g));                                      \
+  }                                                                                                     \
+  static constexpr int nx = kedyn::ROBOT::n_xdd;                                                        \
+  static int fdm(const double* s, const double* sd, const double* g, const Prepared& pr,                \
+                 double* xdd) noexcept {                                                                \
+    return static_cast<int>(kedyn::ROBOT::fdm(s, sd, g, pr, xdd));                                      \
+  }                                                                                                     \
+  static int accelerations(const double* s, const double* sd, const double* xdd, const Prepared& pr,    \
+                           double* sdd) noexcept {                                                      \
+    return static_cast<int>(kedyn::ROBOT::accelerations(s, sd, xdd, pr, sdd));                          \
   }
 
 // One robot: its oracle types, how to draw a consistent state, and the three
@@ -313,6 +325,7 @@ struct Samples {
   typename R::KernelParams kp = R::kernel_params(params);  // the same values, in the kernel's struct
   typename R::Prepared pr = R::prepare(kp);         // prepare() once, outside every timed loop
   std::vector<Tick> ticks;                          // the encoder path's control loop (empty without encoders)
+  std::vector<std::vector<double>> gamma;           // the prepared idm's efforts on the states: the fdm's inputs
   Samples() {
     std::mt19937 rng(seed);
     states.resize(n_states);
@@ -322,6 +335,11 @@ struct Samples {
         std::abort();
       }
       planner.push_back(planner_inputs<R>(st));
+      gamma.emplace_back(R::na);
+      if (R::prepared(st.s.data(), st.sd.data(), st.sdd.data(), pr, gamma.back().data()) != 0) {
+        std::fprintf(stderr, "bench_kernels: %s: the idm fails on a random state\n", R::name);
+        std::abort();
+      }
     }
     if constexpr (has_encoders<R>) build_ticks();
   }
@@ -416,6 +434,36 @@ void run_benchmark(benchmark::State& state) {
   }
 }
 
+// The fdm's evaluation on state i: the efforts the idm gives there.
+template <class R>
+inline int evaluate_fdm(const Samples<R>& S, int i, double* xdd) {
+  const auto& st = S.states[i & (n_states - 1)];
+  return R::fdm(st.s.data(), st.sd.data(), S.gamma[i & (n_states - 1)].data(), S.pr, xdd);
+}
+
+template <class R>
+void run_fdm_benchmark(benchmark::State& state) {
+  const Samples<R>& S = samples<R>();
+  double xdd[R::nx];
+  int i = 0;
+  for (auto _ : state) {
+    int status = evaluate_fdm<R>(S, i++, xdd);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(xdd);
+  }
+}
+
+template <class R>
+void run_fdm_calls(int n) {
+  const Samples<R>& S = samples<R>();
+  double xdd[R::nx];
+  for (int i = 0; i < n; ++i) {
+    int status = evaluate_fdm<R>(S, i, xdd);
+    benchmark::DoNotOptimize(status);
+    benchmark::DoNotOptimize(xdd);
+  }
+}
+
 template <class R, Kind K>
 void run_calls(int n) {
   const Samples<R>& S = samples<R>();
@@ -457,6 +505,26 @@ double check_case(const Samples<R>& S, const char* label) {
     if (rs != 0 || ks != 0 || !(dev <= tolerance)) {
       std::fprintf(stderr, "bench_kernels: %s/%s disagrees with the reference on state %d: status %d vs %d, rel dev %.3e\n",
                    R::name, label, i, ks, rs, dev);
+      std::abort();
+    }
+    worst = std::max(worst, dev);
+  }
+  return worst;
+}
+
+// The fdm on every state: fdm -> accelerations -> idm returns the efforts it was given.
+template <class R>
+double check_fdm(const Samples<R>& S) {
+  double worst = 0.0;
+  for (int i = 0; i < n_states; ++i) {
+    double xdd[R::nx], sdd[R::nr], g[R::na];
+    const int fs = evaluate_fdm<R>(S, i, xdd);
+    const int as = R::accelerations(S.states[i].s.data(), S.states[i].sd.data(), xdd, S.pr, sdd);
+    const int is = R::prepared(S.states[i].s.data(), S.states[i].sd.data(), sdd, S.pr, g);
+    const double dev = rel_dev<R::na>(g, S.gamma[i].data());
+    if (fs != 0 || as != 0 || is != 0 || !(dev <= tolerance)) {
+      std::fprintf(stderr, "bench_kernels: %s/fdm_prepared: its round trip fails on state %d: status %d %d %d, rel dev %.3e\n",
+                   R::name, i, fs, as, is, dev);
       std::abort();
     }
     worst = std::max(worst, dev);
@@ -507,14 +575,16 @@ void check_robot(bool verbose) {
   const double db = check_case<R, Kind::baked>(S, "baked");
   const double dq = check_case<R, Kind::prepared>(S, "prepared");
   const double dp = check_case<R, Kind::planner>(S, "planner");
+  const double df = check_fdm(S);
   double dh = -1.0;
   if constexpr (std::is_same<R, FiveBar>::value) dh = check_case<R, Kind::encoders_hand>(S, "encoders_hand");
   EncoderCheck e;
   if constexpr (has_encoders<R>) e = check_encoders(S);
   if (verbose) {
     std::fprintf(stderr,
-                 "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e, prepared %.2e, planner %.2e",
-                 R::name, n_states, dk, db, dq, dp);
+                 "[check] %-14s %d states: max rel dev vs reference: kernel %.2e, baked %.2e, prepared %.2e, planner %.2e; "
+                 "fdm round trip %.2e",
+                 R::name, n_states, dk, db, dq, dp, df);
     if (dh >= 0.0) std::fprintf(stderr, ", encoders_hand %.2e", dh);
     std::fprintf(stderr, "\n");
     if (has_encoders<R>)
@@ -541,6 +611,7 @@ void add_robot(std::vector<Case>& c) {
   c.push_back({r + "/planner", run_benchmark<R, Kind::planner>, run_calls<R, Kind::planner>});
   if constexpr (has_encoders<R>)
     c.push_back({r + "/encoders", run_benchmark<R, Kind::encoders>, run_calls<R, Kind::encoders>});
+  c.push_back({r + "/fdm_prepared", run_fdm_benchmark<R>, run_fdm_calls<R>});
 }
 
 std::vector<Case> cases() {

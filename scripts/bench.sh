@@ -3,8 +3,8 @@
 # run-time kernel, the --bake kernel, the prepared kernel (prepare() once,
 # then the prepared idm), the Eigen reference of tests/physics,
 # the planner path (from_pose + kernel), the encoder path (from_joints +
-# kernel, warm-started from the previous control tick) and the five-bar's
-# hand-written encoder path. First Google Benchmark timings of every
+# kernel, warm-started from the previous control tick), the five-bar's
+# hand-written encoder path and the prepared fdm. First Google Benchmark timings of every
 # case (median of repetitions), then instructions per call from callgrind,
 # which are repeatable on a noisy machine: (Ir(2N calls) - Ir(N calls)) / N,
 # so start-up cancels. Ends with one markdown table of both, with the
@@ -95,12 +95,13 @@ prepared_ops_of() {  # KERNEL_NAME
   a=$(awk '/"ops_prepared"/ { f = 1 } f && /"arithmetic":/ { sub(/.*"arithmetic": */, ""); sub(/[^0-9].*/, ""); print; exit }' "$f")
   echo "${a:--}"
 }
-# from_pose's arithmetic operations (the report's ops_from_pose), for the planner path.
-from_pose_ops_of() {  # KERNEL_NAME
+# A function's arithmetic operations: the report's ops_from_pose (the
+# planner path), or one of its "functions" (fdm_prepared).
+from_pose_ops_of() {  # KERNEL_NAME [KEY]
   local f=$BUILD_DIR/generated/$1/$1.report.json
   [ -f "$f" ] || f=generated/$1/$1.report.json
   [ -f "$f" ] || { echo 0; return; }
-  sed -n 's/.*"ops_from_pose": *{\(.*\)}.*/\1/p' "$f" | head -n1 |
+  sed -n "s/.*\"${2:-ops_from_pose}\": *{\(.*\)}.*/\1/p" "$f" | head -n1 |
     awk -F', *' '{ s = 0; for (i = 1; i <= NF; ++i) { split($i, kv, /": */); k = kv[1]; gsub(/[" ]/, "", k);
                    if (k == "add" || k == "mul" || k == "div" || k == "sqrt") s += kv[2] } print s }'
 }
@@ -115,6 +116,7 @@ for c in $("$bench" --benchmark_list_tests=true); do
     # from_joints' count depends on Newton's iterations (the bench prints them)
     encoders) echo "$c $(ops_of "$robot")+FJ" ;;
     planner) echo "$c $(( $(from_pose_ops_of "$robot") + $(ops_of "$robot") ))" ;;
+    fdm_prepared) echo "$c $(from_pose_ops_of "$robot" fdm_prepared)" ;;
     *) echo "$c -" ;;
   esac >>"$work/ops.txt"
 done

@@ -152,3 +152,30 @@ TEST_CASE("reassociation: a shared value is computed once, and its coefficient m
   CHECK(sums == 1);  // x + y is not duplicated
   f.check_equivalent(before, after);
 }
+
+TEST_CASE("reassociation: a coefficient multiplies first the factor other terms share, so the product is built once") {
+  Fixture f;
+  // 2 x z + y, 2 y z + x, 2 z z - x: (2 z) once, then three products, not six
+  const int two = f.b.constant(2);
+  f.b.slp.outputs.push_back(f.b.add(f.b.mul(two, f.b.mul(f.x, f.z)), f.y));
+  f.b.slp.outputs.push_back(f.b.add(f.b.mul(f.b.mul(f.y, f.z), two), f.x));
+  f.b.slp.outputs.push_back(f.b.sub(f.b.mul(two, f.b.mul(f.z, f.z)), f.x));
+  const Slp before = eliminate_dead_code(f.b.slp);
+  const Slp after = f.run(false);
+  CHECK(f.prepared_cost(before) == 9);
+  CHECK(f.prepared_cost(after) == 7);  // 2 z, three products, three sums
+  f.check_equivalent(before, after);
+}
+
+TEST_CASE("reassociation: with products shared elsewhere, the shared-coefficient build never costs more") {
+  Fixture f;
+  // 2 x y + z next to x y z (x y built once) and 2 x z + y: (2 x) would pay
+  // off for the last term only; the pass keeps the cheaper of its two builds
+  f.b.slp.outputs.push_back(f.b.add(f.b.mul(f.b.mul(f.b.constant(2), f.x), f.y), f.z));
+  f.b.slp.outputs.push_back(f.b.mul(f.b.mul(f.x, f.y), f.z));
+  f.b.slp.outputs.push_back(f.b.add(f.b.mul(f.b.constant(2), f.b.mul(f.x, f.z)), f.y));
+  const Slp before = eliminate_dead_code(f.b.slp);
+  const Slp after = f.run(false);
+  CHECK(f.prepared_cost(after) <= f.prepared_cost(before));
+  f.check_equivalent(before, after);
+}

@@ -355,8 +355,8 @@ struct Prepared {
   double prepared_37 = NAN;
   double prepared_38 = NAN;
   double g0_mP = NAN;
-  double lp_half_ma_la_inv_d_a1 = NAN;
-  double prepared_41 = NAN;
+  double lp_ma_inv_d_a1_half_la = NAN;
+  double half_la_ma_inv_d_a1_half_la = NAN;
   double lp_la_sq_inv_d_a1_ma_over_12 = NAN;
   double mp_lp_sq_over_24_2 = NAN;
   double mp_lp_sq_times_0p07216878364870324_2 = NAN;

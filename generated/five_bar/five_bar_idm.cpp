@@ -184,8 +184,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Params& p
   const double t16 = t13 * 0.25;
   const double t17 = 0.5 * (p.g0 * (p.lp * p.mp));
   const double t18 = p.lp * inv_d_a1;
-  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t10) * t18 + (omega_p1_z * p.fv + (kd_sign(omega_p1_z) * p.fc + (omegad_p1_z * t14 + x_p1_x * (t2 * t15 + (xdd_p1_y * t16 + t17)) - x_p1_y * (t1 * t15 + xdd_p1_x * t16) - t5))) - p.lp * (kappa_hat_leg1 * inv_det_A * (x_a2_y * b_fx - x_a2_x * b_fy));
-  const double Gamma_p2_tau = omega_p2_z * p.fv + (p.fc * kd_sign(omega_p2_z) + (x_p2_x * (t4 * t15 + (t17 + xdd_p2_y * t16)) + (omegad_p2_z * t14 - t18 * (x_p2_y * F_x_a2_x + x_p2_x * t12)) - t6)) - x_p2_y * (xdd_p2_x * t16 + t3 * t15) - p.lp * (kappa_hat_leg2 * inv_det_A * (x_a1_x * b_fy - x_a1_y * b_fx));
+  const double t19 = p.lp * inv_det_A;
+  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t10) * t18 + (omega_p1_z * p.fv + (kd_sign(omega_p1_z) * p.fc + (omegad_p1_z * t14 + x_p1_x * (t2 * t15 + (xdd_p1_y * t16 + t17)) - x_p1_y * (t1 * t15 + xdd_p1_x * t16) - t5))) - kappa_hat_leg1 * t19 * (x_a2_y * b_fx - x_a2_x * b_fy);
+  const double Gamma_p2_tau = omega_p2_z * p.fv + (p.fc * kd_sign(omega_p2_z) + (x_p2_x * (t4 * t15 + (t17 + xdd_p2_y * t16)) + (omegad_p2_z * t14 - t18 * (x_p2_y * F_x_a2_x + x_p2_x * t12)) - t6)) - x_p2_y * (xdd_p2_x * t16 + t3 * t15) - kappa_hat_leg2 * t19 * (x_a1_x * b_fy - x_a1_y * b_fx);
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
   const double result_sum = Gamma_p1_tau + Gamma_p2_tau;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
@@ -562,8 +563,9 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pa
   const double t16 = t13 * 0.25;
   const double t17 = 0.5 * (p.g0 * (p.lp * p.mp));
   const double t18 = p.lp * inv_d_a1;
-  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t10) * t18 + (omega_p1_z * p.fv + (kd_sign(omega_p1_z) * p.fc + (omegad_p1_z * t14 + x_p1_x * (t2 * t15 + (xdd_p1_y * t16 + t17)) - x_p1_y * (t1 * t15 + xdd_p1_x * t16) - t5))) - p.lp * (kappa_hat_leg1 * inv_det_A * (x_a2_y * b_fx - x_a2_x * b_fy));
-  const double Gamma_p2_tau = omega_p2_z * p.fv + (p.fc * kd_sign(omega_p2_z) + (x_p2_x * (t4 * t15 + (t17 + xdd_p2_y * t16)) + (omegad_p2_z * t14 - t18 * (x_p2_y * F_x_a2_x + x_p2_x * t12)) - t6)) - x_p2_y * (xdd_p2_x * t16 + t3 * t15) - p.lp * (kappa_hat_leg2 * inv_det_A * (x_a1_x * b_fy - x_a1_y * b_fx));
+  const double t19 = p.lp * inv_det_A;
+  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t10) * t18 + (omega_p1_z * p.fv + (kd_sign(omega_p1_z) * p.fc + (omegad_p1_z * t14 + x_p1_x * (t2 * t15 + (xdd_p1_y * t16 + t17)) - x_p1_y * (t1 * t15 + xdd_p1_x * t16) - t5))) - kappa_hat_leg1 * t19 * (x_a2_y * b_fx - x_a2_x * b_fy);
+  const double Gamma_p2_tau = omega_p2_z * p.fv + (p.fc * kd_sign(omega_p2_z) + (x_p2_x * (t4 * t15 + (t17 + xdd_p2_y * t16)) + (omegad_p2_z * t14 - t18 * (x_p2_y * F_x_a2_x + x_p2_x * t12)) - t6)) - x_p2_y * (xdd_p2_x * t16 + t3 * t15) - kappa_hat_leg2 * t19 * (x_a1_x * b_fy - x_a1_y * b_fx);
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
   const double result_sum = Gamma_p1_tau + Gamma_p2_tau;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
@@ -1821,8 +1823,9 @@ Status idm(const double* s, const double* sd, const double* sdd, const Prepared&
   const double det_A = x_a1_x * x_a2_y - x_a1_y * x_a2_x;
   if (!(det_A * det_A >= 1e-18 * ((x_a1_x * x_a1_x + x_a1_y * x_a1_y) * (x_a2_x * x_a2_x + x_a2_y * x_a2_y)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
-  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t7) * pr.lp_inv_d_a1 + (omega_p1_z * pr.fv + (kd_sign(omega_p1_z) * pr.fc + (omegad_p1_z * pr.Irot_plus_mp_lp_sq_over_12 + x_p1_x * (t1 * pr.lp_ma + (xdd_p1_y * pr.quarter_mp_lp_sq + pr.half_g0_lp_mp)) - x_p1_y * (t0 * pr.lp_ma + xdd_p1_x * pr.quarter_mp_lp_sq) - t4))) - pr.lp * (kappa_hat_leg1 * inv_det_A * (x_a2_y * b_fx - x_a2_x * b_fy));
-  const double Gamma_p2_tau = omega_p2_z * pr.fv + (pr.fc * kd_sign(omega_p2_z) + (x_p2_x * (t3 * pr.lp_ma + (pr.half_g0_lp_mp + xdd_p2_y * pr.quarter_mp_lp_sq)) + (omegad_p2_z * pr.Irot_plus_mp_lp_sq_over_12 - pr.lp_inv_d_a1 * (x_p2_y * F_x_a2_x + x_p2_x * t9)) - t5)) - x_p2_y * (xdd_p2_x * pr.quarter_mp_lp_sq + t2 * pr.lp_ma) - pr.lp * (kappa_hat_leg2 * inv_det_A * (x_a1_x * b_fy - x_a1_y * b_fx));
+  const double t10 = pr.lp * inv_det_A;
+  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t7) * pr.lp_inv_d_a1 + (omega_p1_z * pr.fv + (kd_sign(omega_p1_z) * pr.fc + (omegad_p1_z * pr.Irot_plus_mp_lp_sq_over_12 + x_p1_x * (t1 * pr.lp_ma + (xdd_p1_y * pr.quarter_mp_lp_sq + pr.half_g0_lp_mp)) - x_p1_y * (t0 * pr.lp_ma + xdd_p1_x * pr.quarter_mp_lp_sq) - t4))) - kappa_hat_leg1 * t10 * (x_a2_y * b_fx - x_a2_x * b_fy);
+  const double Gamma_p2_tau = omega_p2_z * pr.fv + (pr.fc * kd_sign(omega_p2_z) + (x_p2_x * (t3 * pr.lp_ma + (pr.half_g0_lp_mp + xdd_p2_y * pr.quarter_mp_lp_sq)) + (omegad_p2_z * pr.Irot_plus_mp_lp_sq_over_12 - pr.lp_inv_d_a1 * (x_p2_y * F_x_a2_x + x_p2_x * t9)) - t5)) - x_p2_y * (xdd_p2_x * pr.quarter_mp_lp_sq + t2 * pr.lp_ma) - kappa_hat_leg2 * t10 * (x_a1_x * b_fy - x_a1_y * b_fx);
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
   const double result_sum = Gamma_p1_tau + Gamma_p2_tau;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);
@@ -2045,8 +2048,9 @@ Status idm_wrench(const double* s, const double* sd, const double* sdd, const Pr
   const double det_A = x_a1_x * x_a2_y - x_a1_y * x_a2_x;
   if (!(det_A * det_A >= 1e-18 * ((x_a1_x * x_a1_x + x_a1_y * x_a1_y) * (x_a2_x * x_a2_x + x_a2_y * x_a2_y)))) return kd_fail(gamma, n_actuators, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det A| (unit columns) < 1e-9
   const double inv_det_A = 1.0 / det_A;
-  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t7) * pr.lp_inv_d_a1 + (omega_p1_z * pr.fv + (kd_sign(omega_p1_z) * pr.fc + (omegad_p1_z * pr.Irot_plus_mp_lp_sq_over_12 + x_p1_x * (t1 * pr.lp_ma + (xdd_p1_y * pr.quarter_mp_lp_sq + pr.half_g0_lp_mp)) - x_p1_y * (t0 * pr.lp_ma + xdd_p1_x * pr.quarter_mp_lp_sq) - t4))) - pr.lp * (kappa_hat_leg1 * inv_det_A * (x_a2_y * b_fx - x_a2_x * b_fy));
-  const double Gamma_p2_tau = omega_p2_z * pr.fv + (pr.fc * kd_sign(omega_p2_z) + (x_p2_x * (t3 * pr.lp_ma + (pr.half_g0_lp_mp + xdd_p2_y * pr.quarter_mp_lp_sq)) + (omegad_p2_z * pr.Irot_plus_mp_lp_sq_over_12 - pr.lp_inv_d_a1 * (x_p2_y * F_x_a2_x + x_p2_x * t9)) - t5)) - x_p2_y * (xdd_p2_x * pr.quarter_mp_lp_sq + t2 * pr.lp_ma) - pr.lp * (kappa_hat_leg2 * inv_det_A * (x_a1_x * b_fy - x_a1_y * b_fx));
+  const double t10 = pr.lp * inv_det_A;
+  const double Gamma_p1_tau = (x_p1_x * F_x_a1_y + x_p1_y * t7) * pr.lp_inv_d_a1 + (omega_p1_z * pr.fv + (kd_sign(omega_p1_z) * pr.fc + (omegad_p1_z * pr.Irot_plus_mp_lp_sq_over_12 + x_p1_x * (t1 * pr.lp_ma + (xdd_p1_y * pr.quarter_mp_lp_sq + pr.half_g0_lp_mp)) - x_p1_y * (t0 * pr.lp_ma + xdd_p1_x * pr.quarter_mp_lp_sq) - t4))) - kappa_hat_leg1 * t10 * (x_a2_y * b_fx - x_a2_x * b_fy);
+  const double Gamma_p2_tau = omega_p2_z * pr.fv + (pr.fc * kd_sign(omega_p2_z) + (x_p2_x * (t3 * pr.lp_ma + (pr.half_g0_lp_mp + xdd_p2_y * pr.quarter_mp_lp_sq)) + (omegad_p2_z * pr.Irot_plus_mp_lp_sq_over_12 - pr.lp_inv_d_a1 * (x_p2_y * F_x_a2_x + x_p2_x * t9)) - t5)) - x_p2_y * (xdd_p2_x * pr.quarter_mp_lp_sq + t2 * pr.lp_ma) - kappa_hat_leg2 * t10 * (x_a1_x * b_fy - x_a1_y * b_fx);
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
   const double result_sum = Gamma_p1_tau + Gamma_p2_tau;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(gamma, n_actuators, Status::invalid_input);

@@ -420,11 +420,11 @@ struct Prepared {
   double twice_g0_mpart_plus_g0_mc_plus_mc2 = NAN;
   double half_Ln_mpart = NAN;
   double half_Ln_mpart_2 = NAN;
-  double prepared_39 = NAN;
+  double half_la_ma_inv_d_a1_half_la = NAN;
   double Irot_plus_mp_lp_sq_over_12 = NAN;
   double g0_lp_mp_times_0p4 = NAN;
   double mp_lp_sq_times_0p16000000000000003 = NAN;
-  double lp_half_ma_la_inv_d_a1 = NAN;
+  double lp_ma_inv_d_a1_half_la = NAN;
   double prepared_44 = NAN;
   double quarter_ma_lp_inv_d_a1_la_sq = NAN;
   double half_ma_lp_la = NAN;

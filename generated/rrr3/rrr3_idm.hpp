@@ -359,8 +359,8 @@ struct Prepared {
   double half_la_lp_inv_d_a1 = NAN;
   double inv_d_a1_ma_la_sq_over_12 = NAN;
   double la_sq_inv_d_a1_ma_over_12 = NAN;
-  double prepared_22 = NAN;
-  double lp_half_ma_la_inv_d_a1 = NAN;
+  double half_la_ma_inv_d_a1_half_la = NAN;
+  double lp_ma_inv_d_a1_half_la = NAN;
   double param_sum_accelerations = NAN;
 };
 inline constexpr int n_prepared = 25;

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <map>
 #include <memory>
+#include <tuple>
 
+#include "opt/dead_code.hpp"
 #include "opt/parameter_only.hpp"
 
 namespace kedyn {
@@ -51,11 +54,20 @@ bool takes_coef_free(const Sum& s) {
   return true;
 }
 
+// A coefficient and one factor of a term, by old-program nodes: |k|, the
+// coefficient's parameter-only values, the factor.
+using CoefFactor = std::tuple<double, std::vector<int>, int>;
+// How many terms of the program carry each coefficient-factor pair.
+using PairCounts = std::map<CoefFactor, int>;
+
 class Reassociation {
  public:
-  Reassociation(const Slp& p, const Layout& layout, bool parameters_free)
+  // counts: null on a first pass, which fills pairs_; else the first pass's
+  // counts, by which a term's coefficient multiplies the factor it shares
+  // with the most other terms first.
+  Reassociation(const Slp& p, const Layout& layout, bool parameters_free, const PairCounts* counts)
       : p_(p), layout_(layout), free_(parameters_free), po_(parameter_only_nodes(p, layout)),
-        index_(p.nodes.size(), -1) {
+        index_(p.nodes.size(), -1), counts_(counts) {
     const size_t n = p.nodes.size();
     std::vector<int> uses(n, 0), user(n, -1);
     auto use = [&](int v, int by) {
@@ -84,6 +96,8 @@ class Reassociation {
       if (interior_[i]) continue;
       b_.set_stage(p_.nodes[i].stage);
       index_[i] = build(static_cast<int>(i));
+      if (old_of_.size() <= static_cast<size_t>(index_[i])) old_of_.resize(index_[i] + 1, -1);
+      if (old_of_[index_[i]] < 0) old_of_[index_[i]] = static_cast<int>(i);
     }
     start[p_.nodes.size()] = static_cast<int>(b_.slp.nodes.size());
     Slp out = std::move(b_.slp);
@@ -110,6 +124,8 @@ class Reassociation {
     out.parameters_carried = p_.parameters_carried;
     return out;
   }
+
+  const PairCounts& pairs() const { return pairs_; }
 
  private:
   // The new node of old node i, not interior.
@@ -313,6 +329,42 @@ class Reassociation {
     }
   }
 
+  // The old-program node a new one was built for (-1: none, a value the
+  // pass made).
+  int old_of(int n) const { return static_cast<size_t>(n) < old_of_.size() ? old_of_[n] : -1; }
+
+  // The pair (c, leaf factor) by old nodes; false when some part has none.
+  bool pair_key(const Coef& c, int leaf, CoefFactor& key) const {
+    std::vector<int> params;
+    for (int q : c.params) {
+      params.push_back(old_of(q));
+      if (params.back() < 0) return false;
+    }
+    std::sort(params.begin(), params.end());
+    key = {c.k, std::move(params), old_of(leaf)};
+    return std::get<2>(key) >= 0;
+  }
+
+  // The factor of a term with coefficient c (|k|) and two or more factors
+  // that c should multiply first: the one it shares with the most other
+  // terms, so that (c f) is built once (2 dd xd_x, 2 dd xd_y, 2 dd xd_z:
+  // one 2 dd, then three products). On the first pass, counts the pairs.
+  int shared_factor(const Coef& c, const std::vector<Factor>& factors) {
+    if (c.trivial() || factors.size() < 2) return -1;
+    int best = -1, best_count = 1;
+    for (size_t i = 0; i < factors.size(); ++i) {
+      CoefFactor key;
+      if (factors[i].sum || !pair_key(c, factors[i].leaf, key)) continue;
+      if (!counts_) {
+        ++pairs_[key];
+        continue;
+      }
+      auto it = counts_->find(key);
+      if (it != counts_->end() && it->second > best_count) best = static_cast<int>(i), best_count = it->second;
+    }
+    return best;
+  }
+
   Signed emit_term(const Term& t0, const Coef& extra) {
     Term t = t0;
     Coef c = times(t.c, extra);
@@ -325,15 +377,17 @@ class Reassociation {
     if (!c.trivial())
       for (size_t i = 0; i < t.factors.size() && into < 0; ++i)
         if (t.factors[i].sum && takes_coef_free(*t.factors[i].sum)) into = static_cast<int>(i);
-    Signed prod{-1, negative};
+    const int first = into < 0 ? shared_factor(c, t.factors) : -1;
+    Signed prod{first < 0 ? -1 : b_.mul(coef_node(c), t.factors[first].leaf), negative};
     for (size_t i = 0; i < t.factors.size(); ++i) {
+      if (static_cast<int>(i) == first) continue;
       const Factor& f = t.factors[i];
       Signed v{f.leaf, false};
       if (f.sum) v = emit_sum(*f.sum, static_cast<int>(i) == into ? c : Coef{});
       prod.node = prod.node < 0 ? v.node : b_.mul(prod.node, v.node);
       prod.negative = prod.negative != v.negative;
     }
-    if (into < 0 && !c.trivial()) prod.node = b_.mul(coef_node(c), prod.node);
+    if (into < 0 && first < 0 && !c.trivial()) prod.node = b_.mul(coef_node(c), prod.node);
     return prod;
   }
 
@@ -355,14 +409,34 @@ class Reassociation {
   bool free_;
   std::vector<bool> po_, interior_, po_new_;  // po_new_: of the new program's nodes, as far as asked
   std::vector<int> index_;
+  std::vector<int> old_of_;  // new node -> the old node it was built for, or -1
+  const PairCounts* counts_;
+  PairCounts pairs_;
   bool region_po_ = false;
   SlpBuilder b_;
 };
 
+// The program's arithmetic operations, as the report counts them (a
+// negation is free).
+size_t arithmetic_nodes(const Slp& p) {
+  size_t n = 0;
+  for (const Node& x : p.nodes)
+    n += x.op == Op::add || x.op == Op::sub || x.op == Op::mul || x.op == Op::div || x.op == Op::sqrt ||
+         x.op == Op::safe_div;
+  return n;
+}
+
 }  // namespace
 
 Slp reassociate(const Slp& p, const Layout& layout, bool parameters_free) {
-  return Reassociation(p, layout, parameters_free).run();
+  // Two passes: the first builds without the shared coefficient-factor
+  // products and counts the pairs of its terms, the second builds with
+  // them. The second can lose a product that the first shared (c x y next
+  // to a bare x y), so the cheaper program is kept (the first on a tie).
+  Reassociation first(p, layout, parameters_free, nullptr);
+  Slp plain = eliminate_dead_code(first.run());
+  Slp shared = eliminate_dead_code(Reassociation(p, layout, parameters_free, &first.pairs()).run());
+  return arithmetic_nodes(shared) < arithmetic_nodes(plain) ? shared : plain;
 }
 
 }  // namespace kedyn

@@ -8,7 +8,10 @@
 //     sum (lp x F + lp y t9 = lp (x F + y t9)) and joins the coefficient
 //     outside it,
 //   * a coefficient goes into a sum whose terms all carry one already
-//     (0.5 (2 lp a + lp mp b) = lp a + (0.5 lp mp) b).
+//     (0.5 (2 lp a + lp mp b) = lp a + (0.5 lp mp) b),
+//   * a coefficient multiplies first the factor it shares with other
+//     terms, so that the product is built once (2 dd xd_x, 2 dd xd_y,
+//     2 dd xd_z: one 2 dd).
 // Shared values (used more than once) stay as they are: the pass never
 // duplicates work, and never cancels or combines terms, so every input
 // still reaches the results it reached (slp/finite_check relies on that).

@@ -376,7 +376,11 @@ const Samples<R>& samples() {
   return s;
 }
 
-enum class Kind { kernel, baked, prepared, reference, encoders_hand, planner, encoders };
+enum class Kind { kernel, baked, prepared, reference, encoders_hand, planner, encoders, fdm };
+
+// The outputs a case writes: gamma, or the fdm's xdd.
+template <class R>
+constexpr int n_out = R::na > R::nx ? R::na : R::nx;
 
 // The encoder path's state between calls, as a controller keeps it: the
 // state from_joints returned at the previous tick, its next guess. It starts
@@ -395,7 +399,8 @@ struct Warm {
 };
 
 // One evaluation of case (R, K) on state i of the cycle (tick i for the
-// encoder path, which also reads and updates w).
+// encoder path, which also reads and updates w); g gets gamma, or xdd (fdm,
+// with the efforts the idm gives on the state).
 template <class R, Kind K>
 inline int evaluate(const Samples<R>& S, int i, Warm<R>& w, double* g) {
   const auto& st = S.states[i & (n_states - 1)];
@@ -410,6 +415,8 @@ inline int evaluate(const Samples<R>& S, int i, Warm<R>& w, double* g) {
   } else if constexpr (K == Kind::planner) {
     const PlannerInputs& in = S.planner[i & (n_states - 1)];
     return R::planner(in.pose.data(), in.twist.data(), in.accel.data(), S.kp, g);
+  } else if constexpr (K == Kind::fdm) {
+    return R::fdm(st.s.data(), st.sd.data(), S.gamma[i & (n_states - 1)].data(), S.pr, g);
   } else if constexpr (K == Kind::encoders) {
     const Tick& t = S.ticks[i & (kedyn_bench::n_ticks - 1)];
     return R::encoders(t.q.data(), t.qd.data(), t.qdd.data(), S.kp, w.s, w.sd, w.sdd, g);
@@ -425,7 +432,7 @@ template <class R, Kind K>
 void run_benchmark(benchmark::State& state) {
   const Samples<R>& S = samples<R>();
   Warm<R> w(S);
-  double g[R::na];
+  double g[n_out<R>];
   int i = 0;
   for (auto _ : state) {
     int status = evaluate<R, K>(S, i++, w, g);
@@ -434,41 +441,11 @@ void run_benchmark(benchmark::State& state) {
   }
 }
 
-// The fdm's evaluation on state i: the efforts the idm gives there.
-template <class R>
-inline int evaluate_fdm(const Samples<R>& S, int i, double* xdd) {
-  const auto& st = S.states[i & (n_states - 1)];
-  return R::fdm(st.s.data(), st.sd.data(), S.gamma[i & (n_states - 1)].data(), S.pr, xdd);
-}
-
-template <class R>
-void run_fdm_benchmark(benchmark::State& state) {
-  const Samples<R>& S = samples<R>();
-  double xdd[R::nx];
-  int i = 0;
-  for (auto _ : state) {
-    int status = evaluate_fdm<R>(S, i++, xdd);
-    benchmark::DoNotOptimize(status);
-    benchmark::DoNotOptimize(xdd);
-  }
-}
-
-template <class R>
-void run_fdm_calls(int n) {
-  const Samples<R>& S = samples<R>();
-  double xdd[R::nx];
-  for (int i = 0; i < n; ++i) {
-    int status = evaluate_fdm<R>(S, i, xdd);
-    benchmark::DoNotOptimize(status);
-    benchmark::DoNotOptimize(xdd);
-  }
-}
-
 template <class R, Kind K>
 void run_calls(int n) {
   const Samples<R>& S = samples<R>();
   Warm<R> w(S);
-  double g[R::na];
+  double g[n_out<R>];
   for (int i = 0; i < n; ++i) {
     int status = evaluate<R, K>(S, i, w, g);
     benchmark::DoNotOptimize(status);
@@ -494,7 +471,7 @@ double rel_dev(const double* a, const double* b) {
 // defaults of its Params (the robot file's, which --bake folds in).
 template <class R, Kind K>
 double check_case(const Samples<R>& S, const char* label) {
-  static_assert(K != Kind::encoders, "the encoder path: check_encoders");
+  static_assert(K != Kind::encoders && K != Kind::fdm, "the encoder path: check_encoders; the fdm: check_fdm");
   Warm<R> unused(S);
   double worst = 0.0;
   for (int i = 0; i < n_states; ++i) {
@@ -515,10 +492,11 @@ double check_case(const Samples<R>& S, const char* label) {
 // The fdm on every state: fdm -> accelerations -> idm returns the efforts it was given.
 template <class R>
 double check_fdm(const Samples<R>& S) {
+  Warm<R> unused(S);
   double worst = 0.0;
   for (int i = 0; i < n_states; ++i) {
     double xdd[R::nx], sdd[R::nr], g[R::na];
-    const int fs = evaluate_fdm<R>(S, i, xdd);
+    const int fs = evaluate<R, Kind::fdm>(S, i, unused, xdd);
     const int as = R::accelerations(S.states[i].s.data(), S.states[i].sd.data(), xdd, S.pr, sdd);
     const int is = R::prepared(S.states[i].s.data(), S.states[i].sd.data(), sdd, S.pr, g);
     const double dev = rel_dev<R::na>(g, S.gamma[i].data());
@@ -611,7 +589,7 @@ void add_robot(std::vector<Case>& c) {
   c.push_back({r + "/planner", run_benchmark<R, Kind::planner>, run_calls<R, Kind::planner>});
   if constexpr (has_encoders<R>)
     c.push_back({r + "/encoders", run_benchmark<R, Kind::encoders>, run_calls<R, Kind::encoders>});
-  c.push_back({r + "/fdm_prepared", run_fdm_benchmark<R>, run_fdm_calls<R>});
+  c.push_back({r + "/fdm_prepared", run_benchmark<R, Kind::fdm>, run_calls<R, Kind::fdm>});
 }
 
 std::vector<Case> cases() {

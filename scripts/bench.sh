@@ -79,11 +79,7 @@ ops_of() {  # KERNEL_NAME (five_bar, five_bar_baked, ...)
   [ -f "$f" ] || { echo "-"; return; }
   local a
   a=$(sed -n 's/.*"arithmetic": *\([0-9][0-9]*\).*/\1/p' "$f" | head -n1)
-  if [ -z "$a" ]; then
-    a=$(sed -n 's/.*"total": *{\(.*\)}.*/\1/p' "$f" | head -n1 |
-      awk -F', *' '{ s = 0; for (i = 1; i <= NF; ++i) { split($i, kv, /": */); k = kv[1]; gsub(/[" ]/, "", k);
-                     if (k == "add" || k == "mul" || k == "div" || k == "sqrt") s += kv[2] } print s }')
-  fi
+  [ -n "$a" ] || a=$(dict_ops_of "$1" total)
   echo "${a:--}"
 }
 # The prepared idm's arithmetic operations (the report's ops_prepared).
@@ -95,13 +91,14 @@ prepared_ops_of() {  # KERNEL_NAME
   a=$(awk '/"ops_prepared"/ { f = 1 } f && /"arithmetic":/ { sub(/.*"arithmetic": */, ""); sub(/[^0-9].*/, ""); print; exit }' "$f")
   echo "${a:--}"
 }
-# A function's arithmetic operations: the report's ops_from_pose (the
-# planner path), or one of its "functions" (fdm_prepared).
-from_pose_ops_of() {  # KERNEL_NAME [KEY]
+# The add + mul + div + sqrt of the report's first one-line count under KEY:
+# ops_from_pose (the planner path), one of the "functions" (fdm_prepared),
+# or ops' total (a report without "arithmetic").
+dict_ops_of() {  # KERNEL_NAME KEY
   local f=$BUILD_DIR/generated/$1/$1.report.json
   [ -f "$f" ] || f=generated/$1/$1.report.json
   [ -f "$f" ] || { echo 0; return; }
-  sed -n "s/.*\"${2:-ops_from_pose}\": *{\(.*\)}.*/\1/p" "$f" | head -n1 |
+  sed -n "s/.*\"$2\": *{\(.*\)}.*/\1/p" "$f" | head -n1 |
     awk -F', *' '{ s = 0; for (i = 1; i <= NF; ++i) { split($i, kv, /": */); k = kv[1]; gsub(/[" ]/, "", k);
                    if (k == "add" || k == "mul" || k == "div" || k == "sqrt") s += kv[2] } print s }'
 }
@@ -115,8 +112,8 @@ for c in $("$bench" --benchmark_list_tests=true); do
     encoders_hand) echo "$c $(ops_of "$robot")+FK" ;;
     # from_joints' count depends on Newton's iterations (the bench prints them)
     encoders) echo "$c $(ops_of "$robot")+FJ" ;;
-    planner) echo "$c $(( $(from_pose_ops_of "$robot") + $(ops_of "$robot") ))" ;;
-    fdm_prepared) echo "$c $(from_pose_ops_of "$robot" fdm_prepared)" ;;
+    planner) echo "$c $(( $(dict_ops_of "$robot" ops_from_pose) + $(ops_of "$robot") ))" ;;
+    fdm_prepared) echo "$c $(dict_ops_of "$robot" fdm_prepared)" ;;
     *) echo "$c -" ;;
   esac >>"$work/ops.txt"
 done

@@ -16,15 +16,6 @@
 namespace kedyn {
 namespace {
 
-// One more symbol the fdm's results split by (a leg's own unknown).
-void add_unknown(StageProgram& P, const GiNaC::symbol& s, const std::string& name) {
-  std::vector<GiNaC::symbol> unknowns = P.efforts();
-  std::vector<std::string> names = P.effort_names();
-  unknowns.push_back(s);
-  names.push_back(name);
-  P.set_efforts(unknowns, names);
-}
-
 // The tip's acceleration: a (+ alpha x r + omega x (omega x r) for a
 // spatial platform, and for a nacelle's part, whose offset r turns with the links).
 // The fdm derives the leg from symbols a_tip_LEG_x.. instead (LegState::leg_unknowns):
@@ -44,7 +35,7 @@ Vec3 tip_acceleration(Derivation& d, LegState& leg, const std::string& leg_name)
     const std::string name = "tip_" + leg_name + "_" + axis[c];
     const GiNaC::symbol s("a_" + name);
     leg.leg_unknowns[s] = a_tip[c];
-    add_unknown(P, s, name);
+    P.add_effort(s, name);
     tip[c] = s;
   }
   return tip;
@@ -80,7 +71,7 @@ void derive_element_accelerations(Derivation& d) {
       // element's into 5; u = j . a_tip + u0 goes into w at the leg's end.
       const GiNaC::symbol s("u_" + leg_name);
       leg.leg_unknowns[s] = u.subs(leg.leg_unknowns);
-      add_unknown(P, s, "u_" + leg_name);
+      P.add_effort(s, "u_" + leg_name);
       u = s;
     }
     const ex inv_d = P.intern("inv_d_" + last.element->name, 1 / last.d);

@@ -25,16 +25,11 @@ void derive_dynamic_coordinates(Derivation& d) {
   std::vector<GiNaC::symbol> mus;
   std::vector<GiNaC::symbol> entry_unknowns = P.efforts();
   const std::vector<std::string> entry_names = P.effort_names();
-  if (inverse) {
-    std::vector<GiNaC::symbol> with_mu = entry_unknowns;
-    std::vector<std::string> names = entry_names;
+  if (inverse)
     for (const auto& leg : m.legs) {
       mus.emplace_back("mu_" + leg.name);
-      with_mu.push_back(mus.back());
-      names.push_back("mu_" + leg.name);
+      P.add_effort(mus.back(), "mu_" + leg.name);
     }
-    P.set_efforts(with_mu, names);
-  }
   const PlatformState& pf = d.platform;
   auto claimable = [&](const GiNaC::symbol& g) {
     for (const auto& lf : d.leg_forces)

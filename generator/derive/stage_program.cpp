@@ -24,6 +24,11 @@ void StageProgram::set_efforts(std::vector<symbol> gamma, std::vector<std::strin
   gamma_names_ = std::move(names);
 }
 
+void StageProgram::add_effort(const symbol& g, const std::string& name) {
+  gamma_.push_back(g);
+  gamma_names_.push_back(name);
+}
+
 std::string StageProgram::unique(const std::string& name) {
   const int n = name_uses_[name]++;
   return n == 0 ? name : name + "_" + std::to_string(n + 1);

@@ -45,6 +45,7 @@ class StageProgram {
   // The unknowns the equations are linear in: the actuator efforts Gamma
   // (idm, in actuator order) or the platform acceleration (fdm).
   void set_efforts(std::vector<GiNaC::symbol> gamma, std::vector<std::string> names);
+  void add_effort(const GiNaC::symbol& g, const std::string& name);  // one more, last
   const std::vector<GiNaC::symbol>& efforts() const { return gamma_; }
   const std::vector<std::string>& effort_names() const { return gamma_names_; }
 

@@ -10,6 +10,7 @@ add_library(kedyn_generator STATIC
   derive/functions.cpp
   derive/layout.cpp
   derive/stage_program.cpp
+  derive/recollect.cpp
   derive/kinematics.cpp
   derive/cardan.cpp
   derive/constraints.cpp

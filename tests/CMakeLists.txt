@@ -29,6 +29,7 @@ kedyn_generator_test(test_slp)
 # test_slp compiles the emitted LU solver with the same compiler
 target_compile_definitions(test_slp PRIVATE KEDYN_CXX="${CMAKE_CXX_COMPILER}")
 kedyn_generator_test(test_reassociate)
+kedyn_generator_test(test_recollect)
 kedyn_generator_test(test_determinism)
 kedyn_generator_test(test_constraints_fd)
 kedyn_generator_test(test_constraints_all_robots)

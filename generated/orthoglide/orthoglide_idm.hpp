@@ -284,20 +284,21 @@ struct Prepared {
   double half_mb_L_g0 = NAN;
   double mc_plus_mrot = NAN;
   double L = NAN;
-  double acc_S_b1_x_by_a_x_mb = NAN;
-  double L_sq_inv_d_b1_mb_over_12 = NAN;
-  double inv_d_b1_mb_L_sq_over_12 = NAN;
   double g0_mP = NAN;
-  double prepared_21 = NAN;
-  double half_L_acc_S_b1_x_by_a_x_mb = NAN;
-  double half_L_mb_1_minus_acc_S_b1_x_by_a_x = NAN;
   double half_L_g0_mb = NAN;
-  double inv_d_b1_L_sq_inv_d_b1_mb_over_12 = NAN;
-  double F_d_s3_by_u_leg3 = NAN;
-  double half_L_mb_acc_S_b1_x_by_a_x_minus_1 = NAN;
+  double L_sq_mb_inv_d_b1_sq_over_12 = NAN;
+  double prepared_20 = NAN;
+  double L_sq_inv_d_b1_inv_d_b1_mb_over_12 = NAN;
+  double prepared_22 = NAN;
+  double prepared_23 = NAN;
   double g0_mc_plus_g0_mb = NAN;
+  double prepared_25 = NAN;
+  double prepared_26 = NAN;
+  double prepared_27 = NAN;
+  double mb_L_sq_inv_d_b1_sq_over_12 = NAN;
+  double prepared_29 = NAN;
 };
-inline constexpr int n_prepared = 29;
+inline constexpr int n_prepared = 30;
 
 Prepared prepare(const Params& p) noexcept;
 

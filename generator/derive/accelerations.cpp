@@ -23,7 +23,12 @@ namespace {
 Vec3 tip_acceleration(Derivation& d, LegState& leg, const std::string& leg_name) {
   const PlatformState& pf = d.platform;
   const PlatformKind kind = d.model.platform.kind;
-  if (kind != PlatformKind::spatial && kind != PlatformKind::nacelle) return pf.a;
+  if (kind != PlatformKind::spatial && kind != PlatformKind::nacelle) {
+    if (d.direction == Direction::forward)
+      for (int c = 0; c < 3; ++c)
+        if (GiNaC::is_a<GiNaC::symbol>(pf.a[c])) leg.tip_unknowns[c] = pf.a[c];
+    return pf.a;
+  }
   StageProgram& P = d.program;
   const Vec3 a_tip = P.intern("acc_tip_" + leg_name,
                               pf.a + cross(pf.alpha, leg.r) + cross(pf.omega, cross(pf.omega, leg.r)));
@@ -35,6 +40,7 @@ Vec3 tip_acceleration(Derivation& d, LegState& leg, const std::string& leg_name)
     const std::string name = "tip_" + leg_name + "_" + axis[c];
     const GiNaC::symbol s("a_" + name);
     leg.leg_unknowns[s] = a_tip[c];
+    leg.tip_unknowns[c] = s;
     P.add_effort(s, name);
     tip[c] = s;
   }
@@ -70,6 +76,8 @@ void derive_element_accelerations(Derivation& d) {
       // element's results then split into 2 parts (not 4), the last
       // element's into 5; u = j . a_tip + u0 goes into w at the leg's end.
       const GiNaC::symbol s("u_" + leg_name);
+      leg.u = s;
+      leg.u_of_tip = u;
       leg.leg_unknowns[s] = u.subs(leg.leg_unknowns);
       P.add_effort(s, "u_" + leg_name);
       u = s;

@@ -75,6 +75,11 @@ struct LegState {
   //   u_LEG          its rate's acceleration (the rate element's results
   //                  then split into 2 parts, not 4).
   GiNaC::exmap leg_unknowns;
+  // fdm: u_LEG and its value in the tip's unknowns (u = j . a_tip + u0;
+  // xdd itself for a point or translating platform).
+  GiNaC::symbol u;
+  ex u_of_tip = 0;
+  Vec3 tip_unknowns{0, 0, 0};  // fdm: a_tip_LEG_x.. (or xdd's) by axis, 0 where none
 };
 
 struct PlatformState {

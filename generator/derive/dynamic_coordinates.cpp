@@ -6,12 +6,145 @@
 //   w = x_n (F_u - g . F_x_n / d_n) / kappa + F_x_n / d_n,
 // and the robot's constraint sum_legs C_i^T w_i + W_platform = 0 is the
 // linear implicit model A Gamma + b = 0 (eq. 58).
+#include <algorithm>
+#include <array>
+#include <optional>
 #include <stdexcept>
 
 #include "derive/derivation.hpp"
+#include "derive/recollect.hpp"
 #include "derive/vec3.hpp"
 
 namespace kedyn {
+namespace {
+
+// fdm: the leg's force on its tip is affine in the leg's own unknowns
+// q = (a_tip, u) (accelerations.cpp), and u = j . a_tip + u0. In q every
+// body's velocity is linear, so the generalised inertia forces are
+// F = F0 + W q, by virtual power
+//   W_kl = -sum_parts (m a_k . a_l + omega_dot_k . I omega_dot_l)
+//          - sum_rotors I_rot qdd_k qdd_l,
+// with a_k, omega_dot_k, qdd_k the coefficients of q_k in the parts'
+// accelerations (the velocity Jacobian's columns): W is symmetric by
+// construction, and nothing of the forces' chain is split. As w = F_tip +
+// j F_u, its u coefficient is w_u = W_tu + j W_uu and
+//   w = w0 + w_u u0 + T a_tip,   T = W_tt + j W_ut + w_u j^T,
+// T the tip's inertia, symmetric. Each of T and w_u is then taken in the
+// cheaper of two forms: as these products, or recollected over the leg's
+// directions (derive/recollect.hpp), where a strut's T reads
+// c1 x_i x_j |x|^2 + c2 x_i x_j + c3 delta_ij.
+// Empty for a leg with a cardan shaft (its spin brings unknowns of the
+// platform's) or a rotor this does not model: w then stays as the chain gives it.
+std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::string& leg_name, const Vec3& w_local) {
+  StageProgram& P = d.program;
+  static const char* axis[] = {"x", "y", "z"};
+  GiNaC::exmap zero;
+  std::vector<int> axes;
+  std::vector<GiNaC::symbol> q;
+  std::vector<std::string> q_names;
+  for (int c = 0; c < 3; ++c)
+    for (const auto& g : P.efforts())
+      if (leg.tip_unknowns[c].is_equal(g)) axes.push_back(c), q.push_back(g), q_names.push_back(axis[c]), zero[g] = 0;
+  q.push_back(leg.u), q_names.push_back("u"), zero[leg.u] = 0;
+  std::array<bool, 3> on_tip{false, false, false};
+  for (int c : axes) on_tip[c] = true;
+  Vec3 w0;
+  for (int i = 0; i < 3; ++i) {
+    w0[i] = w_local[i].subs(zero);
+    for (const auto& g : P.efforts())
+      if (w0[i].has(g)) return std::nullopt;
+    if (!on_tip[i] && !(w_local[i] - w0[i]).expand().is_zero()) return std::nullopt;
+  }
+
+  const size_t n = q.size(), u = n - 1;
+  auto coefficients = [&](const Vec3& v) {
+    std::vector<Vec3> c(n);
+    for (size_t k = 0; k < n; ++k)
+      for (int i = 0; i < 3; ++i) c[k][i] = v[i].diff(q[k]);
+    return c;
+  };
+  std::vector<std::vector<ex>> W(n, std::vector<ex>(n, 0));  // upper triangle
+  for (int j = leg.first; j <= leg.last; ++j) {
+    const ElementState& es = d.elements[j];
+    const Element& e = *es.element;
+    if (e.cardan) return std::nullopt;
+    const std::vector<Vec3> wd = coefficients(es.omegad);
+    const Mat3 F_rows{es.x, es.y, es.z};
+    for (const auto& ps : es.parts) {
+      const Part& part = *ps.part;
+      const std::vector<Vec3> acc = coefficients(ps.acc);
+      for (size_t k = 0; k < n; ++k)
+        for (size_t l = k; l < n; ++l) {
+          W[k][l] -= part.mass * dot(acc[k], acc[l]);
+          W[k][l] -= part.full_inertia ? dot(mul(F_rows, wd[k]), mul(part.tensor, mul(F_rows, wd[l])))
+                                       : part.perp * dot(wd[k], wd[l]);
+        }
+    }
+    if (!e.actuator || e.actuator->rotor_inertia.is_zero()) continue;
+    std::vector<ex> rate(n);  // the rotor's rate: d_dot, or the joint's z . omega_rel
+    if (e.actuator->mobility == Mobility::d) {
+      for (size_t k = 0; k < n; ++k) rate[k] = es.ddd.diff(q[k]);
+    } else if (e.joint.kind == JointKind::revolute || d.model.planar()) {
+      const std::vector<Vec3> wd_parent =
+          es.index > 0 ? coefficients(d.elements[j - 1].omegad) : std::vector<Vec3>(n, zero3());
+      for (size_t k = 0; k < n; ++k) rate[k] = dot(es.z, wd[k] - wd_parent[k]);
+    } else {
+      return std::nullopt;
+    }
+    for (size_t k = 0; k < n; ++k)
+      for (size_t l = k; l < n; ++l) W[k][l] -= e.actuator->rotor_inertia * rate[k] * rate[l];
+  }
+
+  std::vector<ex> W_values;
+  for (size_t k = 0; k < n; ++k)
+    for (size_t l = k; l < n; ++l) {
+      W_values.push_back(W[k][l]);
+      W[k][l] = P.intern("W_" + leg_name + "_" + q_names[k] + q_names[l], W[k][l]);
+    }
+
+  // T (upper triangle) and w_u as products of W, then the cheaper form of each.
+  std::vector<ex> j_tip(axes.size());
+  for (size_t a = 0; a < axes.size(); ++a) j_tip[a] = leg.u_of_tip.diff(q[a]);
+  std::vector<ex> products;
+  std::vector<std::string> names;
+  for (size_t a = 0; a < axes.size(); ++a) {
+    products.push_back(W[a][u] + j_tip[a] * W[u][u]);
+    names.push_back("w_u_" + leg_name + "_" + axis[axes[a]]);
+  }
+  std::vector<std::vector<size_t>> slot(axes.size(), std::vector<size_t>(axes.size()));
+  for (size_t a = 0; a < axes.size(); ++a)
+    for (size_t b = a; b < axes.size(); ++b) {
+      slot[a][b] = slot[b][a] = products.size();
+      products.push_back(W[a][b] + j_tip[a] * W[b][u] + products[a] * j_tip[b]);
+      names.push_back("T_" + leg_name + "_" + axis[axes[a]] + axis[axes[b]]);
+    }
+  std::vector<GiNaC::symbol> directions;
+  for (int j = leg.first; j <= leg.last; ++j)
+    for (int c = 0; c < 3; ++c)
+      if (GiNaC::is_a<GiNaC::symbol>(d.elements[j].x[c]))
+        directions.push_back(GiNaC::ex_to<GiNaC::symbol>(d.elements[j].x[c]));
+  std::vector<ex> collected;
+  for (const auto& v : products) {
+    const auto r = recollect(P, v, directions);
+    if (!r) break;
+    collected.push_back(*r);
+  }
+  const bool recollected = collected.size() == products.size() &&
+                           dag_ops(collected) < dag_ops(W_values) + coefficient_chain_ops(P, W_values) + dag_ops(products);
+  std::vector<ex> values;
+  for (size_t k = 0; k < products.size(); ++k)
+    values.push_back(P.intern(names[k], recollected ? collected[k] : products[k]));
+
+  const ex u0 = leg.u_of_tip.subs(zero);
+  Vec3 w = w0;
+  for (size_t a = 0; a < axes.size(); ++a) {
+    w[axes[a]] += values[a] * u0;
+    for (size_t b = 0; b < axes.size(); ++b) w[axes[a]] += values[slot[a][b]] * q[b];
+  }
+  return w;
+}
+
+}  // namespace
 
 void derive_dynamic_coordinates(Derivation& d) {
   const Model& m = d.model;
@@ -143,7 +276,8 @@ void derive_dynamic_coordinates(Derivation& d) {
       // fdm: w = w0 + W a_tip + w_u u in the leg's own unknowns, then
       // those in terms of xdd: W's columns combine into w's xdd parts.
       const Vec3 w_local = P.intern("w_local_" + leg_name, mu * last.x + inv_d * F_xn);
-      leg.w = P.intern("w_" + leg_name, subs(w_local, leg.leg_unknowns));
+      const auto w_tip = tip_inertia(d, leg, leg_name, w_local);
+      leg.w = P.intern("w_" + leg_name, subs(w_tip ? *w_tip : w_local, leg.leg_unknowns));
     }
     leg_force[l] = leg.w;
     if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);

@@ -34,12 +34,9 @@ std::string StageProgram::unique(const std::string& name) {
   return n == 0 ? name : name + "_" + std::to_string(n + 1);
 }
 
-namespace {
-
-// Operation count of a tree (no sharing), used to choose between a value and
-// its expanded form. Invariant under the sign GiNaC happens to give a sum
-// inside a product (-a (x - y) versus a (y - x)), so the choice is
-// deterministic: numeric factors +-1 are free.
+// Used to choose between a value and its expanded form. Invariant under the
+// sign GiNaC happens to give a sum inside a product (-a (x - y) versus
+// a (y - x)), so the choice is deterministic.
 size_t tree_ops(const ex& e) {
   if (is_a<symbol>(e) || is_a<numeric>(e)) return 0;
   size_t n = 0, factors = 0;
@@ -57,6 +54,8 @@ size_t tree_ops(const ex& e) {
   return n;
 }
 
+namespace {
+
 bool passes_through(const ex& e) {
   if (is_a<numeric>(e) || is_a<symbol>(e)) return true;
   // -s or c*s: the scaling is folded where it is used
@@ -65,7 +64,7 @@ bool passes_through(const ex& e) {
 
 }  // namespace
 
-ex StageProgram::intern_gamma_free(const std::string& name, const ex& e0) {
+ex StageProgram::intern_gamma_free(const std::string& name, const ex& e0, bool coefficient) {
   ex e = e0;
   if (!e.info(info_flags::numeric) && !is_a<symbol>(e)) {
     // Zero folding and cheaper forms: small values are expanded to detect
@@ -80,8 +79,9 @@ ex StageProgram::intern_gamma_free(const std::string& name, const ex& e0) {
   if (found != index_.end()) return defs_[found->second].symbol;
   const std::string n = unique(name);
   symbol sym(n);
-  defs_.push_back({n, sym, e, stage_});
+  defs_.push_back({n, sym, e, stage_, coefficient});
   index_[e] = defs_.size() - 1;
+  by_symbol_[sym] = defs_.size() - 1;
   return sym;
 }
 
@@ -97,13 +97,18 @@ ex StageProgram::intern(const std::string& name, const ex& e) {
     const ex c = e.diff(gamma_[k]);
     for (const auto& g : gamma_)
       if (c.has(g)) throw std::logic_error("actuator efforts must enter linearly: " + name);
-    result += intern_gamma_free(name + "_by_" + gamma_names_[k], c) * gamma_[k];
+    result += intern_gamma_free(name + "_by_" + gamma_names_[k], c, true) * gamma_[k];
   }
   return result;
 }
 
 Vec3 StageProgram::intern(const std::string& name, const Vec3& v) {
   return {intern(name + "_x", v[0]), intern(name + "_y", v[1]), intern(name + "_z", v[2])};
+}
+
+const Definition* StageProgram::definition(const symbol& s) const {
+  const auto found = by_symbol_.find(s);
+  return found == by_symbol_.end() ? nullptr : &defs_[found->second];
 }
 
 void StageProgram::add_guard(int status, const ex& lhs, const ex& rhs, const std::string& description) {

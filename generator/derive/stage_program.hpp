@@ -27,7 +27,11 @@ struct Definition {
   GiNaC::symbol symbol; // stands for the value in later expressions
   ex value;             // over inputs and earlier definitions, Gamma-free
   Stage stage;
+  bool coefficient = false;  // an unknown's coefficient in a split result (name_by_GAMMA)
 };
+
+// Operations of an expression tree (no sharing); numeric factors +-1 are free.
+size_t tree_ops(const ex& e);
 
 // A status check placed in the program after the definitions it reads.
 struct Guard {
@@ -57,10 +61,12 @@ class StageProgram {
   void add_guard(int status, const ex& lhs, const ex& rhs, const std::string& description);
 
   const std::vector<Definition>& definitions() const { return defs_; }
+  // The definition a symbol stands for, or nullptr (an input, a parameter).
+  const Definition* definition(const GiNaC::symbol& s) const;
   const std::vector<Guard>& guards() const { return guards_; }
 
  private:
-  ex intern_gamma_free(const std::string& name, const ex& e);
+  ex intern_gamma_free(const std::string& name, const ex& e, bool coefficient = false);
   std::string unique(const std::string& name);
 
   Stage stage_ = Stage::kinematics;
@@ -70,6 +76,7 @@ class StageProgram {
   std::vector<std::string> gamma_names_;
   std::map<std::string, int> name_uses_;
   std::map<ex, size_t, GiNaC::ex_is_less> index_;  // lookup only, never iterated for output
+  std::map<ex, size_t, GiNaC::ex_is_less> by_symbol_;  // likewise
 };
 
 }  // namespace kedyn

@@ -1,0 +1,188 @@
+#include "derive/recollect.hpp"
+
+#include <set>
+#include <string>
+
+#include "model/exact.hpp"
+
+namespace kedyn {
+
+using namespace GiNaC;
+
+namespace {
+
+bool is_inverse(const ex& v) {
+  return is_a<power>(v) && v.op(1).is_equal(-1);
+}
+
+// e with every definition substituted back, memoised per symbol. The
+// inverse of a compound value (1 / kappa) stays a symbol: below it the
+// value is no longer a polynomial.
+class Inliner {
+ public:
+  explicit Inliner(const StageProgram& P) : P_(P) {}
+  ex operator()(const ex& e) {
+    exmap m;
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+      if (is_a<symbol>(*it) && !m.count(*it)) m[*it] = of(ex_to<symbol>(*it));
+    return e.subs(m, subs_options::no_pattern);
+  }
+
+ private:
+  ex of(const symbol& s) {
+    const auto found = memo_.find(s);
+    if (found != memo_.end()) return found->second;
+    const Definition* def = P_.definition(s);
+    ex r = s;
+    if (def) {
+      r = (*this)(def->value);
+      if (is_inverse(def->value) && !is_a<symbol>(r.op(0))) r = s;
+    }
+    memo_[s] = r;
+    return r;
+  }
+  const StageProgram& P_;
+  std::map<ex, ex, ex_is_less> memo_;  // lookup only
+};
+
+bool is_main(const ex& f, const std::vector<symbol>& main) {
+  const ex base = is_a<power>(f) ? f.op(0) : f;
+  for (const auto& s : main)
+    if (base.is_equal(s)) return true;
+  return false;
+}
+
+// The coefficient with each s^-k of its denominator as (1/s)^k, 1/s
+// interned (it is usually defined already: inv_d_LEG).
+ex with_inverse_symbols(StageProgram& P, const ex& c) {
+  const ex nd = c.normal().numer_denom();
+  ex den = nd.op(1), inv = 1, rest = 1;
+  const exvector factors = is_a<mul>(den) ? exvector(den.begin(), den.end()) : exvector{den};
+  for (const auto& f : factors) {
+    const ex base = is_a<power>(f) ? f.op(0) : f;
+    const ex k = is_a<power>(f) ? f.op(1) : ex(1);
+    if (is_a<symbol>(base) && is_a<numeric>(k) && ex_to<numeric>(k).is_pos_integer())
+      inv *= pow(P.intern("inv_" + ex_to<symbol>(base).get_name(), 1 / base), k);
+    else
+      rest *= f;
+  }
+  return nd.op(0) * inv / rest;
+}
+
+// Floating-point numbers as symbols while the polynomial algorithms run:
+// normal() and factor() would turn 0.866.. into a ratio of 2^51s.
+struct FloatsAsSymbols : map_function {
+  exmap back;
+  std::vector<std::pair<double, symbol>> seen;
+  ex operator()(const ex& e) override {
+    if (is_a<numeric>(e)) {
+      const numeric& n = ex_to<numeric>(e);
+      if (n.is_rational()) return e;
+      const double v = n.to_double();
+      for (const auto& [value, s] : seen)
+        if (value == v) return s;
+      const symbol s("float_" + std::to_string(seen.size()));
+      seen.emplace_back(v, s);
+      back[s] = e;
+      return s;
+    }
+    return e.map(*this);
+  }
+};
+
+size_t dag_ops(const ex& e, std::set<ex, ex_is_less>& seen) {
+  if (is_a<symbol>(e) || is_a<numeric>(e) || seen.count(e)) return 0;
+  seen.insert(e);
+  size_t n = 0, factors = 0;
+  for (size_t i = 0; i < e.nops(); ++i) {
+    const ex& o = e.op(i);
+    n += dag_ops(o, seen);
+    if (is_a<mul>(e) && is_a<numeric>(o)) {
+      if (abs(ex_to<numeric>(o)) != 1) ++factors;
+    } else {
+      ++factors;
+    }
+  }
+  if (is_a<add>(e) || is_a<mul>(e)) return n + factors - 1;
+  if (is_a<power>(e) && is_a<numeric>(e.op(1))) {
+    const numeric k = abs(ex_to<numeric>(e.op(1)));
+    return n + (k.is_integer() && k.to_int() <= 4 ? (k.to_int() + 1) / 2 : 1) + (e.op(1).info(info_flags::negative) ? 1 : 0);
+  }
+  return n + 1;
+}
+
+}  // namespace
+
+size_t dag_ops(const std::vector<ex>& values) {
+  std::set<ex, ex_is_less> seen;
+  size_t n = 0;
+  for (const auto& v : values) n += dag_ops(v, seen);
+  return n;
+}
+
+size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values) {
+  std::set<ex, ex_is_less> seen;
+  std::vector<ex> stack(values.begin(), values.end());
+  size_t n = 0;
+  while (!stack.empty()) {
+    const ex e = stack.back();
+    stack.pop_back();
+    for (const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it) {
+      if (!is_a<symbol>(*it) || seen.count(*it)) continue;
+      seen.insert(*it);
+      const Definition* def = P.definition(ex_to<symbol>(*it));
+      if (!def || !def->coefficient) continue;
+      n += tree_ops(def->value);
+      stack.push_back(def->value);
+    }
+  }
+  return n;
+}
+
+std::optional<ex> recollect(StageProgram& P, const ex& e, const std::vector<symbol>& main, size_t max_terms) {
+  FloatsAsSymbols floats;
+  const ex expanded = floats(Inliner(P)(e).expand()).expand();
+  if (expanded.is_zero()) return ex(0);
+  const exvector terms = is_a<add>(expanded) ? exvector(expanded.begin(), expanded.end()) : exvector{expanded};
+  if (terms.size() > max_terms) return std::nullopt;
+  // The coefficient of each monomial in the main variables, in order of appearance.
+  std::vector<std::pair<ex, ex>> monomials;  // (monomial, coefficient)
+  std::map<ex, size_t, ex_is_less> monomial_of;  // lookup only
+  for (const auto& t : terms) {
+    ex mono = 1, coef = 1;
+    const exvector factors = is_a<mul>(t) ? exvector(t.begin(), t.end()) : exvector{t};
+    for (const auto& f : factors) (is_main(f, main) ? mono : coef) *= f;
+    const auto found = monomial_of.find(mono);
+    if (found != monomial_of.end()) {
+      monomials[found->second].second += coef;
+    } else {
+      monomial_of[mono] = monomials.size();
+      monomials.emplace_back(mono, coef);
+    }
+  }
+  // Monomials grouped by their coefficient (up to its sign).
+  struct Group { ex coefficient, monomials; };
+  std::vector<Group> groups;
+  std::map<ex, size_t, ex_is_less> group_of;  // lookup only
+  for (const auto& [mono, c] : monomials) {
+    const ex coef = c.normal();
+    if (coef.is_zero()) continue;
+    auto found = group_of.find(coef);
+    if (found != group_of.end()) {
+      groups[found->second].monomials += mono;
+      continue;
+    }
+    found = group_of.find((-coef).normal());
+    if (found != group_of.end()) {
+      groups[found->second].monomials -= mono;
+      continue;
+    }
+    group_of[coef] = groups.size();
+    groups.push_back({coef, mono});
+  }
+  ex result = 0;
+  for (const auto& g : groups) result += with_inverse_symbols(P, g.coefficient) * factor(g.monomials);
+  return result.subs(floats.back);
+}
+
+}  // namespace kedyn

@@ -127,8 +127,8 @@ inline Prepared kd_prepared(const double* a) noexcept {
   pr.la_sq_ma_inv_d_a1_sq_over_12 = a[49];
   pr.inv_d_a1_ma_inv_d_a1_la_sq_over_12 = a[50];
   pr.ma_la_sq_inv_d_a1_sq_over_12 = a[51];
-  pr.quarter_ma_lp_inv_d_a1_la_sq = a[52];
-  pr.prepared_53 = a[53];
+  pr.prepared_52 = a[52];
+  pr.quarter_ma_lp_inv_d_a1_la_sq = a[53];
   pr.param_sum_accelerations = a[54];
   pr.half_inv_d_a1 = a[55];
   pr.inv_d_a1_times_0p866025403784439 = a[56];
@@ -754,34 +754,40 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t120 = 0.08333333333333333 * (inv_d_a1 * p.ma * (inv_d_a1 * t46));
   const double M_fx_a_y = t119 * (x_a3_y * x_a3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (x_a1_y * x_a1_x * t120 + (udd_leg2_by_a_x * W_leg2_yu + (x_a2_y * x_a2_x * t119 - udd_leg2_by_a_y * t101)) - udd_leg1_by_a_x * t77)) - udd_leg3_by_a_y * t114 - udd_leg3_by_a_x * t111;
   const double M_fx_a_z = udd_leg3_by_a_x * W_leg3_zu + (t119 * (x_a3_z * x_a3_x) + (udd_leg1_by_a_z * w_u_leg1_x + (x_a1_z * x_a1_x * (0.08333333333333333 * (t47 * t118)) + (t119 * (x_a2_z * x_a2_x) - udd_leg2_by_a_x * t97 - udd_leg2_by_a_z * t101)) - udd_leg1_by_a_x * t78)) - udd_leg3_by_a_z * t114;
-  const double b_fy = x_a3_y * mu_leg3 + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (inv_d_a1 * F_x_a2_y + (inv_d_a1 * (x_a1_z * t63 - (t1 * (p.ma * (t2 * t46) * 0.25) - t1 * (0.5 * (p.ma * (p.lp * p.la)))) - x_a1_x * t65) + x_a1_y * mu_leg1 - udd_leg1 * t81)))) - inv_d_a1 * t106 - udd_leg3 * t115;
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - t116 - t62 * (t93 + t96) - t62 * (t108 + t110) - udd_leg3_by_a_y * t115 - udd_leg3_by_a_y * t111 - t62 * (t74 + t76) - udd_leg1_by_a_y * t81 - udd_leg1_by_a_y * t77;
   const double M_fy_a_z = udd_leg3_by_a_y * W_leg3_zu + (t119 * (x_a3_y * x_a3_z) + (t120 * (x_a1_z * x_a1_y) + (t119 * (x_a2_z * x_a2_y) + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * t97) - udd_leg1_by_a_z * t81 - udd_leg1_by_a_y * t78) - udd_leg3_by_a_z * t115);
-  const double b_fz = x_a2_z * mu_leg2 + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (inv_d_a1 * F_x_a3_z + (inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t82)))) - inv_d_a1 * t86 - udd_leg2 * t102 - p.g0 * p.mP;
   const double t121 = t62 * (t107 + t110) + (udd_leg1_by_a_z * t78 + (udd_leg1_by_a_z * t82 + (t62 * (t75 + t76) + (udd_leg2_by_a_z * t102 + (udd_leg2_by_a_z * t97 + (t73 + (t73 + (p.mP + t73)) + t62 * (t94 + t96)))))) - udd_leg3_by_a_z * W_leg3_zu) - udd_leg3_by_a_z * w_u_leg3_z;
   // --- solve xdd = -M^-1 b ---
   const double t122 = M_fx_a_z * M_fx_a_z;
-  const double t123 = M_fx_a_y * M_fx_a_y;
-  const double t124 = M_fy_a_z * M_fy_a_z;
-  const double t125 = t124 + M_fy_a_y * t121;
-  const double t126 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t127 = M_fx_a_y * t121 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t127 + (t117 * t125 - M_fx_a_z * t126);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t121 * t121 + (t122 + t124)) * (t123 + (t122 + t117 * t117)) * (t124 + (t123 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t128 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t129 = b_fy * t121 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t129 + (M_fx_a_z * t128 - b_fx * t125)));
-  const double t130 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t117 * t129 + b_fx * t127 - M_fx_a_z * t130));
-  const double xdd_a_z = inv_det_M * (b_fx * t126 - t117 * t128 - M_fx_a_y * t130);
+  const double t123 = t117 * t117;
+  const double t124 = M_fx_a_y * M_fx_a_y;
+  const double t125 = M_fy_a_z * M_fy_a_z;
+  if (!(t123 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t126 = 1.0 / t117;
+  const double t127 = M_fx_a_y * t126;
+  const double t128 = M_fx_a_z * t126;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t127;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t128;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t128 - t121 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t129 = D_M_2 * (t117 * D_M_1);
+  if (!(t129 * t129 >= (2.2250738585072014e-308 + 1e-18 * ((t121 * t121 + (t122 + t125)) * (t124 + (t122 + t123)) * (t125 + (t124 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t130 = b_fx * t127 + (x_a3_y * mu_leg3 + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (inv_d_a1 * F_x_a2_y + (inv_d_a1 * (x_a1_z * t63 - (t1 * (p.ma * (t2 * t46) * 0.25) - t1 * (0.5 * (p.ma * (p.lp * p.la)))) - x_a1_x * t65) + x_a1_y * mu_leg1 - udd_leg1 * t81)))) - inv_d_a1 * t106 - udd_leg3 * t115);
+  const double t131 = inv_D_M_2 * (b_fx * t128 + (x_a2_z * mu_leg2 + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (inv_d_a1 * F_x_a3_z + (inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t82)))) - inv_d_a1 * t86 - udd_leg2 * t102 - p.g0 * p.mP - L_M_21 * t130));
+  const double x_M_2 = -t131;
+  const double x_M_1 = L_M_21 * t131 - inv_D_M_1 * t130;
+  const double x_M_0 = t127 * x_M_1 + b_fx * t126 - t128 * t131;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 
@@ -1441,34 +1447,40 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t120 = 0.08333333333333333 * (inv_d_a1 * p.ma * (inv_d_a1 * t46));
   const double M_fx_a_y = t119 * (x_a3_y * x_a3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (x_a1_y * x_a1_x * t120 + (udd_leg2_by_a_x * W_leg2_yu + (x_a2_y * x_a2_x * t119 - udd_leg2_by_a_y * t101)) - udd_leg1_by_a_x * t77)) - udd_leg3_by_a_y * t114 - udd_leg3_by_a_x * t111;
   const double M_fx_a_z = udd_leg3_by_a_x * W_leg3_zu + (t119 * (x_a3_z * x_a3_x) + (udd_leg1_by_a_z * w_u_leg1_x + (x_a1_z * x_a1_x * (0.08333333333333333 * (t47 * t118)) + (t119 * (x_a2_z * x_a2_x) - udd_leg2_by_a_x * t97 - udd_leg2_by_a_z * t101)) - udd_leg1_by_a_x * t78)) - udd_leg3_by_a_z * t114;
-  const double b_fy = f_ext_y + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (inv_d_a1 * F_x_a2_y + (x_a3_y * mu_leg3 + (inv_d_a1 * (x_a1_z * t63 - (t1 * (p.ma * (t2 * t46) * 0.25) - t1 * (0.5 * (p.ma * (p.lp * p.la)))) - x_a1_x * t65) + x_a1_y * mu_leg1 - udd_leg1 * t81) - inv_d_a1 * t106 - udd_leg3 * t115))));
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - t116 - t62 * (t93 + t96) - t62 * (t108 + t110) - udd_leg3_by_a_y * t115 - udd_leg3_by_a_y * t111 - t62 * (t74 + t76) - udd_leg1_by_a_y * t81 - udd_leg1_by_a_y * t77;
   const double M_fy_a_z = udd_leg3_by_a_y * W_leg3_zu + (t119 * (x_a3_y * x_a3_z) + (t120 * (x_a1_z * x_a1_y) + (t119 * (x_a2_z * x_a2_y) + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * t97) - udd_leg1_by_a_z * t81 - udd_leg1_by_a_y * t78) - udd_leg3_by_a_z * t115);
-  const double b_fz = x_a2_z * mu_leg2 + (f_ext_z + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (inv_d_a1 * F_x_a3_z + (inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t82)))) - p.g0 * p.mP) - inv_d_a1 * t86 - udd_leg2 * t102;
   const double t121 = t62 * (t107 + t110) + (udd_leg1_by_a_z * t78 + (udd_leg1_by_a_z * t82 + (t62 * (t75 + t76) + (udd_leg2_by_a_z * t102 + (udd_leg2_by_a_z * t97 + (t73 + (t73 + (p.mP + t73)) + t62 * (t94 + t96)))))) - udd_leg3_by_a_z * W_leg3_zu) - udd_leg3_by_a_z * w_u_leg3_z;
   // --- solve xdd = -M^-1 b ---
   const double t122 = M_fx_a_z * M_fx_a_z;
-  const double t123 = M_fx_a_y * M_fx_a_y;
-  const double t124 = M_fy_a_z * M_fy_a_z;
-  const double t125 = t124 + M_fy_a_y * t121;
-  const double t126 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t127 = M_fx_a_y * t121 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t127 + (t117 * t125 - M_fx_a_z * t126);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t121 * t121 + (t122 + t124)) * (t123 + (t122 + t117 * t117)) * (t124 + (t123 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t128 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t129 = b_fy * t121 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t129 + (M_fx_a_z * t128 - b_fx * t125)));
-  const double t130 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t117 * t129 + b_fx * t127 - M_fx_a_z * t130));
-  const double xdd_a_z = inv_det_M * (b_fx * t126 - t117 * t128 - M_fx_a_y * t130);
+  const double t123 = t117 * t117;
+  const double t124 = M_fx_a_y * M_fx_a_y;
+  const double t125 = M_fy_a_z * M_fy_a_z;
+  if (!(t123 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t126 = 1.0 / t117;
+  const double t127 = M_fx_a_y * t126;
+  const double t128 = M_fx_a_z * t126;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t127;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t128;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t128 - t121 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t129 = D_M_2 * (t117 * D_M_1);
+  if (!(t129 * t129 >= (2.2250738585072014e-308 + 1e-18 * ((t121 * t121 + (t122 + t125)) * (t124 + (t122 + t123)) * (t125 + (t124 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t130 = b_fx * t127 + (f_ext_y + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (inv_d_a1 * F_x_a2_y + (x_a3_y * mu_leg3 + (inv_d_a1 * (x_a1_z * t63 - (t1 * (p.ma * (t2 * t46) * 0.25) - t1 * (0.5 * (p.ma * (p.lp * p.la)))) - x_a1_x * t65) + x_a1_y * mu_leg1 - udd_leg1 * t81) - inv_d_a1 * t106 - udd_leg3 * t115)))));
+  const double t131 = inv_D_M_2 * (b_fx * t128 + (x_a2_z * mu_leg2 + (f_ext_z + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (inv_d_a1 * F_x_a3_z + (inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t82)))) - p.g0 * p.mP) - inv_d_a1 * t86 - udd_leg2 * t102 - L_M_21 * t130));
+  const double x_M_2 = -t131;
+  const double x_M_1 = L_M_21 * t131 - inv_D_M_1 * t130;
+  const double x_M_0 = t127 * x_M_1 + b_fx * t126 - t128 * t131;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 
@@ -3489,8 +3501,8 @@ Prepared prepare(const Params& p) noexcept {
   pr.la_sq_ma_inv_d_a1_sq_over_12 = 0.08333333333333333 * (t0 * (p.ma * t12));
   pr.inv_d_a1_ma_inv_d_a1_la_sq_over_12 = 0.08333333333333333 * (t2 * p.ma * (t2 * t0));
   pr.ma_la_sq_inv_d_a1_sq_over_12 = 0.08333333333333333 * (t1 * t12);
+  pr.prepared_52 = t11 + (t11 + (p.mP + t11));
   pr.quarter_ma_lp_inv_d_a1_la_sq = p.ma * (t6 * t0) * 0.25;
-  pr.prepared_53 = t11 + (t11 + (p.mP + t11));
   pr.param_sum_accelerations = p.lp + p.la;
   pr.half_inv_d_a1 = 0.5 * t2;
   pr.inv_d_a1_times_0p866025403784439 = 0.866025403784439 * t2;
@@ -3938,34 +3950,40 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t85 = pr.ma_la_sq_over_12 * (t50 + t51) + (udd_leg3_by_a_x * t83 + (udd_leg3_by_a_x * t78 + (pr.ma_la_sq_over_12 * (t76 + t77) + (udd_leg2_by_a_x * t65 + (udd_leg2_by_a_x * t70 + (pr.prepared_48 + pr.ma_la_sq_over_12 * (t63 + t64)))))) - udd_leg1_by_a_x * w_u_leg1_x - udd_leg1_by_a_x * W_leg1_xu);
   const double M_fx_a_y = pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a3_y * x_a3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (x_a1_y * x_a1_x * pr.inv_d_a1_ma_inv_d_a1_la_sq_over_12 + (udd_leg2_by_a_x * W_leg2_yu + (x_a2_y * x_a2_x * pr.la_sq_ma_inv_d_a1_sq_over_12 - udd_leg2_by_a_y * t70)) - udd_leg1_by_a_x * t53)) - udd_leg3_by_a_y * t83 - udd_leg3_by_a_x * t80;
   const double M_fx_a_z = udd_leg3_by_a_x * W_leg3_zu + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a3_z * x_a3_x) + (udd_leg1_by_a_z * w_u_leg1_x + (x_a1_z * x_a1_x * pr.ma_la_sq_inv_d_a1_sq_over_12 + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a2_z * x_a2_x) - udd_leg2_by_a_x * t67 - udd_leg2_by_a_z * t70)) - udd_leg1_by_a_x * t54)) - udd_leg3_by_a_z * t83;
-  const double b_fy = x_a3_y * mu_leg3 + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (pr.inv_d_a1 * F_x_a2_y + (pr.inv_d_a1 * (x_a1_z * t46 - (t1 * pr.quarter_ma_lp_inv_d_a1_la_sq - t1 * pr.half_ma_lp_la) - x_a1_x * t48) + x_a1_y * mu_leg1 - udd_leg1 * t57)))) - pr.inv_d_a1 * t75 - udd_leg3 * t84;
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - pr.prepared_48 - pr.ma_la_sq_over_12 * (t63 + t66) - pr.ma_la_sq_over_12 * (t77 + t79) - udd_leg3_by_a_y * t84 - udd_leg3_by_a_y * t80 - pr.ma_la_sq_over_12 * (t50 + t52) - udd_leg1_by_a_y * t57 - udd_leg1_by_a_y * t53;
   const double M_fy_a_z = udd_leg3_by_a_y * W_leg3_zu + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a3_y * x_a3_z) + (pr.inv_d_a1_ma_inv_d_a1_la_sq_over_12 * (x_a1_z * x_a1_y) + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a2_z * x_a2_y) + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * t67) - udd_leg1_by_a_z * t57 - udd_leg1_by_a_y * t54) - udd_leg3_by_a_z * t84);
-  const double b_fz = x_a2_z * mu_leg2 + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (pr.inv_d_a1 * F_x_a3_z + (pr.inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t58)))) - pr.inv_d_a1 * t62 - udd_leg2 * t71 - pr.g0_mP;
-  const double t86 = pr.ma_la_sq_over_12 * (t76 + t79) + (udd_leg1_by_a_z * t54 + (udd_leg1_by_a_z * t58 + (pr.ma_la_sq_over_12 * (t51 + t52) + (udd_leg2_by_a_z * t71 + (udd_leg2_by_a_z * t67 + (pr.prepared_53 + pr.ma_la_sq_over_12 * (t64 + t66)))))) - udd_leg3_by_a_z * W_leg3_zu) - udd_leg3_by_a_z * w_u_leg3_z;
+  const double t86 = pr.ma_la_sq_over_12 * (t76 + t79) + (udd_leg1_by_a_z * t54 + (udd_leg1_by_a_z * t58 + (pr.ma_la_sq_over_12 * (t51 + t52) + (udd_leg2_by_a_z * t71 + (udd_leg2_by_a_z * t67 + (pr.prepared_52 + pr.ma_la_sq_over_12 * (t64 + t66)))))) - udd_leg3_by_a_z * W_leg3_zu) - udd_leg3_by_a_z * w_u_leg3_z;
   // --- solve xdd = -M^-1 b ---
   const double t87 = M_fx_a_z * M_fx_a_z;
-  const double t88 = M_fx_a_y * M_fx_a_y;
-  const double t89 = M_fy_a_z * M_fy_a_z;
-  const double t90 = t89 + M_fy_a_y * t86;
-  const double t91 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t92 = M_fx_a_y * t86 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t92 + (t85 * t90 - M_fx_a_z * t91);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t86 * t86 + (t87 + t89)) * (t88 + (t87 + t85 * t85)) * (t89 + (t88 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t93 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t94 = b_fy * t86 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t94 + (M_fx_a_z * t93 - b_fx * t90)));
-  const double t95 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t85 * t94 + b_fx * t92 - M_fx_a_z * t95));
-  const double xdd_a_z = inv_det_M * (b_fx * t91 - t85 * t93 - M_fx_a_y * t95);
+  const double t88 = t85 * t85;
+  const double t89 = M_fx_a_y * M_fx_a_y;
+  const double t90 = M_fy_a_z * M_fy_a_z;
+  if (!(t88 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t91 = 1.0 / t85;
+  const double t92 = M_fx_a_y * t91;
+  const double t93 = M_fx_a_z * t91;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t92;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t93;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t93 - t86 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t94 = D_M_2 * (t85 * D_M_1);
+  if (!(t94 * t94 >= (2.2250738585072014e-308 + 1e-18 * ((t86 * t86 + (t87 + t90)) * (t89 + (t87 + t88)) * (t90 + (t89 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t95 = b_fx * t92 + (x_a3_y * mu_leg3 + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (pr.inv_d_a1 * F_x_a2_y + (pr.inv_d_a1 * (x_a1_z * t46 - (t1 * pr.quarter_ma_lp_inv_d_a1_la_sq - t1 * pr.half_ma_lp_la) - x_a1_x * t48) + x_a1_y * mu_leg1 - udd_leg1 * t57)))) - pr.inv_d_a1 * t75 - udd_leg3 * t84);
+  const double t96 = inv_D_M_2 * (b_fx * t93 + (x_a2_z * mu_leg2 + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (pr.inv_d_a1 * F_x_a3_z + (pr.inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t58)))) - pr.inv_d_a1 * t62 - udd_leg2 * t71 - pr.g0_mP - L_M_21 * t95));
+  const double x_M_2 = -t96;
+  const double x_M_1 = L_M_21 * t96 - inv_D_M_1 * t95;
+  const double x_M_0 = t92 * x_M_1 + b_fx * t91 - t93 * t96;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 
@@ -4418,34 +4436,40 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t85 = pr.ma_la_sq_over_12 * (t50 + t51) + (udd_leg3_by_a_x * t83 + (udd_leg3_by_a_x * t78 + (pr.ma_la_sq_over_12 * (t76 + t77) + (udd_leg2_by_a_x * t65 + (udd_leg2_by_a_x * t70 + (pr.prepared_48 + pr.ma_la_sq_over_12 * (t63 + t64)))))) - udd_leg1_by_a_x * w_u_leg1_x - udd_leg1_by_a_x * W_leg1_xu);
   const double M_fx_a_y = pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a3_y * x_a3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (x_a1_y * x_a1_x * pr.inv_d_a1_ma_inv_d_a1_la_sq_over_12 + (udd_leg2_by_a_x * W_leg2_yu + (x_a2_y * x_a2_x * pr.la_sq_ma_inv_d_a1_sq_over_12 - udd_leg2_by_a_y * t70)) - udd_leg1_by_a_x * t53)) - udd_leg3_by_a_y * t83 - udd_leg3_by_a_x * t80;
   const double M_fx_a_z = udd_leg3_by_a_x * W_leg3_zu + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a3_z * x_a3_x) + (udd_leg1_by_a_z * w_u_leg1_x + (x_a1_z * x_a1_x * pr.ma_la_sq_inv_d_a1_sq_over_12 + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a2_z * x_a2_x) - udd_leg2_by_a_x * t67 - udd_leg2_by_a_z * t70)) - udd_leg1_by_a_x * t54)) - udd_leg3_by_a_z * t83;
-  const double b_fy = f_ext_y + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (pr.inv_d_a1 * F_x_a2_y + (x_a3_y * mu_leg3 + (pr.inv_d_a1 * (x_a1_z * t46 - (t1 * pr.quarter_ma_lp_inv_d_a1_la_sq - t1 * pr.half_ma_lp_la) - x_a1_x * t48) + x_a1_y * mu_leg1 - udd_leg1 * t57) - pr.inv_d_a1 * t75 - udd_leg3 * t84))));
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - pr.prepared_48 - pr.ma_la_sq_over_12 * (t63 + t66) - pr.ma_la_sq_over_12 * (t77 + t79) - udd_leg3_by_a_y * t84 - udd_leg3_by_a_y * t80 - pr.ma_la_sq_over_12 * (t50 + t52) - udd_leg1_by_a_y * t57 - udd_leg1_by_a_y * t53;
   const double M_fy_a_z = udd_leg3_by_a_y * W_leg3_zu + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a3_y * x_a3_z) + (pr.inv_d_a1_ma_inv_d_a1_la_sq_over_12 * (x_a1_z * x_a1_y) + (pr.la_sq_ma_inv_d_a1_sq_over_12 * (x_a2_z * x_a2_y) + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * t67) - udd_leg1_by_a_z * t57 - udd_leg1_by_a_y * t54) - udd_leg3_by_a_z * t84);
-  const double b_fz = x_a2_z * mu_leg2 + (f_ext_z + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (pr.inv_d_a1 * F_x_a3_z + (pr.inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t58)))) - pr.g0_mP) - pr.inv_d_a1 * t62 - udd_leg2 * t71;
-  const double t86 = pr.ma_la_sq_over_12 * (t76 + t79) + (udd_leg1_by_a_z * t54 + (udd_leg1_by_a_z * t58 + (pr.ma_la_sq_over_12 * (t51 + t52) + (udd_leg2_by_a_z * t71 + (udd_leg2_by_a_z * t67 + (pr.prepared_53 + pr.ma_la_sq_over_12 * (t64 + t66)))))) - udd_leg3_by_a_z * W_leg3_zu) - udd_leg3_by_a_z * w_u_leg3_z;
+  const double t86 = pr.ma_la_sq_over_12 * (t76 + t79) + (udd_leg1_by_a_z * t54 + (udd_leg1_by_a_z * t58 + (pr.ma_la_sq_over_12 * (t51 + t52) + (udd_leg2_by_a_z * t71 + (udd_leg2_by_a_z * t67 + (pr.prepared_52 + pr.ma_la_sq_over_12 * (t64 + t66)))))) - udd_leg3_by_a_z * W_leg3_zu) - udd_leg3_by_a_z * w_u_leg3_z;
   // --- solve xdd = -M^-1 b ---
   const double t87 = M_fx_a_z * M_fx_a_z;
-  const double t88 = M_fx_a_y * M_fx_a_y;
-  const double t89 = M_fy_a_z * M_fy_a_z;
-  const double t90 = t89 + M_fy_a_y * t86;
-  const double t91 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t92 = M_fx_a_y * t86 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t92 + (t85 * t90 - M_fx_a_z * t91);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t86 * t86 + (t87 + t89)) * (t88 + (t87 + t85 * t85)) * (t89 + (t88 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t93 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t94 = b_fy * t86 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t94 + (M_fx_a_z * t93 - b_fx * t90)));
-  const double t95 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t85 * t94 + b_fx * t92 - M_fx_a_z * t95));
-  const double xdd_a_z = inv_det_M * (b_fx * t91 - t85 * t93 - M_fx_a_y * t95);
+  const double t88 = t85 * t85;
+  const double t89 = M_fx_a_y * M_fx_a_y;
+  const double t90 = M_fy_a_z * M_fy_a_z;
+  if (!(t88 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t91 = 1.0 / t85;
+  const double t92 = M_fx_a_y * t91;
+  const double t93 = M_fx_a_z * t91;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t92;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t93;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t93 - t86 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t94 = D_M_2 * (t85 * D_M_1);
+  if (!(t94 * t94 >= (2.2250738585072014e-308 + 1e-18 * ((t86 * t86 + (t87 + t90)) * (t89 + (t87 + t88)) * (t90 + (t89 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t95 = b_fx * t92 + (f_ext_y + (udd_leg2 * w_u_leg2_y + (x_a2_y * mu_leg2 + (pr.inv_d_a1 * F_x_a2_y + (x_a3_y * mu_leg3 + (pr.inv_d_a1 * (x_a1_z * t46 - (t1 * pr.quarter_ma_lp_inv_d_a1_la_sq - t1 * pr.half_ma_lp_la) - x_a1_x * t48) + x_a1_y * mu_leg1 - udd_leg1 * t57) - pr.inv_d_a1 * t75 - udd_leg3 * t84)))));
+  const double t96 = inv_D_M_2 * (b_fx * t93 + (x_a2_z * mu_leg2 + (f_ext_z + (udd_leg3 * w_u_leg3_z + (x_a3_z * mu_leg3 + (pr.inv_d_a1 * F_x_a3_z + (pr.inv_d_a1 * F_x_a1_z + x_a1_z * mu_leg1 - udd_leg1 * t58)))) - pr.g0_mP) - pr.inv_d_a1 * t62 - udd_leg2 * t71 - L_M_21 * t95));
+  const double x_M_2 = -t96;
+  const double x_M_1 = L_M_21 * t96 - inv_D_M_1 * t95;
+  const double x_M_0 = t92 * x_M_1 + b_fx * t91 - t93 * t96;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 
@@ -4878,8 +4902,8 @@ extern "C" void kedyn_delta_prepare(const double* params, double* prepared) noex
   prepared[49] = pr.la_sq_ma_inv_d_a1_sq_over_12;
   prepared[50] = pr.inv_d_a1_ma_inv_d_a1_la_sq_over_12;
   prepared[51] = pr.ma_la_sq_inv_d_a1_sq_over_12;
-  prepared[52] = pr.quarter_ma_lp_inv_d_a1_la_sq;
-  prepared[53] = pr.prepared_53;
+  prepared[52] = pr.prepared_52;
+  prepared[53] = pr.quarter_ma_lp_inv_d_a1_la_sq;
   prepared[54] = pr.param_sum_accelerations;
   prepared[55] = pr.half_inv_d_a1;
   prepared[56] = pr.inv_d_a1_times_0p866025403784439;

@@ -367,8 +367,8 @@ struct Prepared {
   double la_sq_ma_inv_d_a1_sq_over_12 = NAN;
   double inv_d_a1_ma_inv_d_a1_la_sq_over_12 = NAN;
   double ma_la_sq_inv_d_a1_sq_over_12 = NAN;
+  double prepared_52 = NAN;
   double quarter_ma_lp_inv_d_a1_la_sq = NAN;
-  double prepared_53 = NAN;
   double param_sum_accelerations = NAN;
   double half_inv_d_a1 = NAN;
   double inv_d_a1_times_0p866025403784439 = NAN;

@@ -426,17 +426,18 @@ struct Prepared {
   double mcyl_ccyl_g0 = NAN;
   double Icyl_plus_Irod = NAN;
   double g0_mP = NAN;
+  double mcyl_ccyl_sq = NAN;
   double g0_ccyl_mcyl = NAN;
   double crod_mrod = NAN;
   double ccyl_ccyl_mcyl_plus_crod_crod_mrod = NAN;
   double twice_crod_mrod = NAN;
   double twice_crod_crod_mrod = NAN;
   double twice_ccyl_ccyl_mcyl = NAN;
-  double prepared_26 = NAN;
   double prepared_27 = NAN;
-  double Icyl_plus_Irod_plus_twice_ccyl_ccyl_mcyl = NAN;
+  double prepared_28 = NAN;
+  double prepared_29 = NAN;
 };
-inline constexpr int n_prepared = 29;
+inline constexpr int n_prepared = 30;
 
 Prepared prepare(const Params& p) noexcept;
 

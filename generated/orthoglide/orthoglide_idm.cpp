@@ -435,34 +435,40 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t58 = t29 + (t2 * W_leg3_xz + (t2 * w_u_leg3_x + (t28 * (t51 + t52) + (udd_leg2_by_a_x * t43 + (udd_leg2_by_a_x * t47 + (t57 + t28 * (t41 + t42)))))) - udd_leg1_by_a_x * w_u_leg1_x - udd_leg1_by_a_x * W_leg1_xu);
   const double M_fx_a_y = t26 * (x_b3_y * x_b3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (W_leg1_xy + (udd_leg2_by_a_x * W_leg2_yu + (t43 - udd_leg2_by_a_y * t47)) - udd_leg1_by_a_x * W_leg1_xy)) - t2 * W_leg3_yz - t3 * w_u_leg3_x;
   const double M_fx_a_z = t2 * t55 + (W_leg3_xz + (udd_leg1_by_a_z * w_u_leg1_x + (t31 * (0.08333333333333333 * (t8 * t25)) + (t32 * (x_b2_z * x_b2_x) - udd_leg2_by_a_x * W_leg2_yz - udd_leg2_by_a_z * t47)) - udd_leg1_by_a_x * t33)) - t4 * w_u_leg3_x;
-  const double b_fy = inv_d_b1 * (x_b3_z * t16 - x_b3_x * t18) + (udd_leg2 * w_u_leg2_y + (t39 + (inv_d_b1 * (x_b1_z * t10 - x_b1_x * t12) - x_b1_y * t21 - udd_leg1 * t37) - x_b2_y * t40)) - x_b3_y * t50 - t1 * w_u_leg3_y;
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - t57 - t45 - t28 * (t52 + t53) - t3 * w_u_leg3_y - t3 * W_leg3_yz - t28 * (t23 + t30) - udd_leg1_by_a_y * t37 - udd_leg1_by_a_y * W_leg1_xy;
   const double M_fy_a_z = t3 * t55 + (W_leg3_yz + (t32 * (x_b1_z * x_b1_y) + (W_leg2_yz + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * W_leg2_yz) - udd_leg1_by_a_z * t37 - udd_leg1_by_a_y * t33) - t4 * w_u_leg3_y);
-  const double b_fz = inv_d_b1 * (x_b2_x * t14 - t19 - x_b2_y * t13) + (t49 + (inv_d_b1 * (x_b1_x * t11 - t19 - x_b1_y * t10) - x_b1_z * t21 - udd_leg1 * t38) - x_b3_z * t50 - t1 * w_u_leg3_z) - x_b2_z * t40 - udd_leg2 * t48 - p.g0 * p.mP;
   const double t59 = t4 * w_u_leg3_z + (t54 + (udd_leg1_by_a_z * t33 + (udd_leg1_by_a_z * t38 + (t28 * (t22 + t30) + (udd_leg2_by_a_z * t48 + (udd_leg2_by_a_z * W_leg2_yz + (t24 + (t24 + (p.mP + t24)) + t28 * (t42 + t44)))))) - t4 * t55));
   // --- solve xdd = -M^-1 b ---
   const double t60 = M_fx_a_z * M_fx_a_z;
-  const double t61 = M_fx_a_y * M_fx_a_y;
-  const double t62 = M_fy_a_z * M_fy_a_z;
-  const double t63 = t62 + M_fy_a_y * t59;
-  const double t64 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t65 = M_fx_a_y * t59 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t65 + (t58 * t63 - M_fx_a_z * t64);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t59 * t59 + (t60 + t62)) * (t61 + (t60 + t58 * t58)) * (t62 + (t61 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t66 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t67 = b_fy * t59 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t67 + (M_fx_a_z * t66 - b_fx * t63)));
-  const double t68 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t58 * t67 + b_fx * t65 - M_fx_a_z * t68));
-  const double xdd_a_z = inv_det_M * (b_fx * t64 - t58 * t66 - M_fx_a_y * t68);
+  const double t61 = t58 * t58;
+  const double t62 = M_fx_a_y * M_fx_a_y;
+  const double t63 = M_fy_a_z * M_fy_a_z;
+  if (!(t61 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t64 = 1.0 / t58;
+  const double t65 = M_fx_a_y * t64;
+  const double t66 = M_fx_a_z * t64;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t65;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t66;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t66 - t59 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t67 = D_M_2 * (t58 * D_M_1);
+  if (!(t67 * t67 >= (2.2250738585072014e-308 + 1e-18 * ((t59 * t59 + (t60 + t63)) * (t62 + (t60 + t61)) * (t63 + (t62 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t68 = b_fx * t65 + (inv_d_b1 * (x_b3_z * t16 - x_b3_x * t18) + (udd_leg2 * w_u_leg2_y + (t39 + (inv_d_b1 * (x_b1_z * t10 - x_b1_x * t12) - x_b1_y * t21 - udd_leg1 * t37) - x_b2_y * t40)) - x_b3_y * t50 - t1 * w_u_leg3_y);
+  const double t69 = inv_D_M_2 * (b_fx * t66 + (inv_d_b1 * (x_b2_x * t14 - t19 - x_b2_y * t13) + (t49 + (inv_d_b1 * (x_b1_x * t11 - t19 - x_b1_y * t10) - x_b1_z * t21 - udd_leg1 * t38) - x_b3_z * t50 - t1 * w_u_leg3_z) - x_b2_z * t40 - udd_leg2 * t48 - p.g0 * p.mP - L_M_21 * t68));
+  const double x_M_2 = -t69;
+  const double x_M_1 = L_M_21 * t69 - inv_D_M_1 * t68;
+  const double x_M_0 = t65 * x_M_1 + b_fx * t64 - t66 * t69;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 
@@ -787,34 +793,40 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t58 = t29 + (t2 * W_leg3_xz + (t2 * w_u_leg3_x + (t28 * (t51 + t52) + (udd_leg2_by_a_x * t43 + (udd_leg2_by_a_x * t47 + (t57 + t28 * (t41 + t42)))))) - udd_leg1_by_a_x * w_u_leg1_x - udd_leg1_by_a_x * W_leg1_xu);
   const double M_fx_a_y = t26 * (x_b3_y * x_b3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (W_leg1_xy + (udd_leg2_by_a_x * W_leg2_yu + (t43 - udd_leg2_by_a_y * t47)) - udd_leg1_by_a_x * W_leg1_xy)) - t2 * W_leg3_yz - t3 * w_u_leg3_x;
   const double M_fx_a_z = t2 * t55 + (W_leg3_xz + (udd_leg1_by_a_z * w_u_leg1_x + (t31 * (0.08333333333333333 * (t8 * t25)) + (t32 * (x_b2_z * x_b2_x) - udd_leg2_by_a_x * W_leg2_yz - udd_leg2_by_a_z * t47)) - udd_leg1_by_a_x * t33)) - t4 * w_u_leg3_x;
-  const double b_fy = f_ext_y + (udd_leg2 * w_u_leg2_y + (t39 + (inv_d_b1 * (x_b3_z * t16 - x_b3_x * t18) + (inv_d_b1 * (x_b1_z * t10 - x_b1_x * t12) - x_b1_y * t21 - udd_leg1 * t37) - x_b3_y * t50 - t1 * w_u_leg3_y) - x_b2_y * t40));
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - t57 - t45 - t28 * (t52 + t53) - t3 * w_u_leg3_y - t3 * W_leg3_yz - t28 * (t23 + t30) - udd_leg1_by_a_y * t37 - udd_leg1_by_a_y * W_leg1_xy;
   const double M_fy_a_z = t3 * t55 + (W_leg3_yz + (t32 * (x_b1_z * x_b1_y) + (W_leg2_yz + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * W_leg2_yz) - udd_leg1_by_a_z * t37 - udd_leg1_by_a_y * t33) - t4 * w_u_leg3_y);
-  const double b_fz = inv_d_b1 * (x_b2_x * t14 - t19 - x_b2_y * t13) + (f_ext_z + (t49 + (inv_d_b1 * (x_b1_x * t11 - t19 - x_b1_y * t10) - x_b1_z * t21 - udd_leg1 * t38) - x_b3_z * t50 - t1 * w_u_leg3_z) - p.g0 * p.mP) - x_b2_z * t40 - udd_leg2 * t48;
   const double t59 = t4 * w_u_leg3_z + (t54 + (udd_leg1_by_a_z * t33 + (udd_leg1_by_a_z * t38 + (t28 * (t22 + t30) + (udd_leg2_by_a_z * t48 + (udd_leg2_by_a_z * W_leg2_yz + (t24 + (t24 + (p.mP + t24)) + t28 * (t42 + t44)))))) - t4 * t55));
   // --- solve xdd = -M^-1 b ---
   const double t60 = M_fx_a_z * M_fx_a_z;
-  const double t61 = M_fx_a_y * M_fx_a_y;
-  const double t62 = M_fy_a_z * M_fy_a_z;
-  const double t63 = t62 + M_fy_a_y * t59;
-  const double t64 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t65 = M_fx_a_y * t59 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t65 + (t58 * t63 - M_fx_a_z * t64);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t59 * t59 + (t60 + t62)) * (t61 + (t60 + t58 * t58)) * (t62 + (t61 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t66 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t67 = b_fy * t59 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t67 + (M_fx_a_z * t66 - b_fx * t63)));
-  const double t68 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t58 * t67 + b_fx * t65 - M_fx_a_z * t68));
-  const double xdd_a_z = inv_det_M * (b_fx * t64 - t58 * t66 - M_fx_a_y * t68);
+  const double t61 = t58 * t58;
+  const double t62 = M_fx_a_y * M_fx_a_y;
+  const double t63 = M_fy_a_z * M_fy_a_z;
+  if (!(t61 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t64 = 1.0 / t58;
+  const double t65 = M_fx_a_y * t64;
+  const double t66 = M_fx_a_z * t64;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t65;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t66;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t66 - t59 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t67 = D_M_2 * (t58 * D_M_1);
+  if (!(t67 * t67 >= (2.2250738585072014e-308 + 1e-18 * ((t59 * t59 + (t60 + t63)) * (t62 + (t60 + t61)) * (t63 + (t62 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t68 = b_fx * t65 + (f_ext_y + (udd_leg2 * w_u_leg2_y + (t39 + (inv_d_b1 * (x_b3_z * t16 - x_b3_x * t18) + (inv_d_b1 * (x_b1_z * t10 - x_b1_x * t12) - x_b1_y * t21 - udd_leg1 * t37) - x_b3_y * t50 - t1 * w_u_leg3_y) - x_b2_y * t40)));
+  const double t69 = inv_D_M_2 * (b_fx * t66 + (inv_d_b1 * (x_b2_x * t14 - t19 - x_b2_y * t13) + (f_ext_z + (t49 + (inv_d_b1 * (x_b1_x * t11 - t19 - x_b1_y * t10) - x_b1_z * t21 - udd_leg1 * t38) - x_b3_z * t50 - t1 * w_u_leg3_z) - p.g0 * p.mP) - x_b2_z * t40 - udd_leg2 * t48 - L_M_21 * t68));
+  const double x_M_2 = -t69;
+  const double x_M_1 = L_M_21 * t69 - inv_D_M_1 * t68;
+  const double x_M_0 = t65 * x_M_1 + b_fx * t64 - t66 * t69;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 
@@ -2208,34 +2220,40 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t43 = t18 + (t2 * W_leg3_xz + (t2 * w_u_leg3_x + (pr.mb_L_sq_over_12 * (t37 + t38) + (udd_leg2_by_a_x * t29 + (udd_leg2_by_a_x * t33 + (pr.prepared_27 + pr.mb_L_sq_over_12 * (t27 + t28)))))) - udd_leg1_by_a_x * w_u_leg1_x - udd_leg1_by_a_x * W_leg1_xu);
   const double M_fx_a_y = pr.L_sq_mb_inv_d_b1_sq_over_12 * (x_b3_y * x_b3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (W_leg1_xy + (udd_leg2_by_a_x * W_leg2_yu + (t29 - udd_leg2_by_a_y * t33)) - udd_leg1_by_a_x * W_leg1_xy)) - t2 * W_leg3_yz - t3 * w_u_leg3_x;
   const double M_fx_a_z = t2 * t41 + (W_leg3_xz + (udd_leg1_by_a_z * w_u_leg1_x + (t20 * pr.mb_L_sq_inv_d_b1_sq_over_12 + (pr.L_sq_inv_d_b1_inv_d_b1_mb_over_12 * (x_b2_z * x_b2_x) - udd_leg2_by_a_x * W_leg2_yz - udd_leg2_by_a_z * t33)) - udd_leg1_by_a_x * t21)) - t4 * w_u_leg3_x;
-  const double b_fy = pr.inv_d_b1 * (x_b3_z * t11 - x_b3_x * t13) + (udd_leg2 * w_u_leg2_y + (t25 + (pr.inv_d_b1 * (x_b1_z * t5 - x_b1_x * t7) - x_b1_y * t15 - udd_leg1 * t23) - x_b2_y * t26)) - x_b3_y * t36 - t1 * w_u_leg3_y;
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - pr.prepared_27 - t31 - pr.mb_L_sq_over_12 * (t38 + t39) - t3 * w_u_leg3_y - t3 * W_leg3_yz - pr.mb_L_sq_over_12 * (t17 + t19) - udd_leg1_by_a_y * t23 - udd_leg1_by_a_y * W_leg1_xy;
   const double M_fy_a_z = t3 * t41 + (W_leg3_yz + (pr.L_sq_inv_d_b1_inv_d_b1_mb_over_12 * (x_b1_z * x_b1_y) + (W_leg2_yz + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * W_leg2_yz) - udd_leg1_by_a_z * t23 - udd_leg1_by_a_y * t21) - t4 * w_u_leg3_y);
-  const double b_fz = pr.inv_d_b1 * (x_b2_x * t9 - pr.half_L_g0_mb - x_b2_y * t8) + (t35 + (pr.inv_d_b1 * (x_b1_x * t6 - pr.half_L_g0_mb - x_b1_y * t5) - x_b1_z * t15 - udd_leg1 * t24) - x_b3_z * t36 - t1 * w_u_leg3_z) - x_b2_z * t26 - udd_leg2 * t34 - pr.g0_mP;
   const double t44 = t4 * w_u_leg3_z + (t40 + (udd_leg1_by_a_z * t21 + (udd_leg1_by_a_z * t24 + (pr.mb_L_sq_over_12 * (t16 + t19) + (udd_leg2_by_a_z * t34 + (udd_leg2_by_a_z * W_leg2_yz + (pr.prepared_29 + pr.mb_L_sq_over_12 * (t28 + t30)))))) - t4 * t41));
   // --- solve xdd = -M^-1 b ---
   const double t45 = M_fx_a_z * M_fx_a_z;
-  const double t46 = M_fx_a_y * M_fx_a_y;
-  const double t47 = M_fy_a_z * M_fy_a_z;
-  const double t48 = t47 + M_fy_a_y * t44;
-  const double t49 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t50 = M_fx_a_y * t44 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t50 + (t43 * t48 - M_fx_a_z * t49);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t44 * t44 + (t45 + t47)) * (t46 + (t45 + t43 * t43)) * (t47 + (t46 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t51 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t52 = b_fy * t44 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t52 + (M_fx_a_z * t51 - b_fx * t48)));
-  const double t53 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t43 * t52 + b_fx * t50 - M_fx_a_z * t53));
-  const double xdd_a_z = inv_det_M * (b_fx * t49 - t43 * t51 - M_fx_a_y * t53);
+  const double t46 = t43 * t43;
+  const double t47 = M_fx_a_y * M_fx_a_y;
+  const double t48 = M_fy_a_z * M_fy_a_z;
+  if (!(t46 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t49 = 1.0 / t43;
+  const double t50 = M_fx_a_y * t49;
+  const double t51 = M_fx_a_z * t49;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t50;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t51;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t51 - t44 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t52 = D_M_2 * (t43 * D_M_1);
+  if (!(t52 * t52 >= (2.2250738585072014e-308 + 1e-18 * ((t44 * t44 + (t45 + t48)) * (t47 + (t45 + t46)) * (t48 + (t47 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t53 = b_fx * t50 + (pr.inv_d_b1 * (x_b3_z * t11 - x_b3_x * t13) + (udd_leg2 * w_u_leg2_y + (t25 + (pr.inv_d_b1 * (x_b1_z * t5 - x_b1_x * t7) - x_b1_y * t15 - udd_leg1 * t23) - x_b2_y * t26)) - x_b3_y * t36 - t1 * w_u_leg3_y);
+  const double t54 = inv_D_M_2 * (b_fx * t51 + (pr.inv_d_b1 * (x_b2_x * t9 - pr.half_L_g0_mb - x_b2_y * t8) + (t35 + (pr.inv_d_b1 * (x_b1_x * t6 - pr.half_L_g0_mb - x_b1_y * t5) - x_b1_z * t15 - udd_leg1 * t24) - x_b3_z * t36 - t1 * w_u_leg3_z) - x_b2_z * t26 - udd_leg2 * t34 - pr.g0_mP - L_M_21 * t53));
+  const double x_M_2 = -t54;
+  const double x_M_1 = L_M_21 * t54 - inv_D_M_1 * t53;
+  const double x_M_0 = t50 * x_M_1 + b_fx * t49 - t51 * t54;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 
@@ -2461,34 +2479,40 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t43 = t18 + (t2 * W_leg3_xz + (t2 * w_u_leg3_x + (pr.mb_L_sq_over_12 * (t37 + t38) + (udd_leg2_by_a_x * t29 + (udd_leg2_by_a_x * t33 + (pr.prepared_27 + pr.mb_L_sq_over_12 * (t27 + t28)))))) - udd_leg1_by_a_x * w_u_leg1_x - udd_leg1_by_a_x * W_leg1_xu);
   const double M_fx_a_y = pr.L_sq_mb_inv_d_b1_sq_over_12 * (x_b3_y * x_b3_x) + (udd_leg1_by_a_y * w_u_leg1_x + (W_leg1_xy + (udd_leg2_by_a_x * W_leg2_yu + (t29 - udd_leg2_by_a_y * t33)) - udd_leg1_by_a_x * W_leg1_xy)) - t2 * W_leg3_yz - t3 * w_u_leg3_x;
   const double M_fx_a_z = t2 * t41 + (W_leg3_xz + (udd_leg1_by_a_z * w_u_leg1_x + (t20 * pr.mb_L_sq_inv_d_b1_sq_over_12 + (pr.L_sq_inv_d_b1_inv_d_b1_mb_over_12 * (x_b2_z * x_b2_x) - udd_leg2_by_a_x * W_leg2_yz - udd_leg2_by_a_z * t33)) - udd_leg1_by_a_x * t21)) - t4 * w_u_leg3_x;
-  const double b_fy = f_ext_y + (udd_leg2 * w_u_leg2_y + (t25 + (pr.inv_d_b1 * (x_b3_z * t11 - x_b3_x * t13) + (pr.inv_d_b1 * (x_b1_z * t5 - x_b1_x * t7) - x_b1_y * t15 - udd_leg1 * t23) - x_b3_y * t36 - t1 * w_u_leg3_y) - x_b2_y * t26));
   const double M_fy_a_y = udd_leg2_by_a_y * W_leg2_yu + udd_leg2_by_a_y * w_u_leg2_y - pr.prepared_27 - t31 - pr.mb_L_sq_over_12 * (t38 + t39) - t3 * w_u_leg3_y - t3 * W_leg3_yz - pr.mb_L_sq_over_12 * (t17 + t19) - udd_leg1_by_a_y * t23 - udd_leg1_by_a_y * W_leg1_xy;
   const double M_fy_a_z = t3 * t41 + (W_leg3_yz + (pr.L_sq_inv_d_b1_inv_d_b1_mb_over_12 * (x_b1_z * x_b1_y) + (W_leg2_yz + udd_leg2_by_a_z * w_u_leg2_y - udd_leg2_by_a_y * W_leg2_yz) - udd_leg1_by_a_z * t23 - udd_leg1_by_a_y * t21) - t4 * w_u_leg3_y);
-  const double b_fz = pr.inv_d_b1 * (x_b2_x * t9 - pr.half_L_g0_mb - x_b2_y * t8) + (f_ext_z + (t35 + (pr.inv_d_b1 * (x_b1_x * t6 - pr.half_L_g0_mb - x_b1_y * t5) - x_b1_z * t15 - udd_leg1 * t24) - x_b3_z * t36 - t1 * w_u_leg3_z) - pr.g0_mP) - x_b2_z * t26 - udd_leg2 * t34;
   const double t44 = t4 * w_u_leg3_z + (t40 + (udd_leg1_by_a_z * t21 + (udd_leg1_by_a_z * t24 + (pr.mb_L_sq_over_12 * (t16 + t19) + (udd_leg2_by_a_z * t34 + (udd_leg2_by_a_z * W_leg2_yz + (pr.prepared_29 + pr.mb_L_sq_over_12 * (t28 + t30)))))) - t4 * t41));
   // --- solve xdd = -M^-1 b ---
   const double t45 = M_fx_a_z * M_fx_a_z;
-  const double t46 = M_fx_a_y * M_fx_a_y;
-  const double t47 = M_fy_a_z * M_fy_a_z;
-  const double t48 = t47 + M_fy_a_y * t44;
-  const double t49 = M_fx_a_z * M_fy_a_y - M_fx_a_y * M_fy_a_z;
-  const double t50 = M_fx_a_y * t44 + M_fx_a_z * M_fy_a_z;
-  const double det_M = M_fx_a_y * t50 + (t43 * t48 - M_fx_a_z * t49);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t44 * t44 + (t45 + t47)) * (t46 + (t45 + t43 * t43)) * (t47 + (t46 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t51 = b_fy * M_fy_a_z - M_fy_a_y * b_fz;
-  const double t52 = b_fy * t44 + M_fy_a_z * b_fz;
-  const double xdd_a_x = -(inv_det_M * (M_fx_a_y * t52 + (M_fx_a_z * t51 - b_fx * t48)));
-  const double t53 = M_fx_a_z * b_fy - M_fx_a_y * b_fz;
-  const double xdd_a_y = -(inv_det_M * (t43 * t52 + b_fx * t50 - M_fx_a_z * t53));
-  const double xdd_a_z = inv_det_M * (b_fx * t49 - t43 * t51 - M_fx_a_y * t53);
+  const double t46 = t43 * t43;
+  const double t47 = M_fx_a_y * M_fx_a_y;
+  const double t48 = M_fy_a_z * M_fy_a_z;
+  if (!(t46 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t49 = 1.0 / t43;
+  const double t50 = M_fx_a_y * t49;
+  const double t51 = M_fx_a_z * t49;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t50;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_a_z + M_fx_a_y * t51;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_fx_a_z * t51 - t44 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t52 = D_M_2 * (t43 * D_M_1);
+  if (!(t52 * t52 >= (2.2250738585072014e-308 + 1e-18 * ((t44 * t44 + (t45 + t48)) * (t47 + (t45 + t46)) * (t48 + (t47 + M_fy_a_y * M_fy_a_y)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t53 = b_fx * t50 + (f_ext_y + (udd_leg2 * w_u_leg2_y + (t25 + (pr.inv_d_b1 * (x_b3_z * t11 - x_b3_x * t13) + (pr.inv_d_b1 * (x_b1_z * t5 - x_b1_x * t7) - x_b1_y * t15 - udd_leg1 * t23) - x_b3_y * t36 - t1 * w_u_leg3_y) - x_b2_y * t26)));
+  const double t54 = inv_D_M_2 * (b_fx * t51 + (pr.inv_d_b1 * (x_b2_x * t9 - pr.half_L_g0_mb - x_b2_y * t8) + (f_ext_z + (t35 + (pr.inv_d_b1 * (x_b1_x * t6 - pr.half_L_g0_mb - x_b1_y * t5) - x_b1_z * t15 - udd_leg1 * t24) - x_b3_z * t36 - t1 * w_u_leg3_z) - pr.g0_mP) - x_b2_z * t26 - udd_leg2 * t34 - L_M_21 * t53));
+  const double x_M_2 = -t54;
+  const double x_M_1 = L_M_21 * t54 - inv_D_M_1 * t53;
+  const double x_M_0 = t50 * x_M_1 + b_fx * t49 - t51 * t54;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_a_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2;
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
-  xdd[2] = xdd_a_z;  // platform a_z
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
+  xdd[2] = x_M_2;  // platform a_z
   return Status::ok;
 }
 

@@ -601,37 +601,43 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Params&
   const double t83 = t64 + (p.mP + (t74 + t82));
   const double M_fx_a_y = T_leg3_xy + (T_leg1_xy + T_leg2_xy);
   const double M_fx_alpha_z = w_leg1_x_by_alpha_z + w_leg3_x_by_alpha_z - t75;
-  const double b_fy = w_leg3_y + (w_leg1_y + w_leg2_y);
   const double M_fy_a_y = T_leg3_yy + (T_leg1_yy + (T_leg2_yy - p.mP));
   const double M_fy_alpha_z = w_leg2_y_by_alpha_z + (w_leg1_y_by_alpha_z + w_leg3_y_by_alpha_z);
-  const double b_tz = t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (t7 * w_leg1_y - t46 - t45 - t47 - t9 * w_leg1_x) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y;
   const double M_tz_alpha_z = R_01 * t67 * 0.0025000000000000005 + (r_leg3_x * w_leg3_y_by_alpha_z - p.IP - t5 * t75 - r_leg3_y * w_leg3_x_by_alpha_z - t2 * w_leg2_y_by_alpha_z) - 0.0025000000000000005 * (R_11 * t66);
   // --- solve xdd = -M^-1 b ---
   const double t84 = M_fx_alpha_z * M_fx_alpha_z;
-  const double t85 = M_fx_a_y * M_fx_a_y;
-  const double t86 = M_fy_alpha_z * M_fy_alpha_z;
-  const double t87 = M_fx_a_y * M_tz_alpha_z - M_fx_alpha_z * M_fy_alpha_z;
-  const double t88 = M_fx_a_y * M_fy_alpha_z - M_fx_alpha_z * M_fy_a_y;
-  const double t89 = t86 - M_fy_a_y * M_tz_alpha_z;
-  const double det_M = M_fx_alpha_z * t88 + (t83 * t89 - M_fx_a_y * t87);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t85 + (t84 + t83 * t83)) * (M_fy_a_y * M_fy_a_y + (t85 + t86)) * (M_tz_alpha_z * M_tz_alpha_z + (t84 + t86)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t90 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
-  const double t91 = M_fy_a_y * b_tz - b_fy * M_fy_alpha_z;
-  const double xdd_a_x = inv_det_M * (M_fx_alpha_z * t91 + (b_fx * t89 - M_fx_a_y * t90));
-  const double t92 = M_fx_a_y * b_tz - M_fx_alpha_z * b_fy;
-  const double xdd_a_y = inv_det_M * (b_fx * t87 - t83 * t90 - M_fx_alpha_z * t92);
-  const double xdd_alpha_z = -(inv_det_M * (b_fx * t88 - t83 * t91 - M_fx_a_y * t92));
+  const double t85 = t83 * t83;
+  const double t86 = M_fx_a_y * M_fx_a_y;
+  const double t87 = M_fy_alpha_z * M_fy_alpha_z;
+  if (!(t85 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t88 = 1.0 / t83;
+  const double t89 = M_fx_a_y * t88;
+  const double t90 = M_fx_alpha_z * t88;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t89;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_alpha_z + M_fx_a_y * t90;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_tz_alpha_z + M_fx_alpha_z * t90 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t91 = D_M_2 * (t83 * D_M_1);
+  if (!(t91 * t91 >= (2.2250738585072014e-308 + 1e-18 * ((t86 + (t84 + t85)) * (M_fy_a_y * M_fy_a_y + (t86 + t87)) * (M_tz_alpha_z * M_tz_alpha_z + (t84 + t87)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t92 = b_fx * t89 + (w_leg3_y + (w_leg1_y + w_leg2_y));
+  const double t93 = inv_D_M_2 * (b_fx * t90 + (t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (t7 * w_leg1_y - t46 - t45 - t47 - t9 * w_leg1_x) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y - L_M_21 * t92));
+  const double x_M_2 = -t93;
+  const double x_M_1 = L_M_21 * t93 - inv_D_M_1 * t92;
+  const double x_M_0 = t89 * x_M_1 + b_fx * t88 - t90 * t93;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_alpha_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2 + (p.mP + p.IP);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
   xdd[2] = 0.0;  // platform a_z
   xdd[3] = 0.0;  // platform alpha_x
   xdd[4] = 0.0;  // platform alpha_y
-  xdd[5] = xdd_alpha_z;  // platform alpha_z
+  xdd[5] = x_M_2;  // platform alpha_z
   return Status::ok;
 }
 
@@ -1164,37 +1170,43 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t83 = t64 + (p.mP + (t74 + t82));
   const double M_fx_a_y = T_leg3_xy + (T_leg1_xy + T_leg2_xy);
   const double M_fx_alpha_z = w_leg1_x_by_alpha_z + w_leg3_x_by_alpha_z - t75;
-  const double b_fy = f_ext_y + (w_leg2_y + (w_leg1_y + w_leg3_y));
   const double M_fy_a_y = T_leg3_yy + (T_leg1_yy + (T_leg2_yy - p.mP));
   const double M_fy_alpha_z = w_leg2_y_by_alpha_z + (w_leg1_y_by_alpha_z + w_leg3_y_by_alpha_z);
-  const double b_tz = t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (m_ext_z + (t7 * w_leg1_y - t9 * w_leg1_x) - t46 - t45 - t47) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y;
   const double M_tz_alpha_z = R_01 * t67 * 0.0025000000000000005 + (r_leg3_x * w_leg3_y_by_alpha_z - p.IP - t5 * t75 - r_leg3_y * w_leg3_x_by_alpha_z - t2 * w_leg2_y_by_alpha_z) - 0.0025000000000000005 * (R_11 * t66);
   // --- solve xdd = -M^-1 b ---
   const double t84 = M_fx_alpha_z * M_fx_alpha_z;
-  const double t85 = M_fx_a_y * M_fx_a_y;
-  const double t86 = M_fy_alpha_z * M_fy_alpha_z;
-  const double t87 = M_fx_a_y * M_tz_alpha_z - M_fx_alpha_z * M_fy_alpha_z;
-  const double t88 = M_fx_a_y * M_fy_alpha_z - M_fx_alpha_z * M_fy_a_y;
-  const double t89 = t86 - M_fy_a_y * M_tz_alpha_z;
-  const double det_M = M_fx_alpha_z * t88 + (t83 * t89 - M_fx_a_y * t87);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t85 + (t84 + t83 * t83)) * (M_fy_a_y * M_fy_a_y + (t85 + t86)) * (M_tz_alpha_z * M_tz_alpha_z + (t84 + t86)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t90 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
-  const double t91 = M_fy_a_y * b_tz - b_fy * M_fy_alpha_z;
-  const double xdd_a_x = inv_det_M * (M_fx_alpha_z * t91 + (b_fx * t89 - M_fx_a_y * t90));
-  const double t92 = M_fx_a_y * b_tz - M_fx_alpha_z * b_fy;
-  const double xdd_a_y = inv_det_M * (b_fx * t87 - t83 * t90 - M_fx_alpha_z * t92);
-  const double xdd_alpha_z = -(inv_det_M * (b_fx * t88 - t83 * t91 - M_fx_a_y * t92));
+  const double t85 = t83 * t83;
+  const double t86 = M_fx_a_y * M_fx_a_y;
+  const double t87 = M_fy_alpha_z * M_fy_alpha_z;
+  if (!(t85 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t88 = 1.0 / t83;
+  const double t89 = M_fx_a_y * t88;
+  const double t90 = M_fx_alpha_z * t88;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t89;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_alpha_z + M_fx_a_y * t90;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_tz_alpha_z + M_fx_alpha_z * t90 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t91 = D_M_2 * (t83 * D_M_1);
+  if (!(t91 * t91 >= (2.2250738585072014e-308 + 1e-18 * ((t86 + (t84 + t85)) * (M_fy_a_y * M_fy_a_y + (t86 + t87)) * (M_tz_alpha_z * M_tz_alpha_z + (t84 + t87)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t92 = b_fx * t89 + (f_ext_y + (w_leg2_y + (w_leg1_y + w_leg3_y)));
+  const double t93 = inv_D_M_2 * (b_fx * t90 + (t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (m_ext_z + (t7 * w_leg1_y - t9 * w_leg1_x) - t46 - t45 - t47) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y - L_M_21 * t92));
+  const double x_M_2 = -t93;
+  const double x_M_1 = L_M_21 * t93 - inv_D_M_1 * t92;
+  const double x_M_0 = t89 * x_M_1 + b_fx * t88 - t90 * t93;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_alpha_z;
+  const double result_sum = x_M_0 + x_M_1 + x_M_2 + (p.mP + p.IP);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
   xdd[2] = 0.0;  // platform a_z
   xdd[3] = 0.0;  // platform alpha_x
   xdd[4] = 0.0;  // platform alpha_y
-  xdd[5] = xdd_alpha_z;  // platform alpha_z
+  xdd[5] = x_M_2;  // platform alpha_z
   return Status::ok;
 }
 
@@ -3514,37 +3526,43 @@ Status fdm(const double* s, const double* sd, const double* gamma, const Prepare
   const double t64 = t47 + (pr.mP + (t55 + t63));
   const double M_fx_a_y = T_leg3_xy + (T_leg1_xy + T_leg2_xy);
   const double M_fx_alpha_z = w_leg1_x_by_alpha_z + w_leg3_x_by_alpha_z - t56;
-  const double b_fy = w_leg3_y + (w_leg1_y + w_leg2_y);
   const double M_fy_a_y = T_leg3_yy + (T_leg1_yy + (T_leg2_yy - pr.mP));
   const double M_fy_alpha_z = w_leg2_y_by_alpha_z + (w_leg1_y_by_alpha_z + w_leg3_y_by_alpha_z);
-  const double b_tz = t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (t7 * w_leg1_y - t38 - t37 - t39 - t9 * w_leg1_x) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y;
   const double M_tz_alpha_z = R_01 * t49 * 0.0025000000000000005 + (r_leg3_x * w_leg3_y_by_alpha_z - pr.IP - t5 * t56 - r_leg3_y * w_leg3_x_by_alpha_z - t2 * w_leg2_y_by_alpha_z) - 0.0025000000000000005 * (R_11 * t48);
   // --- solve xdd = -M^-1 b ---
   const double t65 = M_fx_alpha_z * M_fx_alpha_z;
-  const double t66 = M_fx_a_y * M_fx_a_y;
-  const double t67 = M_fy_alpha_z * M_fy_alpha_z;
-  const double t68 = M_fx_a_y * M_tz_alpha_z - M_fx_alpha_z * M_fy_alpha_z;
-  const double t69 = M_fx_a_y * M_fy_alpha_z - M_fx_alpha_z * M_fy_a_y;
-  const double t70 = t67 - M_fy_a_y * M_tz_alpha_z;
-  const double det_M = M_fx_alpha_z * t69 + (t64 * t70 - M_fx_a_y * t68);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t66 + (t65 + t64 * t64)) * (M_fy_a_y * M_fy_a_y + (t66 + t67)) * (M_tz_alpha_z * M_tz_alpha_z + (t65 + t67)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t71 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
-  const double t72 = M_fy_a_y * b_tz - b_fy * M_fy_alpha_z;
-  const double xdd_a_x = inv_det_M * (M_fx_alpha_z * t72 + (b_fx * t70 - M_fx_a_y * t71));
-  const double t73 = M_fx_a_y * b_tz - M_fx_alpha_z * b_fy;
-  const double xdd_a_y = inv_det_M * (b_fx * t68 - t64 * t71 - M_fx_alpha_z * t73);
-  const double xdd_alpha_z = -(inv_det_M * (b_fx * t69 - t64 * t72 - M_fx_a_y * t73));
+  const double t66 = t64 * t64;
+  const double t67 = M_fx_a_y * M_fx_a_y;
+  const double t68 = M_fy_alpha_z * M_fy_alpha_z;
+  if (!(t66 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t69 = 1.0 / t64;
+  const double t70 = M_fx_a_y * t69;
+  const double t71 = M_fx_alpha_z * t69;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t70;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_alpha_z + M_fx_a_y * t71;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_tz_alpha_z + M_fx_alpha_z * t71 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t72 = D_M_2 * (t64 * D_M_1);
+  if (!(t72 * t72 >= (2.2250738585072014e-308 + 1e-18 * ((t67 + (t65 + t66)) * (M_fy_a_y * M_fy_a_y + (t67 + t68)) * (M_tz_alpha_z * M_tz_alpha_z + (t65 + t68)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t73 = b_fx * t70 + (w_leg3_y + (w_leg1_y + w_leg2_y));
+  const double t74 = inv_D_M_2 * (b_fx * t71 + (t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (t7 * w_leg1_y - t38 - t37 - t39 - t9 * w_leg1_x) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y - L_M_21 * t73));
+  const double x_M_2 = -t74;
+  const double x_M_1 = L_M_21 * t74 - inv_D_M_1 * t73;
+  const double x_M_0 = t70 * x_M_1 + b_fx * t69 - t71 * t74;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_alpha_z;
+  const double result_sum = x_M_0 + x_M_1 + (x_M_2 + pr.param_sum_idm);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
   xdd[2] = 0.0;  // platform a_z
   xdd[3] = 0.0;  // platform alpha_x
   xdd[4] = 0.0;  // platform alpha_y
-  xdd[5] = xdd_alpha_z;  // platform alpha_z
+  xdd[5] = x_M_2;  // platform alpha_z
   return Status::ok;
 }
 
@@ -3913,37 +3931,43 @@ Status fdm_wrench(const double* s, const double* sd, const double* gamma, const 
   const double t64 = t47 + (pr.mP + (t55 + t63));
   const double M_fx_a_y = T_leg3_xy + (T_leg1_xy + T_leg2_xy);
   const double M_fx_alpha_z = w_leg1_x_by_alpha_z + w_leg3_x_by_alpha_z - t56;
-  const double b_fy = f_ext_y + (w_leg2_y + (w_leg1_y + w_leg3_y));
   const double M_fy_a_y = T_leg3_yy + (T_leg1_yy + (T_leg2_yy - pr.mP));
   const double M_fy_alpha_z = w_leg2_y_by_alpha_z + (w_leg1_y_by_alpha_z + w_leg3_y_by_alpha_z);
-  const double b_tz = t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (m_ext_z + (t7 * w_leg1_y - t9 * w_leg1_x) - t38 - t37 - t39) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y;
   const double M_tz_alpha_z = R_01 * t49 * 0.0025000000000000005 + (r_leg3_x * w_leg3_y_by_alpha_z - pr.IP - t5 * t56 - r_leg3_y * w_leg3_x_by_alpha_z - t2 * w_leg2_y_by_alpha_z) - 0.0025000000000000005 * (R_11 * t48);
   // --- solve xdd = -M^-1 b ---
   const double t65 = M_fx_alpha_z * M_fx_alpha_z;
-  const double t66 = M_fx_a_y * M_fx_a_y;
-  const double t67 = M_fy_alpha_z * M_fy_alpha_z;
-  const double t68 = M_fx_a_y * M_tz_alpha_z - M_fx_alpha_z * M_fy_alpha_z;
-  const double t69 = M_fx_a_y * M_fy_alpha_z - M_fx_alpha_z * M_fy_a_y;
-  const double t70 = t67 - M_fy_a_y * M_tz_alpha_z;
-  const double det_M = M_fx_alpha_z * t69 + (t64 * t70 - M_fx_a_y * t68);
-  if (!(det_M * det_M >= (2.2250738585072014e-308 + 1e-18 * ((t66 + (t65 + t64 * t64)) * (M_fy_a_y * M_fy_a_y + (t66 + t67)) * (M_tz_alpha_z * M_tz_alpha_z + (t65 + t67)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
-  const double inv_det_M = 1.0 / det_M;
-  const double t71 = M_fy_alpha_z * b_tz - b_fy * M_tz_alpha_z;
-  const double t72 = M_fy_a_y * b_tz - b_fy * M_fy_alpha_z;
-  const double xdd_a_x = inv_det_M * (M_fx_alpha_z * t72 + (b_fx * t70 - M_fx_a_y * t71));
-  const double t73 = M_fx_a_y * b_tz - M_fx_alpha_z * b_fy;
-  const double xdd_a_y = inv_det_M * (b_fx * t68 - t64 * t71 - M_fx_alpha_z * t73);
-  const double xdd_alpha_z = -(inv_det_M * (b_fx * t69 - t64 * t72 - M_fx_a_y * t73));
+  const double t66 = t64 * t64;
+  const double t67 = M_fx_a_y * M_fx_a_y;
+  const double t68 = M_fy_alpha_z * M_fy_alpha_z;
+  if (!(t66 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 0 of M is 0
+  const double t69 = 1.0 / t64;
+  const double t70 = M_fx_a_y * t69;
+  const double t71 = M_fx_alpha_z * t69;
+  const double D_M_1 = M_fy_a_y + M_fx_a_y * t70;
+  if (!(D_M_1 * D_M_1 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 1 of M is 0
+  const double inv_D_M_1 = 1.0 / D_M_1;
+  const double U_M_12 = M_fy_alpha_z + M_fx_a_y * t71;
+  const double L_M_21 = inv_D_M_1 * U_M_12;
+  const double D_M_2 = M_tz_alpha_z + M_fx_alpha_z * t71 - U_M_12 * L_M_21;
+  if (!(D_M_2 * D_M_2 >= 2.2250738585072014e-308)) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // pivot 2 of M is 0
+  const double inv_D_M_2 = 1.0 / D_M_2;
+  const double t72 = D_M_2 * (t64 * D_M_1);
+  if (!(t72 * t72 >= (2.2250738585072014e-308 + 1e-18 * ((t67 + (t65 + t66)) * (M_fy_a_y * M_fy_a_y + (t67 + t68)) * (M_tz_alpha_z * M_tz_alpha_z + (t65 + t68)))))) return kd_fail(xdd, n_xdd, inputs_finite() ? Status::platform_singular : Status::invalid_input);  // |det M| (unit columns) < 1e-9
+  const double t73 = b_fx * t70 + (f_ext_y + (w_leg2_y + (w_leg1_y + w_leg3_y)));
+  const double t74 = inv_D_M_2 * (b_fx * t71 + (t5 * w_leg2_x + (r_leg3_x * w_leg3_y + (m_ext_z + (t7 * w_leg1_y - t9 * w_leg1_x) - t38 - t37 - t39) - r_leg3_y * w_leg3_x) - t2 * w_leg2_y - L_M_21 * t73));
+  const double x_M_2 = -t74;
+  const double x_M_1 = L_M_21 * t74 - inv_D_M_1 * t73;
+  const double x_M_0 = t70 * x_M_1 + b_fx * t69 - t71 * t74;
   // --- every result finite, else invalid_input (a NaN or an infinity among the inputs reaches one) ---
-  const double result_sum = xdd_a_x + xdd_a_y + xdd_alpha_z;
+  const double result_sum = x_M_0 + x_M_1 + (x_M_2 + pr.param_sum_idm);
   if (!(result_sum - result_sum == 0.0)) return kd_fail(xdd, n_xdd, Status::invalid_input);
   // --- outputs ---
-  xdd[0] = xdd_a_x;  // platform a_x
-  xdd[1] = xdd_a_y;  // platform a_y
+  xdd[0] = x_M_0;  // platform a_x
+  xdd[1] = x_M_1;  // platform a_y
   xdd[2] = 0.0;  // platform a_z
   xdd[3] = 0.0;  // platform alpha_x
   xdd[4] = 0.0;  // platform alpha_y
-  xdd[5] = xdd_alpha_z;  // platform alpha_z
+  xdd[5] = x_M_2;  // platform alpha_z
   return Status::ok;
 }
 

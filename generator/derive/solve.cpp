@@ -2,6 +2,7 @@
 // Gamma = -A^-1 b in closed form for a square A (Cramer, k <= 3), by an
 // unrolled LU with partial pivoting in the kernel for k > 3, and the
 // minimum-norm Gamma = -A^T (A A^T)^-1 b for redundant actuation (k > r).
+// The fdm's symmetric M: Cramer for r <= 2, L D L^T from 3 on.
 // Before any division by det, a guard returns platform_singular when the
 // column-normalised A (A A^T if redundant) has |det| below the threshold.
 #include <algorithm>
@@ -63,55 +64,44 @@ std::vector<ex> cramer(StageProgram& P, const Matrix& M, const std::vector<ex>& 
   return cramer_columns(P, M, {rhs}, scale2, name, floor).front();
 }
 
-// x = M^-1 rhs for a 4x4 M through its adjugate: the 2x2 minors of rows
-// (0, 1) and of rows (2, 3) are shared by the 16 cofactors (Laplace), the
-// determinant is row 0 against its cofactors, one division by it. Guarded
-// like cramer().
-std::vector<ex> adjugate4(StageProgram& P, const Matrix& M, const std::vector<ex>& rhs, const ex& scale2,
-                          const std::string& name) {
-  std::map<std::array<int, 4>, ex> minor2;
-  auto minor = [&](int ra, int rb, int ca, int cb) {
-    const std::array<int, 4> key{ra, rb, ca, cb};
-    auto it = minor2.find(key);
-    if (it != minor2.end()) return it->second;
-    const ex v = P.intern(fmt::format("m2_{}_{}{}_{}{}", name, ra, rb, ca, cb),
-                          M[ra][ca] * M[rb][cb] - M[ra][cb] * M[rb][ca]);
-    return minor2[key] = v;
-  };
-  // C_ik: expand the 3x3 minor along the row of i's pair, with the other pair's 2x2 minors.
-  Matrix C(4, std::vector<ex>(4));
-  for (int i = 0; i < 4; ++i) {
-    const int e = i ^ 1;                   // the other row of i's pair
-    const int ra = i < 2 ? 2 : 0, rb = ra + 1;  // the other pair
-    for (int k = 0; k < 4; ++k) {
-      std::vector<int> cols;
-      for (int c = 0; c < 4; ++c)
-        if (c != k) cols.push_back(c);
-      // rows of the minor in order: e's position among {0..3} \ {i} decides the sign of the expansion
-      const int e_pos = e < i ? e : e - 1;
-      ex sum = 0;
-      for (int j = 0; j < 3; ++j) {
-        std::vector<int> rest;
-        for (int jj = 0; jj < 3; ++jj)
-          if (jj != j) rest.push_back(cols[jj]);
-        const ex term = M[e][cols[j]] * minor(ra, rb, rest[0], rest[1]);
-        sum += ((e_pos + j) % 2 ? -1 : 1) * term;
-      }
-      // the other pair's rows keep their order below or above e: no extra sign
-      C[i][k] = P.intern(fmt::format("C_{}_{}{}", name, i, k), ((i + k) % 2 ? -1 : 1) * sum);
+// x = M^-1 rhs for a symmetric definite M by M = L D L^T, without pivoting:
+// stable for a definite matrix, as the fdm's M is (minus a sum of J^T M_b J
+// with positive inertias). One reciprocal per pivot, each pivot guarded
+// against 0 before it; then the platform guard of cramer() on det = prod D_j.
+// About n^3 / 3 products where the adjugate or an LU takes twice that.
+std::vector<ex> ldlt(StageProgram& P, const Matrix& M, const std::vector<ex>& rhs, const ex& scale2,
+                     const std::string& name) {
+  const size_t n = M.size();
+  Matrix L(n, std::vector<ex>(n, 0)), U(n, std::vector<ex>(n, 0));  // U_kj = D_k L_jk
+  std::vector<ex> inv(n);
+  ex det = 1;
+  for (size_t j = 0; j < n; ++j) {
+    ex pivot = M[j][j];
+    for (size_t k = 0; k < j; ++k) pivot -= L[j][k] * U[k][j];
+    const ex D = P.intern(fmt::format("D_{}_{}", name, j), pivot);
+    det *= D;
+    P.add_guard(2, D * D, zero_column_floor, fmt::format("pivot {} of {} is 0", j, name));
+    inv[j] = P.intern(fmt::format("inv_D_{}_{}", name, j), 1 / D);
+    for (size_t i = j + 1; i < n; ++i) {
+      ex v = M[i][j];
+      for (size_t k = 0; k < j; ++k) v -= L[i][k] * U[k][j];
+      U[j][i] = P.intern(fmt::format("U_{}_{}{}", name, j, i), v);
+      L[i][j] = P.intern(fmt::format("L_{}_{}{}", name, i, j), U[j][i] * inv[j]);
     }
   }
-  ex det_sum = 0;
-  for (int k = 0; k < 4; ++k) det_sum += M[0][k] * C[0][k];
-  const ex det = P.intern("det_" + name, det_sum);
+  det = P.intern("det_" + name, det);
   const double thr2 = platform_singular_threshold * platform_singular_threshold;
   P.add_guard(2, det * det, thr2 * scale2 + zero_column_floor, "|det " + name + "| (unit columns) < 1e-9");
-  const ex inv = P.intern("inv_det_" + name, 1 / det);
-  std::vector<ex> x(4);
-  for (int k = 0; k < 4; ++k) {
-    ex s = 0;
-    for (int i = 0; i < 4; ++i) s += C[i][k] * rhs[i];
-    x[k] = s * inv;
+  std::vector<ex> y(n), x(n);
+  for (size_t i = 0; i < n; ++i) {
+    ex v = rhs[i];
+    for (size_t k = 0; k < i; ++k) v -= L[i][k] * y[k];
+    y[i] = P.intern(fmt::format("y_{}_{}", name, i), v);
+  }
+  for (size_t i = n; i-- > 0;) {
+    ex v = y[i] * inv[i];
+    for (size_t k = i + 1; k < n; ++k) v -= L[k][i] * x[k];
+    x[i] = P.intern(fmt::format("x_{}_{}", name, i), v);
   }
   return x;
 }
@@ -147,7 +137,7 @@ void solve_forward(Derivation& d) {
   if (d.model.turns_about_axis()) {
     // (a, theta_ddot) in closed form, then x_ddot = theta_ddot t - theta_dot^2 x_h
     // (a tool: psi_ddot, then t_ddot likewise).
-    const std::vector<ex> x = adjugate4(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M");
+    const std::vector<ex> x = ldlt(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M");
     const PlatformState& pf = d.platform;
     const bool tool = d.model.has_tool();
     d.solution.clear();
@@ -157,11 +147,10 @@ void solve_forward(Derivation& d) {
     for (int c = 0; c < 3; ++c) d.solution.push_back(xdd[c]);
     return;
   }
-  if (r > 3) {
-    d.lu_solve = true;  // the kernel's LU writes xdd (r = n_xdd = 6)
-    return;
-  }
-  const std::vector<ex> x = cramer(P, d.A, negated(d.b), unit_column_scale2(P, d.A, "norm2_M_"), "M", zero_column_floor);
+  // M is symmetric (dynamic_coordinates.cpp): L D L^T from r = 3 on, Cramer below.
+  const ex scale2 = unit_column_scale2(P, d.A, "norm2_M_");
+  const std::vector<ex> x = r >= 3 ? ldlt(P, d.A, negated(d.b), scale2, "M")
+                                   : cramer(P, d.A, negated(d.b), scale2, "M", zero_column_floor);
   d.solution.assign(d.layout.n_xdd(), 0);
   for (size_t i = 0; i < r; ++i)
     d.solution[d.rows[i]] = P.intern("xdd_" + P.effort_names()[i], x[i]);

@@ -1,11 +1,11 @@
 // The Gough-Stewart kernel across a wide workspace (+-15 cm, +-0.8 rad about
 // every axis, random rates and accelerations), against the oracle. The
-// kernel's 6x6 solves run Gaussian elimination in a row order fixed at
-// generation time and fall back to partial pivoting where one of its
+// idm's 6x6 solve runs Gaussian elimination in a row order fixed at
+// generation time and falls back to partial pivoting where one of its
 // multipliers exceeds 2; near home that never happens, out here it does
 // (an instrumented build took it 113 times over these 5000 states, idm and
-// fdm together),
-// so both paths of the idm and of the fdm are checked here.
+// the fdm's former LU together), so both paths of the idm are checked here,
+// and the fdm's L D L^T of its symmetric M far from home.
 #include "gough_stewart_kernel_access.hpp"
 
 #include <catch2/catch.hpp>

@@ -290,20 +290,16 @@ struct Prepared {
   double quarter_mp_lp_sq = NAN;
   double half_g0_lp_mp = NAN;
   double lp_inv_d_a1 = NAN;
-  double half_lp = NAN;
-  double acc_S_a1_x_by_a_E_x = NAN;
   double half_la_lp_inv_d_a1 = NAN;
-  double mp = NAN;
-  double ma = NAN;
-  double acc_S_a1_x_by_a_E_x_ma = NAN;
   double g0_mE = NAN;
-  double la_sq_inv_d_a1_ma_over_12 = NAN;
-  double prepared_25 = NAN;
-  double la_sq_ma_inv_d_a1_sq_over_12 = NAN;
-  double inv_d_a1_ma_inv_d_a1_la_sq_over_12 = NAN;
+  double lp_ma_over_12 = NAN;
+  double lp_sq_ma_over_12 = NAN;
+  double mp_lp_sq_plus_Irot_times_12_over_12 = NAN;
+  double quarter_mp_lp_sq_plus_lp_sq_ma = NAN;
+  double ma_over_12 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 29;
+inline constexpr int n_prepared = 25;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -431,13 +431,8 @@ struct Prepared {
   double crod_mrod = NAN;
   double ccyl_ccyl_mcyl_plus_crod_crod_mrod = NAN;
   double twice_crod_mrod = NAN;
-  double twice_crod_crod_mrod = NAN;
-  double twice_ccyl_ccyl_mcyl = NAN;
-  double prepared_27 = NAN;
-  double prepared_28 = NAN;
-  double prepared_29 = NAN;
 };
-inline constexpr int n_prepared = 30;
+inline constexpr int n_prepared = 25;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -404,13 +404,9 @@ struct Prepared {
   double Ln = NAN;
   double half_Ln_2 = NAN;
   double la = NAN;
-  double lp_times_0p4 = NAN;
-  double acc_S_a1_x_by_tip_leg1_x = NAN;
-  double half_la_lp_inv_d_a1 = NAN;
-  double mp = NAN;
   double ma = NAN;
-  double acc_S_a1_x_by_tip_leg1_x_ma = NAN;
-  double Irot = NAN;
+  double half_la_lp_inv_d_a1 = NAN;
+  double half_la_inv_d_a1 = NAN;
   double twice_g0_mpart_plus_g0_mc = NAN;
   double half_Ln_mpart = NAN;
   double half_Ln_mpart_2 = NAN;
@@ -419,17 +415,17 @@ struct Prepared {
   double Irot_plus_mp_lp_sq_over_12 = NAN;
   double g0_lp_mp_times_0p4 = NAN;
   double mp_lp_sq_times_0p16000000000000003 = NAN;
-  double prepared_42 = NAN;
-  double ma_la_sq_inv_d_a1_sq_over_12 = NAN;
-  double inv_d_a1_ma_inv_d_a1_la_sq_over_12 = NAN;
+  double lp_ma_over_12 = NAN;
+  double lp_sq_ma_over_12 = NAN;
+  double mp_lp_sq_plus_Irot_times_12_over_12 = NAN;
+  double prepared_41 = NAN;
+  double ma_over_12 = NAN;
   double quarter_ma_lp_inv_d_a1_la_sq = NAN;
   double half_ma_lp_la = NAN;
-  double la_sq_ma_inv_d_a1_sq_over_12 = NAN;
-  double prepared_48 = NAN;
-  double It_plus_Ln_mc_Ln_over_12 = NAN;
+  double It_plus_Ln_Ln_mc_over_12 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 51;
+inline constexpr int n_prepared = 47;
 
 Prepared prepare(const Params& p) noexcept;
 

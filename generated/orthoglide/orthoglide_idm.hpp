@@ -286,19 +286,12 @@ struct Prepared {
   double L = NAN;
   double g0_mP = NAN;
   double half_L_g0_mb = NAN;
-  double L_sq_mb_inv_d_b1_sq_over_12 = NAN;
-  double prepared_20 = NAN;
-  double L_sq_inv_d_b1_inv_d_b1_mb_over_12 = NAN;
-  double prepared_22 = NAN;
-  double prepared_23 = NAN;
+  double mb_over_12 = NAN;
+  double mrot_plus_mc_plus_quarter_mb = NAN;
+  double mc_plus_mrot_plus_quarter_mb = NAN;
   double g0_mc_plus_g0_mb = NAN;
-  double prepared_25 = NAN;
-  double prepared_26 = NAN;
-  double prepared_27 = NAN;
-  double mb_L_sq_inv_d_b1_sq_over_12 = NAN;
-  double prepared_29 = NAN;
 };
-inline constexpr int n_prepared = 30;
+inline constexpr int n_prepared = 23;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -355,21 +355,15 @@ struct Prepared {
   double quarter_mp_lp_sq = NAN;
   double lp_inv_d_a1 = NAN;
   double la = NAN;
-  double half_lp = NAN;
-  double acc_S_a1_x_by_tip_leg1_x = NAN;
   double half_la_lp_inv_d_a1 = NAN;
-  double mp = NAN;
-  double ma = NAN;
-  double acc_S_a1_x_by_tip_leg1_x_ma = NAN;
-  double prepared_24 = NAN;
-  double inv_d_a1_ma_la_sq_over_12 = NAN;
-  double ma_la_sq_inv_d_a1_sq_over_12 = NAN;
-  double la_sq_ma_inv_d_a1_sq_over_12 = NAN;
-  double la_sq_inv_d_a1_ma_over_12 = NAN;
-  double inv_d_a1_ma_inv_d_a1_la_sq_over_12 = NAN;
+  double lp_ma_over_12 = NAN;
+  double lp_sq_ma_over_12 = NAN;
+  double mp_lp_sq_plus_Irot_times_12_over_12 = NAN;
+  double quarter_mp_lp_sq_plus_lp_sq_ma = NAN;
+  double ma_over_12 = NAN;
   double param_sum_accelerations = NAN;
 };
-inline constexpr int n_prepared = 31;
+inline constexpr int n_prepared = 25;
 
 Prepared prepare(const Params& p) noexcept;
 

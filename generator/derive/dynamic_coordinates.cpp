@@ -29,10 +29,10 @@ namespace {
 // construction, and nothing of the forces' chain is split. As w = F_tip +
 // j F_u, its u coefficient is w_u = W_tu + j W_uu and
 //   w = w0 + w_u u0 + T a_tip,   T = W_tt + j W_ut + w_u j^T,
-// T the tip's inertia, symmetric. Each of T and w_u is then taken in the
-// cheaper of two forms: as these products, or recollected over the leg's
-// directions (derive/recollect.hpp), where a strut's T reads
-// c1 x_i x_j |x|^2 + c2 x_i x_j + c3 delta_ij.
+// T the tip's inertia, symmetric. Each entry of W is taken in the cheaper
+// of two forms: products of the kinematics' coefficients, or recollected
+// over the leg's directions (derive/recollect.hpp), where a strut's W_tt
+// reads c1 delta_ij + c2 (delta_ij |x|^2 - x_i x_j).
 // Empty for a leg with a cardan shaft (its spin brings unknowns of the
 // platform's) or a rotor this does not model: w then stays as the chain gives it.
 std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::string& leg_name, const Vec3& w_local) {
@@ -95,45 +95,78 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
       for (size_t l = k; l < n; ++l) W[k][l] -= e.actuator->rotor_inertia * rate[k] * rate[l];
   }
 
-  std::vector<ex> W_values;
-  for (size_t k = 0; k < n; ++k)
-    for (size_t l = k; l < n; ++l) {
-      W_values.push_back(W[k][l]);
-      W[k][l] = P.intern("W_" + leg_name + "_" + q_names[k] + q_names[l], W[k][l]);
-    }
-
-  // T (upper triangle) and w_u as products of W, then the cheaper form of each.
+  // T (upper triangle) and w_u from W's entries (listed row by row, upper triangle).
   std::vector<ex> j_tip(axes.size());
   for (size_t a = 0; a < axes.size(); ++a) j_tip[a] = leg.u_of_tip.diff(q[a]);
-  std::vector<ex> products;
-  std::vector<std::string> names;
-  for (size_t a = 0; a < axes.size(); ++a) {
-    products.push_back(W[a][u] + j_tip[a] * W[u][u]);
-    names.push_back("w_u_" + leg_name + "_" + axis[axes[a]]);
-  }
+  std::vector<std::vector<size_t>> entry(n, std::vector<size_t>(n));
+  std::vector<ex> entries;
+  std::vector<std::string> entry_names;
+  for (size_t k = 0; k < n; ++k)
+    for (size_t l = k; l < n; ++l) {
+      entry[k][l] = entry[l][k] = entries.size();
+      entries.push_back(W[k][l]);
+      entry_names.push_back("W_" + leg_name + "_" + q_names[k] + q_names[l]);
+    }
   std::vector<std::vector<size_t>> slot(axes.size(), std::vector<size_t>(axes.size()));
+  std::vector<std::string> names;
+  for (size_t a = 0; a < axes.size(); ++a) names.push_back("w_u_" + leg_name + "_" + axis[axes[a]]);
   for (size_t a = 0; a < axes.size(); ++a)
     for (size_t b = a; b < axes.size(); ++b) {
-      slot[a][b] = slot[b][a] = products.size();
-      products.push_back(W[a][b] + j_tip[a] * W[b][u] + products[a] * j_tip[b]);
+      slot[a][b] = slot[b][a] = names.size();
       names.push_back("T_" + leg_name + "_" + axis[axes[a]] + axis[axes[b]]);
     }
+  auto products_of = [&](const std::vector<ex>& e) {
+    std::vector<ex> p;
+    for (size_t a = 0; a < axes.size(); ++a) p.push_back(e[entry[a][u]] + j_tip[a] * e[entry[u][u]]);
+    for (size_t a = 0; a < axes.size(); ++a)
+      for (size_t b = a; b < axes.size(); ++b)
+        p.push_back(e[entry[a][b]] + j_tip[a] * e[entry[b][u]] + p[a] * j_tip[b]);
+    return p;
+  };
+  // What CSE leaves of a form: its operations, shared subexpressions and the
+  // coefficients it reads (the split kinematics' parts) counted once.
+  std::vector<GiNaC::symbol> parameters;
+  for (const auto& prm : d.model.parameters) parameters.push_back(prm.symbol);
+  ParameterOnly free(P, parameters);
+  auto cost = [&](const std::vector<ex>& values) {
+    return dag_ops(values, free) + coefficient_chain_ops(P, values, free);
+  };
+
   std::vector<GiNaC::symbol> directions;
   for (int j = leg.first; j <= leg.last; ++j)
     for (int c = 0; c < 3; ++c)
       if (GiNaC::is_a<GiNaC::symbol>(d.elements[j].x[c]))
         directions.push_back(GiNaC::ex_to<GiNaC::symbol>(d.elements[j].x[c]));
-  std::vector<ex> collected;
-  for (const auto& v : products) {
+  // Each W entry's two forms, as products of the kinematics' coefficients or
+  // recollected over the leg's directions. From the cheaper of all-products
+  // and all-recollected, flip one entry at a time while the whole gets
+  // cheaper (the entries share the coefficients: one alone rarely pays).
+  std::vector<std::array<ex, 2>> forms;
+  for (const auto& v : entries) {
     const auto r = recollect(P, v, directions);
-    if (!r) break;
-    collected.push_back(*r);
+    forms.push_back({v, r ? *r : v});
   }
-  const bool recollected = collected.size() == products.size() &&
-                           dag_ops(collected) < dag_ops(W_values) + coefficient_chain_ops(P, W_values) + dag_ops(products);
+  auto pick = [&](const std::vector<int>& which) {
+    std::vector<ex> e;
+    for (size_t k = 0; k < forms.size(); ++k) e.push_back(forms[k][which[k]]);
+    return e;
+  };
+  std::vector<int> which(forms.size(), 0), all(forms.size(), 1);
+  size_t best = cost(products_of(pick(which)));
+  if (const size_t c = cost(products_of(pick(all))); c < best) best = c, which = all;
+  for (bool better = true; better;) {
+    better = false;
+    for (size_t k = 0; k < forms.size(); ++k) {
+      std::vector<int> trial = which;
+      trial[k] = 1 - trial[k];
+      if (const size_t c = cost(products_of(pick(trial))); c < best) best = c, which = trial, better = true;
+    }
+  }
+  std::vector<ex> chosen = pick(which);
+  for (size_t e = 0; e < entries.size(); ++e) chosen[e] = P.intern(entry_names[e], chosen[e]);
+  const std::vector<ex> products = products_of(chosen);
   std::vector<ex> values;
-  for (size_t k = 0; k < products.size(); ++k)
-    values.push_back(P.intern(names[k], recollected ? collected[k] : products[k]));
+  for (size_t k = 0; k < names.size(); ++k) values.push_back(P.intern(names[k], products[k]));
 
   const ex u0 = leg.u_of_tip.subs(zero);
   Vec3 w = w0;

@@ -90,13 +90,13 @@ struct FloatsAsSymbols : map_function {
   }
 };
 
-size_t dag_ops(const ex& e, std::set<ex, ex_is_less>& seen) {
-  if (is_a<symbol>(e) || is_a<numeric>(e) || seen.count(e)) return 0;
+size_t dag_ops(const ex& e, std::set<ex, ex_is_less>& seen, ParameterOnly& free) {
+  if (is_a<symbol>(e) || is_a<numeric>(e) || seen.count(e) || free(e)) return 0;
   seen.insert(e);
   size_t n = 0, factors = 0;
   for (size_t i = 0; i < e.nops(); ++i) {
     const ex& o = e.op(i);
-    n += dag_ops(o, seen);
+    n += dag_ops(o, seen, free);
     if (is_a<mul>(e) && is_a<numeric>(o)) {
       if (abs(ex_to<numeric>(o)) != 1) ++factors;
     } else {
@@ -113,14 +113,33 @@ size_t dag_ops(const ex& e, std::set<ex, ex_is_less>& seen) {
 
 }  // namespace
 
-size_t dag_ops(const std::vector<ex>& values) {
+ParameterOnly::ParameterOnly(const StageProgram& P, const std::vector<symbol>& parameters) : P_(P) {
+  for (const auto& s : parameters) memo_[s] = true;
+}
+
+bool ParameterOnly::operator()(const ex& e) {
+  if (is_a<numeric>(e)) return true;
+  const auto found = memo_.find(e);
+  if (found != memo_.end()) return found->second;
+  bool only = true;
+  if (is_a<symbol>(e)) {
+    const Definition* def = P_.definition(ex_to<symbol>(e));
+    only = def && (*this)(def->value);
+  } else {
+    for (size_t i = 0; i < e.nops() && only; ++i) only = (*this)(e.op(i));
+  }
+  memo_[e] = only;
+  return only;
+}
+
+size_t dag_ops(const std::vector<ex>& values, ParameterOnly& free) {
   std::set<ex, ex_is_less> seen;
   size_t n = 0;
-  for (const auto& v : values) n += dag_ops(v, seen);
+  for (const auto& v : values) n += dag_ops(v, seen, free);
   return n;
 }
 
-size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values) {
+size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values, ParameterOnly& free) {
   std::set<ex, ex_is_less> seen;
   std::vector<ex> stack(values.begin(), values.end());
   size_t n = 0;
@@ -131,8 +150,8 @@ size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& value
       if (!is_a<symbol>(*it) || seen.count(*it)) continue;
       seen.insert(*it);
       const Definition* def = P.definition(ex_to<symbol>(*it));
-      if (!def || !def->coefficient) continue;
-      n += tree_ops(def->value);
+      if (!def || !def->coefficient || free(*it)) continue;
+      n += dag_ops({def->value}, free);
       stack.push_back(def->value);
     }
   }
@@ -160,25 +179,30 @@ std::optional<ex> recollect(StageProgram& P, const ex& e, const std::vector<symb
       monomials.emplace_back(mono, coef);
     }
   }
-  // Monomials grouped by their coefficient (up to its sign).
+  // Monomials grouped by their coefficient up to a rational factor (2 c and
+  // -c/3 are c's group), each weighted by its factor: a group's sum then
+  // factors as squares do, x^4 + 2 x^2 y^2 + y^4 = (x^2 + y^2)^2.
   struct Group { ex coefficient, monomials; };
   std::vector<Group> groups;
   std::map<ex, size_t, ex_is_less> group_of;  // lookup only
   for (const auto& [mono, c] : monomials) {
     const ex coef = c.normal();
     if (coef.is_zero()) continue;
-    auto found = group_of.find(coef);
+    const ex nd = coef.numer_denom();
+    const ex q = nd.op(0).expand().integer_content() / nd.op(1).expand().integer_content();
+    const ex primitive = (coef / q).normal();
+    auto found = group_of.find(primitive);
     if (found != group_of.end()) {
-      groups[found->second].monomials += mono;
+      groups[found->second].monomials += q * mono;
       continue;
     }
-    found = group_of.find((-coef).normal());
+    found = group_of.find((-primitive).normal());
     if (found != group_of.end()) {
-      groups[found->second].monomials -= mono;
+      groups[found->second].monomials -= q * mono;
       continue;
     }
-    group_of[coef] = groups.size();
-    groups.push_back({coef, mono});
+    group_of[primitive] = groups.size();
+    groups.push_back({primitive, q * mono});
   }
   ex result = 0;
   for (const auto& g : groups) result += with_inverse_symbols(P, g.coefficient) * factor(g.monomials);

@@ -9,6 +9,7 @@
 // Inverse powers of a symbol s become powers of 1/s's definition.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -21,11 +22,24 @@ namespace kedyn {
 std::optional<ex> recollect(StageProgram& P, const ex& e, const std::vector<GiNaC::symbol>& main,
                             size_t max_terms = 400);
 
+// Which values depend on the parameters alone (directly or through
+// definitions): a prepared kernel computes them once per parameter set, and
+// legs of one geometry share them, so they cost nothing per call.
+class ParameterOnly {
+ public:
+  ParameterOnly(const StageProgram& P, const std::vector<GiNaC::symbol>& parameters);
+  bool operator()(const ex& e);
+
+ private:
+  const StageProgram& P_;
+  std::map<ex, bool, GiNaC::ex_is_less> memo_;  // lookup only
+};
+
 // Operations of a set of values, each distinct subexpression counted once
-// (what CSE will leave of them).
-size_t dag_ops(const std::vector<ex>& values);
+// (what CSE will leave of them), parameter-only ones not at all.
+size_t dag_ops(const std::vector<ex>& values, ParameterOnly& free);
 // Operations of the coefficient definitions (StageProgram::intern's parts)
 // that the values read, directly or not: the chain a recollection replaces.
-size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values);
+size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values, ParameterOnly& free);
 
 }  // namespace kedyn

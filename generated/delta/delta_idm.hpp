@@ -357,15 +357,15 @@ struct Prepared {
   double half_la_lp_inv_d_a1 = NAN;
   double mp = NAN;
   double acc_S_a1_x_by_a_x_ma = NAN;
+  double Irot = NAN;
   double g0_mP = NAN;
   double mp_lp_sq_over_12 = NAN;
   double lp_ma_over_12 = NAN;
   double lp_sq_ma_over_12 = NAN;
   double mp_lp_sq_plus_Irot_times_12_over_12 = NAN;
-  double prepared_47 = NAN;
+  double prepared_48 = NAN;
   double mp_lp_sq_over_24_2 = NAN;
   double mp_lp_sq_times_0p07216878364870324_2 = NAN;
-  double Irot_times_4p930380657631324em32 = NAN;
   double ma_over_12 = NAN;
   double quarter_ma_lp_inv_d_a1_la_sq = NAN;
   double param_sum_accelerations = NAN;

@@ -87,7 +87,10 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
     } else if (e.joint.kind == JointKind::revolute || d.model.planar()) {
       const std::vector<Vec3> wd_parent =
           es.index > 0 ? coefficients(d.elements[j - 1].omegad) : std::vector<Vec3>(n, zero3());
-      for (size_t k = 0; k < n; ++k) rate[k] = dot(es.z, wd[k] - wd_parent[k]);
+      // interned: a square of the sum itself would have GiNaC pull the
+      // content 2^-52 of a direction's exact rationals out of it
+      for (size_t k = 0; k < n; ++k)
+        rate[k] = P.intern("qdd_" + e.name + "_by_" + q_names[k], dot(es.z, wd[k] - wd_parent[k]));
     } else {
       return std::nullopt;
     }

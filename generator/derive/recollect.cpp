@@ -58,26 +58,32 @@ ex with_inverse_symbols(StageProgram& P, const ex& c) {
   const ex nd = c.normal().numer_denom();
   ex den = nd.op(1), inv = 1, rest = 1;
   const exvector factors = is_a<mul>(den) ? exvector(den.begin(), den.end()) : exvector{den};
+  ex scale = 1;  // the denominator's number, back into the numerator's terms
   for (const auto& f : factors) {
     const ex base = is_a<power>(f) ? f.op(0) : f;
     const ex k = is_a<power>(f) ? f.op(1) : ex(1);
-    if (is_a<symbol>(base) && is_a<numeric>(k) && ex_to<numeric>(k).is_pos_integer())
+    if (is_a<numeric>(f))
+      scale = 1 / f;
+    else if (is_a<symbol>(base) && is_a<numeric>(k) && ex_to<numeric>(k).is_pos_integer())
       inv *= pow(P.intern("inv_" + ex_to<symbol>(base).get_name(), 1 / base), k);
     else
       rest *= f;
   }
-  return nd.op(0) * inv / rest;
+  return (nd.op(0) * scale).expand() * inv / rest;
 }
 
-// Floating-point numbers as symbols while the polynomial algorithms run:
-// normal() and factor() would turn 0.866.. into a ratio of 2^51s.
+// Floating-point numbers, and the exact rationals of a robot file's decimal
+// literals (0.866.. = 3900231685776983 / 2^52), as symbols while the
+// polynomial algorithms run: normal() and factor() would otherwise write
+// sums over their common denominators, integers of 2^52 and beyond.
 struct FloatsAsSymbols : map_function {
   exmap back;
   std::vector<std::pair<double, symbol>> seen;
   ex operator()(const ex& e) override {
     if (is_a<numeric>(e)) {
       const numeric& n = ex_to<numeric>(e);
-      if (n.is_rational()) return e;
+      const numeric big(1 << 20);
+      if (n.is_rational() && abs(n.numer()) < big && n.denom() < big) return e;
       const double v = n.to_double();
       for (const auto& [value, s] : seen)
         if (value == v) return s;

@@ -97,3 +97,29 @@ TEST_CASE("recollect refuses a value with more terms than allowed", "[recollect]
   CHECK(!recollect(P, e, {x, y, z}, 20));
   CHECK(recollect(P, e, {x, y, z}, 1000));
 }
+
+TEST_CASE("recollect groups coefficients that differ by a rational factor", "[recollect]") {
+  // m x^4 + 2 m x^2 y^2 + m y^4: one group, m (x^2 + y^2)^2 once factored.
+  symbol x("x"), y("y"), m("m");
+  StageProgram P;
+  const ex a = P.intern("a", x * x), b = P.intern("b", y * y);
+  const ex e = P.intern("e", m * a * a + 2 * m * a * b + m * b * b);
+  const auto r = recollect(P, e, {x, y});
+  REQUIRE(r);
+  CHECK(same_value(P, *r, e));
+  CHECK((*r - m * pow(x * x + y * y, 2)).is_zero());
+}
+
+TEST_CASE("recollect keeps a file's decimals out of normal(): no 2^52 integers", "[recollect]") {
+  // 0.866025403784439 as the exact rational of its double, as the reader keeps it.
+  symbol x("x"), y("y"), m("m"), d("d");
+  StageProgram P;
+  const ex c = numeric(3900231685776983) / numeric(4503599627370496);
+  const ex inv_d = P.intern("inv_d", 1 / d);
+  const ex v = P.intern("v", (c * x - numeric(1, 2) * y) * inv_d);
+  const ex e = P.intern("e", m * v * v);
+  const auto r = recollect(P, e, {x, y});
+  REQUIRE(r);
+  CHECK(same_value(P, *r, e));
+  CHECK(!has_huge_integer(r->evalf()));
+}

@@ -8,6 +8,7 @@
 // linear implicit model A Gamma + b = 0 (eq. 58).
 #include <algorithm>
 #include <array>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 
@@ -18,45 +19,14 @@
 namespace kedyn {
 namespace {
 
-// fdm: the leg's force on its tip is affine in the leg's own unknowns
-// q = (a_tip, u) (accelerations.cpp), and u = j . a_tip + u0. In q every
-// body's velocity is linear, so the generalised inertia forces are
-// F = F0 + W q, by virtual power
-//   W_kl = -sum_parts (m a_k . a_l + omega_dot_k . I omega_dot_l)
-//          - sum_rotors I_rot qdd_k qdd_l,
-// with a_k, omega_dot_k, qdd_k the coefficients of q_k in the parts'
-// accelerations (the velocity Jacobian's columns): W is symmetric by
-// construction, and nothing of the forces' chain is split. As w = F_tip +
-// j F_u, its u coefficient is w_u = W_tu + j W_uu and
-//   w = w0 + w_u u0 + T a_tip,   T = W_tt + j W_ut + w_u j^T,
-// T the tip's inertia, symmetric. Each entry of W is taken in the cheaper
-// of two forms: products of the kinematics' coefficients, or recollected
-// over the leg's directions (derive/recollect.hpp), where a strut's W_tt
-// reads c1 delta_ij + c2 (delta_ij |x|^2 - x_i x_j).
-// Empty for a leg with a cardan shaft (its spin brings unknowns of the
-// platform's) or a rotor this does not model: w then stays as the chain gives it.
-std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::string& leg_name, const Vec3& w_local) {
+// The leg's generalised inertia in its unknowns q by virtual power (see
+// tip_inertia): W_kl for k <= l, or empty for a cardan shaft or a rotor on
+// a joint that is neither revolute nor planar.
+std::optional<std::vector<std::vector<ex>>> leg_inertia(Derivation& d, const LegState& leg,
+                                                        const std::vector<GiNaC::symbol>& q,
+                                                        const std::vector<std::string>& q_names) {
   StageProgram& P = d.program;
-  static const char* axis[] = {"x", "y", "z"};
-  GiNaC::exmap zero;
-  std::vector<int> axes;
-  std::vector<GiNaC::symbol> q;
-  std::vector<std::string> q_names;
-  for (int c = 0; c < 3; ++c)
-    for (const auto& g : P.efforts())
-      if (leg.tip_unknowns[c].is_equal(g)) axes.push_back(c), q.push_back(g), q_names.push_back(axis[c]), zero[g] = 0;
-  q.push_back(leg.u), q_names.push_back("u"), zero[leg.u] = 0;
-  std::array<bool, 3> on_tip{false, false, false};
-  for (int c : axes) on_tip[c] = true;
-  Vec3 w0;
-  for (int i = 0; i < 3; ++i) {
-    w0[i] = w_local[i].subs(zero);
-    for (const auto& g : P.efforts())
-      if (w0[i].has(g)) return std::nullopt;
-    if (!on_tip[i] && !(w_local[i] - w0[i]).expand().is_zero()) return std::nullopt;
-  }
-
-  const size_t n = q.size(), u = n - 1;
+  const size_t n = q.size();
   auto coefficients = [&](const Vec3& v) {
     std::vector<Vec3> c(n);
     for (size_t k = 0; k < n; ++k)
@@ -98,6 +68,100 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
       for (size_t l = k; l < n; ++l) W[k][l] -= e.actuator->rotor_inertia * rate[k] * rate[l];
   }
 
+  return W;
+}
+
+// A leg's W entries, each as products of the kinematics' coefficients or
+// recollected over the leg's directions, whichever makes the values they
+// feed (T and w_u) cheaper.
+std::vector<ex> cheaper_forms(Derivation& d, const LegState& leg, const std::vector<ex>& entries,
+                              const std::function<std::vector<ex>(const std::vector<ex>&)>& fed) {
+  StageProgram& P = d.program;
+  // What CSE leaves of a form: its operations, shared subexpressions and the
+  // coefficients it reads (the split kinematics' parts) counted once.
+  std::vector<GiNaC::symbol> parameters;
+  for (const auto& prm : d.model.parameters) parameters.push_back(prm.symbol);
+  ParameterOnly parameter_only(P, parameters);
+  auto cost = [&](const std::vector<ex>& values) {
+    return dag_ops(values, parameter_only) + coefficient_chain_ops(P, values, parameter_only);
+  };
+
+  std::vector<GiNaC::symbol> directions;
+  for (int j = leg.first; j <= leg.last; ++j)
+    for (int c = 0; c < 3; ++c)
+      if (GiNaC::is_a<GiNaC::symbol>(d.elements[j].x[c]))
+        directions.push_back(GiNaC::ex_to<GiNaC::symbol>(d.elements[j].x[c]));
+  // Each W entry's two forms, as products of the kinematics' coefficients or
+  // recollected over the leg's directions. From the cheaper of all-products
+  // and all-recollected, flip one entry at a time while the whole gets
+  // cheaper (the entries share the coefficients: one alone rarely pays).
+  std::vector<std::array<ex, 2>> forms;
+  for (const auto& v : entries) {
+    const auto r = recollect(P, v, directions);
+    forms.push_back({v, r ? *r : v});
+  }
+  auto pick = [&](const std::vector<int>& which) {
+    std::vector<ex> e;
+    for (size_t k = 0; k < forms.size(); ++k) e.push_back(forms[k][which[k]]);
+    return e;
+  };
+  std::vector<int> which(forms.size(), 0), all(forms.size(), 1);
+  size_t best = cost(fed(pick(which)));
+  if (const size_t c = cost(fed(pick(all))); c < best) best = c, which = all;
+  for (bool better = true; better;) {
+    better = false;
+    for (size_t k = 0; k < forms.size(); ++k) {
+      std::vector<int> trial = which;
+      trial[k] = 1 - trial[k];
+      if (const size_t c = cost(fed(pick(trial))); c < best) best = c, which = trial, better = true;
+    }
+  }
+  return pick(which);
+}
+
+// fdm: the leg's force on its tip is affine in the leg's own unknowns
+// q = (a_tip, u) (accelerations.cpp), and u = j . a_tip + u0. In q every
+// body's velocity is linear, so the generalised inertia forces are
+// F = F0 + W q, by virtual power
+//   W_kl = -sum_parts (m a_k . a_l + omega_dot_k . I omega_dot_l)
+//          - sum_rotors I_rot qdd_k qdd_l,
+// with a_k, omega_dot_k, qdd_k the coefficients of q_k in the parts'
+// accelerations (the velocity Jacobian's columns): W is symmetric by
+// construction, and nothing of the forces' chain is split. As w = F_tip +
+// j F_u, its u coefficient is w_u = W_tu + j W_uu and
+//   w = w0 + w_u u0 + T a_tip,   T = W_tt + j W_ut + w_u j^T,
+// T the tip's inertia, symmetric. Each entry of W is taken in the cheaper
+// of two forms: products of the kinematics' coefficients, or recollected
+// over the leg's directions (derive/recollect.hpp), where a strut's W_tt
+// reads c1 delta_ij + c2 (delta_ij |x|^2 - x_i x_j).
+// Empty for a leg with a cardan shaft (its spin brings unknowns of the
+// platform's) or a rotor this does not model: w then stays as the chain gives it.
+std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::string& leg_name, const Vec3& w_local) {
+  StageProgram& P = d.program;
+  static const char* axis[] = {"x", "y", "z"};
+  GiNaC::exmap zero;
+  std::vector<int> axes;
+  std::vector<GiNaC::symbol> q;
+  std::vector<std::string> q_names;
+  for (int c = 0; c < 3; ++c)
+    for (const auto& g : P.efforts())
+      if (leg.tip_unknowns[c].is_equal(g)) axes.push_back(c), q.push_back(g), q_names.push_back(axis[c]), zero[g] = 0;
+  q.push_back(leg.u), q_names.push_back("u"), zero[leg.u] = 0;
+  std::array<bool, 3> on_tip{false, false, false};
+  for (int c : axes) on_tip[c] = true;
+  Vec3 w0;
+  for (int i = 0; i < 3; ++i) {
+    w0[i] = w_local[i].subs(zero);
+    for (const auto& g : P.efforts())
+      if (w0[i].has(g)) return std::nullopt;
+    if (!on_tip[i] && !(w_local[i] - w0[i]).expand().is_zero()) return std::nullopt;
+  }
+
+  const size_t n = q.size(), u = n - 1;
+  auto W_opt = leg_inertia(d, leg, q, q_names);
+  if (!W_opt) return std::nullopt;
+  const std::vector<std::vector<ex>>& W = *W_opt;
+
   // T (upper triangle) and w_u from W's entries (listed row by row, upper triangle).
   std::vector<ex> j_tip(axes.size());
   for (size_t a = 0; a < axes.size(); ++a) j_tip[a] = leg.u_of_tip.diff(q[a]);
@@ -126,46 +190,7 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
         p.push_back(e[entry[a][b]] + j_tip[a] * e[entry[b][u]] + p[a] * j_tip[b]);
     return p;
   };
-  // What CSE leaves of a form: its operations, shared subexpressions and the
-  // coefficients it reads (the split kinematics' parts) counted once.
-  std::vector<GiNaC::symbol> parameters;
-  for (const auto& prm : d.model.parameters) parameters.push_back(prm.symbol);
-  ParameterOnly free(P, parameters);
-  auto cost = [&](const std::vector<ex>& values) {
-    return dag_ops(values, free) + coefficient_chain_ops(P, values, free);
-  };
-
-  std::vector<GiNaC::symbol> directions;
-  for (int j = leg.first; j <= leg.last; ++j)
-    for (int c = 0; c < 3; ++c)
-      if (GiNaC::is_a<GiNaC::symbol>(d.elements[j].x[c]))
-        directions.push_back(GiNaC::ex_to<GiNaC::symbol>(d.elements[j].x[c]));
-  // Each W entry's two forms, as products of the kinematics' coefficients or
-  // recollected over the leg's directions. From the cheaper of all-products
-  // and all-recollected, flip one entry at a time while the whole gets
-  // cheaper (the entries share the coefficients: one alone rarely pays).
-  std::vector<std::array<ex, 2>> forms;
-  for (const auto& v : entries) {
-    const auto r = recollect(P, v, directions);
-    forms.push_back({v, r ? *r : v});
-  }
-  auto pick = [&](const std::vector<int>& which) {
-    std::vector<ex> e;
-    for (size_t k = 0; k < forms.size(); ++k) e.push_back(forms[k][which[k]]);
-    return e;
-  };
-  std::vector<int> which(forms.size(), 0), all(forms.size(), 1);
-  size_t best = cost(products_of(pick(which)));
-  if (const size_t c = cost(products_of(pick(all))); c < best) best = c, which = all;
-  for (bool better = true; better;) {
-    better = false;
-    for (size_t k = 0; k < forms.size(); ++k) {
-      std::vector<int> trial = which;
-      trial[k] = 1 - trial[k];
-      if (const size_t c = cost(products_of(pick(trial))); c < best) best = c, which = trial, better = true;
-    }
-  }
-  std::vector<ex> chosen = pick(which);
+  std::vector<ex> chosen = cheaper_forms(d, leg, entries, products_of);
   for (size_t e = 0; e < entries.size(); ++e) chosen[e] = P.intern(entry_names[e], chosen[e]);
   const std::vector<ex> products = products_of(chosen);
   std::vector<ex> values;

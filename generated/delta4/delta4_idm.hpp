@@ -431,13 +431,15 @@ struct Prepared {
   double prepared_59 = NAN;
   double mp_lp_sq_over_24_2 = NAN;
   double mp_lp_sq_times_0p07216878364870324_2 = NAN;
+  double c2_m2 = NAN;
+  double c2_c2_m2_plus_I2p_plus_I1p_plus_c1_c1_m1 = NAN;
   double ma_over_12 = NAN;
   double quarter_ma_inv_d_a1_la_sq = NAN;
   double param_sum_accelerations = NAN;
   double half_inv_d_a1 = NAN;
   double inv_d_a1_times_0p866025403784439 = NAN;
 };
-inline constexpr int n_prepared = 67;
+inline constexpr int n_prepared = 69;
 
 Prepared prepare(const Params& p) noexcept;
 

@@ -20,8 +20,8 @@ namespace kedyn {
 namespace {
 
 // The leg's generalised inertia in its unknowns q by virtual power (see
-// tip_inertia): W_kl for k <= l, or empty for a cardan shaft or a rotor on
-// a joint that is neither revolute nor planar.
+// tip_inertia): W_kl for k <= l, or empty for a rotor on a joint that is
+// neither revolute nor planar.
 std::optional<std::vector<std::vector<ex>>> leg_inertia(Derivation& d, const LegState& leg,
                                                         const std::vector<GiNaC::symbol>& q,
                                                         const std::vector<std::string>& q_names) {
@@ -37,7 +37,6 @@ std::optional<std::vector<std::vector<ex>>> leg_inertia(Derivation& d, const Leg
   for (int j = leg.first; j <= leg.last; ++j) {
     const ElementState& es = d.elements[j];
     const Element& e = *es.element;
-    if (e.cardan) return std::nullopt;
     const std::vector<Vec3> wd = coefficients(es.omegad);
     const Mat3 F_rows{es.x, es.y, es.z};
     for (const auto& ps : es.parts) {
@@ -46,9 +45,24 @@ std::optional<std::vector<std::vector<ex>>> leg_inertia(Derivation& d, const Leg
       for (size_t k = 0; k < n; ++k)
         for (size_t l = k; l < n; ++l) {
           W[k][l] -= part.mass * dot(acc[k], acc[l]);
+          if (e.cardan) continue;  // the shaft's inertia, below
           W[k][l] -= part.full_inertia ? dot(mul(F_rows, wd[k]), mul(part.tensor, mul(F_rows, wd[l])))
                                        : part.perp * dot(wd[k], wd[l]);
         }
+    }
+    if (e.cardan) {
+      // The spinning shaft as dynamic_coordinates.cpp writes it: -I_p (x_ddot
+      // - (x . x_ddot) x) on x_dot, F_theta = -I_a theta_ddot on its spin,
+      // theta_ddot's coefficients those of the spin (the tool's row among them).
+      // Its motor turns with the tool: its rotor is the platform's.
+      ex perp = 0, axial = 0;
+      for (const auto& ps : es.parts) perp += ps.part->perp, axial += ps.part->axial;
+      const std::vector<Vec3> xdd = coefficients(es.xdd);
+      for (size_t k = 0; k < n; ++k)
+        for (size_t l = k; l < n; ++l)
+          W[k][l] -= perp * (dot(xdd[k], xdd[l]) - dot(es.x, xdd[k]) * dot(es.x, xdd[l])) +
+                     axial * es.spin_dd.diff(q[k]) * es.spin_dd.diff(q[l]);
+      continue;
     }
     if (!e.actuator || e.actuator->rotor_inertia.is_zero()) continue;
     std::vector<ex> rate(n);  // the rotor's rate: d_dot, or the joint's z . omega_rel
@@ -134,9 +148,11 @@ std::vector<ex> cheaper_forms(Derivation& d, const LegState& leg, const std::vec
 // of two forms: products of the kinematics' coefficients, or recollected
 // over the leg's directions (derive/recollect.hpp), where a strut's W_tt
 // reads c1 delta_ij + c2 (delta_ij |x|^2 - x_i x_j).
-// Empty for a leg with a cardan shaft (its spin brings unknowns of the
-// platform's) or a rotor this does not model: w then stays as the chain gives it.
-std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::string& leg_name, const Vec3& w_local) {
+// A cardan shaft's leg has the tool's row among its unknowns, and its
+// moment on that row comes out beside w. Empty for a rotor this does not
+// model: w then stays as the chain gives it.
+std::optional<std::pair<Vec3, ex>> tip_inertia(Derivation& d, const LegState& leg, const std::string& leg_name,
+                                               const Vec3& w_local, const ex& moment) {
   StageProgram& P = d.program;
   static const char* axis[] = {"x", "y", "z"};
   GiNaC::exmap zero;
@@ -147,22 +163,34 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
     for (const auto& g : P.efforts())
       if (leg.tip_unknowns[c].is_equal(g)) axes.push_back(c), q.push_back(g), q_names.push_back(axis[c]), zero[g] = 0;
   q.push_back(leg.u), q_names.push_back("u"), zero[leg.u] = 0;
+  // A cardan shaft's spin brings the tool's row in (theta_ddot = rho
+  // psi_ddot + ...): that unknown joins q, and the leg's moment on the row,
+  // rho F_theta, is formed from W too.
+  for (size_t k = 0; k < P.efforts().size(); ++k) {
+    const GiNaC::symbol& g = P.efforts()[k];
+    if (zero.count(g) || !(moment.has(g) || w_local[0].has(g) || w_local[1].has(g) || w_local[2].has(g))) continue;
+    if (moment.is_zero() || q.size() > axes.size() + 1) return std::nullopt;
+    q.push_back(g), q_names.push_back(P.effort_names()[k]), zero[g] = 0;
+  }
   std::array<bool, 3> on_tip{false, false, false};
   for (int c : axes) on_tip[c] = true;
   Vec3 w0;
   for (int i = 0; i < 3; ++i) {
     w0[i] = w_local[i].subs(zero);
-    for (const auto& g : P.efforts())
-      if (w0[i].has(g)) return std::nullopt;
     if (!on_tip[i] && !(w_local[i] - w0[i]).expand().is_zero()) return std::nullopt;
   }
+  const ex m0 = moment.subs(zero);
+  for (const auto& g : P.efforts())
+    if (m0.has(g) || w0[0].has(g) || w0[1].has(g) || w0[2].has(g)) return std::nullopt;
 
-  const size_t n = q.size(), u = n - 1;
+  const size_t n = q.size(), u = axes.size(), row = u + 1;  // row < n: the tool's
   auto W_opt = leg_inertia(d, leg, q, q_names);
   if (!W_opt) return std::nullopt;
   const std::vector<std::vector<ex>>& W = *W_opt;
 
-  // T (upper triangle) and w_u from W's entries (listed row by row, upper triangle).
+  // W's entries (listed row by row, upper triangle), and what they feed:
+  // w_u, T (upper triangle), then with a tool's row the coupling c_a =
+  // W_a,row + j_a W_u,row of w and the row's moment, W_row,u and W_row,row.
   std::vector<ex> j_tip(axes.size());
   for (size_t a = 0; a < axes.size(); ++a) j_tip[a] = leg.u_of_tip.diff(q[a]);
   std::vector<std::vector<size_t>> entry(n, std::vector<size_t>(n));
@@ -172,7 +200,7 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
     for (size_t l = k; l < n; ++l) {
       entry[k][l] = entry[l][k] = entries.size();
       entries.push_back(W[k][l]);
-      entry_names.push_back("W_" + leg_name + "_" + q_names[k] + q_names[l]);
+      entry_names.push_back("W_" + leg_name + "_" + q_names[k] + "_" + q_names[l]);
     }
   std::vector<std::vector<size_t>> slot(axes.size(), std::vector<size_t>(axes.size()));
   std::vector<std::string> names;
@@ -182,12 +210,23 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
       slot[a][b] = slot[b][a] = names.size();
       names.push_back("T_" + leg_name + "_" + axis[axes[a]] + axis[axes[b]]);
     }
+  const size_t coupling = names.size();
+  if (row < n) {
+    for (size_t a = 0; a < axes.size(); ++a) names.push_back("T_" + leg_name + "_" + axis[axes[a]] + "_" + q_names[row]);
+    names.push_back("W_" + leg_name + "_" + q_names[row] + "_u");
+    names.push_back("W_" + leg_name + "_" + q_names[row] + "_" + q_names[row]);
+  }
   auto products_of = [&](const std::vector<ex>& e) {
     std::vector<ex> p;
     for (size_t a = 0; a < axes.size(); ++a) p.push_back(e[entry[a][u]] + j_tip[a] * e[entry[u][u]]);
     for (size_t a = 0; a < axes.size(); ++a)
       for (size_t b = a; b < axes.size(); ++b)
         p.push_back(e[entry[a][b]] + j_tip[a] * e[entry[b][u]] + p[a] * j_tip[b]);
+    if (row < n) {
+      for (size_t a = 0; a < axes.size(); ++a) p.push_back(e[entry[a][row]] + j_tip[a] * e[entry[u][row]]);
+      p.push_back(e[entry[row][u]]);
+      p.push_back(e[entry[row][row]]);
+    }
     return p;
   };
   std::vector<ex> chosen = cheaper_forms(d, leg, entries, products_of);
@@ -198,11 +237,19 @@ std::optional<Vec3> tip_inertia(Derivation& d, const LegState& leg, const std::s
 
   const ex u0 = leg.u_of_tip.subs(zero);
   Vec3 w = w0;
+  ex m = m0;
   for (size_t a = 0; a < axes.size(); ++a) {
     w[axes[a]] += values[a] * u0;
     for (size_t b = 0; b < axes.size(); ++b) w[axes[a]] += values[slot[a][b]] * q[b];
   }
-  return w;
+  if (row < n) {
+    for (size_t a = 0; a < axes.size(); ++a) {
+      w[axes[a]] += values[coupling + a] * q[row];
+      m += values[coupling + a] * q[a];
+    }
+    m += values[coupling + axes.size()] * u0 + values[coupling + axes.size() + 1] * q[row];
+  }
+  return std::make_pair(w, m);
 }
 
 }  // namespace
@@ -331,20 +378,21 @@ void derive_dynamic_coordinates(Derivation& d) {
                                : 1 / leg.kappa;
       mu = P.intern("mu_" + leg_name, numer * inv_kappa);
     }
+    std::optional<std::pair<Vec3, ex>> vp;  // fdm: w and a cardan leg's moment by virtual power
     if (leg.leg_unknowns.empty()) {
       leg.w = P.intern("w_" + leg_name, mu * last.x + inv_d * F_xn);
     } else {
       // fdm: w = w0 + W a_tip + w_u u in the leg's own unknowns, then
       // those in terms of xdd: W's columns combine into w's xdd parts.
       const Vec3 w_local = P.intern("w_local_" + leg_name, mu * last.x + inv_d * F_xn);
-      const auto w_tip = tip_inertia(d, leg, leg_name, w_local);
-      leg.w = P.intern("w_" + leg_name, subs(w_tip ? *w_tip : w_local, leg.leg_unknowns));
+      vp = tip_inertia(d, leg, leg_name, w_local, last.element->cardan ? last.rho * F_theta : ex(0));
+      leg.w = P.intern("w_" + leg_name, subs(vp ? vp->first : w_local, leg.leg_unknowns));
     }
     leg_force[l] = leg.w;
     if (m.platform.kind == PlatformKind::spatial) leg_torque[l] = cross(leg.r, leg.w);
     if (m.platform.kind == PlatformKind::nacelle)
       leg_moment[l] = (m.legs[l].part * m.platform.nacelle.length / 2) * dot(d.platform.t, leg.w);
-    if (last.element->cardan) leg_moment[l] = (last.rho * F_theta).subs(leg.leg_unknowns);
+    if (last.element->cardan) leg_moment[l] = (vp ? vp->second : last.rho * F_theta).subs(leg.leg_unknowns);
   }
   if (d.direction == Direction::forward) {
     // the rows' unknowns: xdd alone again, without the legs' own

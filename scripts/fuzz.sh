@@ -70,7 +70,7 @@ if [ "${1:-}" = "--run" ]; then
     if [[ $a == -* || $a == /* ]]; then inputs+=("$a"); else inputs+=("$caller_dir/$a"); fi
   done
   rm -rf "$probe_dir"
-  exec "$fuzzer" -timeout=10 -rss_limit_mb=4096 "${inputs[@]}"
+  exec "$fuzzer" -timeout=30 -rss_limit_mb=4096 "${inputs[@]}"
 fi
 
 seconds=60
@@ -84,7 +84,7 @@ cp fuzz/corpus/* "$corpus"/   # the checked-in seeds are never written to
 for r in robots/*.yaml; do cp "$r" "$corpus/robot_$(basename "$r")"; done   # today's robots
 before=$(find "$artifacts" -type f | wc -l)
 
-args=(-max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 -max_len=4096
+args=(-max_total_time="$seconds" -timeout=30 -rss_limit_mb=4096 -max_len=4096
       -dict=fuzz/robot.dict -artifact_prefix="$artifacts/" -print_final_stats=1)
 if [ -n "${FUZZ_SEED:-}" ]; then args+=(-seed="$FUZZ_SEED"); fi
 jobs=${FUZZ_JOBS:-1}

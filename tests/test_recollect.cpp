@@ -123,3 +123,15 @@ TEST_CASE("recollect keeps a file's decimals out of normal(): no 2^52 integers",
   CHECK(same_value(P, *r, e));
   CHECK(!has_huge_integer(r->evalf()));
 }
+
+TEST_CASE("recollect refuses before expanding what would explode", "[recollect]") {
+  // (x + y)^20 (x - y)^20 is (x^2 - y^2)^20, 21 terms, but its expansion
+  // passes through 2^40 products: the bound (no cancellation counted)
+  // refuses it before expand(), as it would a long leg's real explosion.
+  symbol x("x"), y("y");
+  StageProgram P;
+  const ex a = P.intern("a", x + y), b = P.intern("b", x - y);
+  const ex e = P.intern("e", pow(a, 20) * pow(b, 20));
+  CHECK(!recollect(P, e, {x, y}));
+  CHECK((pow(x + y, 20) * pow(x - y, 20)).expand().nops() == 21);  // what it refused
+}

@@ -1,5 +1,6 @@
 #include "derive/recollect.hpp"
 
+#include <algorithm>
 #include <set>
 #include <string>
 
@@ -117,6 +118,30 @@ size_t dag_ops(const ex& e, std::set<ex, ex_is_less>& seen, ParameterOnly& free)
   return n + 1;
 }
 
+// An upper bound on the number of terms of e expanded (no cancellation),
+// saturated at cap: products multiply, sums add, each shared subexpression
+// is bounded once. It keeps expand() away from a long leg's explosion.
+size_t expanded_terms_bound(const ex& e, size_t cap, std::map<ex, size_t, ex_is_less>& memo) {
+  if (is_a<symbol>(e) || is_a<numeric>(e)) return 1;
+  const auto found = memo.find(e);
+  if (found != memo.end()) return found->second;
+  size_t n = 0;
+  if (is_a<add>(e)) {
+    for (size_t i = 0; i < e.nops(); ++i) n = std::min(cap, n + expanded_terms_bound(e.op(i), cap, memo));
+  } else if (is_a<mul>(e)) {
+    n = 1;
+    for (size_t i = 0; i < e.nops(); ++i) n = std::min(cap, n * expanded_terms_bound(e.op(i), cap, memo));
+  } else if (is_a<power>(e) && e.op(1).info(info_flags::posint)) {
+    const size_t b = expanded_terms_bound(e.op(0), cap, memo);
+    n = 1;
+    for (int k = ex_to<numeric>(e.op(1)).to_int(); k > 0 && n < cap; --k) n = std::min(cap, n * b);
+  } else {
+    n = 1;
+  }
+  memo[e] = n;
+  return n;
+}
+
 }  // namespace
 
 ParameterOnly::ParameterOnly(const StageProgram& P, const std::vector<symbol>& parameters) : P_(P) {
@@ -165,8 +190,11 @@ size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& value
 }
 
 std::optional<ex> recollect(StageProgram& P, const ex& e, const std::vector<symbol>& main, size_t max_terms) {
+  const ex inlined = Inliner(P)(e);
+  std::map<ex, size_t, ex_is_less> bound_memo;  // lookup only
+  if (expanded_terms_bound(inlined, 50 * max_terms, bound_memo) >= 50 * max_terms) return std::nullopt;
   FloatsAsSymbols floats;
-  const ex expanded = floats(Inliner(P)(e).expand()).expand();
+  const ex expanded = floats(inlined.expand()).expand();
   if (expanded.is_zero()) return ex(0);
   const exvector terms = is_a<add>(expanded) ? exvector(expanded.begin(), expanded.end()) : exvector{expanded};
   if (terms.size() > max_terms) return std::nullopt;

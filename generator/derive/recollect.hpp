@@ -17,8 +17,9 @@
 
 namespace kedyn {
 
-// nullopt when the expanded value has more than max_terms terms (the chain
-// is then the cheaper form, or the algebra too large to search).
+// nullopt when the expanded value has more than max_terms terms, or would
+// have 50 max_terms before cancellations (the chain is then the cheaper
+// form, or the algebra too large to search).
 std::optional<ex> recollect(StageProgram& P, const ex& e, const std::vector<GiNaC::symbol>& main,
                             size_t max_terms = 400);
 

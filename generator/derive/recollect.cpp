@@ -97,20 +97,12 @@ struct FloatsAsSymbols : map_function {
   }
 };
 
-size_t dag_ops(const ex& e, std::set<ex, ex_is_less>& seen, ParameterOnly& free) {
-  if (is_a<symbol>(e) || is_a<numeric>(e) || seen.count(e) || free(e)) return 0;
+size_t dag_ops(const ex& e, std::set<ex, ex_is_less>& seen, ParameterOnly& parameter_only) {
+  if (is_a<symbol>(e) || is_a<numeric>(e) || seen.count(e) || parameter_only(e)) return 0;
   seen.insert(e);
-  size_t n = 0, factors = 0;
-  for (size_t i = 0; i < e.nops(); ++i) {
-    const ex& o = e.op(i);
-    n += dag_ops(o, seen, free);
-    if (is_a<mul>(e) && is_a<numeric>(o)) {
-      if (abs(ex_to<numeric>(o)) != 1) ++factors;
-    } else {
-      ++factors;
-    }
-  }
-  if (is_a<add>(e) || is_a<mul>(e)) return n + factors - 1;
+  size_t n = 0;
+  for (size_t i = 0; i < e.nops(); ++i) n += dag_ops(e.op(i), seen, parameter_only);
+  if (is_a<add>(e) || is_a<mul>(e)) return n + combine_ops(e);
   if (is_a<power>(e) && is_a<numeric>(e.op(1))) {
     const numeric k = abs(ex_to<numeric>(e.op(1)));
     return n + (k.is_integer() && k.to_int() <= 4 ? (k.to_int() + 1) / 2 : 1) + (e.op(1).info(info_flags::negative) ? 1 : 0);
@@ -163,14 +155,14 @@ bool ParameterOnly::operator()(const ex& e) {
   return only;
 }
 
-size_t dag_ops(const std::vector<ex>& values, ParameterOnly& free) {
+size_t dag_ops(const std::vector<ex>& values, ParameterOnly& parameter_only) {
   std::set<ex, ex_is_less> seen;
   size_t n = 0;
-  for (const auto& v : values) n += dag_ops(v, seen, free);
+  for (const auto& v : values) n += dag_ops(v, seen, parameter_only);
   return n;
 }
 
-size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values, ParameterOnly& free) {
+size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values, ParameterOnly& parameter_only) {
   std::set<ex, ex_is_less> seen;
   std::vector<ex> stack(values.begin(), values.end());
   size_t n = 0;
@@ -181,8 +173,8 @@ size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& value
       if (!is_a<symbol>(*it) || seen.count(*it)) continue;
       seen.insert(*it);
       const Definition* def = P.definition(ex_to<symbol>(*it));
-      if (!def || !def->coefficient || free(*it)) continue;
-      n += dag_ops({def->value}, free);
+      if (!def || !def->coefficient || parameter_only(*it)) continue;
+      n += dag_ops({def->value}, parameter_only);
       stack.push_back(def->value);
     }
   }

@@ -38,9 +38,9 @@ class ParameterOnly {
 
 // Operations of a set of values, each distinct subexpression counted once
 // (what CSE will leave of them), parameter-only ones not at all.
-size_t dag_ops(const std::vector<ex>& values, ParameterOnly& free);
+size_t dag_ops(const std::vector<ex>& values, ParameterOnly& parameter_only);
 // Operations of the coefficient definitions (StageProgram::intern's parts)
 // that the values read, directly or not: the chain a recollection replaces.
-size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values, ParameterOnly& free);
+size_t coefficient_chain_ops(const StageProgram& P, const std::vector<ex>& values, ParameterOnly& parameter_only);
 
 }  // namespace kedyn

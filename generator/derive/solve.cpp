@@ -6,9 +6,7 @@
 // Before any division by det, a guard returns platform_singular when the
 // column-normalised A (A A^T if redundant) has |det| below the threshold.
 #include <algorithm>
-#include <array>
 #include <limits>
-#include <map>
 
 #include <fmt/format.h>
 

@@ -34,27 +34,26 @@ std::string StageProgram::unique(const std::string& name) {
   return n == 0 ? name : name + "_" + std::to_string(n + 1);
 }
 
-// Used to choose between a value and its expanded form. Invariant under the
-// sign GiNaC happens to give a sum inside a product (-a (x - y) versus
-// a (y - x)), so the choice is deterministic.
-size_t tree_ops(const ex& e) {
-  if (is_a<symbol>(e) || is_a<numeric>(e)) return 0;
-  size_t n = 0, factors = 0;
-  for (size_t i = 0; i < e.nops(); ++i) {
-    const ex& o = e.op(i);
-    n += tree_ops(o);
-    if (is_a<mul>(e) && is_a<numeric>(o)) {
-      if (abs(ex_to<numeric>(o)) != 1) ++factors;
-    } else {
-      ++factors;
-    }
-  }
-  if (is_a<add>(e) || is_a<mul>(e)) n += factors - 1;
-  else if (is_a<power>(e)) n += 1;
-  return n;
+size_t combine_ops(const ex& e) {
+  if (!is_a<add>(e) && !is_a<mul>(e)) return 0;
+  size_t factors = 0;
+  for (size_t i = 0; i < e.nops(); ++i)
+    if (!is_a<mul>(e) || !is_a<numeric>(e.op(i)) || abs(ex_to<numeric>(e.op(i))) != 1) ++factors;
+  return factors - 1;
 }
 
 namespace {
+
+// Operation count of a tree (no sharing), used to choose between a value and
+// its expanded form. Invariant under the sign GiNaC happens to give a sum
+// inside a product (-a (x - y) versus a (y - x)), so the choice is
+// deterministic: numeric factors +-1 are free.
+size_t tree_ops(const ex& e) {
+  if (is_a<symbol>(e) || is_a<numeric>(e)) return 0;
+  size_t n = combine_ops(e) + (is_a<power>(e) ? 1 : 0);
+  for (size_t i = 0; i < e.nops(); ++i) n += tree_ops(e.op(i));
+  return n;
+}
 
 bool passes_through(const ex& e) {
   if (is_a<numeric>(e) || is_a<symbol>(e)) return true;

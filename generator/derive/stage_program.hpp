@@ -30,8 +30,11 @@ struct Definition {
   bool coefficient = false;  // an unknown's coefficient in a split result (name_by_GAMMA)
 };
 
-// Operations of an expression tree (no sharing); numeric factors +-1 are free.
-size_t tree_ops(const ex& e);
+// The operations a sum or a product costs over its operands: one fewer
+// than its operands, numeric factors +-1 free; 0 for anything else. Every
+// operation count of an expression (tree_ops here, recollect's dag_ops) is
+// these plus its powers'.
+size_t combine_ops(const ex& e);
 
 // A status check placed in the program after the definitions it reads.
 struct Guard {
